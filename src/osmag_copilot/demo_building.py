@@ -10,6 +10,7 @@ building with three entrances. Doors are handle, automatic or sliding.
 """
 from __future__ import annotations
 
+import itertools
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Dict, List, Optional, Tuple
@@ -53,8 +54,8 @@ class _Plan:
     """Decides rooms, usages and doors; deterministic."""
 
     def __init__(self) -> None:
-        self.people = iter(_PEOPLE * 3)
-        self.labs = iter(_LABS * 2)
+        self.people = itertools.cycle(_PEOPLE)
+        self.labs = itertools.cycle(_LABS)
         self.counter: Dict[Tuple[int, str], int] = {}
 
     def number(self, floor: int, sector: str) -> str:
@@ -135,15 +136,24 @@ class _Plan:
 def build(frame: Optional[LocalFrame] = None) -> bytes:
     """The demo building as osmAG XML bytes."""
     w = OsmAgWriter(frame or LocalFrame(ANCHOR_LAT, ANCHOR_LON))
+    add_building(w)
+    _outside(w, SECTOR_W * len(SECTORS))
+    return w.to_bytes()
+
+
+def add_building(w: OsmAgWriter, floors: Tuple[int, ...] = FLOORS,
+                 parent: Optional[str] = None) -> None:
+    """Add the building's floors (areas, doors, elevators, stairs) to a writer."""
     plan = _Plan()
-    length = SECTOR_W * len(SECTORS)
-    for f in FLOORS:
+    for f in floors:
         lv = str(f)
         base = {"level": lv, "height": FLOOR_HEIGHT, "indoor": "room"}
         floor_name = f"SB-F{f}"
-        w.area(_rect(0, Y_SOUTH, length, Y_NORTH),
-               {**base, "name": floor_name, "osmAG:areaType": "structure", "indoor": "level",
-                "osmAG:area_usage": f"floor {f}"})
+        floor_tags = {**base, "name": floor_name, "osmAG:areaType": "structure",
+                      "indoor": "level", "osmAG:area_usage": f"floor {f}"}
+        if parent:
+            floor_tags["osmAG:parent"] = parent
+        w.area(_rect(0, Y_SOUTH, SECTOR_W * len(SECTORS), Y_NORTH), floor_tags)
         for si, s in enumerate(SECTORS):
             x0 = si * SECTOR_W
             w.area(_rect(x0, Y_SOUTH, x0 + SECTOR_W, Y_NORTH),
@@ -158,7 +168,7 @@ def build(frame: Optional[LocalFrame] = None) -> bytes:
             a, b = SECTORS[int(x // SECTOR_W) - 1], SECTORS[int(x // SECTOR_W)]
             _door(w, (x, Y_COR_S + 0.3), (x, Y_COR_N - 0.3), f"SB{a.lower()}-F{f}-COR",
                   f"SB{b.lower()}-F{f}-COR", lv, kind)
-        _vertical(w, f, base)
+        _vertical(w, f, base, top=f == floors[-1])
         for room in plan.floor_rooms(f):
             tags = {**base, "name": room.name, "osmAG:areaType": room.area_type,
                     "osmAG:parent": f"SB{room.sector.lower()}-F{f}",
@@ -179,8 +189,6 @@ def build(frame: Optional[LocalFrame] = None) -> bytes:
                     "osmAG:room_number": "1B-100", "alias": "main hall"})
             _door(w, (32.0, Y_COR_S), (43.0, Y_COR_S), "SB-F1-LOBBY", "SBb-F1-COR", lv,
                   "automatic")
-    _outside(w, length)
-    return w.to_bytes()
 
 
 def _door(w: OsmAgWriter, a, b, frm: str, to: str, level: str, kind: str) -> None:
@@ -188,7 +196,7 @@ def _door(w: OsmAgWriter, a, b, frm: str, to: str, level: str, kind: str) -> Non
                      "level": level, "osmAG:passage_type": kind})
 
 
-def _vertical(w: OsmAgWriter, f: int, base: Dict[str, str]) -> None:
+def _vertical(w: OsmAgWriter, f: int, base: Dict[str, str], top: bool) -> None:
     """Elevators E1, E2 (sector B) and stairwells ST-A, ST-C: one area per floor."""
     lv = str(f)
     shafts = [("SB-E1", 25.0, 27.5, "SBb"), ("SB-E2", 27.5, 30.0, "SBb")]
@@ -199,7 +207,7 @@ def _vertical(w: OsmAgWriter, f: int, base: Dict[str, str]) -> None:
                 "osmAG:area_usage": "elevator", "indoor": "room"})
         _door(w, (x0 + 0.7, Y_COR_N), (x1 - 0.7, Y_COR_N), area, f"{sector}-F{f}-COR", lv,
               "automatic")
-        if f < FLOORS[-1]:
+        if not top:
             _floor_link(w, (x0 + 0.5, 14.5), (x1 - 0.5, 14.5), name, f, "automatic")
     w.area(_rect(25.0, 16.0, 30.0, Y_NORTH),
            {**base, "name": f"SBb-F{f}-UT", "osmAG:areaType": "room", "osmAG:parent": f"SBb-F{f}",
@@ -211,7 +219,7 @@ def _vertical(w: OsmAgWriter, f: int, base: Dict[str, str]) -> None:
                 "osmAG:area_usage": "stairs"})
         _door(w, (x0 + 1.0, Y_COR_N), (x0 + 2.0, Y_COR_N), area, f"{sector}-F{f}-COR", lv,
               "handle")
-        if f < FLOORS[-1]:
+        if not top:
             _floor_link(w, (x0 + 1.0, 17.0), (x0 + 4.0, 17.0), name, f, "opening")
 
 
@@ -221,14 +229,20 @@ def _floor_link(w: OsmAgWriter, a, b, name: str, f: int, kind: str) -> None:
                      "level": f"{f};{f + 1}", "osmAG:passage_type": kind})
 
 
-def _outside(w: OsmAgWriter, length: float) -> None:
-    ring = [(-8.0, -8.0), (length + 8.0, -8.0), (length + 8.0, Y_NORTH), (length, Y_NORTH),
-            (length, Y_SOUTH), (0.0, Y_SOUTH), (0.0, Y_NORTH), (-8.0, Y_NORTH)]
-    w.area(ring, {"name": "outside", "level": "1", "osmAG:areaType": "outside",
-                  "osmAG:area_usage": "campus grounds"})
-    _door(w, (36.0, Y_SOUTH), (39.0, Y_SOUTH), "SB-F1-LOBBY", "outside", "1", "automatic")
-    _door(w, (0.0, Y_COR_S + 0.5), (0.0, Y_COR_N - 0.5), "SBa-F1-COR", "outside", "1", "handle")
-    _door(w, (length, Y_COR_S + 0.5), (length, Y_COR_N - 0.5), "SBc-F1-COR", "outside", "1",
+OUTSIDE_RING = [(-8.0, -8.0), (83.0, -8.0), (83.0, Y_NORTH), (75.0, Y_NORTH), (75.0, Y_SOUTH),
+                (0.0, Y_SOUTH), (0.0, Y_NORTH), (-8.0, Y_NORTH)]
+
+
+def _outside(w: OsmAgWriter, length: float, name: str = "outside",
+             parent: Optional[str] = None) -> None:
+    tags = {"name": name, "level": "1", "osmAG:areaType": "outside",
+            "osmAG:area_usage": "campus grounds"}
+    if parent:
+        tags["osmAG:parent"] = parent
+    w.area(OUTSIDE_RING, tags)
+    _door(w, (36.0, Y_SOUTH), (39.0, Y_SOUTH), "SB-F1-LOBBY", name, "1", "automatic")
+    _door(w, (0.0, Y_COR_S + 0.5), (0.0, Y_COR_N - 0.5), "SBa-F1-COR", name, "1", "handle")
+    _door(w, (length, Y_COR_S + 0.5), (length, Y_COR_N - 0.5), "SBc-F1-COR", name, "1",
           "automatic")
 
 

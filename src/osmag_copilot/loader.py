@@ -304,12 +304,21 @@ def _valid_polygon(poly: Polygon, way: _Way, log: DefectLog) -> Optional[Polygon
     return fixed
 
 
-def _lookup_area(ref: str, drafts: Dict[str, _AreaDraft], level: Optional[str],
-                 near: Optional[Point] = None) -> Tuple[Optional[str], str]:
+def _names(drafts: Dict[str, _AreaDraft]) -> Dict[str, List[str]]:
+    out: Dict[str, List[str]] = defaultdict(list)
+    for k, d in drafts.items():
+        if d.way.name:
+            out[d.way.name].append(k)
+    return out
+
+
+def _lookup_area(ref: str, drafts: Dict[str, _AreaDraft], names: Dict[str, List[str]],
+                 level: Optional[str], near: Optional[Point] = None
+                 ) -> Tuple[Optional[str], str]:
     """A reference (way id or name) to a draft id; the second value says how it resolved."""
     if ref in drafts:
         return ref, "id"
-    named = [k for k, d in drafts.items() if d.way.name == ref]
+    named = list(names.get(ref, ()))
     if not named:
         return None, "dangling"
     if len(named) > 1 and level is not None:
@@ -321,11 +330,12 @@ def _lookup_area(ref: str, drafts: Dict[str, _AreaDraft], level: Optional[str],
 
 
 def _resolve_parents(drafts: Dict[str, _AreaDraft], log: DefectLog) -> None:
+    names = _names(drafts)
     for d in drafts.values():
         ref = d.way.tags.get("osmAG:parent")
         if not ref:
             continue
-        pid, how = _lookup_area(ref, drafts, d.level, d.polygon.representative_point())
+        pid, how = _lookup_area(ref, drafts, names, d.level, d.polygon.representative_point())
         if pid is None or pid == d.way.id:
             log.warn("dangling-parent", d.way.element, d.way.name,
                      f"osmAG:parent {ref!r} names no other area; the area has no parent")
@@ -380,14 +390,14 @@ def _segment(way: _Way, xy: Dict[str, Tuple[float, float]], log: DefectLog
     return pts[0], pts[1]
 
 
-def _leaf_drafts(drafts: Dict[str, _AreaDraft]) -> List[str]:
+def _leaf_drafts(drafts: Dict[str, _AreaDraft]) -> set:
     parents = {d.parent for d in drafts.values() if d.parent is not None}
-    return [k for k in drafts if k not in parents]
+    return {k for k in drafts if k not in parents}
 
 
-def _nearest_leaves(mid: Point, candidates: List[str], drafts: Dict[str, _AreaDraft],
+def _nearest_leaves(mid: Point, candidates, drafts: Dict[str, _AreaDraft],
                     level: Optional[str]) -> List[str]:
-    near = [(drafts[k].polygon.distance(mid), k) for k in candidates
+    near = [(drafts[k].polygon.distance(mid), k) for k in sorted(candidates)
             if level is None or drafts[k].level in (level, None)
             or drafts[k].polygon.distance(mid) < 1e-3]
     near = [t for t in near if t[0] <= _ATTACH_TOLERANCE_M]
@@ -397,6 +407,7 @@ def _nearest_leaves(mid: Point, candidates: List[str], drafts: Dict[str, _AreaDr
 def _build_passages(ways: List[_Way], xy: Dict[str, Tuple[float, float]],
                     drafts: Dict[str, _AreaDraft], log: DefectLog) -> List[_PassageDraft]:
     leaves = _leaf_drafts(drafts)
+    names = _names(drafts)
     out: List[_PassageDraft] = []
     for way in ways:
         seg = _segment(way, xy, log)
@@ -408,7 +419,7 @@ def _build_passages(ways: List[_Way], xy: Dict[str, Tuple[float, float]],
         multi = bool(level_tag and len(level_tag.replace(",", ";").split(";")) > 1)
         ends: List[Optional[str]] = []
         for side in ("osmAG:from", "osmAG:to"):
-            ends.append(_passage_end(way, side, mid, drafts, leaves, level, log))
+            ends.append(_passage_end(way, side, mid, drafts, names, leaves, level, log))
         if None in ends:
             ends = _infer_missing_ends(way, ends, mid, drafts, leaves, level, log)
         if ends[0] is None or ends[1] is None:
@@ -424,11 +435,12 @@ def _build_passages(ways: List[_Way], xy: Dict[str, Tuple[float, float]],
 
 
 def _passage_end(way: _Way, side: str, mid: Point, drafts: Dict[str, _AreaDraft],
-                 leaves: List[str], level: Optional[str], log: DefectLog) -> Optional[str]:
+                 names: Dict[str, List[str]], leaves: set, level: Optional[str],
+                 log: DefectLog) -> Optional[str]:
     ref = way.tags.get(side)
     if not ref:
         return None
-    aid, how = _lookup_area(ref, drafts, level, mid)
+    aid, how = _lookup_area(ref, drafts, names, level, mid)
     if aid is None:
         log.warn("dangling-ref", way.element, way.name,
                  f"{side} {ref!r} names no area")
@@ -460,7 +472,7 @@ def _is_under(leaf: str, ancestor: str, drafts: Dict[str, _AreaDraft]) -> bool:
 
 
 def _infer_missing_ends(way: _Way, ends: List[Optional[str]], mid: Point,
-                        drafts: Dict[str, _AreaDraft], leaves: List[str],
+                        drafts: Dict[str, _AreaDraft], leaves: set,
                         level: Optional[str], log: DefectLog) -> List[Optional[str]]:
     known = [e for e in ends if e is not None]
     near = [k for k in _nearest_leaves(mid, leaves, drafts, level) if k not in known]

@@ -159,10 +159,19 @@ class OsmAgMap:
         return f"way{p.id}"
 
     def resolve_area(self, text: str) -> str:
-        """A typed area name to its way id: way id, unique name, or ``name@level``."""
-        return _resolve(text, "area", self.areas,
-                        lambda a: a.name, lambda a: {a.level} | set(self.levels_of(a.id)),
-                        self.display)
+        """A typed area name to its way id: way id, unique name, ``name@level``, or a
+        room number in any spelling ('1D-104', '1d104') that only one area carries."""
+        try:
+            return _resolve(text, "area", self.areas,
+                            lambda a: a.name, lambda a: {a.level} | set(self.levels_of(a.id)),
+                            self.display)
+        except UnknownNameError as err:
+            if err.candidates:
+                raise
+            hits = {m.area_id for m in self.index.exact(text, ("room_number",))}
+            if len(hits) == 1:
+                return hits.pop()
+            raise
 
     def resolve_passage(self, text: str) -> str:
         return _resolve(text, "passage", self.passages,

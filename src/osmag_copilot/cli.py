@@ -1,0 +1,294 @@
+"""Command-line interface: ``python3 -m osmag_copilot SUBCOMMAND ...``.
+
+With ``--json`` every subcommand prints one JSON object on stdout. Exit codes: 0 success;
+1 the request was understood but failed for the stated reason (no path, map unusable);
+2 bad usage (malformed arguments, a name that resolves to no area or to several).
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import sys
+import time
+from pathlib import Path
+from typing import Any, Dict, List, Optional, Sequence
+
+from . import bench, campus, demo_building
+from .d_ij import DijConfig
+from .distance_table import ANCHOR, load_or_compute
+from .errors import MapError, OsmAgError, UnknownNameError
+from .loader import MapLoadError, load
+from .occupancy_grid import render_level, write_map_server
+from .passage_graph import GraphConfig
+from .passage_planner import PassagePlanner, PlanRequest
+
+EXIT_OK, EXIT_FAILED, EXIT_USAGE = 0, 1, 2
+DEFAULT_MAP = Path(__file__).resolve().parents[2] / "maps" / "demo_building.osm"
+
+
+class UsageError(OsmAgError):
+    """Arguments that parse but make no sense (exit 2)."""
+
+
+def _clean(value: Any) -> Any:
+    """JSON-safe: inf/nan become null."""
+    if isinstance(value, float) and not math.isfinite(value):
+        return None
+    if isinstance(value, dict):
+        return {k: _clean(v) for k, v in value.items()}
+    if isinstance(value, (list, tuple)):
+        return [_clean(v) for v in value]
+    return value
+
+
+def _emit(args: argparse.Namespace, doc: Dict[str, Any], text: str) -> None:
+    if args.json:
+        print(json.dumps(_clean(doc), ensure_ascii=False))
+    else:
+        print(text)
+
+
+def _defect(d) -> Dict[str, str]:
+    return {"code": d.code, "element": d.element, "name": d.name, "message": d.message}
+
+
+def _start(text: str):
+    parts = text.split(",")
+    if len(parts) != 3:
+        raise argparse.ArgumentTypeError("expected X,Y,LEVEL (metres in the map frame)")
+    try:
+        return float(parts[0]), float(parts[1]), parts[2].strip()
+    except ValueError as err:
+        raise argparse.ArgumentTypeError(f"bad X,Y,LEVEL {text!r}: {err}") from err
+
+
+def _names(values: Optional[Sequence[str]]) -> List[str]:
+    out: List[str] = []
+    for v in values or ():
+        out.extend(x for x in (s.strip() for s in v.split(",")) if x)
+    return out
+
+
+# --- subcommands ----------------------------------------------------------------------
+def cmd_validate(args: argparse.Namespace) -> int:
+    try:
+        m = load(args.map)
+    except MapLoadError as err:
+        doc = {"ok": False, "areas": 0, "leaf_areas": 0, "passages": 0, "levels": [],
+               "errors": [_defect(d) for d in err.defects if d.severity.value == "error"]
+               + [{"code": "not-navigable", "element": "file", "name": "",
+                   "message": str(err)}],
+               "warnings": [_defect(d) for d in err.defects if d.severity.value == "warning"]}
+        _emit(args, doc, f"NOT NAVIGABLE: {err}")
+        return EXIT_FAILED
+    doc = {"ok": True, **m.summary(), "errors": [_defect(d) for d in m.errors],
+           "warnings": [_defect(d) for d in m.warnings],
+           "duplicates": m.duplicate_names()}
+    lines = [f"ok: {doc['areas']} areas ({doc['leaf_areas']} leaf), {doc['passages']} "
+             f"passages, levels {', '.join(doc['levels'])}"]
+    lines += [f"error   {d.code:20s} {d.element} {d.name}: {d.message}" for d in m.errors]
+    lines += [f"warning {d.code:20s} {d.element} {d.name}: {d.message}" for d in m.warnings]
+    _emit(args, doc, "\n".join(lines))
+    return EXIT_OK
+
+
+def _dij(args: argparse.Namespace) -> DijConfig:
+    return DijConfig(clearance=args.clearance, method=args.method, resolution=args.resolution)
+
+
+def cmd_distances(args: argparse.Namespace) -> int:
+    m = load(args.map)
+    table = load_or_compute(m, _dij(args), use_cache=not args.no_cache)
+    areas: Dict[str, List[Dict[str, Any]]] = {}
+    unreachable: Dict[str, List[List[str]]] = {}
+    for aid, d in sorted(table.areas.items(), key=lambda kv: m.display(kv[0])):
+        name = m.display(aid)
+        label = {k: (m.display_passage(k) if k != ANCHOR else ANCHOR) for k in d.keys}
+        rows = []
+        for i, a in enumerate(d.keys):
+            for j in range(i + 1, len(d.keys)):
+                b = d.keys[j]
+                if b == ANCHOR and not args.anchor:
+                    continue
+                rows.append({"from": label[a], "to": label[b],
+                             "length_m": round(float(d.lengths[i, j]), 4),
+                             "clearance_m": round(float(d.clearance[i, j]), 4)})
+        areas[name] = rows
+        bad = d.unreachable_pairs()
+        if bad:
+            unreachable[name] = [[label[a], label[b]] for a, b in bad]
+    doc = {"areas": areas, "unreachable": unreachable,
+           "config": {"method": args.method, "clearance": args.clearance,
+                      "resolution": args.resolution}}
+    text = "\n".join(f"{a}: {r['from']} -> {r['to']}: {r['length_m']:.2f} m"
+                     for a, rows in areas.items() for r in rows)
+    _emit(args, doc, text)
+    return EXIT_OK
+
+
+def cmd_plan(args: argparse.Namespace) -> int:
+    m = load(args.map)
+    planner = PassagePlanner(m, graph_config=GraphConfig(args.floor_height,
+                                                         args.elevator_penalty),
+                             dij_config=_dij(args))
+    goal = m.resolve_area(args.to)
+    req = PlanRequest(
+        goal_area=goal,
+        start_area=m.resolve_area(args.from_area) if args.from_area else None,
+        start_xy=(args.start[0], args.start[1]) if args.start else None,
+        start_level=args.start[2] if args.start else None,
+        avoid=frozenset(m.resolve_area(a) for a in _names(args.avoid)),
+        soft_avoid=frozenset(m.resolve_area(a) for a in _names(args.soft_avoid)),
+        infeasible=frozenset(m.resolve_passage(p) for p in _names(args.closed)),
+        no_stairs=args.no_stairs, d_soft=args.d_soft, hierarchical=not args.flat)
+    t = time.perf_counter()
+    res = planner.plan(req)
+    plan_ms = (time.perf_counter() - t) * 1000
+    doc = {"found": res.found, "reason": res.reason,
+           "passages": [m.display_passage(p) for p in res.passages],
+           "areas": [m.display(a) for a in res.areas],
+           "length_m": round(res.length_m, 3) if res.found else None,
+           "cost": round(res.cost, 3) if res.found else None, "plan_ms": round(plan_ms, 3),
+           "waypoints": [{"x": round(w.x, 3), "y": round(w.y, 3), "yaw": round(w.yaw, 4),
+                          "level": w.level,
+                          "passage": m.display_passage(w.passage) if w.passage else None}
+                         for w in res.waypoints],
+           "scope": m.display(res.scope) if res.scope else None}
+    if res.found:
+        text = (f"{res.reason}: {res.length_m:.1f} m, cost {res.cost:.1f}, {plan_ms:.2f} ms\n"
+                "areas:    " + " -> ".join(doc["areas"]) + "\n"
+                "passages: " + " -> ".join(doc["passages"]))
+    else:
+        text = f"no path: {res.reason}"
+    _emit(args, doc, text)
+    return EXIT_OK if res.found else EXIT_FAILED
+
+
+def cmd_render(args: argparse.Namespace) -> int:
+    m = load(args.map)
+    if args.level not in m.levels:
+        raise UsageError(f"level {args.level!r} is not in the map (levels: {m.levels})")
+    areas = [m.resolve_area(a) for a in _names(args.areas)] if args.areas else None
+    passages = [m.resolve_passage(p) for p in _names(args.passages)] if args.passages else None
+    grid = render_level(m, args.level, args.resolution, areas, passages)
+    pgm, yml = write_map_server(grid, args.out)
+    doc = {"pgm": str(pgm), "yaml": str(yml), "width": grid.width, "height": grid.height,
+           "resolution": grid.resolution, "origin": list(grid.origin), "level": grid.level}
+    _emit(args, doc, f"wrote {pgm} and {yml} ({grid.width}x{grid.height} cells)")
+    return EXIT_OK
+
+
+def cmd_bench_plan(args: argparse.Namespace) -> int:
+    m = load(args.map)
+    doc = bench.bench_plan(m, args.routes, args.seed, grid=not args.no_grid)
+    _emit(args, doc, "\n".join(f"{k}: {v}" for k, v in doc.items()))
+    return EXIT_OK
+
+
+def cmd_bench_distances(args: argparse.Namespace) -> int:
+    m = load(args.map)
+    doc = bench.bench_distances(m, args.clearance, grid=not args.no_grid)
+    _emit(args, doc, "\n".join(f"{k}: {v}" for k, v in doc.items()))
+    return EXIT_OK
+
+
+def cmd_generate(args: argparse.Namespace) -> int:
+    if args.what == "building":
+        path = demo_building.write(Path(args.out))
+    else:
+        path = campus.write(Path(args.out), args.columns, args.rows, args.floors)
+    m = load(path)
+    doc = {"path": str(path), **m.summary(), "defects": len(m.defects)}
+    _emit(args, doc, f"wrote {path}: {m.summary()}")
+    return EXIT_OK
+
+
+# --- parser ---------------------------------------------------------------------------
+def build_parser() -> argparse.ArgumentParser:
+    p = argparse.ArgumentParser(prog="python3 -m osmag_copilot",
+                                description="osmAG maps: validate, d_ij, plan, render, bench")
+    sub = p.add_subparsers(dest="command", required=True)
+
+    def add(name: str, help_: str, func) -> argparse.ArgumentParser:
+        sp = sub.add_parser(name, help=help_)
+        sp.add_argument("--json", action="store_true", help="one JSON object on stdout")
+        sp.set_defaults(func=func)
+        return sp
+
+    def dij_opts(sp: argparse.ArgumentParser) -> None:
+        sp.add_argument("--clearance", type=float, default=0.2,
+                        help="distance kept from walls, m (robot radius; default 0.2)")
+        sp.add_argument("--method", choices=("visibility", "grid"), default="visibility")
+        sp.add_argument("--resolution", type=float, default=0.05,
+                        help="grid method cell size, m (default 0.05)")
+        sp.add_argument("--no-cache", action="store_true", help="recompute d_ij")
+
+    sp = add("validate", "load a map and report every defect", cmd_validate)
+    sp.add_argument("map")
+    sp = add("distances", "d_ij of every leaf area", cmd_distances)
+    sp.add_argument("map")
+    dij_opts(sp)
+    sp.add_argument("--anchor", action="store_true", help="include passage-to-anchor rows")
+    sp = add("plan", "plan a passage route", cmd_plan)
+    sp.add_argument("map")
+    g = sp.add_mutually_exclusive_group(required=True)
+    g.add_argument("--from", dest="from_area", metavar="AREA")
+    g.add_argument("--start", type=_start, metavar="X,Y,LEVEL")
+    sp.add_argument("--to", required=True, metavar="AREA")
+    sp.add_argument("--avoid", action="append", metavar="AREA", help="area to avoid")
+    sp.add_argument("--soft-avoid", action="append", metavar="AREA",
+                    help="area to try to avoid (adds --d-soft)")
+    sp.add_argument("--closed", action="append", metavar="PASSAGE", help="infeasible passage")
+    sp.add_argument("--no-stairs", action="store_true", help="wheeled robot: no stairs")
+    sp.add_argument("--d-soft", type=float, default=10.0)
+    sp.add_argument("--floor-height", type=float, default=3.0)
+    sp.add_argument("--elevator-penalty", type=float, default=0.0)
+    sp.add_argument("--flat", action="store_true", help="no hierarchical (LCA) scoping")
+    dij_opts(sp)
+    sp = add("render", "occupancy grid of a level as PGM + YAML", cmd_render)
+    sp.add_argument("map")
+    sp.add_argument("--level", required=True)
+    sp.add_argument("--areas", action="append", metavar="AREA[,AREA...]",
+                    help="only these areas free (default all)")
+    sp.add_argument("--passages", action="append", metavar="PASSAGE[,PASSAGE...]",
+                    help="only these passages open (default all)")
+    sp.add_argument("--resolution", type=float, default=0.05)
+    sp.add_argument("--out", required=True, metavar="PREFIX")
+    sp = add("bench-plan", "passage planner vs grid planner", cmd_bench_plan)
+    sp.add_argument("map")
+    sp.add_argument("--routes", type=int, default=50)
+    sp.add_argument("--seed", type=int, default=0)
+    sp.add_argument("--no-grid", action="store_true", help="skip the grid baseline")
+    sp = add("bench-distances", "d_ij: visibility vs grid, cache vs recompute",
+             cmd_bench_distances)
+    sp.add_argument("map")
+    sp.add_argument("--clearance", type=float, default=0.2)
+    sp.add_argument("--no-grid", action="store_true")
+    sp = add("generate", "write the demo building or a synthetic campus", cmd_generate)
+    sp.add_argument("what", choices=("building", "campus"))
+    sp.add_argument("--out", required=True)
+    sp.add_argument("--columns", type=int, default=8)
+    sp.add_argument("--rows", type=int, default=8)
+    sp.add_argument("--floors", type=int, default=5)
+    return p
+
+
+def main(argv: Optional[Sequence[str]] = None) -> int:
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    try:
+        return int(args.func(args))
+    except (UnknownNameError, UsageError) as err:
+        return _fail(args, str(err), EXIT_USAGE)
+    except MapError as err:
+        return _fail(args, str(err), EXIT_FAILED)
+    except OsmAgError as err:
+        return _fail(args, str(err), EXIT_FAILED)
+
+
+def _fail(args: argparse.Namespace, message: str, code: int) -> int:
+    if getattr(args, "json", False):
+        print(json.dumps({"error": message, "exit_code": code}))
+    print(f"error: {message}", file=sys.stderr)
+    return code
