@@ -161,9 +161,12 @@ def _read_nodes(root: etree._Element, log: DefectLog) -> Dict[str, Tuple[float, 
     n_xy = sum(1 for c in raw.values() if c[2] is not None and c[3] is not None)
     use_geo = n_geo >= n_xy
     out: Dict[str, Tuple[float, float]] = {}
+    if n_geo == 0 and n_xy == 0:
+        log.error("node-no-coordinates", "file", "", "no node has usable coordinates")
+        return out
     if use_geo:
         a = raw[anchor_id]
-        if a[0] is None:
+        if a[0] is None or a[1] is None:
             anchor_id = next(k for k, c in raw.items() if c[0] is not None and c[1] is not None)
             a = raw[anchor_id]
         frame = LocalFrame(a[0], a[1])
@@ -175,7 +178,7 @@ def _read_nodes(root: etree._Element, log: DefectLog) -> Dict[str, Tuple[float, 
             out[nid] = frame.to_local(c[0], c[1])
     else:
         a = raw[anchor_id]
-        if a[2] is None:
+        if a[2] is None or a[3] is None:
             anchor_id = next(k for k, c in raw.items() if c[2] is not None and c[3] is not None)
             a = raw[anchor_id]
         for nid, c in raw.items():

@@ -8,8 +8,11 @@ infeasible passages are removed, a wheeled robot may exclude stairs. The heurist
 (straight-line distance plus the floor height per floor) never exceeds the true cost.
 
 Hierarchy (as osmAG-Nav): the search is first confined to the subtree of the lowest
-common ancestor of the start and goal areas and widened one level at a time if no path
-exists there.
+common ancestor of the start and goal areas and widened one level at a time when no path
+exists there, or when a path leaving the subtree could still be cheaper: every edge that
+leaves the scope from an expanded vertex gives a lower bound (cost so far + edge + h),
+and a scoped path is kept only if it costs no more than all of them, so the result is
+the same as the flat search.
 """
 from __future__ import annotations
 
@@ -117,7 +120,7 @@ class PassagePlanner:
             allowed = None if scope is None else set(self.map.leaves_under(scope))
             found = self._astar(query, request, allowed)
             expanded += found[2]
-            if found[0] is not None:
+            if found[0] is not None and found[1] <= found[3] + 1e-9:
                 res = self._result(query, request, found[0], found[1], scope)
                 return replace(res, expanded=expanded)
         reason = self._no_path_reason(query, request)
@@ -185,12 +188,14 @@ class PassagePlanner:
         g = self.graph
         area_ids = g.area_ids
         ok = bytearray(b"\x01") * len(area_ids)
+        inscope = ok
         if allowed is not None:
-            ok = bytearray(len(area_ids))
+            inscope = bytearray(len(area_ids))
             for a in allowed:
                 i = g.area_index.get(a)
                 if i is not None:
-                    ok[i] = 1
+                    inscope[i] = 1
+        exit_bound = math.inf                    # cheapest conceivable path leaving scope
         for a in r.avoid:
             i = g.area_index.get(a)
             if i is not None and i != q.start_area:
@@ -239,7 +244,7 @@ class PassagePlanner:
             if cost > best.get(u, math.inf):
                 continue
             if u == _G:
-                return parent, cost, expanded
+                return parent, cost, expanded, exit_bound
             expanded += 1
             pcu = pc.get(vpid[u], 0.0) if pc else 0.0
             gd = goal_edges.get(u)
@@ -265,11 +270,14 @@ class PassagePlanner:
                 if pv in infeasible:
                     continue
                 c = cost + e_base[e] + extra + pcu + (pc.get(pv, 0.0) if pc else 0.0)
+                if not all(inscope[a] for a in areas):
+                    exit_bound = min(exit_bound, c + h(v))
+                    continue
                 if c < best.get(v, math.inf):
                     best[v] = c
                     parent[v] = (u, e)
                     heapq.heappush(heap, (c + h(v), c, v))
-        return None, math.inf, expanded
+        return None, math.inf, expanded, exit_bound
 
     # --- results ----------------------------------------------------------------------
     def _result(self, q: _Query, r: PlanRequest, parent: Dict[int, Tuple[int, int]],

@@ -1,0 +1,115 @@
+"""d_ij on known geometry, narrow spots, unreachable pairs, and the cache."""
+import json
+import math
+import os
+
+import numpy as np
+import pytest
+from shapely.geometry import Polygon
+
+from osmag_copilot.d_ij import DijConfig, in_area_distances, point_distances
+from osmag_copilot.distance_table import (cache_path, compute_table, load_or_compute,
+                                          read_table)
+from osmag_copilot.errors import CacheError
+
+L_ROOM = Polygon([(0, 0), (10, 0), (10, 2), (2, 2), (2, 10), (0, 10)])
+
+
+def wrap_length(p, q, corner, r):
+    """Shortest path from p to q around a disc (corner, r) that lies on the short-way
+    side between them, so the path sweeps the long way round."""
+    def tangent(pt):
+        d = math.dist(pt, corner)
+        return math.sqrt(d * d - r * r), math.atan2(pt[1] - corner[1], pt[0] - corner[0]), \
+            math.acos(r / d)
+    t1, a1, b1 = tangent(p)
+    t2, a2, b2 = tangent(q)
+    short = abs((a2 - a1 + math.pi) % (2 * math.pi) - math.pi)
+    return t1 + t2 + r * max(0.0, 2 * math.pi - short - b1 - b2)
+
+
+def test_l_shaped_room_matches_the_exact_geodesic():
+    r = 0.2
+    res = in_area_distances(L_ROOM, [(10, 1), (1, 10)], DijConfig(clearance=r))
+    # legs from the door midpoints on the walls into the eroded room, then around (2, 2)
+    exact = 2 * r + wrap_length((9.8, 1.0), (1.0, 9.8), (2.0, 2.0), r)
+    assert res.lengths[0, 1] == pytest.approx(exact, rel=2e-3)
+    assert res.clearance[0, 1] == r
+
+
+def test_u_shaped_corridor_goes_around_the_inner_wall():
+    u = Polygon([(0, 0), (12, 0), (12, 8), (0, 8), (0, 6), (10, 6), (10, 2), (0, 2)])
+    res = in_area_distances(u, [(0, 1), (0, 7)], DijConfig(clearance=0.0 + 0.01))
+    # along the bottom to x=10, round both corners, back along the top: ~10+4+10
+    assert 23.5 < res.lengths[0, 1] < 24.5
+    straight = math.dist((0, 1), (0, 7))
+    assert res.lengths[0, 1] > 3 * straight
+
+
+def test_convex_room_is_straight_line_plus_legs():
+    room = Polygon([(0, 0), (6, 0), (6, 4), (0, 4)])
+    res = in_area_distances(room, [(0, 2), (6, 2), (3, 2)], DijConfig(clearance=0.2))
+    assert res.lengths[0, 1] == pytest.approx(6.0)
+    assert res.lengths[0, 2] == pytest.approx(3.0)
+    assert np.allclose(res.lengths, res.lengths.T)
+
+
+def test_narrow_spot_falls_back_to_less_clearance():
+    # two rooms joined by a 0.3 m neck: a 0.2 m clearance cannot pass it, 0.1 m can
+    neck = Polygon([(0, 0), (4, 0), (4, 1.85), (5, 1.85), (5, 0), (9, 0), (9, 4), (5, 4),
+                    (5, 2.15), (4, 2.15), (4, 4), (0, 4)])
+    res = in_area_distances(neck, [(0, 2), (9, 2)], DijConfig(clearance=0.2))
+    assert math.isfinite(res.lengths[0, 1])
+    assert res.clearance[0, 1] < 0.2
+    assert res.lengths[0, 1] == pytest.approx(9.0, abs=0.05)
+
+
+def test_unreachable_pairs_are_inf():
+    two = Polygon([(0, 0), (2, 0), (2, 2), (4, 2), (4, 4), (2, 4), (2, 2), (0, 2)])
+    res = in_area_distances(two.buffer(0) if two.is_valid else Polygon(
+        [(0, 0), (2, 0), (2, 2), (0, 2)]), [(0, 1), (1, 0)], DijConfig())
+    assert math.isfinite(res.lengths[0, 1])
+    bow = Polygon([(0, 0), (2, 0), (2, 2.0), (2.0, 2.0), (4, 2), (4, 4), (2, 4), (2, 2.001),
+                   (0, 2)])
+    res = in_area_distances(bow, [(0, 1), (4, 3)], DijConfig(clearance=0.2))
+    assert not math.isfinite(res.lengths[0, 1])
+
+
+def test_point_distances_from_a_robot_position():
+    d = point_distances(L_ROOM, (1, 1), [(10, 1), (1, 10)], DijConfig(clearance=0.2))
+    assert d[0] == pytest.approx(9.0, abs=0.01) and d[1] == pytest.approx(9.0, abs=0.01)
+
+
+def test_grid_method_is_close_but_not_exact():
+    res_v = in_area_distances(L_ROOM, [(10, 1), (1, 10)], DijConfig())
+    res_g = in_area_distances(L_ROOM, [(10, 1), (1, 10)], DijConfig(method="grid"))
+    err = res_g.lengths[0, 1] / res_v.lengths[0, 1] - 1
+    assert 0 <= err < 0.085        # the 8-connected metric overestimates, up to 8.2 %
+
+
+def test_cache_round_trip_stale_and_damaged(demo_map, tmp_path):
+    cfg = DijConfig()
+    table = load_or_compute(demo_map, cfg, cache_dir=tmp_path)
+    path = cache_path(demo_map, cfg, tmp_path)
+    assert path.exists()
+    assert [p for p in os.listdir(tmp_path) if p.endswith(".tmp")] == []
+    again = read_table(path, demo_map, cfg)
+    for aid, d in table.areas.items():
+        assert d.keys == again.areas[aid].keys
+        assert np.allclose(d.lengths, again.areas[aid].lengths, atol=1e-5)
+    with pytest.raises(CacheError, match="another map"):
+        read_table(path, demo_map, DijConfig(clearance=0.3))
+    path.write_text("{ torn")
+    with pytest.raises(CacheError, match="unreadable"):
+        read_table(path, demo_map, cfg)
+    fixed = load_or_compute(demo_map, cfg, cache_dir=tmp_path)   # recomputes, rewrites
+    assert json.loads(path.read_text())["map_hash"] == demo_map.content_hash
+    assert fixed.areas.keys() == table.areas.keys()
+
+
+def test_paper_building_has_no_unreachable_pair(paper_map):
+    table = compute_table(paper_map)
+    assert table.unreachable() == {}
+    corridor = table.areas[paper_map.resolve_area("E1-F1-COR-01")]
+    assert len(corridor.keys) > 10
+    assert np.all(corridor.lengths[np.isfinite(corridor.lengths)] >= 0)
