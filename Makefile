@@ -1,0 +1,46 @@
+# Set-up and entry points. `make demo` and `make test` each install what they need
+# (Debian packages), build the catkin workspace and run.
+SHELL := /bin/bash
+PY := /usr/bin/python3
+WS ?= $(CURDIR)/.ws
+SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
+APT_PACKAGES := catkin ros-message-generation ros-message-runtime ros-std-msgs \
+  ros-geometry-msgs ros-nav-msgs ros-sensor-msgs ros-std-srvs ros-visualization-msgs \
+  ros-move-base-msgs ros-actionlib-msgs python3-rospy python3-actionlib python3-rostest \
+  python3-roslaunch python3-rosmaster python3-std-msgs python3-geometry-msgs \
+  python3-nav-msgs python3-sensor-msgs python3-std-srvs python3-visualization-msgs \
+  python3-move-base-msgs python3-actionlib-msgs python3-shapely python3-numpy python3-lxml \
+  python3-skimage python3-scipy python3-matplotlib python3-jsonschema python3-dateutil \
+  python3-yaml python3-requests python3-pytest python3-hypothesis python3-tqdm
+DEMO_OUT ?= $(CURDIR)/demo_out
+
+.PHONY: deps build demo test bench clean
+
+deps:
+	@dpkg -s $(APT_PACKAGES) >/dev/null 2>&1 || { \
+	  $(SUDO) apt-get update && \
+	  DEBIAN_FRONTEND=noninteractive $(SUDO) apt-get install -y --no-install-recommends \
+	    $(APT_PACKAGES); }
+
+build: deps
+	@mkdir -p $(WS)/src
+	@ln -sfn $(CURDIR) $(WS)/src/osmag_copilot
+	cd $(WS) && catkin_make -DPYTHON_EXECUTABLE=$(PY) >$(WS)/build.log 2>&1 || \
+	  { tail -40 $(WS)/build.log; exit 1; }
+
+demo: build
+	source $(WS)/devel/setup.bash && $(PY) scripts/osmag_demo --out $(DEMO_OUT)
+
+test: build
+	source $(WS)/devel/setup.bash && $(PY) -m pytest -q test
+	@shopt -s nullglob; for t in test/*.test; do \
+	  source $(WS)/devel/setup.bash && ROS_HOSTNAME=localhost \
+	    ROS_MASTER_URI=http://127.0.0.1:11411 rostest --reuse-master=false $$t || exit 1; \
+	done
+
+bench: build
+	source $(WS)/devel/setup.bash && $(PY) -m osmag_copilot bench-plan \
+	  ../shared/data/shanghaitech/2F_ShanghaiTech_merge.osm --routes 50 --json
+
+clean:
+	rm -rf $(WS) $(DEMO_OUT)

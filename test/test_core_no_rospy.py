@@ -1,0 +1,25 @@
+"""The core imports and runs without rospy (habit 1 of STYLE.md)."""
+import subprocess
+import sys
+from pathlib import Path
+
+SRC = Path(__file__).resolve().parents[1] / "src"
+
+
+def test_core_imports_with_rospy_blocked():
+    code = ("import sys; sys.modules['rospy'] = None; sys.modules['actionlib'] = None\n"
+            "import pkgutil, importlib, osmag_copilot\n"
+            "for m in pkgutil.iter_modules(osmag_copilot.__path__):\n"
+            "    if m.name != '__main__' and not m.name.startswith('ros'):\n"
+            "        importlib.import_module('osmag_copilot.' + m.name)\n"
+            "print('ok')")
+    out = subprocess.run([sys.executable, "-c", code], cwd=SRC, capture_output=True,
+                         text=True, check=False)
+    assert out.returncode == 0, out.stderr
+    assert out.stdout.strip() == "ok"
+
+
+def test_no_core_module_mentions_rospy():
+    for path in (SRC / "osmag_copilot").glob("*.py"):
+        text = path.read_text()
+        assert "import rospy" not in text and "from rospy" not in text, path

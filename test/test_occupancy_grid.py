@@ -1,0 +1,49 @@
+"""Rendering: free areas, walls, door gaps; the restricted map; map_server files."""
+import yaml
+
+from osmag_copilot.occupancy_grid import FREE, OCCUPIED, read_pgm, render_level, write_map_server
+
+
+def _door_probe(m, pid):
+    p = m.passages[pid]
+    return p.midpoint
+
+
+def test_full_map_opens_every_door(demo_map):
+    grid = render_level(demo_map, "1")
+    for p in demo_map.passages.values():
+        if p.from_level == p.to_level == "1":
+            assert grid.value_at(*p.midpoint) == FREE, p.name
+    room = demo_map.areas[demo_map.resolve_area("SBa-F1-02")]
+    assert grid.value_at(*room.anchor()) == FREE
+    # a wall between two rooms without a door
+    assert grid.value_at(10.0, 17.0) == OCCUPIED
+
+
+def test_restricted_map_frees_only_the_route(demo_map):
+    m = demo_map
+    route_areas = [m.resolve_area(a) for a in ("SBa-F1-02", "SBa-F1-COR", "SBb-F1-COR")]
+    door = m.resolve_passage("SBa-F1-02_to_SBa-F1-COR")
+    link = m.resolve_passage("SBa-F1-COR_to_SBb-F1-COR")
+    grid = render_level(m, "1", areas=route_areas, passages=[door, link])
+    assert grid.value_at(*m.passages[door].midpoint) == FREE
+    assert grid.value_at(*m.passages[link].midpoint) == FREE
+    unchosen = m.resolve_passage("SBa-F1-03_to_SBa-F1-COR")
+    assert grid.value_at(*m.passages[unchosen].midpoint) == OCCUPIED
+    other = m.areas[m.resolve_area("SBa-F1-03")]
+    assert grid.value_at(*other.anchor()) == OCCUPIED
+    beyond = m.resolve_passage("SBb-F1-COR_to_SBc-F1-COR")
+    assert grid.value_at(*m.passages[beyond].midpoint) == OCCUPIED
+
+
+def test_map_server_files(demo_map, tmp_path):
+    grid = render_level(demo_map, "2", resolution=0.1)
+    pgm, yml = write_map_server(grid, str(tmp_path / "f2"))
+    meta = yaml.safe_load(yml.read_text())
+    assert meta["image"] == "f2.pgm" and meta["resolution"] == 0.1
+    assert meta["origin"][:2] == [round(grid.origin[0], 4), round(grid.origin[1], 4)]
+    img = read_pgm(str(pgm))
+    assert img.shape == (grid.height, grid.width)
+    # top image row is the highest y: flipped relative to the grid
+    assert (img[::-1] == 254).sum() == (grid.data == FREE).sum()
+    assert ((img[::-1] == 254) == (grid.data == FREE)).all()
