@@ -25,7 +25,8 @@ deps:
 build: deps
 	@mkdir -p $(WS)/src
 	@ln -sfn $(CURDIR) $(WS)/src/osmag_copilot
-	cd $(WS) && catkin_make -DPYTHON_EXECUTABLE=$(PY) >$(WS)/build.log 2>&1 || \
+	@echo "catkin_make in $(WS) (log: $(WS)/build.log)"
+	@cd $(WS) && catkin_make -DPYTHON_EXECUTABLE=$(PY) >$(WS)/build.log 2>&1 || \
 	  { tail -40 $(WS)/build.log; exit 1; }
 
 demo: build
