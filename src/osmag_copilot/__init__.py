@@ -6,9 +6,9 @@ from .loader import MapLoadError, load, parse
 from .osmag_map import OsmAgMap
 from .passage import Passage, PassageType
 
-__all__ = sorted([
+__all__ = [
     "Area", "AreaType", "CacheError", "Defect", "MapError", "MapLoadError", "OsmAgError",
     "OsmAgMap", "Passage", "PassageType", "Severity", "UnknownNameError", "VerticalKind",
     "load", "parse",
-])
+]
 __version__ = "0.1.0"

@@ -36,11 +36,3 @@ class DefectLog:
 
     def warn(self, code: str, element: str, name: str, message: str) -> None:
         self.items.append(Defect(code, element, name, message, Severity.WARNING))
-
-    @property
-    def errors(self) -> List[Defect]:
-        return [d for d in self.items if d.severity is Severity.ERROR]
-
-    @property
-    def warnings(self) -> List[Defect]:
-        return [d for d in self.items if d.severity is Severity.WARNING]
