@@ -24,7 +24,6 @@ from .passage_graph import GraphConfig
 from .passage_planner import PassagePlanner, PlanRequest
 
 EXIT_OK, EXIT_FAILED, EXIT_USAGE = 0, 1, 2
-DEFAULT_MAP = Path(__file__).resolve().parents[2] / "maps" / "demo_building.osm"
 
 
 class UsageError(OsmAgError):
