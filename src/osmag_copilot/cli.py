@@ -16,6 +16,7 @@ from typing import Any, Dict, List, Optional, Sequence
 
 from . import bench, campus, demo_building
 from .d_ij import DijConfig
+from .defects import Severity
 from .distance_table import ANCHOR, load_or_compute
 from .errors import MapError, OsmAgError, UnknownNameError
 from .loader import MapLoadError, load
@@ -75,10 +76,10 @@ def cmd_validate(args: argparse.Namespace) -> int:
         m = load(args.map)
     except MapLoadError as err:
         doc = {"ok": False, "areas": 0, "leaf_areas": 0, "passages": 0, "levels": [],
-               "errors": [_defect(d) for d in err.defects if d.severity.value == "error"]
+               "errors": [_defect(d) for d in err.defects if d.severity is Severity.ERROR]
                + [{"code": "not-navigable", "element": "file", "name": "",
                    "message": str(err)}],
-               "warnings": [_defect(d) for d in err.defects if d.severity.value == "warning"]}
+               "warnings": [_defect(d) for d in err.defects if d.severity is Severity.WARNING]}
         _emit(args, doc, f"NOT NAVIGABLE: {err}")
         return EXIT_FAILED
     doc = {"ok": True, **m.summary(), "errors": [_defect(d) for d in m.errors],

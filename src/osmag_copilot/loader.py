@@ -8,7 +8,7 @@ from __future__ import annotations
 import hashlib
 import math
 from collections import Counter, defaultdict
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Dict, List, Optional, Tuple, Union
 
@@ -66,8 +66,8 @@ class _AreaDraft:
     polygon: Polygon
     area_type: AreaType
     level: Optional[str]
+    vertical: VerticalKind = VerticalKind.NONE
     parent: Optional[str] = None
-    passage_levels: List[str] = field(default_factory=list)
 
 
 def load(path: Union[str, Path]) -> OsmAgMap:
@@ -286,7 +286,8 @@ def _build_area_drafts(ways: List[_Way], xy: Dict[str, Tuple[float, float]],
             if given:
                 log.warn("unknown-area-type", way.element, way.name,
                          f"osmAG:areaType {given!r} is unknown; read as room")
-        drafts[way.id] = _AreaDraft(way, poly, area_type, _first_level(way.tags.get("level")))
+        drafts[way.id] = _AreaDraft(way, poly, area_type, _first_level(way.tags.get("level")),
+                                    vertical_kind_of(way.tags))
     return drafts
 
 
@@ -523,8 +524,8 @@ def _side_levels(p: _PassageDraft, drafts: Dict[str, _AreaDraft]) -> Tuple[str, 
     fl, tl = fa.level or "0", ta.level or "0"
     if p.level is None or p.multi_level:
         return fl, tl
-    vf = vertical_kind_of(fa.way.tags) is not VerticalKind.NONE
-    vt = vertical_kind_of(ta.way.tags) is not VerticalKind.NONE
+    vf = fa.vertical is not VerticalKind.NONE
+    vt = ta.vertical is not VerticalKind.NONE
     if fl != tl and vf and vt:
         return fl, tl                  # osmAG standard: one elevator area per floor
     return p.level, p.level            # a door on its tagged floor (paper style included)
@@ -553,7 +554,7 @@ def _finish_areas(drafts: Dict[str, _AreaDraft], passages: Dict[str, Passage],
         levels[p.to_area].add(p.to_level)
     out: Dict[str, Area] = {}
     for aid, d in drafts.items():
-        vertical = vertical_kind_of(d.way.tags)
+        vertical = d.vertical
         served = levels.get(aid, set()) | {d.level}
         if len(served) > 1 and vertical is VerticalKind.NONE:
             vertical = VerticalKind.OTHER

@@ -7,7 +7,7 @@ from typing import Dict, List, Mapping, Optional, Sequence, Set
 
 from shapely.geometry import Point
 
-from .area import Area, AreaType, VerticalKind
+from .area import Area, AreaType
 from .defects import Defect, Severity
 from .errors import UnknownNameError
 from .passage import Passage
@@ -193,9 +193,6 @@ class OsmAgMap:
     @property
     def warnings(self) -> List[Defect]:
         return [d for d in self.defects if d.severity is Severity.WARNING]
-
-    def vertical_kind(self, area_id: str) -> VerticalKind:
-        return self.areas[area_id].vertical
 
     def summary(self) -> Dict[str, object]:
         return {"areas": len(self.areas), "leaf_areas": len(self.leaf_ids),
