@@ -20,3 +20,7 @@ class UnknownNameError(OsmAgError):
 
 class CacheError(OsmAgError):
     """A distance cache file is unreadable or belongs to another map."""
+
+
+class WorldError(OsmAgError):
+    """A simulator world file is malformed or names what the map does not hold."""

@@ -10,7 +10,7 @@ import math
 import os
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Iterable, Optional, Tuple
+from typing import Dict, Iterable, Optional, Tuple
 
 import numpy as np
 from skimage.draw import line as draw_line
@@ -51,48 +51,96 @@ class OccupancyGrid:
         return UNKNOWN
 
 
+class LevelRaster:
+    """One floor rasterised once; any restriction of it is then a few array operations.
+
+    Holds the building mask (cells inside some area), the wall mask and, lazily, one
+    cropped mask per area and one door rectangle per passage.
+    """
+
+    def __init__(self, osm_map: OsmAgMap, level: str, resolution: float = 0.05,
+                 margin: float = 1.0) -> None:
+        on_level = osm_map.leaves_on_level(level)
+        if not on_level:
+            raise ValueError(f"level {level!r} has no area")
+        self.map, self.level, self.resolution = osm_map, level, float(resolution)
+        self.area_ids = list(on_level)
+        self.passage_ids = [p.id for p in osm_map.passages.values()
+                            if level in (p.from_level, p.to_level)]
+        bounds = np.array([osm_map.areas[a].polygon.bounds for a in on_level])
+        self.minx = float(bounds[:, 0].min() - margin)
+        self.miny = float(bounds[:, 1].min() - margin)
+        cols = int(math.ceil((bounds[:, 2].max() + margin - self.minx) / resolution))
+        rows = int(math.ceil((bounds[:, 3].max() + margin - self.miny) / resolution))
+        self.shape = (rows, cols)
+        self._masks: Dict[str, Tuple[slice, slice, np.ndarray]] = {}
+        self.inside = np.zeros(self.shape, dtype=bool)
+        walls = np.zeros(self.shape, dtype=bool)
+        for aid in on_level:
+            sl_r, sl_c, mask = self.area_mask(aid)
+            self.inside[sl_r, sl_c] |= mask
+            r, c = self._rc(osm_map.areas[aid].polygon.exterior.coords)
+            _stroke(walls, r, c)
+        self.wall_cells = max(1, int(round(WALL_THICKNESS / resolution)))
+        if self.wall_cells > 1:
+            from scipy.ndimage import binary_dilation
+            walls = binary_dilation(walls, iterations=self.wall_cells // 2)
+        self.walls = walls
+        self._doors: Dict[str, Tuple[np.ndarray, np.ndarray]] = {}
+
+    def _rc(self, coords) -> Tuple[np.ndarray, np.ndarray]:
+        xy = np.asarray(coords, dtype=float)
+        return ((xy[:, 1] - self.miny) / self.resolution - 0.5,
+                (xy[:, 0] - self.minx) / self.resolution - 0.5)
+
+    def area_mask(self, area_id: str) -> Tuple[slice, slice, np.ndarray]:
+        """(row slice, col slice, mask) of an area's interior, cropped to its bounds."""
+        if area_id not in self._masks:
+            r, c = self._rc(self.map.areas[area_id].polygon.exterior.coords)
+            r0, c0 = max(int(math.floor(r.min())), 0), max(int(math.floor(c.min())), 0)
+            r1 = min(int(math.ceil(r.max())) + 1, self.shape[0])
+            c1 = min(int(math.ceil(c.max())) + 1, self.shape[1])
+            mask = np.zeros((max(r1 - r0, 0), max(c1 - c0, 0)), dtype=bool)
+            rr, cc = draw_polygon(r - r0, c - c0, mask.shape)
+            mask[rr, cc] = True
+            self._masks[area_id] = (slice(r0, r1), slice(c0, c1), mask)
+        return self._masks[area_id]
+
+    def door_cells(self, passage_id: str) -> Tuple[np.ndarray, np.ndarray]:
+        """Cells of the gap a passage cuts through the walls."""
+        if passage_id not in self._doors:
+            p = self.map.passages[passage_id]
+            self._doors[passage_id] = _door_cells(p.a, p.b, self.minx, self.miny,
+                                                  self.resolution, self.wall_cells,
+                                                  self.shape)
+        return self._doors[passage_id]
+
+    def grid(self, areas: Optional[Iterable[str]] = None,
+             passages: Optional[Iterable[str]] = None,
+             closed: Iterable[str] = ()) -> OccupancyGrid:
+        """The floor with ``areas`` free (None: all) and ``passages`` open (None: all)
+        except ``closed``; other areas inside the building are occupied."""
+        chosen_areas = set(self.area_ids if areas is None else areas) & set(self.area_ids)
+        chosen_p = set(self.passage_ids if passages is None else passages) - set(closed)
+        data = np.where(self.inside, np.int8(OCCUPIED), np.int8(UNKNOWN)).astype(np.int8)
+        for aid in chosen_areas:
+            sl_r, sl_c, mask = self.area_mask(aid)
+            data[sl_r, sl_c][mask] = FREE
+        data[self.walls] = OCCUPIED
+        for pid in self.passage_ids:
+            p = self.map.passages[pid]
+            if pid in chosen_p and (p.from_area in chosen_areas or p.to_area in chosen_areas):
+                rr, cc = self.door_cells(pid)
+                data[rr, cc] = FREE
+        return OccupancyGrid(data, self.resolution, (self.minx, self.miny), self.level)
+
+
 def render_level(osm_map: OsmAgMap, level: str, resolution: float = 0.05,
                  areas: Optional[Iterable[str]] = None,
                  passages: Optional[Iterable[str]] = None,
                  margin: float = 1.0) -> OccupancyGrid:
     """Rasterise a floor. ``areas``/``passages`` None: all of them; else only those free."""
-    on_level = osm_map.leaves_on_level(level)
-    if not on_level:
-        raise ValueError(f"level {level!r} has no area")
-    chosen_areas = set(on_level if areas is None else areas) & set(on_level)
-    all_p = [p for p in osm_map.passages.values()
-             if level in (p.from_level, p.to_level)]
-    chosen_p = {p.id for p in all_p} if passages is None else set(passages)
-    bounds = np.array([osm_map.areas[a].polygon.bounds for a in on_level])
-    minx, miny = bounds[:, 0].min() - margin, bounds[:, 1].min() - margin
-    maxx, maxy = bounds[:, 2].max() + margin, bounds[:, 3].max() + margin
-    cols = int(math.ceil((maxx - minx) / resolution))
-    rows = int(math.ceil((maxy - miny) / resolution))
-    data = np.full((rows, cols), UNKNOWN, dtype=np.int8)
-
-    def rc(coords) -> Tuple[np.ndarray, np.ndarray]:
-        xy = np.asarray(coords, dtype=float)
-        return (xy[:, 1] - miny) / resolution - 0.5, (xy[:, 0] - minx) / resolution - 0.5
-
-    walls = np.zeros((rows, cols), dtype=bool)
-    for aid in sorted(on_level, key=lambda a: a in chosen_areas):   # chosen drawn last
-        poly = osm_map.areas[aid].polygon
-        r, c = rc(poly.exterior.coords)
-        rr, cc = draw_polygon(r, c, data.shape)
-        data[rr, cc] = FREE if aid in chosen_areas else OCCUPIED
-        _stroke(walls, r, c)
-    wall_cells = max(1, int(round(WALL_THICKNESS / resolution)))
-    if wall_cells > 1:
-        from scipy.ndimage import binary_dilation
-        walls = binary_dilation(walls, iterations=wall_cells // 2)
-    data[walls] = OCCUPIED
-    for p in all_p:
-        if p.id not in chosen_p:
-            continue
-        if p.from_area not in chosen_areas and p.to_area not in chosen_areas:
-            continue
-        _open_door(data, p.a, p.b, minx, miny, resolution, wall_cells)
-    return OccupancyGrid(data, resolution, (float(minx), float(miny)), level)
+    return LevelRaster(osm_map, level, resolution, margin).grid(areas, passages)
 
 
 def _stroke(mask: np.ndarray, r: np.ndarray, c: np.ndarray) -> None:
@@ -103,9 +151,9 @@ def _stroke(mask: np.ndarray, r: np.ndarray, c: np.ndarray) -> None:
         mask[rr[ok], cc[ok]] = True
 
 
-def _open_door(data: np.ndarray, a, b, minx: float, miny: float, res: float,
-               wall_cells: int) -> None:
-    """Free a rectangle along the door segment, as deep as the wall plus a cell a side."""
+def _door_cells(a, b, minx: float, miny: float, res: float, wall_cells: int,
+                shape: Tuple[int, int]) -> Tuple[np.ndarray, np.ndarray]:
+    """A rectangle along the door segment, as deep as the wall plus a cell a side."""
     ax, ay = a
     bx, by = b
     length = math.hypot(bx - ax, by - ay)
@@ -118,9 +166,7 @@ def _open_door(data: np.ndarray, a, b, minx: float, miny: float, res: float,
     corners = [(ax + nx * half, ay + ny * half), (bx + nx * half, by + ny * half),
                (bx - nx * half, by - ny * half), (ax - nx * half, ay - ny * half)]
     xy = np.asarray(corners)
-    rr, cc = draw_polygon((xy[:, 1] - miny) / res - 0.5, (xy[:, 0] - minx) / res - 0.5,
-                          data.shape)
-    data[rr, cc] = FREE
+    return draw_polygon((xy[:, 1] - miny) / res - 0.5, (xy[:, 0] - minx) / res - 0.5, shape)
 
 
 def write_map_server(grid: OccupancyGrid, prefix: str) -> Tuple[Path, Path]:

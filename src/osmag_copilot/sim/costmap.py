@@ -1,0 +1,181 @@
+"""A costmap_2d-style costmap: static layer, obstacle layer from the scan, inflation.
+
+Costs are uint8 with costmap_2d's meaning: 0 free, 1..252 inflated, 253 inscribed,
+254 lethal, 255 unknown. The static layer is inflated once per map; scan updates
+re-inflate only a window around the robot, and only when the obstacle layer changed.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Optional, Tuple
+
+import numpy as np
+from scipy.ndimage import binary_dilation, distance_transform_edt
+
+from ..occupancy_grid import UNKNOWN, OccupancyGrid
+
+FREE_SPACE, INSCRIBED, LETHAL, NO_INFORMATION = 0, 253, 254, 255
+
+
+@dataclass(frozen=True)
+class CostmapParams:
+    """Parameters under their costmap_2d names."""
+
+    robot_radius: float = 0.25
+    inflation_radius: float = 0.55
+    cost_scaling_factor: float = 10.0
+    obstacle_range: float = 5.5
+    raytrace_range: float = 6.0
+    clearing: bool = True
+    marking: bool = True
+    track_unknown_space: bool = True
+    update_frequency: float = 5.0
+    known_obstacle_margin: float = 0.1
+
+
+def inflate(lethal: np.ndarray, resolution: float, p: CostmapParams) -> np.ndarray:
+    """Inflated cost of every cell of a lethal mask (uint8, no unknown)."""
+    if not lethal.any():
+        return np.zeros(lethal.shape, dtype=np.uint8)
+    dist = distance_transform_edt(~lethal).astype(np.float32) * resolution
+    cost = np.zeros(lethal.shape, dtype=np.uint8)
+    ring = (dist > p.robot_radius) & (dist <= p.inflation_radius)
+    cost[ring] = (252.0 * np.exp(-p.cost_scaling_factor * (dist[ring] - p.robot_radius))
+                  ).astype(np.uint8)
+    cost[dist <= p.robot_radius] = INSCRIBED
+    cost[lethal] = LETHAL
+    return cost
+
+
+class Costmap:
+    """The costmap of one floor, built on a static map (nav_msgs/OccupancyGrid semantics)."""
+
+    def __init__(self, grid: OccupancyGrid, params: CostmapParams) -> None:
+        self.params, self.resolution, self.level = params, grid.resolution, grid.level
+        self.origin = grid.origin
+        self.shape = grid.data.shape
+        self.static_lethal = grid.data >= 65         # map_server's occupied_thresh
+        self.unknown = grid.data == UNKNOWN if params.track_unknown_space else \
+            np.zeros(self.shape, dtype=bool)
+        self.static_cost = self._inflate_static()
+        self.obstacles = np.zeros(self.shape, dtype=bool)
+        # Hits this close to a wall the map shows are that wall, not a new obstacle.
+        near = int(math.ceil(params.known_obstacle_margin / self.resolution))
+        self.known = binary_dilation(self.static_lethal, iterations=near) if near else \
+            self.static_lethal
+        self.costs = self.static_cost.copy()
+        self._margin = int(math.ceil(params.inflation_radius / self.resolution)) + 1
+
+    def _inflate_static(self) -> np.ndarray:
+        cost = np.full(self.shape, LETHAL, dtype=np.uint8)
+        open_ = ~self.static_lethal & ~self.unknown
+        if open_.any():
+            rows, cols = np.nonzero(open_.any(axis=1))[0], np.nonzero(open_.any(axis=0))[0]
+            m = int(math.ceil(self.params.inflation_radius / self.resolution)) + 2
+            r0, r1 = max(rows[0] - m, 0), min(rows[-1] + m + 1, self.shape[0])
+            c0, c1 = max(cols[0] - m, 0), min(cols[-1] + m + 1, self.shape[1])
+            cost[r0:r1, c0:c1] = inflate(self.static_lethal[r0:r1, c0:c1], self.resolution,
+                                         self.params)
+        cost[self.unknown] = NO_INFORMATION
+        return cost
+
+    # --- coordinates --------------------------------------------------------------------
+    def cells(self, x: np.ndarray, y: np.ndarray) -> Tuple[np.ndarray, np.ndarray]:
+        return (np.floor((np.asarray(y) - self.origin[1]) / self.resolution).astype(np.intp),
+                np.floor((np.asarray(x) - self.origin[0]) / self.resolution).astype(np.intp))
+
+    def cost_at(self, x, y) -> np.ndarray:
+        """Cost at points (vectorised); NO_INFORMATION outside the grid."""
+        r, c = self.cells(np.atleast_1d(x), np.atleast_1d(y))
+        ok = (r >= 0) & (r < self.shape[0]) & (c >= 0) & (c < self.shape[1])
+        out = np.full(r.shape, NO_INFORMATION, dtype=np.uint8)
+        out[ok] = self.costs[r[ok], c[ok]]
+        return out
+
+    def to_world(self, rows: np.ndarray, cols: np.ndarray) -> np.ndarray:
+        """Cell centres as an (N, 2) array of x, y."""
+        return np.column_stack(((np.asarray(cols) + 0.5) * self.resolution + self.origin[0],
+                                (np.asarray(rows) + 0.5) * self.resolution + self.origin[1]))
+
+    # --- obstacle layer ---------------------------------------------------------------
+    def _window(self, x: float, y: float, reach: float) -> Tuple[slice, slice]:
+        r, c = self.cells(np.array([x]), np.array([y]))
+        n = int(math.ceil(reach / self.resolution)) + self._margin
+        return (slice(max(int(r[0]) - n, 0), min(int(r[0]) + n + 1, self.shape[0])),
+                slice(max(int(c[0]) - n, 0), min(int(c[0]) + n + 1, self.shape[1])))
+
+    def update(self, x: float, y: float, yaw: float, angles: np.ndarray,
+               ranges: np.ndarray) -> bool:
+        """Mark scan hits, clear along the beams; returns True when the layer changed."""
+        p = self.params
+        world_angles = angles + yaw
+        changed = False
+        win = self._window(x, y, p.raytrace_range)
+        if p.clearing and self.obstacles[win].any():
+            reach = np.where(np.isfinite(ranges), ranges - self.resolution, p.raytrace_range)
+            reach = np.minimum(reach, p.raytrace_range)
+            t = np.arange(0.0, p.raytrace_range, 0.5 * self.resolution)
+            keep = t[None, :] < reach[:, None]
+            px = (x + np.cos(world_angles)[:, None] * t[None, :])[keep]
+            py = (y + np.sin(world_angles)[:, None] * t[None, :])[keep]
+            r, c = self._in_grid(*self.cells(px, py))
+            if self.obstacles[r, c].any():
+                self.obstacles[r, c] = False
+                changed = True
+        if p.marking:
+            hit = np.isfinite(ranges) & (ranges <= p.obstacle_range)
+            hx = x + np.cos(world_angles[hit]) * ranges[hit]
+            hy = y + np.sin(world_angles[hit]) * ranges[hit]
+            r, c = self._in_grid(*self.cells(hx, hy))
+            new = ~self.known[r, c] & ~self.obstacles[r, c]
+            if new.any():
+                self.obstacles[r[new], c[new]] = True
+                changed = True
+        if changed:
+            self._reinflate(win)
+        return changed
+
+    def _in_grid(self, r: np.ndarray, c: np.ndarray) -> Tuple[np.ndarray, np.ndarray]:
+        ok = (r >= 0) & (r < self.shape[0]) & (c >= 0) & (c < self.shape[1])
+        return r[ok], c[ok]
+
+    def _reinflate(self, win: Tuple[slice, slice]) -> None:
+        m = self._margin
+        outer = (slice(max(win[0].start - m, 0), min(win[0].stop + m, self.shape[0])),
+                 slice(max(win[1].start - m, 0), min(win[1].stop + m, self.shape[1])))
+        obst = inflate(self.obstacles[outer], self.resolution, self.params)
+        inner = (slice(win[0].start - outer[0].start, win[0].stop - outer[0].start),
+                 slice(win[1].start - outer[1].start, win[1].stop - outer[1].start))
+        merged = np.maximum(self.static_cost[win], obst[inner])
+        merged[self.static_cost[win] == NO_INFORMATION] = NO_INFORMATION
+        self.costs[win] = merged
+
+    def clear_obstacles(self, x: Optional[float] = None, y: Optional[float] = None,
+                        keep_within: float = 0.0) -> None:
+        """Forget the obstacle layer, all of it or beyond ``keep_within`` m of (x, y)."""
+        keep = np.zeros(self.shape, dtype=bool)
+        if x is not None and y is not None and keep_within > 0.0:
+            rr, cc = np.nonzero(self.obstacles)
+            pts = self.to_world(rr, cc)
+            near = np.hypot(pts[:, 0] - x, pts[:, 1] - y) <= keep_within
+            keep[rr[near], cc[near]] = True
+        self.set_obstacles(keep)
+
+    def set_obstacles(self, mask: np.ndarray) -> None:
+        """Replace the obstacle layer (same shape) and re-inflate where it has cells."""
+        self.obstacles = mask.copy()
+        self.costs = self.static_cost.copy()
+        rr, cc = np.nonzero(self.obstacles)
+        if rr.size:
+            m = self._margin
+            self._reinflate((slice(max(rr.min() - m, 0), min(rr.max() + m + 1, self.shape[0])),
+                             slice(max(cc.min() - m, 0), min(cc.max() + m + 1, self.shape[1]))))
+
+    @property
+    def obstacle_count(self) -> int:
+        return int(self.obstacles.sum())
+
+
+__all__ = ["FREE_SPACE", "INSCRIBED", "LETHAL", "NO_INFORMATION", "Costmap", "CostmapParams",
+           "inflate"]

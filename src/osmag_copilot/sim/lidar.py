@@ -1,0 +1,68 @@
+"""LiDAR ray casting against a true floor, by sphere tracing its clearance map.
+
+Each ray jumps by the clearance at its tip (less a cell, so it never skips a wall), all
+rays at once in numpy, until it stands in a solid cell or passes ``range_max``.
+"""
+from __future__ import annotations
+
+from typing import Optional
+
+import numpy as np
+
+from .world import LidarSpec, TrueLevel
+
+
+def cast(level: TrueLevel, x: float, y: float, yaw: float, spec: LidarSpec,
+         rng: Optional[np.random.Generator] = None) -> np.ndarray:
+    """Ranges (m) of every beam from (x, y, yaw); ``inf`` where nothing is in range."""
+    angles = spec.angles + yaw
+    inv = 1.0 / level.resolution
+    rows, cols = level.solid.shape
+    flat = level.clearance.ravel()
+    fx, fy = (x - level.origin[0]) * inv, (y - level.origin[1]) * inv
+    ddx, ddy = np.cos(angles), np.sin(angles)
+    limit = spec.range_max * inv
+    t = np.zeros(angles.shape[0])               # distance along each ray, in cells
+    out = np.full(angles.shape[0], np.inf)
+    idx = np.arange(angles.shape[0])
+    # The grid's margin is unknown, hence solid: rays stop before leaving it, and a
+    # clipped index is only ever used for rays already outside the building.
+    while idx.size:
+        c = (fx + t * ddx).astype(np.intp)
+        r = (fy + t * ddy).astype(np.intp)
+        np.minimum(np.maximum(c, 0, out=c), cols - 1, out=c)
+        np.minimum(np.maximum(r, 0, out=r), rows - 1, out=r)
+        d = flat[r * cols + c] * inv
+        hit = d <= 0.0
+        if hit.any():
+            out[idx[hit]] = t[hit] * level.resolution
+        t += np.maximum(d - 1.0, 0.5)
+        keep = ~hit & (t <= limit)
+        idx, t, ddx, ddy = idx[keep], t[keep], ddx[keep], ddy[keep]
+    out[out < spec.range_min] = spec.range_min
+    out[out > spec.range_max] = np.inf
+    if rng is not None and spec.noise_std > 0:
+        finite = np.isfinite(out)
+        out[finite] += rng.normal(0.0, spec.noise_std, int(finite.sum()))
+        np.clip(out, spec.range_min, spec.range_max, out=out, where=finite)
+    return out
+
+
+def cast_marching(level: TrueLevel, x: float, y: float, yaw: float,
+                  spec: LidarSpec) -> np.ndarray:
+    """The baseline: every ray sampled every half cell to ``range_max`` (no noise)."""
+    angles = spec.angles + yaw
+    res = level.resolution
+    t = np.arange(0.0, spec.range_max + 1e-9, 0.5 * res)
+    px = x + np.outer(np.cos(angles), t)
+    py = y + np.outer(np.sin(angles), t)
+    r = np.floor((py - level.origin[1]) / res).astype(np.intp)
+    c = np.floor((px - level.origin[0]) / res).astype(np.intp)
+    rows, cols = level.solid.shape
+    inside = (r >= 0) & (r < rows) & (c >= 0) & (c < cols)
+    solid = np.ones(r.shape, dtype=bool)
+    solid[inside] = level.solid[r[inside], c[inside]]
+    first = np.argmax(solid, axis=1)
+    out = np.where(solid.any(axis=1), t[first], np.inf)
+    out[out < spec.range_min] = spec.range_min
+    return out

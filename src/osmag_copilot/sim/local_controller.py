@@ -1,0 +1,138 @@
+"""Local controller: follow the global plan, avoiding what the costmap shows (DWA-like).
+
+Samples (v, w) pairs reachable within the acceleration limits, rolls each out for
+``sim_time`` and scores the end against a look-ahead point on the plan, the distance to
+the plan and the costs crossed; trajectories that touch a lethal or inscribed cell are
+dropped. Large heading errors are first turned away on the spot.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Optional
+
+import numpy as np
+
+from .costmap import INSCRIBED, LETHAL, Costmap
+from .robot import wrap
+
+
+@dataclass(frozen=True)
+class ControllerParams:
+    """Parameters under their base_local_planner / dwa_local_planner names."""
+
+    max_vel_x: float = 0.8
+    min_vel_x: float = 0.0
+    max_vel_theta: float = 1.5
+    acc_lim_x: float = 1.0
+    acc_lim_theta: float = 2.5
+    sim_time: float = 1.5
+    sim_granularity: float = 0.1
+    vx_samples: int = 6
+    vth_samples: int = 15
+    path_distance_bias: float = 1.0
+    goal_distance_bias: float = 1.5
+    occdist_scale: float = 0.4
+    lookahead: float = 1.0
+    rotate_threshold: float = 1.0
+    xy_goal_tolerance: float = 0.2
+    yaw_goal_tolerance: float = 0.3
+
+
+@dataclass(frozen=True)
+class Command:
+    """A velocity command; ``ok`` False when no admissible trajectory existed."""
+
+    v: float
+    w: float
+    ok: bool = True
+    reached: bool = False
+
+
+class LocalController:
+    """Tracks one global plan; :meth:`compute` is called at controller_frequency."""
+
+    def __init__(self, params: ControllerParams) -> None:
+        self.p = params
+        self.path = np.zeros((0, 2))
+        self.goal_yaw: Optional[float] = None
+        self._index = 0
+
+    def set_plan(self, path: np.ndarray, goal_yaw: Optional[float]) -> None:
+        self.path, self.goal_yaw, self._index = np.asarray(path, dtype=float), goal_yaw, 0
+
+    def progress_index(self, x: float, y: float) -> int:
+        """Index of the plan point nearest the robot, searched forward from the last one."""
+        window = self.path[self._index:self._index + 80]
+        if len(window):
+            d = np.hypot(window[:, 0] - x, window[:, 1] - y)
+            self._index += int(np.argmin(d))
+        return self._index
+
+    def _target(self, x: float, y: float) -> np.ndarray:
+        i = self.progress_index(x, y)
+        rest = self.path[i:]
+        d = np.hypot(rest[:, 0] - x, rest[:, 1] - y)
+        ahead = np.nonzero(d >= self.p.lookahead)[0]
+        return rest[ahead[0]] if ahead.size else rest[-1]
+
+    def compute(self, x: float, y: float, yaw: float, v: float, w: float,
+                costmap: Costmap, dt: float) -> Command:
+        """The next velocity command towards the plan's end."""
+        p = self.p
+        if len(self.path) == 0:
+            return Command(0.0, 0.0, ok=False)
+        gx, gy = self.path[-1]
+        if math.hypot(gx - x, gy - y) <= p.xy_goal_tolerance:
+            if self.goal_yaw is None:
+                return Command(0.0, 0.0, reached=True)
+            err = wrap(self.goal_yaw - yaw)
+            if abs(err) <= p.yaw_goal_tolerance:
+                return Command(0.0, 0.0, reached=True)
+            return Command(0.0, self._turn(err, w, dt))
+        tx, ty = self._target(x, y)
+        err = wrap(math.atan2(ty - y, tx - x) - yaw)
+        if abs(err) > p.rotate_threshold:
+            return Command(0.0, self._turn(err, w, dt))
+        return self._sample(x, y, yaw, v, w, costmap, dt, (tx, ty))
+
+    def _turn(self, err: float, w: float, dt: float) -> float:
+        p = self.p
+        target = max(-p.max_vel_theta, min(p.max_vel_theta, 2.0 * err))
+        return w + max(-p.acc_lim_theta * dt, min(p.acc_lim_theta * dt, target - w))
+
+    def _sample(self, x: float, y: float, yaw: float, v: float, w: float,
+                costmap: Costmap, dt: float, target) -> Command:
+        p = self.p
+        window = max(dt, 0.1)
+        vs = np.linspace(max(p.min_vel_x, v - p.acc_lim_x * window),
+                         min(p.max_vel_x, v + p.acc_lim_x * window), p.vx_samples)
+        ws = np.linspace(max(-p.max_vel_theta, w - p.acc_lim_theta * window),
+                         min(p.max_vel_theta, w + p.acc_lim_theta * window), p.vth_samples)
+        V, W = (a.ravel() for a in np.meshgrid(vs, ws))
+        t = np.arange(1, int(round(p.sim_time / p.sim_granularity)) + 1) * p.sim_granularity
+        th = yaw + W[:, None] * t[None, :]
+        straight = np.abs(W) < 1e-6
+        Ws = np.where(straight, 1.0, W)[:, None]
+        px = np.where(straight[:, None], x + V[:, None] * t * math.cos(yaw),
+                      x + V[:, None] / Ws * (np.sin(th) - math.sin(yaw)))
+        py = np.where(straight[:, None], y + V[:, None] * t * math.sin(yaw),
+                      y - V[:, None] / Ws * (np.cos(th) - math.cos(yaw)))
+        costs = costmap.cost_at(px.ravel(), py.ravel()).reshape(px.shape)
+        here = int(costmap.cost_at(x, y)[0])
+        limit = LETHAL if here >= INSCRIBED else INSCRIBED
+        valid = (costs < limit).all(axis=1)
+        if not valid.any():
+            return Command(0.0, 0.0, ok=False)
+        ex, ey = px[:, -1], py[:, -1]
+        i0 = self._index
+        seg = self.path[i0:i0 + 200]
+        dpath = np.min(np.hypot(ex[:, None] - seg[None, :, 0], ey[:, None] - seg[None, :, 1]),
+                       axis=1)
+        dgoal = np.hypot(ex - target[0], ey - target[1])
+        occ = costs.max(axis=1).astype(float) / 252.0
+        score = p.path_distance_bias * dpath + p.goal_distance_bias * dgoal + \
+            p.occdist_scale * occ
+        score[~valid] = np.inf
+        best = int(np.argmin(score))
+        return Command(float(V[best]), float(W[best]))

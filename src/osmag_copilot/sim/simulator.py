@@ -1,0 +1,248 @@
+"""The stage-style simulator: robots, their LiDAR and move_base, stepped on one clock.
+
+Everything runs in-process; the ``stage_sim`` node only converts messages. Time is
+simulated: :meth:`Simulator.step` advances one physics tick, so the simulator runs as
+fast as the computation allows unless a caller paces it.
+"""
+from __future__ import annotations
+
+import math
+import time
+from dataclasses import dataclass, field
+from typing import Callable, Dict, Iterable, List, Optional, Tuple
+
+import numpy as np
+
+from ..area import VerticalKind
+from ..errors import OsmAgError
+from ..occupancy_grid import OccupancyGrid
+from ..osmag_map import OsmAgMap
+from .lidar import cast
+from .move_base import Goal, GoalStatus, MoveBase, MoveBaseParams
+from .robot import RobotState, footprint_free, step
+from .world import RobotSpec, TrueWorld, WorldConfig
+
+
+class SimError(OsmAgError):
+    """A simulator request cannot be carried out (unknown robot, pose in a wall)."""
+
+
+@dataclass
+class SimRobot:
+    """One simulated robot: ground truth, last scan, its move_base and its bookkeeping."""
+
+    spec: RobotSpec
+    state: RobotState
+    move_base: MoveBase
+    rng: np.random.Generator
+    cmd: Tuple[float, float] = (0.0, 0.0)
+    cmd_time: float = -math.inf
+    scan: Optional[np.ndarray] = None
+    scan_time: float = -math.inf
+    next_scan: float = 0.0
+    next_control: float = 0.0
+    distance: float = 0.0
+    collisions: int = 0
+    area: Optional[str] = None
+    riding: Optional[Tuple[float, str]] = None
+    restriction: Optional[Tuple[frozenset, frozenset]] = None
+    scan_ms: List[float] = field(default_factory=list)
+
+
+@dataclass(frozen=True)
+class DriveOutcome:
+    """What one move_base goal came to (the ``simulate`` CLI's JSON)."""
+
+    reached: bool
+    reason: str
+    length_m: float
+    sim_s: float
+    wall_s: float
+
+
+class Simulator:
+    """A building, its true state, and the robots in it."""
+
+    def __init__(self, osm_map: OsmAgMap, world: WorldConfig,
+                 params: Optional[MoveBaseParams] = None,
+                 external_maps: bool = False) -> None:
+        """``external_maps`` True: static maps come only via :meth:`set_static_map`
+        (the ROS node feeds them from the ``map`` topic)."""
+        self.map, self.config = osm_map, world
+        self.truth = TrueWorld(osm_map, world)
+        self.dt = 1.0 / world.physics_rate
+        self.time = 0.0
+        self.external_maps = external_maps
+        self.robots: Dict[str, SimRobot] = {}
+        for i, spec in enumerate(world.robots):
+            self.add_robot(spec, params or MoveBaseParams(), seed=spec.lidar.seed + i)
+
+    # --- robots -----------------------------------------------------------------------
+    def add_robot(self, spec: RobotSpec, params: MoveBaseParams, seed: int = 0) -> SimRobot:
+        if spec.name in self.robots:
+            raise SimError(f"a robot named {spec.name!r} exists already")
+        s = spec.start
+        robot = SimRobot(spec, RobotState(s.x, s.y, s.yaw, s.level), None,  # type: ignore
+                         np.random.default_rng(seed))
+        robot.move_base = MoveBase(params, lambda lv, r=robot: self._believed_map(r, lv))
+        self.robots[spec.name] = robot
+        self._check_pose(robot, s.x, s.y, s.level)
+        robot.area = self._area_of(robot)
+        return robot
+
+    def robot(self, name: str) -> SimRobot:
+        try:
+            return self.robots[name]
+        except KeyError:
+            raise SimError(f"no robot {name!r}; robots: {sorted(self.robots)}") from None
+
+    def _check_pose(self, robot: SimRobot, x: float, y: float, level: str) -> None:
+        if level not in self.map.levels:
+            raise SimError(f"no level {level!r} in the map (levels {self.map.levels})")
+        if not footprint_free(self.truth.level(level), x, y, robot.spec.radius):
+            raise SimError(f"robot {robot.spec.name}: pose ({x:.2f}, {y:.2f}) on level "
+                           f"{level} overlaps a wall or obstacle")
+
+    def teleport(self, name: str, x: float, y: float, yaw: float,
+                 level: Optional[str] = None, clear_costmaps: bool = False) -> None:
+        """Put a robot somewhere free, stopped, with no goal (for trials)."""
+        robot = self.robot(name)
+        level = robot.state.level if level is None else level
+        self._check_pose(robot, x, y, level)
+        robot.move_base.cancel()
+        robot.state = RobotState(x, y, yaw, level)
+        robot.cmd, robot.riding = (0.0, 0.0), None
+        robot.area = self._area_of(robot)
+        if clear_costmaps:
+            robot.move_base.clear_costmaps()
+
+    # --- maps the robots believe --------------------------------------------------------
+    def _believed_map(self, robot: SimRobot, level: str) -> Optional[OccupancyGrid]:
+        if self.external_maps or level not in self.map.levels:
+            return None
+        raster = self.truth.raster(level)
+        if robot.restriction is None:
+            return raster.grid()
+        areas, passages = robot.restriction
+        return raster.grid(areas, passages)
+
+    def restrict(self, name: str, areas: Iterable[str], passages: Iterable[str]) -> None:
+        """Give a robot's move_base the restricted map: only these areas and passages."""
+        robot = self.robot(name)
+        robot.restriction = (frozenset(areas), frozenset(passages))
+        self._refresh_maps(robot)
+
+    def reset_map(self, name: str) -> None:
+        robot = self.robot(name)
+        robot.restriction = None
+        self._refresh_maps(robot)
+
+    def _refresh_maps(self, robot: SimRobot) -> None:
+        for level in list(robot.move_base._costmaps):
+            grid = self._believed_map(robot, level)
+            if grid is not None:
+                robot.move_base.set_static_map(grid)
+
+    def set_static_map(self, name: str, grid: OccupancyGrid) -> None:
+        self.robot(name).move_base.set_static_map(grid)
+
+    # --- commands ---------------------------------------------------------------------
+    def send_goal(self, name: str, goal: Goal) -> None:
+        robot = self.robot(name)
+        robot.move_base.set_goal(goal, self.time)
+        robot.next_control = self.time
+
+    def set_cmd_vel(self, name: str, v: float, w: float) -> None:
+        """An external velocity command (teleoperation); ignored while a goal is active."""
+        robot = self.robot(name)
+        if robot.move_base.status is not GoalStatus.ACTIVE:
+            robot.cmd, robot.cmd_time = (v, w), self.time
+
+    # --- the clock --------------------------------------------------------------------
+    def step(self) -> None:
+        """Advance every robot by one physics tick."""
+        self.time += self.dt
+        for robot in self.robots.values():
+            self._step_robot(robot)
+
+    def _step_robot(self, robot: SimRobot) -> None:
+        now = self.time
+        if robot.riding is not None:
+            arrive, level = robot.riding
+            if now >= arrive:
+                robot.state.level, robot.riding = level, None
+                robot.move_base.ride_request = None
+                robot.area = self._area_of(robot)
+            return
+        truth = self.truth.level(robot.state.level)
+        if now - robot.cmd_time > self.config.cmd_vel_timeout:
+            robot.cmd = (0.0, 0.0)         # the watchdog: no fresh command, stop
+        x0, y0 = robot.state.x, robot.state.y
+        if not step(robot.state, robot.cmd[0], robot.cmd[1], self.dt, robot.spec, truth):
+            robot.collisions += 1
+        robot.distance += math.hypot(robot.state.x - x0, robot.state.y - y0)
+        if now >= robot.next_scan:
+            robot.next_scan = now + 1.0 / robot.spec.lidar.rate
+            self._scan(robot, truth)
+        if now >= robot.next_control and robot.move_base.status is GoalStatus.ACTIVE:
+            mb = robot.move_base
+            robot.next_control = now + 1.0 / mb.p.controller_frequency
+            s = robot.state
+            v, w = mb.tick(now, s.x, s.y, s.yaw, s.v, s.w, s.level, robot.spec.radius)
+            robot.cmd, robot.cmd_time = (v, w), now
+            if mb.ride_request is not None:
+                self._start_ride(robot, mb.ride_request)
+
+    def _scan(self, robot: SimRobot, truth) -> None:
+        s = robot.state
+        t0 = time.perf_counter()
+        robot.scan = cast(truth, s.x, s.y, s.yaw, robot.spec.lidar, robot.rng)
+        robot.scan_ms.append((time.perf_counter() - t0) * 1e3)
+        robot.scan_time = self.time
+        robot.area = self._area_of(robot)
+        robot.move_base.on_scan(s.x, s.y, s.yaw, s.level, robot.spec.lidar.angles,
+                                robot.scan, self.time)
+
+    def _area_of(self, robot: SimRobot) -> Optional[str]:
+        s = robot.state
+        if robot.area is not None and s.level in self.map.levels_of(robot.area) and \
+                self.map.areas[robot.area].contains_xy(s.x, s.y):
+            return robot.area
+        return self.map.area_at(s.x, s.y, s.level)
+
+    def _start_ride(self, robot: SimRobot, level: str) -> None:
+        s = robot.state
+        here = robot.area
+        there = self.map.area_at(s.x, s.y, level)
+        if here is None or self.map.areas[here].vertical is not VerticalKind.ELEVATOR:
+            robot.move_base.abort(f"the goal is on level {level}, the robot is on level "
+                                  f"{s.level} and not inside an elevator")
+            return
+        if there is None or self.map.areas[there].vertical is not VerticalKind.ELEVATOR:
+            robot.move_base.abort(f"elevator {self.map.display(here)} does not reach "
+                                  f"level {level} here")
+            return
+        robot.cmd, s.v, s.w = (0.0, 0.0), 0.0, 0.0
+        robot.riding = (self.time + self.config.elevator_ride_time, level)
+
+    def run(self, until: Callable[[], bool], timeout_s: float) -> bool:
+        """Step until ``until()`` holds or ``timeout_s`` of simulated time pass."""
+        end = self.time + timeout_s
+        while self.time < end:
+            if until():
+                return True
+            self.step()
+        return until()
+
+    def drive(self, name: str, goal: Goal, timeout_s: float = 600.0) -> DriveOutcome:
+        """Send one goal and run until move_base ends it (or the timeout)."""
+        robot = self.robot(name)
+        t0_wall, t0_sim, d0 = time.perf_counter(), self.time, robot.distance
+        self.send_goal(name, goal)
+        mb = robot.move_base
+        done = self.run(lambda: mb.status is not GoalStatus.ACTIVE, timeout_s)
+        if not done:
+            mb.abort(f"timeout: goal not reached in {timeout_s:.0f} s of simulated time")
+        return DriveOutcome(mb.status is GoalStatus.SUCCEEDED, mb.text,
+                            round(robot.distance - d0, 3), round(self.time - t0_sim, 3),
+                            round(time.perf_counter() - t0_wall, 3))

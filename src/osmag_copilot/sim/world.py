@@ -1,0 +1,273 @@
+"""The simulated world: an osmAG map, a world file and the true occupancy they imply.
+
+The true world is the building with every passage open except the closed ones, plus the
+world file's boxes. Per floor it is kept as a solid mask and its Euclidean distance
+transform (metres), which serves both collision checks and LiDAR ray casting.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, Dict, List, Mapping, Optional, Sequence, Tuple
+
+import jsonschema
+import numpy as np
+import yaml
+from scipy.ndimage import distance_transform_edt
+from skimage.draw import polygon as draw_polygon
+
+from ..errors import OsmAgError, UnknownNameError, WorldError
+from ..occupancy_grid import FREE, LevelRaster
+from ..osmag_map import OsmAgMap
+
+_NUM = {"type": "number"}
+_POSE = {"type": "object", "additionalProperties": False,
+         "properties": {"x": _NUM, "y": _NUM, "yaw": _NUM, "level": {"type": ["string", "number"]},
+                        "area": {"type": "string"}}}
+_LIDAR = {"type": "object", "additionalProperties": False,
+          "properties": {"range_max": {"type": "number", "exclusiveMinimum": 0},
+                         "range_min": {"type": "number", "minimum": 0},
+                         "beams": {"type": "integer", "minimum": 1, "maximum": 4096},
+                         "fov_deg": {"type": "number", "exclusiveMinimum": 0, "maximum": 360},
+                         "noise_std": {"type": "number", "minimum": 0},
+                         "rate": {"type": "number", "exclusiveMinimum": 0},
+                         "seed": {"type": "integer"}}}
+_ROBOT = {"type": "object", "additionalProperties": False,
+          "properties": {"name": {"type": "string", "pattern": "^[A-Za-z][A-Za-z0-9_]*$"},
+                         "start": _POSE,
+                         "radius": {"type": "number", "exclusiveMinimum": 0},
+                         "max_vel_x": {"type": "number", "exclusiveMinimum": 0},
+                         "max_vel_theta": {"type": "number", "exclusiveMinimum": 0},
+                         "acc_lim_x": {"type": "number", "exclusiveMinimum": 0},
+                         "acc_lim_theta": {"type": "number", "exclusiveMinimum": 0},
+                         "lidar": _LIDAR}}
+WORLD_SCHEMA: Dict[str, Any] = {
+    "type": "object", "additionalProperties": False,
+    "properties": {
+        "resolution": {"type": "number", "exclusiveMinimum": 0, "maximum": 1},
+        "closed_passages": {"type": "array", "items": {"type": ["string", "integer"]}},
+        "obstacles": {"type": "array", "items": {
+            "type": "object", "additionalProperties": False,
+            "required": ["x", "y", "level"],
+            "properties": {"x": _NUM, "y": _NUM, "yaw": _NUM,
+                           "level": {"type": ["string", "number"]},
+                           "width": {"type": "number", "exclusiveMinimum": 0},
+                           "depth": {"type": "number", "exclusiveMinimum": 0}}}},
+        "robot": _ROBOT,
+        "robots": {"type": "array", "minItems": 1, "items": _ROBOT},
+        "lidar": _LIDAR,
+        "elevator_ride_time": {"type": "number", "minimum": 0},
+        "cmd_vel_timeout": {"type": "number", "exclusiveMinimum": 0},
+        "physics_rate": {"type": "number", "minimum": 10, "maximum": 1000},
+    }}
+
+
+@dataclass(frozen=True)
+class LidarSpec:
+    """A planar LiDAR; the range defaults to the paper's 6 m."""
+
+    range_max: float = 6.0
+    range_min: float = 0.05
+    beams: int = 360
+    fov_deg: float = 360.0
+    noise_std: float = 0.01
+    rate: float = 10.0
+    seed: int = 0
+
+    @property
+    def angles(self) -> np.ndarray:
+        """Beam angles in the laser frame, counter-clockwise, REP-103."""
+        fov = math.radians(self.fov_deg)
+        if self.fov_deg >= 360.0:
+            return -math.pi + np.arange(self.beams) * (2 * math.pi / self.beams)
+        if self.beams == 1:
+            return np.zeros(1)
+        return np.linspace(-fov / 2, fov / 2, self.beams)
+
+
+@dataclass(frozen=True)
+class Pose2D:
+    x: float
+    y: float
+    yaw: float
+    level: str
+
+
+@dataclass(frozen=True)
+class RobotSpec:
+    """A differential-drive disc robot; limits named as in base_local_planner."""
+
+    name: str
+    start: Pose2D
+    radius: float = 0.25
+    max_vel_x: float = 0.8
+    max_vel_theta: float = 1.5
+    acc_lim_x: float = 1.0
+    acc_lim_theta: float = 2.5
+    lidar: LidarSpec = field(default_factory=LidarSpec)
+
+
+@dataclass(frozen=True)
+class Box:
+    """A static obstacle the map does not show (a cart, a barrier)."""
+
+    level: str
+    x: float
+    y: float
+    width: float = 0.5
+    depth: float = 0.5
+    yaw: float = 0.0
+
+    def corners(self) -> np.ndarray:
+        c, s = math.cos(self.yaw), math.sin(self.yaw)
+        hw, hd = self.width / 2, self.depth / 2
+        local = np.array([(-hw, -hd), (hw, -hd), (hw, hd), (-hw, hd)])
+        return local @ np.array([[c, s], [-s, c]]) + (self.x, self.y)
+
+
+@dataclass(frozen=True)
+class WorldConfig:
+    """A parsed world file (see docs/SIMULATOR.md for the format)."""
+
+    robots: Tuple[RobotSpec, ...]
+    closed_passages: Tuple[str, ...] = ()
+    obstacles: Tuple[Box, ...] = ()
+    resolution: float = 0.05
+    elevator_ride_time: float = 10.0
+    cmd_vel_timeout: float = 0.5
+    physics_rate: float = 50.0
+
+
+def _pose(data: Mapping[str, Any], osm_map: OsmAgMap, where: str) -> Pose2D:
+    if "area" in data:
+        try:
+            aid = osm_map.resolve_area(str(data["area"]))
+        except UnknownNameError as err:
+            raise WorldError(f"{where}: {err}") from err
+        x, y = osm_map.areas[aid].anchor()
+        level = str(data.get("level", osm_map.areas[aid].level))
+        return Pose2D(float(data.get("x", x)), float(data.get("y", y)),
+                      float(data.get("yaw", 0.0)), level)
+    if "x" not in data or "y" not in data or "level" not in data:
+        raise WorldError(f"{where}: give either area or x, y and level")
+    return Pose2D(float(data["x"]), float(data["y"]), float(data.get("yaw", 0.0)),
+                  str(data["level"]))
+
+
+def parse_world(data: Optional[Mapping[str, Any]], osm_map: OsmAgMap) -> WorldConfig:
+    """Validate a world document against :data:`WORLD_SCHEMA` and the map."""
+    data = dict(data or {})
+    try:
+        jsonschema.validate(data, WORLD_SCHEMA)
+    except jsonschema.ValidationError as err:
+        path = "/".join(str(p) for p in err.absolute_path) or "(top)"
+        raise WorldError(f"world file, at {path}: {err.message}") from err
+    lidar_default = data.get("lidar", {})
+    robot_docs = list(data.get("robots", []))
+    if "robot" in data:
+        robot_docs.insert(0, data["robot"])
+    if not robot_docs:
+        robot_docs = [{}]
+    robots: List[RobotSpec] = []
+    for i, doc in enumerate(robot_docs):
+        name = doc.get("name", "robot0" if i == 0 else f"robot{i}")
+        start_doc = doc.get("start") or {"area": _default_start(osm_map)}
+        start = _pose(start_doc, osm_map, f"robot {name} start")
+        if start.level not in osm_map.levels:
+            raise WorldError(f"robot {name} start: no level {start.level!r} in the map")
+        lidar = LidarSpec(**{**lidar_default, **doc.get("lidar", {})})
+        limits = {k: float(doc[k]) for k in ("radius", "max_vel_x", "max_vel_theta",
+                                             "acc_lim_x", "acc_lim_theta") if k in doc}
+        robots.append(RobotSpec(name=name, start=start, lidar=lidar, **limits))
+    names = [r.name for r in robots]
+    if len(set(names)) != len(names):
+        raise WorldError(f"robot names must be unique, got {names}")
+    closed = []
+    for ref in data.get("closed_passages", []):
+        try:
+            closed.append(osm_map.resolve_passage(str(ref)))
+        except UnknownNameError as err:
+            raise WorldError(f"closed_passages: {err}") from err
+    boxes = tuple(Box(level=str(b["level"]), x=float(b["x"]), y=float(b["y"]),
+                      width=float(b.get("width", 0.5)), depth=float(b.get("depth", 0.5)),
+                      yaw=float(b.get("yaw", 0.0))) for b in data.get("obstacles", []))
+    return WorldConfig(robots=tuple(robots), closed_passages=tuple(closed), obstacles=boxes,
+                       resolution=float(data.get("resolution", 0.05)),
+                       elevator_ride_time=float(data.get("elevator_ride_time", 10.0)),
+                       cmd_vel_timeout=float(data.get("cmd_vel_timeout", 0.5)),
+                       physics_rate=float(data.get("physics_rate", 50.0)))
+
+
+def load_world(path: Optional[str], osm_map: OsmAgMap) -> WorldConfig:
+    """Read a YAML world file (None: the defaults, one robot at the map's first room)."""
+    if path is None:
+        return parse_world({}, osm_map)
+    try:
+        data = yaml.safe_load(Path(path).read_text(encoding="utf-8"))
+    except (OSError, yaml.YAMLError) as err:
+        raise WorldError(f"cannot read world file {path}: {err}") from err
+    if data is not None and not isinstance(data, dict):
+        raise WorldError(f"world file {path}: expected a mapping at the top")
+    return parse_world(data, osm_map)
+
+
+def _default_start(osm_map: OsmAgMap) -> str:
+    for aid in osm_map.leaf_ids:
+        if osm_map.passages_of(aid) and osm_map.areas[aid].name:
+            return osm_map.display(aid)
+    raise WorldError("the map has no area with a passage to start in")
+
+
+@dataclass
+class TrueLevel:
+    """One floor of the true world: solid mask and clearance (metres to the nearest solid)."""
+
+    level: str
+    resolution: float
+    origin: Tuple[float, float]
+    solid: np.ndarray
+    clearance: np.ndarray
+
+    def cell(self, x: float, y: float) -> Tuple[int, int]:
+        return (int(math.floor((y - self.origin[1]) / self.resolution)),
+                int(math.floor((x - self.origin[0]) / self.resolution)))
+
+    def clearance_at(self, x: float, y: float) -> float:
+        """Distance (m) from (x, y) to the nearest solid cell; 0 outside the grid."""
+        r, c = self.cell(x, y)
+        if 0 <= r < self.solid.shape[0] and 0 <= c < self.solid.shape[1]:
+            return float(self.clearance[r, c])
+        return 0.0
+
+
+class TrueWorld:
+    """The building as it really is, floor by floor, built lazily and kept."""
+
+    def __init__(self, osm_map: OsmAgMap, config: WorldConfig) -> None:
+        self.map, self.config = osm_map, config
+        self._rasters: Dict[str, LevelRaster] = {}
+        self._levels: Dict[str, TrueLevel] = {}
+
+    def raster(self, level: str) -> LevelRaster:
+        if level not in self._rasters:
+            try:
+                self._rasters[level] = LevelRaster(self.map, level, self.config.resolution)
+            except ValueError as err:
+                raise OsmAgError(str(err)) from err
+        return self._rasters[level]
+
+    def level(self, level: str) -> TrueLevel:
+        if level not in self._levels:
+            grid = self.raster(level).grid(closed=self.config.closed_passages)
+            solid = grid.data != FREE
+            res = grid.resolution
+            for box in self.config.obstacles:
+                if box.level == level:
+                    xy = box.corners()
+                    rr, cc = draw_polygon((xy[:, 1] - grid.origin[1]) / res - 0.5,
+                                          (xy[:, 0] - grid.origin[0]) / res - 0.5, solid.shape)
+                    solid[rr, cc] = True
+            clearance = (distance_transform_edt(~solid) * res).astype(np.float32)
+            self._levels[level] = TrueLevel(level, res, grid.origin, solid, clearance)
+        return self._levels[level]
