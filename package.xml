@@ -25,6 +25,9 @@
   <depend>std_srvs</depend>
   <depend>visualization_msgs</depend>
   <depend>move_base_msgs</depend>
+  <depend>tf2_msgs</depend>
+  <depend>rosgraph_msgs</depend>
+  <exec_depend>tf2_ros</exec_depend>
 
   <exec_depend>python3-shapely</exec_depend>
   <exec_depend>python3-lxml</exec_depend>
@@ -36,6 +39,7 @@
   <exec_depend>python3-jsonschema</exec_depend>
   <exec_depend>python3-dateutil</exec_depend>
   <exec_depend>python3-matplotlib</exec_depend>
+  <exec_depend>python3-pil</exec_depend>
 
   <test_depend>rostest</test_depend>
   <test_depend>python3-pytest</test_depend>

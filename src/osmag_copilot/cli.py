@@ -204,6 +204,58 @@ def cmd_generate(args: argparse.Namespace) -> int:
     return EXIT_OK
 
 
+def _goal(text: str):
+    parts = text.split(",")
+    if len(parts) not in (3, 4):
+        raise argparse.ArgumentTypeError("expected X,Y,LEVEL[,YAW] (metres, radians)")
+    try:
+        yaw = float(parts[3]) if len(parts) == 4 else None
+        return float(parts[0]), float(parts[1]), parts[2].strip(), yaw
+    except ValueError as err:
+        raise argparse.ArgumentTypeError(f"bad X,Y,LEVEL[,YAW] {text!r}: {err}") from err
+
+
+def cmd_simulate(args: argparse.Namespace) -> int:
+    from .sim import Goal, Simulator, load_world
+    m = load(args.map)
+    world = load_world(args.world, m)
+    x, y, level, yaw = args.goal
+    if level not in m.levels:
+        raise UsageError(f"goal level {level!r} is not in the map (levels: {m.levels})")
+    sim = Simulator(m, world)
+    name = args.robot or world.robots[0].name
+    if name not in sim.robots:
+        raise UsageError(f"no robot {name!r} in the world (robots: {sorted(sim.robots)})")
+    if args.restricted_areas or args.restricted_passages:
+        areas = [m.resolve_area(a) for a in _names(args.restricted_areas)]
+        if args.restricted_passages:
+            passages = [m.resolve_passage(p) for p in _names(args.restricted_passages)]
+        else:
+            chosen = set(areas)
+            passages = [p.id for p in m.passages.values()
+                        if p.from_area in chosen and p.to_area in chosen]
+        sim.restrict(name, areas, passages)
+    out = sim.drive(name, Goal(x, y, yaw, level), timeout_s=args.timeout)
+    robot = sim.robots[name]
+    doc = {"reached": out.reached, "reason": out.reason, "length_m": out.length_m,
+           "sim_s": out.sim_s, "wall_s": out.wall_s, "robot": name,
+           "final_pose": [round(robot.state.x, 3), round(robot.state.y, 3),
+                          round(robot.state.yaw, 3), robot.state.level],
+           "collisions": robot.collisions, "global_plans": robot.move_base.plans_made}
+    _emit(args, doc, ("reached" if out.reached else "not reached") +
+          f": {out.reason}; drove {out.length_m:.1f} m in {out.sim_s:.1f} s simulated "
+          f"({out.wall_s:.2f} s wall)")
+    return EXIT_OK if out.reached else EXIT_FAILED
+
+
+def cmd_bench_sim(args: argparse.Namespace) -> int:
+    from .sim.bench_sim import bench_sim
+    m = load(args.map)
+    doc = bench_sim(m, args.seconds, args.seed, baseline=not args.no_baseline)
+    _emit(args, doc, "\n".join(f"{k}: {v}" for k, v in doc.items()))
+    return EXIT_OK
+
+
 # --- parser ---------------------------------------------------------------------------
 def build_parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(prog="python3 -m osmag_copilot",
@@ -265,6 +317,24 @@ def build_parser() -> argparse.ArgumentParser:
     sp.add_argument("map")
     sp.add_argument("--clearance", type=float, default=0.2)
     sp.add_argument("--no-grid", action="store_true")
+    sp = add("simulate", "drive one move_base goal in the in-process simulator",
+             cmd_simulate)
+    sp.add_argument("map")
+    sp.add_argument("--world", help="world file (YAML); default: one robot, all doors open")
+    sp.add_argument("--goal", required=True, type=_goal, metavar="X,Y,LEVEL[,YAW]")
+    sp.add_argument("--robot", help="robot name in the world file (default the first)")
+    sp.add_argument("--restricted-areas", action="append", metavar="AREA[,AREA...]",
+                    help="give move_base the restricted map: only these areas free")
+    sp.add_argument("--restricted-passages", action="append",
+                    metavar="PASSAGE[,PASSAGE...]",
+                    help="only these passages open (default: those between the areas)")
+    sp.add_argument("--timeout", type=float, default=600.0, help="simulated seconds")
+    sp = add("bench-sim", "simulator speed, LiDAR and global planner vs baselines",
+             cmd_bench_sim)
+    sp.add_argument("map")
+    sp.add_argument("--seconds", type=float, default=300.0, help="simulated seconds to drive")
+    sp.add_argument("--seed", type=int, default=0)
+    sp.add_argument("--no-baseline", action="store_true", help="skip the baselines")
     sp = add("generate", "write the demo building or a synthetic campus", cmd_generate)
     sp.add_argument("what", choices=("building", "campus"))
     sp.add_argument("--out", required=True)

@@ -2,7 +2,7 @@
 
 Free space inside areas, walls on their boundaries, door gaps where passages are open.
 The restricted variant (the map the paper gives move_base) frees only the chosen areas
-and opens only the chosen passages. Rasterised with skimage.draw.
+and opens only the chosen passages. Rasterised with PIL (area fills) and skimage.draw (walls, doors).
 """
 from __future__ import annotations
 
@@ -13,6 +13,7 @@ from pathlib import Path
 from typing import Dict, Iterable, Optional, Tuple
 
 import numpy as np
+from PIL import Image, ImageDraw
 from skimage.draw import line as draw_line
 from skimage.draw import polygon as draw_polygon
 
@@ -100,9 +101,7 @@ class LevelRaster:
             r0, c0 = max(int(math.floor(r.min())), 0), max(int(math.floor(c.min())), 0)
             r1 = min(int(math.ceil(r.max())) + 1, self.shape[0])
             c1 = min(int(math.ceil(c.max())) + 1, self.shape[1])
-            mask = np.zeros((max(r1 - r0, 0), max(c1 - c0, 0)), dtype=bool)
-            rr, cc = draw_polygon(r - r0, c - c0, mask.shape)
-            mask[rr, cc] = True
+            mask = _fill_polygon(r - r0, c - c0, (max(r1 - r0, 0), max(c1 - c0, 0)))
             self._masks[area_id] = (slice(r0, r1), slice(c0, c1), mask)
         return self._masks[area_id]
 
@@ -141,6 +140,19 @@ def render_level(osm_map: OsmAgMap, level: str, resolution: float = 0.05,
                  margin: float = 1.0) -> OccupancyGrid:
     """Rasterise a floor. ``areas``/``passages`` None: all of them; else only those free."""
     return LevelRaster(osm_map, level, resolution, margin).grid(areas, passages)
+
+
+def _fill_polygon(r: np.ndarray, c: np.ndarray, shape: Tuple[int, int]) -> np.ndarray:
+    """Boolean mask of a polygon given in cell coordinates (centres at integers).
+
+    PIL's scan-line fill writes straight into the mask; skimage.draw.polygon would first
+    list every inside cell, gigabytes for a campus-sized outdoor area.
+    """
+    if shape[0] == 0 or shape[1] == 0:
+        return np.zeros(shape, dtype=bool)
+    img = Image.new("1", (shape[1], shape[0]), 0)
+    ImageDraw.Draw(img).polygon([(float(x), float(y)) for x, y in zip(c, r)], fill=1)
+    return np.asarray(img, dtype=bool)
 
 
 def _stroke(mask: np.ndarray, r: np.ndarray, c: np.ndarray) -> None:

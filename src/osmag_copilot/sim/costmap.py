@@ -11,9 +11,10 @@ from dataclasses import dataclass
 from typing import Optional, Tuple
 
 import numpy as np
-from scipy.ndimage import binary_dilation, distance_transform_edt
+from scipy.ndimage import binary_dilation
 
 from ..occupancy_grid import UNKNOWN, OccupancyGrid
+from .clearance import clearance
 
 FREE_SPACE, INSCRIBED, LETHAL, NO_INFORMATION = 0, 253, 254, 255
 
@@ -38,7 +39,7 @@ def inflate(lethal: np.ndarray, resolution: float, p: CostmapParams) -> np.ndarr
     """Inflated cost of every cell of a lethal mask (uint8, no unknown)."""
     if not lethal.any():
         return np.zeros(lethal.shape, dtype=np.uint8)
-    dist = distance_transform_edt(~lethal).astype(np.float32) * resolution
+    dist = clearance(lethal, resolution, p.inflation_radius + resolution)
     cost = np.zeros(lethal.shape, dtype=np.uint8)
     ring = (dist > p.robot_radius) & (dist <= p.inflation_radius)
     cost[ring] = (252.0 * np.exp(-p.cost_scaling_factor * (dist[ring] - p.robot_radius))

@@ -14,12 +14,14 @@ from typing import Any, Dict, List, Mapping, Optional, Sequence, Tuple
 import jsonschema
 import numpy as np
 import yaml
-from scipy.ndimage import distance_transform_edt
 from skimage.draw import polygon as draw_polygon
 
 from ..errors import OsmAgError, UnknownNameError, WorldError
 from ..occupancy_grid import FREE, LevelRaster
 from ..osmag_map import OsmAgMap
+from .clearance import clearance as clearance_map
+
+CLEARANCE_CAP = 3.0     # m; ray steps and collision checks never need more
 
 _NUM = {"type": "number"}
 _POSE = {"type": "object", "additionalProperties": False,
@@ -268,6 +270,6 @@ class TrueWorld:
                     rr, cc = draw_polygon((xy[:, 1] - grid.origin[1]) / res - 0.5,
                                           (xy[:, 0] - grid.origin[0]) / res - 0.5, solid.shape)
                     solid[rr, cc] = True
-            clearance = (distance_transform_edt(~solid) * res).astype(np.float32)
+            clearance = clearance_map(solid, res, CLEARANCE_CAP)
             self._levels[level] = TrueLevel(level, res, grid.origin, solid, clearance)
         return self._levels[level]
