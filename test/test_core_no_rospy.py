@@ -9,9 +9,9 @@ SRC = Path(__file__).resolve().parents[1] / "src"
 def test_core_imports_with_rospy_blocked():
     code = ("import sys; sys.modules['rospy'] = None; sys.modules['actionlib'] = None\n"
             "import pkgutil, importlib, osmag_copilot\n"
-            "for m in pkgutil.iter_modules(osmag_copilot.__path__):\n"
-            "    if m.name != '__main__' and not m.name.startswith('ros'):\n"
-            "        importlib.import_module('osmag_copilot.' + m.name)\n"
+            "for m in pkgutil.walk_packages(osmag_copilot.__path__, 'osmag_copilot.'):\n"
+            "    if not m.name.endswith('__main__') and not m.name.startswith('osmag_copilot.ros'):\n"
+            "        importlib.import_module(m.name)\n"
             "print('ok')")
     out = subprocess.run([sys.executable, "-c", code], cwd=SRC, capture_output=True,
                          text=True, check=False)
@@ -20,6 +20,8 @@ def test_core_imports_with_rospy_blocked():
 
 
 def test_no_core_module_mentions_rospy():
-    for path in (SRC / "osmag_copilot").glob("*.py"):
+    paths = [p for p in (SRC / "osmag_copilot").rglob("*.py") if "ros" not in p.parts[-2:-1]]
+    assert any(p.parent.name == "sim" for p in paths)
+    for path in paths:
         text = path.read_text()
         assert "import rospy" not in text and "from rospy" not in text, path

@@ -15,7 +15,7 @@ from typing import Dict, List, Optional
 from ..bench import _p, long_routes
 from ..osmag_map import OsmAgMap
 from .global_planner import make_plan
-from .lidar import cast, cast_marching
+from .lidar import cast_marching
 from .move_base import Goal
 from .simulator import SimError, Simulator
 from .world import parse_world

@@ -29,7 +29,7 @@ class ControllerParams:
     sim_time: float = 1.5
     sim_granularity: float = 0.1
     vx_samples: int = 6
-    vth_samples: int = 15
+    vtheta_samples: int = 15
     path_distance_bias: float = 1.0
     goal_distance_bias: float = 1.5
     occdist_scale: float = 0.4
@@ -108,7 +108,7 @@ class LocalController:
         vs = np.linspace(max(p.min_vel_x, v - p.acc_lim_x * window),
                          min(p.max_vel_x, v + p.acc_lim_x * window), p.vx_samples)
         ws = np.linspace(max(-p.max_vel_theta, w - p.acc_lim_theta * window),
-                         min(p.max_vel_theta, w + p.acc_lim_theta * window), p.vth_samples)
+                         min(p.max_vel_theta, w + p.acc_lim_theta * window), p.vtheta_samples)
         V, W = (a.ravel() for a in np.meshgrid(vs, ws))
         t = np.arange(1, int(round(p.sim_time / p.sim_granularity)) + 1) * p.sim_granularity
         th = yaw + W[:, None] * t[None, :]

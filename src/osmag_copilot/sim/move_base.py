@@ -8,9 +8,9 @@ PREEMPTED on cancel.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, fields
 from enum import Enum
-from typing import Callable, Dict, Optional, Tuple
+from typing import Any, Callable, Dict, Optional, Tuple
 
 import numpy as np
 
@@ -57,6 +57,30 @@ class MoveBaseParams:
 
 
 MapSource = Callable[[str], Optional[OccupancyGrid]]
+ParamGetter = Callable[[str, Any], Any]
+
+#: Where each parameter group lives under the move_base namespace (as in a ROS config).
+PARAM_GROUPS = {"costmap": "global_costmap/", "planner": "GlobalPlanner/",
+                "controller": "TrajectoryPlannerROS/"}
+
+
+def _read(cls, get: ParamGetter, prefix: str):
+    values = {}
+    for f in fields(cls):
+        default = getattr(cls(), f.name)
+        if f.name in PARAM_GROUPS:
+            values[f.name] = _read(type(default), get, prefix + PARAM_GROUPS[f.name])
+            continue
+        value = get(prefix + f.name, default)
+        values[f.name] = type(default)(value) if default is not None else value
+    return cls(**values)
+
+
+def params_from(get: ParamGetter, prefix: str = "") -> "MoveBaseParams":
+    """MoveBaseParams from a getter such as ``rospy.get_param`` (move_base's layout:
+    ``planner_patience``, ``global_costmap/inflation_radius``,
+    ``TrajectoryPlannerROS/max_vel_x``, ``GlobalPlanner/default_tolerance``)."""
+    return _read(MoveBaseParams, get, prefix)
 
 
 class MoveBase:

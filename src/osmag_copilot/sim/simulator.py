@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import math
 import time
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from typing import Callable, Dict, Iterable, List, Optional, Tuple
 
 import numpy as np
@@ -65,7 +65,8 @@ class Simulator:
 
     def __init__(self, osm_map: OsmAgMap, world: WorldConfig,
                  params: Optional[MoveBaseParams] = None,
-                 external_maps: bool = False) -> None:
+                 external_maps: bool = False,
+                 robot_params: Optional[Dict[str, MoveBaseParams]] = None) -> None:
         """``external_maps`` True: static maps come only via :meth:`set_static_map`
         (the ROS node feeds them from the ``map`` topic)."""
         self.map, self.config = osm_map, world
@@ -75,13 +76,22 @@ class Simulator:
         self.external_maps = external_maps
         self.robots: Dict[str, SimRobot] = {}
         for i, spec in enumerate(world.robots):
-            self.add_robot(spec, params or MoveBaseParams(), seed=spec.lidar.seed + i)
+            p = (robot_params or {}).get(spec.name) or params or MoveBaseParams()
+            self.add_robot(spec, p, seed=spec.lidar.seed + i)
 
     # --- robots -----------------------------------------------------------------------
     def add_robot(self, spec: RobotSpec, params: MoveBaseParams, seed: int = 0) -> SimRobot:
         if spec.name in self.robots:
             raise SimError(f"a robot named {spec.name!r} exists already")
         s = spec.start
+        c = params.controller
+        params = replace(params, costmap=replace(params.costmap, robot_radius=spec.radius),
+                         controller=replace(c, max_vel_x=min(c.max_vel_x, spec.max_vel_x),
+                                            max_vel_theta=min(c.max_vel_theta,
+                                                              spec.max_vel_theta),
+                                            acc_lim_x=min(c.acc_lim_x, spec.acc_lim_x),
+                                            acc_lim_theta=min(c.acc_lim_theta,
+                                                              spec.acc_lim_theta)))
         robot = SimRobot(spec, RobotState(s.x, s.y, s.yaw, s.level), None,  # type: ignore
                          np.random.default_rng(seed))
         robot.move_base = MoveBase(params, lambda lv, r=robot: self._believed_map(r, lv))

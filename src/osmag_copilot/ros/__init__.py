@@ -1,0 +1,1 @@
+"""ROS adapters: message conversions shared by the nodes in scripts/ (imports rospy)."""

@@ -1,0 +1,141 @@
+"""Simulator world: world files, the true world, LiDAR ray casting, kinematics."""
+import math
+
+import numpy as np
+import pytest
+
+from conftest import build_xml, rect
+from osmag_copilot import parse
+from osmag_copilot.errors import WorldError
+from osmag_copilot.sim import SimError, Simulator, parse_world
+from osmag_copilot.sim.lidar import cast, cast_marching
+from osmag_copilot.sim.robot import RobotState, footprint_free, step
+from osmag_copilot.sim.world import LidarSpec, TrueWorld
+
+HALL = rect(0, 0, 10, 6)
+EAST = rect(10, 0, 14, 6)
+
+
+@pytest.fixture(scope="module")
+def box_map():
+    return parse(build_xml([("hall", HALL, {}), ("east", EAST, {})],
+                           [("door", (10, 2.5), (10, 3.5), "hall", "east", {})]))
+
+
+def world(box_map, **doc):
+    doc.setdefault("robot", {"start": {"x": 2.0, "y": 3.0, "level": "1"}})
+    return parse_world(doc, box_map)
+
+
+def test_world_file_errors_name_the_problem(box_map):
+    with pytest.raises(WorldError, match="lidar/beams"):
+        world(box_map, lidar={"beams": 0})
+    with pytest.raises(WorldError, match="closed_passages"):
+        world(box_map, closed_passages=["no such door"])
+    with pytest.raises(WorldError, match="no level '7'"):
+        world(box_map, robot={"start": {"x": 1, "y": 1, "level": 7}})
+    with pytest.raises(WorldError, match="unique"):
+        world(box_map, robots=[{"name": "a"}, {"name": "a"}])
+    with pytest.raises(SimError, match="overlaps a wall"):
+        Simulator(box_map, world(box_map, robot={"start": {"x": 0.05, "y": 3, "level": "1"}}))
+
+
+def test_start_by_area_name(box_map):
+    w = world(box_map, robot={"start": {"area": "east", "yaw": 1.0}})
+    assert (w.robots[0].start.x, w.robots[0].start.y) == pytest.approx((12.0, 3.0))
+    assert w.robots[0].start.level == "1" and w.robots[0].start.yaw == 1.0
+
+
+def test_closed_door_and_boxes_are_solid_in_the_true_world(box_map):
+    open_ = TrueWorld(box_map, world(box_map)).level("1")
+    shut = TrueWorld(box_map, world(box_map, closed_passages=["door"],
+                                    obstacles=[{"level": "1", "x": 5, "y": 3}])).level("1")
+    assert open_.clearance_at(10.0, 3.0) > 0.3       # the door gap is free
+    assert shut.clearance_at(10.0, 3.0) == 0.0       # closed: wall
+    assert shut.clearance_at(5.0, 3.0) == 0.0 and open_.clearance_at(5.0, 3.0) > 2.0
+
+
+def test_lidar_ranges_against_known_geometry(box_map):
+    truth = TrueWorld(box_map, world(box_map)).level("1")
+    spec = LidarSpec(beams=4, fov_deg=360, range_max=6.0)     # angles -pi, -pi/2, 0, pi/2
+    r = cast(truth, 7.0, 3.0, 0.0, spec)
+    wall = 0.075                                              # half the drawn wall
+    assert math.isinf(r[0])                                   # 6.9 m west: beyond range
+    assert r[1] == pytest.approx(3.0 - wall, abs=0.06)        # south wall
+    assert r[3] == pytest.approx(3.0 - wall, abs=0.06)        # north wall
+    assert math.isinf(r[2])                        # east through the door: 7 m, too far
+    assert cast(truth, 7.0, 1.0, 0.0, spec)[2] == pytest.approx(3.0 - wall, abs=0.06)
+    r = cast(truth, 7.0, 1.0, math.pi / 2, spec)               # turned: beam 2 points north
+    assert r[2] == pytest.approx(5.0 - wall, abs=0.06)
+
+
+def test_sphere_tracing_agrees_with_plain_marching(box_map):
+    truth = TrueWorld(box_map, world(box_map, obstacles=[
+        {"level": "1", "x": 4, "y": 2, "width": 1, "depth": 0.4, "yaw": 0.5}])).level("1")
+    spec = LidarSpec(beams=360, noise_std=0.0)
+    rng = np.random.default_rng(3)
+    for _ in range(20):
+        x, y = rng.uniform(0.5, 13.5), rng.uniform(0.5, 5.5)
+        if truth.clearance_at(x, y) < 0.2:
+            continue
+        yaw = rng.uniform(-math.pi, math.pi)
+        fast, slow = cast(truth, x, y, yaw, spec), cast_marching(truth, x, y, yaw, spec)
+        same = (np.isinf(fast) & np.isinf(slow)) | (np.abs(fast - slow) <= 0.08)
+        # Only rays grazing a corner may differ: the two sample it at other points.
+        assert np.mean(same) >= 0.97
+
+
+def test_lidar_noise_is_seeded(box_map):
+    truth = TrueWorld(box_map, world(box_map)).level("1")
+    spec = LidarSpec(noise_std=0.02)
+    a = cast(truth, 7, 3, 0, spec, np.random.default_rng(5))
+    b = cast(truth, 7, 3, 0, spec, np.random.default_rng(5))
+    c = cast(truth, 7, 3, 0, spec, None)
+    assert np.array_equal(a, b, equal_nan=True)
+    finite = np.isfinite(a)
+    assert 0.005 < np.std(a[finite] - c[finite]) < 0.04
+
+
+def test_unicycle_respects_acceleration_and_integrates_arcs(box_map):
+    truth = TrueWorld(box_map, world(box_map)).level("1")
+    spec = world(box_map).robots[0]                  # acc_lim_x 1.0, max_vel_x 0.8
+    s = RobotState(2.0, 3.0, 0.0, "1")
+    for _ in range(100):                             # 2 s at 0.5 m/s, 0.5 s ramp
+        assert step(s, 0.5, 0.0, 0.02, spec, truth)
+    assert s.x == pytest.approx(2.0 + 0.5 * 2.0 - 0.5 * 0.5 * 0.5, abs=0.02)
+    assert s.y == pytest.approx(3.0) and s.v == pytest.approx(0.5)
+    s = RobotState(5.0, 2.0, 0.0, "1", v=0.5, w=0.5)     # radius 1 m circle
+    for _ in range(int(round(math.pi / 0.5 / 0.01))):    # half a turn
+        step(s, 0.5, 0.5, 0.01, spec, truth)
+    assert (s.x, s.y) == pytest.approx((5.0, 4.0), abs=0.02)
+    assert abs(abs(s.yaw) - math.pi) < 0.02
+    s = RobotState(5.0, 3.0, 0.0, "1")
+    step(s, 5.0, 9.0, 0.02, spec, truth)
+    assert s.v == pytest.approx(spec.acc_lim_x * 0.02)
+    assert s.w == pytest.approx(spec.acc_lim_theta * 0.02)
+
+
+def test_collision_stops_the_robot_at_the_wall(box_map):
+    sim = Simulator(box_map, world(box_map, robot={"start": {"x": 7.0, "y": 1.0, "level": "1",
+                                                             "yaw": 0.0}}))
+    r = sim.robots["robot0"]
+    truth = sim.truth.level("1")
+    for _ in range(600):                  # 12 s at full speed east, into the wall at x=10
+        sim.set_cmd_vel("robot0", 0.8, 0.0)
+        sim.step()
+        assert footprint_free(truth, r.state.x, r.state.y, r.spec.radius)
+    assert r.collisions > 0 and r.state.v == 0.0
+    assert 9.5 < r.state.x < 10.0 - r.spec.radius
+
+
+def test_watchdog_stops_when_commands_stop(box_map):
+    sim = Simulator(box_map, world(box_map))
+    r = sim.robots["robot0"]
+    sim.set_cmd_vel("robot0", 0.5, 0.0)
+    sim.run(lambda: False, 0.3)
+    assert r.state.v > 0.2
+    sim.run(lambda: False, 1.5)              # cmd_vel_timeout 0.5 s, then decelerate
+    assert r.state.v == 0.0
+    x = r.state.x
+    sim.run(lambda: False, 1.0)
+    assert r.state.x == x
