@@ -36,7 +36,7 @@ test: build
 	source $(WS)/devel/setup.bash && $(PY) -m pytest -q test
 	@shopt -s nullglob; for t in test/*.test; do \
 	  source $(WS)/devel/setup.bash && ROS_HOSTNAME=localhost \
-	    ROS_MASTER_URI=http://127.0.0.1:11411 rostest --reuse-master=false $$t || exit 1; \
+	    ROS_MASTER_URI=http://127.0.0.1:11411 rostest $$t || exit 1; \
 	done
 
 bench: build

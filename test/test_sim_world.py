@@ -80,7 +80,8 @@ def test_sphere_tracing_agrees_with_plain_marching(box_map):
             continue
         yaw = rng.uniform(-math.pi, math.pi)
         fast, slow = cast(truth, x, y, yaw, spec), cast_marching(truth, x, y, yaw, spec)
-        same = (np.isinf(fast) & np.isinf(slow)) | (np.abs(fast - slow) <= 0.08)
+        with np.errstate(invalid="ignore"):           # inf - inf
+            same = (np.isinf(fast) & np.isinf(slow)) | (np.abs(fast - slow) <= 0.08)
         # Only rays grazing a corner may differ: the two sample it at other points.
         assert np.mean(same) >= 0.97
 

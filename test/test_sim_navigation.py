@@ -1,0 +1,202 @@
+"""The simulator's move_base: costmap, global planner, controller, aborts, elevators."""
+import json
+import math
+
+import numpy as np
+import pytest
+
+from conftest import DEMO_MAP, ROOT, build_xml, rect
+from osmag_copilot import parse
+from osmag_copilot.cli import main
+from osmag_copilot.occupancy_grid import render_level
+from osmag_copilot.sim import Goal, GoalStatus, Simulator, load_world, parse_world
+from osmag_copilot.sim.costmap import INSCRIBED, LETHAL, Costmap, CostmapParams
+from osmag_copilot.sim.global_planner import PlannerParams, make_plan
+
+CLOSED_DOOR_WORLD = str(ROOT / "test" / "worlds" / "closed_door.yaml")
+ROOM_08 = (17.0, 8.0)            # inside SBa-F2-08, behind its locked west door
+
+
+@pytest.fixture(scope="module")
+def hall_map():
+    return parse(build_xml([("hall", rect(0, 0, 20, 8), {})], []))
+
+
+def test_costmap_marks_clears_and_inflates(hall_map):
+    cm = Costmap(render_level(hall_map, "1"), CostmapParams(robot_radius=0.25,
+                                                          inflation_radius=0.55))
+    angles = np.array([0.0, math.pi / 2])
+    assert not cm.update(5.0, 4.0, 0.0, angles, np.array([np.inf, 3.9]))  # north wall: known
+    assert cm.obstacle_count == 0
+    assert cm.update(5.0, 4.0, 0.0, angles, np.array([2.0, 3.9]))         # a new obstacle
+    assert cm.cost_at(7.0, 4.0)[0] == LETHAL
+    assert cm.cost_at(7.0, 4.2)[0] == INSCRIBED                            # within radius
+    assert 0 < cm.cost_at(7.0, 4.45)[0] < INSCRIBED                        # decaying
+    assert cm.cost_at(7.0, 4.7)[0] == 0
+    assert cm.update(5.0, 4.0, 0.0, angles, np.array([np.inf, 3.9]))      # ray passes: clear
+    assert cm.obstacle_count == 0 and cm.cost_at(7.0, 4.0)[0] == 0
+    cm.update(5.0, 4.0, 0.0, angles, np.array([2.0, 3.9]))
+    cm.clear_obstacles()
+    assert cm.obstacle_count == 0 and cm.cost_at(7.0, 4.0)[0] == 0
+    off = Costmap(render_level(hall_map, "1"), CostmapParams(clearing=False))
+    off.update(5.0, 4.0, 0.0, angles, np.array([2.0, 3.9]))
+    off.update(5.0, 4.0, 0.0, angles, np.array([np.inf, 3.9]))
+    assert off.obstacle_count == 1                                         # clearing off
+
+
+def test_conservative_reset_keeps_near_obstacles(hall_map):
+    cm = Costmap(render_level(hall_map, "1"), CostmapParams())
+    cm.update(5.0, 4.0, 0.0, np.array([0.0, math.pi]), np.array([1.0, 4.0]))
+    assert cm.obstacle_count == 2
+    cm.clear_obstacles(5.0, 4.0, keep_within=2.0)
+    assert cm.obstacle_count == 1 and cm.cost_at(6.0, 4.0)[0] == LETHAL
+
+
+def test_global_planner_coarse_to_fine_matches_the_fine_search(demo_map):
+    cm = Costmap(render_level(demo_map, "2"), CostmapParams())
+    for a, b in [((4.0, 11.5), ROOM_08), ((2.0, 11.5), (70.0, 11.5)), ((7.0, 16.0), (61.0, 5.0))]:
+        fast, fine = make_plan(cm, a, b, 0.25), make_plan(cm, a, b, 0.25, coarse=False)
+        assert fast.ok and fine.ok
+        assert fast.length_m == pytest.approx(fine.length_m, rel=0.03)
+        assert fast.length_m >= math.dist(a, b) - 1e-6
+        costs = cm.cost_at(fast.path[:, 0], fast.path[:, 1])
+        assert (costs < INSCRIBED).all()
+        assert tuple(fast.path[0]) == a and tuple(fast.path[-1]) == b
+
+
+def test_global_planner_reasons(hall_map):
+    grid = render_level(hall_map, "1")
+    cm = Costmap(grid, CostmapParams())
+    out = make_plan(cm, (2.0, 4.0), (0.02, 4.0), 0.25)
+    assert not out.ok and "lies in an obstacle" in out.reason
+    tol = make_plan(cm, (2.0, 4.0), (0.3, 4.0), 0.25, PlannerParams(default_tolerance=0.5))
+    assert tol.ok and tol.path[-1][0] > 0.3
+    data = grid.data.copy()
+    data[:, grid.cell(10.0, 0)[1]] = 100                       # a wall across the hall
+    cut = Costmap(type(grid)(data, grid.resolution, grid.origin, grid.level), CostmapParams())
+    out = make_plan(cut, (2.0, 4.0), (18.0, 4.0), 0.25)
+    assert not out.ok and "not connected" in out.reason
+    assert "off the map" in make_plan(cm, (2.0, 4.0), (99.0, 4.0), 0.25).reason
+
+
+def test_reaches_a_goal_within_tolerance(demo_map):
+    sim = Simulator(demo_map, load_world(CLOSED_DOOR_WORLD, demo_map))
+    out = sim.drive("robot0", Goal(20.0, 11.5, math.pi / 2, "2"))
+    r = sim.robots["robot0"]
+    assert out.reached and out.reason == "goal reached"
+    assert math.dist((r.state.x, r.state.y), (20.0, 11.5)) <= 0.2 + 0.05
+    assert abs(r.state.yaw - math.pi / 2) <= 0.3
+    assert 15.5 < out.length_m < 18.0 and out.sim_s > out.length_m / 0.8
+    assert r.collisions == 0
+
+
+def test_full_map_sees_the_closed_door_and_detours(demo_map):
+    sim = Simulator(demo_map, load_world(CLOSED_DOOR_WORLD, demo_map))
+    mb = sim.robots["robot0"].move_base
+    direct = mb.make_plan((4.0, 11.5), ROOM_08, "2", 0.25)
+    out = sim.drive("robot0", Goal(*ROOM_08, None, "2"))
+    assert out.reached
+    assert mb.plans_made >= 2                         # replanned once the door was seen
+    assert out.length_m > direct.length_m + 5.0       # round by the east door
+    seen = mb.make_plan((4.0, 11.5), ROOM_08, "2", 0.25)
+    assert seen.length_m > direct.length_m + 5.0
+    mb.clear_costmaps()                               # forgets the door
+    again = mb.make_plan((4.0, 11.5), ROOM_08, "2", 0.25)
+    assert again.length_m == pytest.approx(direct.length_m, rel=0.01)
+
+
+def test_restricted_map_behind_a_closed_door_aborts_with_a_reason(demo_map):
+    sim = Simulator(demo_map, load_world(CLOSED_DOOR_WORLD, demo_map))
+    areas = [demo_map.resolve_area("SBa-F2-COR"), demo_map.resolve_area("SBa-F2-08")]
+    sim.restrict("robot0", areas, [demo_map.resolve_passage("SBa-F2-08_to_SBa-F2-COR")])
+    out = sim.drive("robot0", Goal(*ROOM_08, None, "2"))
+    assert not out.reached
+    assert "not connected" in out.reason and "planner_patience" in out.reason
+    assert out.length_m > 5.0                         # it drove until it saw the door
+    assert sim.robots["robot0"].move_base.status is GoalStatus.ABORTED
+
+
+def test_stalled_progress_aborts(hall_map):
+    world = parse_world({"robot": {"start": {"x": 2, "y": 4, "level": "1"}}}, hall_map)
+    sim = Simulator(hall_map, world)
+    mb = sim.robots["robot0"].move_base
+    sim.send_goal("robot0", Goal(18.0, 4.0, None, "1"))
+    sim.run(lambda: False, 1.0)
+    robot = sim.robots["robot0"]
+    robot.spec = type(robot.spec)(**{**robot.spec.__dict__, "max_vel_x": 0.01})
+    done = sim.run(lambda: mb.status is not GoalStatus.ACTIVE, 120)
+    assert done and mb.status is GoalStatus.ABORTED
+    assert "oscillation_timeout" in mb.text
+
+
+def test_elevator_ride_to_another_floor(demo_map):
+    e1 = demo_map.areas[demo_map.resolve_area("SB-E1-F1")]
+    x, y = e1.anchor()
+    world = parse_world({"robot": {"start": {"x": x, "y": y, "level": "1"}},
+                         "elevator_ride_time": 7.0}, demo_map)
+    sim = Simulator(demo_map, world)
+    out = sim.drive("robot0", Goal(20.0, 11.5, None, "2"))
+    r = sim.robots["robot0"]
+    assert out.reached and r.state.level == "2"
+    assert out.sim_s >= 7.0 + math.dist((x, y), (20.0, 11.5)) / 0.8
+    assert demo_map.areas[r.area].name == "SBa-F2-COR"
+
+
+def test_goal_on_another_floor_outside_an_elevator_aborts(demo_map):
+    world = parse_world({"robot": {"start": {"area": "SB-F1-LOBBY"}}}, demo_map)
+    out = Simulator(demo_map, world).drive("robot0", Goal(20.0, 11.5, None, "2"))
+    assert not out.reached and "not inside an elevator" in out.reason
+
+
+def test_two_robots_run_at_once_independently(demo_map):
+    world = parse_world({"robots": [
+        {"name": "copilot", "start": {"x": 4.0, "y": 11.5, "level": "2"}},
+        {"name": "baseline", "start": {"x": 4.0, "y": 11.5, "level": "2"}}],
+        "closed_passages": ["SBa-F2-08_to_SBa-F2-COR"]}, demo_map)
+    sim = Simulator(demo_map, world)
+    sim.restrict("copilot", [demo_map.resolve_area("SBa-F2-COR"),
+                             demo_map.resolve_area("SBa-F2-08")],
+                 [demo_map.resolve_passage("SBa-F2-08_to_SBa-F2-COR_2")])
+    for name in sim.robots:
+        sim.send_goal(name, Goal(*ROOM_08, None, "2"))
+    sim.run(lambda: all(r.move_base.status is not GoalStatus.ACTIVE
+                        for r in sim.robots.values()), 300)
+    c, b = sim.robots["copilot"], sim.robots["baseline"]
+    assert c.move_base.status is b.move_base.status is GoalStatus.SUCCEEDED
+    assert c.move_base.plans_made == 1 and b.move_base.plans_made >= 2
+    assert c.distance < b.distance                  # the restricted map knew the way
+
+
+def test_cli_simulate_contract(tmp_path, capsys):
+    rc = main(["simulate", str(DEMO_MAP), "--world", CLOSED_DOOR_WORLD,
+               "--goal", "20,11.5,2", "--json"])
+    doc = json.loads(capsys.readouterr().out)
+    assert rc == 0 and doc["reached"] is True
+    assert {"reached", "reason", "length_m", "sim_s", "wall_s"} <= set(doc)
+    rc = main(["simulate", str(DEMO_MAP), "--world", CLOSED_DOOR_WORLD, "--goal",
+               f"{ROOM_08[0]},{ROOM_08[1]},2", "--restricted-areas", "SBa-F2-COR,SBa-F2-08",
+               "--restricted-passages", "SBa-F2-08_to_SBa-F2-COR", "--json"])
+    doc = json.loads(capsys.readouterr().out)
+    assert rc == 1 and doc["reached"] is False and "not connected" in doc["reason"]
+    with pytest.raises(SystemExit):                       # argparse: bad X,Y,LEVEL
+        main(["simulate", str(DEMO_MAP), "--goal", "1,2", "--json"])
+
+
+def test_cli_simulate_usage_errors(capsys):
+    assert main(["simulate", str(DEMO_MAP), "--goal", "20,11.5,9", "--json"]) == 2
+    assert "level '9'" in json.loads(capsys.readouterr().out)["error"]
+    assert main(["simulate", str(DEMO_MAP), "--goal", "20,11.5,2", "--restricted-areas",
+                 "no such room", "--json"]) == 2
+    assert "no such room" in json.loads(capsys.readouterr().out)["error"]
+    bad = ROOT / "test" / "worlds" / "closed_door.yaml"
+    assert main(["simulate", str(DEMO_MAP), "--world", str(bad) + ".missing",
+                 "--goal", "20,11.5,2", "--json"]) == 1
+    assert "cannot read world file" in json.loads(capsys.readouterr().out)["error"]
+
+
+def test_cli_bench_sim_reports_its_figures(capsys):
+    assert main(["bench-sim", str(DEMO_MAP), "--seconds", "20", "--json"]) == 0
+    doc = json.loads(capsys.readouterr().out)
+    for key in ("real_time_factor", "scan_ms_p50", "global_plan_ms_p50", "peak_rss_mb"):
+        assert doc[key] is not None and doc[key] > 0
+    assert doc["sim_s"] >= 20 and doc["global_plan_baseline_ms_p50"] > 0
