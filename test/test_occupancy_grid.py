@@ -1,4 +1,5 @@
 """Rendering: free areas, walls, door gaps; the restricted map; map_server files."""
+import numpy as np
 import yaml
 
 from osmag_copilot.occupancy_grid import FREE, OCCUPIED, read_pgm, render_level, write_map_server
@@ -47,3 +48,15 @@ def test_map_server_files(demo_map, tmp_path):
     # top image row is the highest y: flipped relative to the grid
     assert (img[::-1] == 254).sum() == (grid.data == FREE).sum()
     assert ((img[::-1] == 254) == (grid.data == FREE)).all()
+
+
+def test_door_cuts_through_a_gap_between_mapped_walls():
+    """Two rooms mapped 0.2 m apart (as in the paper's building): the door still opens."""
+    from conftest import build_xml, rect
+    from osmag_copilot import parse
+    m = parse(build_xml([("west", rect(0, 0, 5, 4), {}), ("east", rect(5.2, 0, 9, 4), {})],
+                        [("door", (5, 1.5), (5, 2.5), "west", "east", {})]))
+    grid = render_level(m, "1")
+    across = [grid.value_at(x, 2.0) for x in np.arange(4.6, 5.7, 0.025)]
+    assert all(v == FREE for v in across)
+    assert grid.value_at(5.1, 3.5) != FREE          # beside the door the gap stays shut

@@ -251,7 +251,8 @@ def cmd_simulate(args: argparse.Namespace) -> int:
 def cmd_bench_sim(args: argparse.Namespace) -> int:
     from .sim.bench_sim import bench_sim
     m = load(args.map)
-    doc = bench_sim(m, args.seconds, args.seed, baseline=not args.no_baseline)
+    doc = bench_sim(m, args.seconds, args.seed, baseline=not args.no_baseline,
+                    controller_frequency=args.controller_frequency)
     _emit(args, doc, "\n".join(f"{k}: {v}" for k, v in doc.items()))
     return EXIT_OK
 
@@ -335,6 +336,7 @@ def build_parser() -> argparse.ArgumentParser:
     sp.add_argument("--seconds", type=float, default=300.0, help="simulated seconds to drive")
     sp.add_argument("--seed", type=int, default=0)
     sp.add_argument("--no-baseline", action="store_true", help="skip the baselines")
+    sp.add_argument("--controller-frequency", type=float, default=10.0, help="Hz")
     sp = add("generate", "write the demo building or a synthetic campus", cmd_generate)
     sp.add_argument("what", choices=("building", "campus"))
     sp.add_argument("--out", required=True)

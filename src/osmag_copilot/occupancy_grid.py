@@ -15,12 +15,14 @@ from typing import Dict, Iterable, Optional, Tuple
 import numpy as np
 from PIL import Image, ImageDraw
 from skimage.draw import line as draw_line
+from shapely.geometry import Point
 from skimage.draw import polygon as draw_polygon
 
 from .osmag_map import OsmAgMap
 
 FREE, OCCUPIED, UNKNOWN = 0, 100, -1
 WALL_THICKNESS = 0.1          # metres drawn as wall on each area boundary
+MAX_DOOR_GAP = 1.0            # m; a door farther than this from an outline is a map error
 
 
 @dataclass(frozen=True)
@@ -111,8 +113,22 @@ class LevelRaster:
             p = self.map.passages[passage_id]
             self._doors[passage_id] = _door_cells(p.a, p.b, self.minx, self.miny,
                                                   self.resolution, self.wall_cells,
-                                                  self.shape)
+                                                  self.shape, self._door_gap(p))
         return self._doors[passage_id]
+
+    def _door_gap(self, p) -> float:
+        """How far the door segment lies from either area's outline (mapped apart walls).
+
+        Where two areas' polygons do not share the door's edge, the gap must be cut
+        through as well, or the far wall closes the door.
+        """
+        ends = (Point(p.a), Point(p.b))
+        gap = 0.0
+        for aid in (p.from_area, p.to_area):
+            if aid in self.map.areas:
+                ring = self.map.areas[aid].polygon.exterior
+                gap = max(gap, *(ring.distance(e) for e in ends))
+        return min(gap, MAX_DOOR_GAP)
 
     def grid(self, areas: Optional[Iterable[str]] = None,
              passages: Optional[Iterable[str]] = None,
@@ -164,8 +180,9 @@ def _stroke(mask: np.ndarray, r: np.ndarray, c: np.ndarray) -> None:
 
 
 def _door_cells(a, b, minx: float, miny: float, res: float, wall_cells: int,
-                shape: Tuple[int, int]) -> Tuple[np.ndarray, np.ndarray]:
-    """A rectangle along the door segment, as deep as the wall plus a cell a side."""
+                shape: Tuple[int, int], gap: float = 0.0) -> Tuple[np.ndarray, np.ndarray]:
+    """A rectangle along the door segment, as deep as the wall (and the gap to the other
+    area's outline) plus a cell a side."""
     ax, ay = a
     bx, by = b
     length = math.hypot(bx - ax, by - ay)
@@ -174,7 +191,7 @@ def _door_cells(a, b, minx: float, miny: float, res: float, wall_cells: int,
         length = 0.8
     ux, uy = (bx - ax) / length, (by - ay) / length
     nx, ny = -uy, ux
-    half = (wall_cells + 2) * res
+    half = gap + (wall_cells + 2) * res
     corners = [(ax + nx * half, ay + ny * half), (bx + nx * half, by + ny * half),
                (bx - nx * half, by - ny * half), (ax - nx * half, ay - ny * half)]
     xy = np.asarray(corners)

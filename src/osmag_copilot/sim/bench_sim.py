@@ -16,7 +16,7 @@ from ..bench import _p, long_routes
 from ..osmag_map import OsmAgMap
 from .global_planner import make_plan
 from .lidar import cast_marching
-from .move_base import Goal
+from .move_base import Goal, MoveBaseParams
 from .simulator import SimError, Simulator
 from .world import parse_world
 
@@ -26,7 +26,8 @@ def _peak_rss_mb() -> float:
 
 
 def bench_sim(osm_map: OsmAgMap, seconds: float = 300.0, seed: int = 0,
-              plans: int = 10, baseline: bool = True) -> Dict[str, Optional[float]]:
+              plans: int = 10, baseline: bool = True,
+              controller_frequency: float = 10.0) -> Dict[str, object]:
     """Drive one robot for ``seconds`` of simulated time and time every part."""
     routes = long_routes(osm_map, max(plans, 10) * 2, seed)
     level = max({lv for _, _, lv in routes}, key=lambda lv: sum(r[2] == lv for r in routes))
@@ -35,7 +36,7 @@ def bench_sim(osm_map: OsmAgMap, seconds: float = 300.0, seed: int = 0,
     world = parse_world({"robot": {"start": {"x": start[0], "y": start[1], "level": level}}},
                         osm_map)
     t0 = time.perf_counter()
-    sim = Simulator(osm_map, world)
+    sim = Simulator(osm_map, world, MoveBaseParams(controller_frequency=controller_frequency))
     robot = sim.robots["robot0"]
     cm = robot.move_base.costmap(level)
     setup_s = time.perf_counter() - t0
@@ -51,6 +52,7 @@ def bench_sim(osm_map: OsmAgMap, seconds: float = 300.0, seed: int = 0,
             connected.append((s, g))
     sim_s = wall_s = 0.0
     reached = goals = 0
+    aborted: List[str] = []
     poses = []
     for s, g in connected * 10:
         if sim_s >= seconds:
@@ -62,8 +64,14 @@ def bench_sim(osm_map: OsmAgMap, seconds: float = 300.0, seed: int = 0,
             continue
         bx, by = osm_map.areas[g].anchor()
         out = sim.drive("robot0", Goal(bx, by, None, level), timeout_s=seconds - sim_s)
+        if out.reason.startswith("timeout"):
+            sim_s += out.sim_s                   # the budget ran out mid-route
+            wall_s += out.wall_s
+            break
         goals += 1
         reached += out.reached
+        if not out.reached:
+            aborted.append(out.reason)
         sim_s += out.sim_s
         wall_s += out.wall_s
         st = robot.state
@@ -82,11 +90,12 @@ def bench_sim(osm_map: OsmAgMap, seconds: float = 300.0, seed: int = 0,
             cast_marching(truth, x, y, yaw, spec)
             scan_base.append((time.perf_counter() - t) * 1e3)
     scan_ms = _p(robot.scan_ms, 0.5)
-    doc: Dict[str, Optional[float]] = {
-        "level": float(level) if level.replace(".", "", 1).lstrip("-").isdigit() else None,
+    doc: Dict[str, object] = {
+        "level": level, "controller_frequency": controller_frequency,
         "real_time_factor": sim_s / wall_s if wall_s > 0 else None,
         "sim_s": round(sim_s, 1), "wall_s": round(wall_s, 2), "setup_s": round(setup_s, 2),
-        "goals": goals, "goals_reached": reached, "collisions": robot.collisions,
+        "goals": goals, "goals_reached": reached, "aborted": aborted,
+        "collisions": robot.collisions,
         "scan_ms_p50": scan_ms, "scan_beams": spec.beams,
         "scan_baseline_ms_p50": _p(scan_base, 0.5) if scan_base else None,
         "global_plan_ms_p50": _p(plan_ms, 0.5), "global_plan_ms_max": max(plan_ms),

@@ -23,6 +23,9 @@ from .robot import RobotState, footprint_free, step
 from .world import RobotSpec, TrueWorld, WorldConfig
 
 
+_EPS = 1e-9                 # clock comparisons: periods are sums of physics ticks
+
+
 class SimError(OsmAgError):
     """A simulator request cannot be carried out (unknown robot, pose in a wall)."""
 
@@ -191,12 +194,13 @@ class Simulator:
         if not step(robot.state, robot.cmd[0], robot.cmd[1], self.dt, robot.spec, truth):
             robot.collisions += 1
         robot.distance += math.hypot(robot.state.x - x0, robot.state.y - y0)
-        if now >= robot.next_scan:
-            robot.next_scan = now + 1.0 / robot.spec.lidar.rate
+        if now >= robot.next_scan - _EPS:
+            robot.next_scan = max(robot.next_scan + 1.0 / robot.spec.lidar.rate, now)
             self._scan(robot, truth)
-        if now >= robot.next_control and robot.move_base.status is GoalStatus.ACTIVE:
+        if now >= robot.next_control - _EPS and robot.move_base.status is GoalStatus.ACTIVE:
             mb = robot.move_base
-            robot.next_control = now + 1.0 / mb.p.controller_frequency
+            robot.next_control = max(robot.next_control + 1.0 / mb.p.controller_frequency,
+                                     now)
             s = robot.state
             v, w = mb.tick(now, s.x, s.y, s.yaw, s.v, s.w, s.level, robot.spec.radius)
             robot.cmd, robot.cmd_time = (v, w), now
