@@ -81,11 +81,13 @@ def test_global_planner_reasons(hall_map):
 
 def test_reaches_a_goal_within_tolerance(demo_map):
     sim = Simulator(demo_map, load_world(CLOSED_DOOR_WORLD, demo_map))
-    out = sim.drive("robot0", Goal(20.0, 11.5, math.pi / 2, "2"))
+    out = sim.drive("robot0", Goal(20.0, 11.5, 0.0, "2"))     # heading as it arrives
     r = sim.robots["robot0"]
     assert out.reached and out.reason == "goal reached"
-    assert math.dist((r.state.x, r.state.y), (20.0, 11.5)) <= 0.2 + 0.05
-    assert abs(r.state.yaw - math.pi / 2) <= 0.3
+    sim.run(lambda: False, 3.0)                   # it stops there, it does not coast on
+    assert r.state.v == 0.0
+    assert math.dist((r.state.x, r.state.y), (20.0, 11.5)) <= 0.2 + 0.05   # at rest
+    assert abs(r.state.yaw) <= 0.3
     assert 15.5 < out.length_m < 18.0 and out.sim_s > out.length_m / 0.8
     assert r.collisions == 0
 

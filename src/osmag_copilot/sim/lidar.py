@@ -25,20 +25,27 @@ def cast(level: TrueLevel, x: float, y: float, yaw: float, spec: LidarSpec,
     t = np.zeros(angles.shape[0])               # distance along each ray, in cells
     out = np.full(angles.shape[0], np.inf)
     idx = np.arange(angles.shape[0])
-    # The grid's margin is unknown, hence solid: rays stop before leaving it, and a
-    # clipped index is only ever used for rays already outside the building.
+    r0, c0 = int(fy), int(fx)
+    if not (0 <= r0 < rows and 0 <= c0 < cols):
+        return np.full(angles.shape[0], np.inf)
+    # The grid's margin (1 m) is unknown, hence solid, and a step never overshoots a
+    # solid cell by more than one cell: no ray leaves the grid, no index needs clipping.
     while idx.size:
-        c = (fx + t * ddx).astype(np.intp)
-        r = (fy + t * ddy).astype(np.intp)
-        np.minimum(np.maximum(c, 0, out=c), cols - 1, out=c)
-        np.minimum(np.maximum(r, 0, out=r), rows - 1, out=r)
-        d = flat[r * cols + c] * inv
+        cell = (fy + t * ddy).astype(np.intp)
+        cell *= cols
+        cell += (fx + t * ddx).astype(np.intp)
+        d = flat[cell]
         hit = d <= 0.0
         if hit.any():
             out[idx[hit]] = t[hit] * level.resolution
-        t += np.maximum(d - 1.0, 0.5)
-        keep = ~hit & (t <= limit)
-        idx, t, ddx, ddy = idx[keep], t[keep], ddx[keep], ddy[keep]
+            keep = ~hit
+            idx, t, ddx, ddy, d = idx[keep], t[keep], ddx[keep], ddy[keep], d[keep]
+        d *= inv
+        d -= 1.0
+        t += np.maximum(d, 0.5)
+        live = t <= limit
+        if not live.all():
+            idx, t, ddx, ddy = idx[live], t[live], ddx[live], ddy[live]
     out[out < spec.range_min] = spec.range_min
     out[out > spec.range_max] = np.inf
     if rng is not None and spec.noise_std > 0:

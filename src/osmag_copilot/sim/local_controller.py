@@ -94,7 +94,9 @@ class LocalController:
         err = wrap(math.atan2(ty - y, tx - x) - yaw)
         if abs(err) > p.rotate_threshold:
             return Command(0.0, self._turn(err, w, dt))
-        return self._sample(x, y, yaw, v, w, costmap, dt, (tx, ty))
+        # Never faster than can stop at the goal: the robot halts there, not beyond.
+        v_stop = math.sqrt(2.0 * p.acc_lim_x * math.hypot(gx - x, gy - y))
+        return self._sample(x, y, yaw, v, w, costmap, dt, (tx, ty), v_stop)
 
     def _turn(self, err: float, w: float, dt: float) -> float:
         p = self.p
@@ -102,11 +104,12 @@ class LocalController:
         return w + max(-p.acc_lim_theta * dt, min(p.acc_lim_theta * dt, target - w))
 
     def _sample(self, x: float, y: float, yaw: float, v: float, w: float,
-                costmap: Costmap, dt: float, target) -> Command:
+                costmap: Costmap, dt: float, target, v_stop: float) -> Command:
         p = self.p
         window = max(dt, 0.1)
-        vs = np.linspace(max(p.min_vel_x, v - p.acc_lim_x * window),
-                         min(p.max_vel_x, v + p.acc_lim_x * window), p.vx_samples)
+        hi = min(p.max_vel_x, v + p.acc_lim_x * window, v_stop)
+        lo = min(max(p.min_vel_x, v - p.acc_lim_x * window), hi)
+        vs = np.linspace(lo, hi, p.vx_samples)
         ws = np.linspace(max(-p.max_vel_theta, w - p.acc_lim_theta * window),
                          min(p.max_vel_theta, w + p.acc_lim_theta * window), p.vtheta_samples)
         V, W = (a.ravel() for a in np.meshgrid(vs, ws))

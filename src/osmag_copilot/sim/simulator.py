@@ -47,6 +47,7 @@ class SimRobot:
     distance: float = 0.0
     collisions: int = 0
     area: Optional[str] = None
+    area_key: Optional[Tuple[int, int, str]] = None
     riding: Optional[Tuple[float, str]] = None
     restriction: Optional[Tuple[frozenset, frozenset]] = None
     scan_ms: List[float] = field(default_factory=list)
@@ -125,7 +126,7 @@ class Simulator:
         robot.move_base.cancel()
         robot.state = RobotState(x, y, yaw, level)
         robot.cmd, robot.riding = (0.0, 0.0), None
-        robot.area = self._area_of(robot)
+        robot.area = self._area_of(robot, force=True)
         if clear_costmaps:
             robot.move_base.clear_costmaps()
 
@@ -185,7 +186,7 @@ class Simulator:
             if now >= arrive:
                 robot.state.level, robot.riding = level, None
                 robot.move_base.ride_request = None
-                robot.area = self._area_of(robot)
+                robot.area = self._area_of(robot, force=True)
             return
         truth = self.truth.level(robot.state.level)
         if now - robot.cmd_time > self.config.cmd_vel_timeout:
@@ -217,8 +218,13 @@ class Simulator:
         robot.move_base.on_scan(s.x, s.y, s.yaw, s.level, robot.spec.lidar.angles,
                                 robot.scan, self.time)
 
-    def _area_of(self, robot: SimRobot) -> Optional[str]:
+    def _area_of(self, robot: SimRobot, force: bool = False) -> Optional[str]:
+        """The area the robot stands in, re-checked once it moved 5 cm or changed floor."""
         s = robot.state
+        key = (round(s.x / 0.05), round(s.y / 0.05), s.level)
+        if not force and key == robot.area_key:
+            return robot.area
+        robot.area_key = key
         if robot.area is not None and s.level in self.map.levels_of(robot.area) and \
                 self.map.areas[robot.area].contains_xy(s.x, s.y):
             return robot.area
