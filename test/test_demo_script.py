@@ -14,3 +14,5 @@ def test_demo_runs_and_writes_maps(tmp_path):
     for level in ("1", "2"):
         assert (tmp_path / f"restricted_level{level}.pgm").stat().st_size > 1000
         assert (tmp_path / f"restricted_level{level}.yaml").exists()
+    assert "arrived in SBc-F2-06 on level 2" in out.stdout      # driven to the lab
+    assert "FAILED" not in out.stdout and " 0 collisions" in out.stdout

@@ -10,7 +10,7 @@ from __future__ import annotations
 import math
 import resource
 import time
-from typing import Dict, List, Optional
+from typing import Dict, List
 
 from ..bench import _p, long_routes
 from ..osmag_map import OsmAgMap
