@@ -99,9 +99,15 @@ class SimNavigation(unittest.TestCase):
     def test_1_reaches_a_goal(self) -> None:
         state, text = self.go(20.0, 11.5)
         self.assertEqual(state, GoalStatus.SUCCEEDED, text)
-        truth = rospy.wait_for_message("base_pose_ground_truth", Odometry, 10.0)
-        where = (truth.pose.pose.position.x, truth.pose.pose.position.y)
-        self.assertLess(math.dist(where, (20.0, 11.5)), 0.3)
+        seen = []
+        for _ in range(5):
+            truth = rospy.wait_for_message("base_pose_ground_truth", Odometry, 10.0)
+            seen.append((round(truth.pose.pose.position.x, 3),
+                         round(truth.pose.pose.position.y, 3),
+                         round(truth.twist.twist.linear.x, 3), truth.header.stamp.to_sec()))
+            time.sleep(0.1)
+        where = seen[-1][:2]
+        self.assertLess(math.dist(where, (20.0, 11.5)), 0.3, seen)
         plan = rospy.wait_for_message("move_base/GlobalPlanner/plan", Path, 10.0)
         self.assertGreater(len(plan.poses), 10)
 
