@@ -15,6 +15,7 @@ from move_base_msgs.msg import MoveBaseAction, MoveBaseGoal
 from nav_msgs.msg import OccupancyGrid, Odometry, Path
 from nav_msgs.srv import GetPlan
 from std_srvs.srv import Empty
+from visualization_msgs.msg import MarkerArray
 
 from osmag_copilot.srv import ResetMap, RestrictMap, Teleport
 
@@ -116,6 +117,9 @@ class SimNavigation(unittest.TestCase):
         resp = self.restrict(["SBa-F2-COR", "SBa-F2-08"], ["SBa-F2-08_to_SBa-F2-COR"], [])
         self.assertTrue(resp.success, resp.message)
         self.assertEqual(resp.level, "2")
+        markers = rospy.wait_for_message("osmag_markers", MarkerArray, 10.0)
+        chosen = {m.ns for m in markers.markers if m.points} & {"passages/chosen"}
+        self.assertEqual(chosen, {"passages/chosen"})
         bad = self.restrict(["no such room"], [], [])
         self.assertFalse(bad.success)
         self.assertIn("no such room", bad.message)
@@ -139,6 +143,21 @@ class SimNavigation(unittest.TestCase):
         self.assertGreater(self.plan_length(START, ROOM_08), direct + 5.0)   # remembers
         self.clear()
         self.assertAlmostEqual(self.plan_length(START, ROOM_08), direct, delta=0.3)
+
+
+    def test_4_teleport_refuses_walls_and_simple_goals_drive(self) -> None:
+        resp = self.teleport(Pose2D(0.0, 0.0, 0.0), "2", False)
+        self.assertFalse(resp.success)
+        self.assertIn("overlaps a wall", resp.message)
+        self.restart()
+        pub = rospy.Publisher("move_base_simple/goal", PoseStamped, queue_size=1, latch=True)
+        pub.publish(pose(10.0, 11.5))
+        deadline = time.monotonic() + 60.0
+        where = START
+        while time.monotonic() < deadline and math.dist(where, (10.0, 11.5)) > 0.3:
+            truth = rospy.wait_for_message("base_pose_ground_truth", Odometry, 10.0)
+            where = (truth.pose.pose.position.x, truth.pose.pose.position.y)
+        self.assertLess(math.dist(where, (10.0, 11.5)), 0.3)
 
 
 if __name__ == "__main__":

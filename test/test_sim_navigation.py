@@ -202,3 +202,26 @@ def test_cli_bench_sim_reports_its_figures(capsys):
     for key in ("real_time_factor", "scan_ms_p50", "global_plan_ms_p50", "peak_rss_mb"):
         assert doc[key] is not None and doc[key] > 0
     assert doc["sim_s"] >= 20 and doc["global_plan_baseline_ms_p50"] > 0
+
+
+def test_goes_round_a_box_the_map_does_not_show(hall_map):
+    world = parse_world({"robot": {"start": {"x": 2, "y": 4, "level": "1"}},
+                         "obstacles": [{"level": "1", "x": 10, "y": 4, "width": 1.0,
+                                        "depth": 3.0}]}, hall_map)
+    sim = Simulator(hall_map, world)
+    out = sim.drive("robot0", Goal(18.0, 4.0, None, "1"))
+    r = sim.robots["robot0"]
+    assert out.reached and r.collisions == 0
+    assert out.length_m > 16.0 + 0.5               # it went round, not through
+    assert r.move_base.costmap("1").obstacle_count > 0
+
+
+def test_malformed_goals_abort_at_once(hall_map):
+    sim = Simulator(hall_map, parse_world({"robot": {"start": {"x": 2, "y": 4, "level": "1"}}},
+                                          hall_map))
+    out = sim.drive("robot0", Goal(float("nan"), 4.0, None, "1"))
+    assert not out.reached and "non-finite" in out.reason and out.sim_s < 0.1
+    out = sim.drive("robot0", Goal(5.0, 4.0, None, "B7"))
+    assert not out.reached and "'B7' is not in the map" in out.reason
+    out = sim.drive("robot0", Goal(99.0, 4.0, None, "1"))
+    assert not out.reached and "off the map" in out.reason

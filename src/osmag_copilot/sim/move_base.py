@@ -136,10 +136,13 @@ class MoveBase:
 
     # --- goals ------------------------------------------------------------------------
     def set_goal(self, goal: Goal, now: float) -> None:
-        """Accept a new goal, preempting any active one."""
+        """Accept a new goal, preempting any active one (a malformed one aborts at once)."""
         self.goal, self.status, self.text = goal, GoalStatus.ACTIVE, ""
         self.plan, self.ride_request = None, None
         self._reset_timers(now)
+        coords = (goal.x, goal.y) + (() if goal.yaw is None else (goal.yaw,))
+        if not all(math.isfinite(v) for v in coords):
+            self.abort(f"the goal has non-finite coordinates {coords}")
 
     def cancel(self) -> None:
         if self.status is GoalStatus.ACTIVE:

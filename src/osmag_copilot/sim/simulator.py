@@ -165,6 +165,9 @@ class Simulator:
         robot = self.robot(name)
         robot.move_base.set_goal(goal, self.time)
         robot.next_control = self.time
+        if goal.level is not None and goal.level not in self.map.levels:
+            robot.move_base.abort(f"the goal's level {goal.level!r} is not in the map "
+                                  f"(levels {self.map.levels})")
 
     def set_cmd_vel(self, name: str, v: float, w: float) -> None:
         """An external velocity command (teleoperation); ignored while a goal is active."""
