@@ -119,6 +119,11 @@ class MoveBase:
             self._costmaps[level] = Costmap(grid, self.p.costmap)
         return self._costmaps[level]
 
+    @property
+    def levels_loaded(self) -> Tuple[str, ...]:
+        """Levels whose costmap exists (their static map has been used)."""
+        return tuple(self._costmaps)
+
     def set_static_map(self, grid: OccupancyGrid) -> None:
         """A new static map for its level (obstacle observations there are kept)."""
         old = self._costmaps.get(grid.level)

@@ -152,7 +152,7 @@ class Simulator:
         self._refresh_maps(robot)
 
     def _refresh_maps(self, robot: SimRobot) -> None:
-        for level in list(robot.move_base._costmaps):
+        for level in robot.move_base.levels_loaded:
             grid = self._believed_map(robot, level)
             if grid is not None:
                 robot.move_base.set_static_map(grid)
