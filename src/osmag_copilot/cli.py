@@ -9,6 +9,7 @@ from __future__ import annotations
 import argparse
 import json
 import math
+import os
 import sys
 import time
 from pathlib import Path
@@ -257,6 +258,110 @@ def cmd_bench_sim(args: argparse.Namespace) -> int:
     return EXIT_OK
 
 
+def _llm(args: argparse.Namespace, m):
+    """The LLMCopilot the --llm setting names, or None (offline)."""
+    from .llm_backend import LLMConfig, LLMError, make_backend
+    try:
+        backend = make_backend(args.llm, args.record)
+    except LLMError as err:
+        raise UsageError(str(err)) from err
+    if backend is None:
+        return None
+    from .copilot_llm import LLMCopilot
+    return LLMCopilot(backend, m, LLMConfig(temperature=args.temperature,
+                                            max_tokens=args.max_tokens,
+                                            timeout_s=args.llm_timeout))
+
+
+def _now(text: Optional[str]):
+    from datetime import datetime
+
+    from dateutil import parser as dateparser
+    if not text:
+        return None
+    try:
+        d = dateparser.parse(text)
+    except (ValueError, OverflowError) as err:
+        raise UsageError(f"bad --now {text!r}: {err}") from err
+    return d.replace(tzinfo=None) if isinstance(d, datetime) and d.tzinfo else d
+
+
+def cmd_goal(args: argparse.Namespace) -> int:
+    from .experience import Experience
+    from .passage_cost import GroundingError, PassageCostEvaluator
+    m = load(args.map)
+    current = m.resolve_area(args.from_area) if args.from_area else None
+    exp = Experience.load(args.experience) if args.experience else Experience()
+    evaluator = PassageCostEvaluator(m, exp, _llm(args, m))
+    try:
+        ev = evaluator.evaluate(args.instruction, current, _now(args.now))
+    except GroundingError as err:
+        return _fail(args, str(err), EXIT_FAILED)
+    doc = {"goal_area": m.display(ev.goal.goal_area), "explanation": ev.goal.explanation,
+           "degraded": ev.degraded, "alternatives": list(ev.goal.alternatives)}
+    if args.costs:
+        doc["passage_costs"] = {m.display_passage(k): v for k, v in sorted(ev.costs.items())}
+    _emit(args, doc, f"{doc['goal_area']}: {ev.goal.explanation}")
+    return EXIT_OK
+
+
+def cmd_monitor(args: argparse.Namespace) -> int:
+    from .messages import MessageError, load_messages
+    from .navigation_event_monitor import NavigationEventMonitor
+    m = load(args.map)
+    try:
+        messages = load_messages(args.messages)
+    except MessageError as err:
+        return _fail(args, str(err), EXIT_FAILED)
+    mon = NavigationEventMonitor(m, stairs_ok=args.stairs_ok, now=_now(args.now),
+                                 llm=_llm(args, m))
+    for msg in messages:
+        mon.receive(msg)
+    doc = {"events": mon.events_json(),
+           "decisions": [{"id": d.id, "relevant": d.relevant, "reason": d.reason,
+                          "degraded": d.degraded} for d in mon.decisions],
+           "now": mon.clock().isoformat()}
+    text = "\n".join(f"{d.id}: {'relevant' if d.relevant else 'irrelevant'} - {d.reason}"
+                     for d in mon.decisions)
+    _emit(args, doc, text)
+    return EXIT_OK
+
+
+def cmd_check_path(args: argparse.Namespace) -> int:
+    from .events import Event
+    from .navigation_event_monitor import NavigationEventMonitor
+    m = load(args.map)
+    try:
+        doc = json.loads(Path(args.events).read_text(encoding="utf-8"))
+        items = doc["events"] if isinstance(doc, dict) else doc
+        events = []
+        for e in items:
+            ev = Event.from_json(e)
+            resolve = lambda names: tuple(m.resolve_area(n) for n in names)   # noqa: E731
+            events.append(Event(ev.name, ev.summary, ev.start, ev.end, resolve(ev.areas),
+                                resolve(ev.soft_areas), ev.source, ev.reason))
+    except (OSError, ValueError, KeyError, TypeError) as err:
+        return _fail(args, f"cannot read events {args.events}: {err}", EXIT_FAILED)
+    now = _now(args.now) or (_now(doc.get("now")) if isinstance(doc, dict) else None)
+    mon = NavigationEventMonitor(m, stairs_ok=args.stairs_ok, now=now, llm=_llm(args, m))
+    mon.events = {e.name: e for e in events}
+    areas = [m.resolve_area(a) for a in _names(args.areas)]
+    res = mon.check_path(areas)
+    out = res.to_json(m)
+    _emit(args, out, ("valid" if res.is_valid else "invalid") + f": {res.reason}")
+    return EXIT_OK
+
+
+def llm_opts(sp: argparse.ArgumentParser) -> None:
+    sp.add_argument("--llm", default=None,
+                    help="offline (default, or $OSMAG_COPILOT_LLM) | openai:MODEL | "
+                         "deepseek:MODEL | openai-compatible:URL:MODEL | replay:FILE")
+    sp.add_argument("--record", metavar="CASSETTE", help="append every exchange to FILE")
+    sp.add_argument("--temperature", type=float, default=0.0)
+    sp.add_argument("--max-tokens", type=int, default=1024)
+    sp.add_argument("--llm-timeout", type=float, default=30.0, help="s per request")
+
+
 # --- parser ---------------------------------------------------------------------------
 def build_parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(prog="python3 -m osmag_copilot",
@@ -337,6 +442,28 @@ def build_parser() -> argparse.ArgumentParser:
     sp.add_argument("--seed", type=int, default=0)
     sp.add_argument("--no-baseline", action="store_true", help="skip the baselines")
     sp.add_argument("--controller-frequency", type=float, default=10.0, help="Hz")
+    sp = add("goal", "ground an instruction to its goal area (PassageCostEvaluator)",
+             cmd_goal)
+    sp.add_argument("map")
+    sp.add_argument("instruction")
+    sp.add_argument("--from", dest="from_area", metavar="AREA", help="the robot's area")
+    sp.add_argument("--experience", metavar="FILE", help="experience JSON")
+    sp.add_argument("--now", metavar="ISO")
+    sp.add_argument("--costs", action="store_true", help="also print pc_i of every passage")
+    llm_opts(sp)
+    sp = add("monitor", "feed ### id messages to the NavigationEventMonitor", cmd_monitor)
+    sp.add_argument("map")
+    sp.add_argument("--messages", required=True, metavar="FILE")
+    sp.add_argument("--now", metavar="ISO", help="the clock before any time update")
+    sp.add_argument("--stairs-ok", action="store_true")
+    llm_opts(sp)
+    sp = add("check-path", "approve or reject a path given as its areas", cmd_check_path)
+    sp.add_argument("map")
+    sp.add_argument("--areas", nargs="+", required=True, metavar="AREA")
+    sp.add_argument("--events", required=True, metavar="FILE", help="monitor --json output")
+    sp.add_argument("--now", metavar="ISO")
+    sp.add_argument("--stairs-ok", action="store_true", help="the robot can take stairs")
+    llm_opts(sp)
     sp = add("generate", "write the demo building or a synthetic campus", cmd_generate)
     sp.add_argument("what", choices=("building", "campus"))
     sp.add_argument("--out", required=True)
@@ -349,6 +476,8 @@ def build_parser() -> argparse.ArgumentParser:
 def main(argv: Optional[Sequence[str]] = None) -> int:
     parser = build_parser()
     args = parser.parse_args(argv)
+    if hasattr(args, "llm") and args.llm is None:
+        args.llm = os.environ.get("OSMAG_COPILOT_LLM", "offline")
     try:
         return int(args.func(args))
     except (UnknownNameError, UsageError) as err:

@@ -109,7 +109,8 @@ def find_mentions(lexicon: PlaceLexicon, text: str) -> List[Mention]:
             if any(taken[i:i + n]):
                 continue
             key = tuple(words[i:i + n])
-            hit = lexicon.phrases.get(key) or lexicon.phrases.get(_singular(key))
+            hit = lexicon.phrases.get(key) or next(
+                (lexicon.phrases[k] for k in _singulars(key) if k in lexicon.phrases), None)
             if hit:
                 vague = i > 0 and hit[0] in ("usage", "alias") and \
                     (words[i - 1] in _VAGUE or words[i - 1].isdigit() or
@@ -142,12 +143,12 @@ def find_mentions(lexicon: PlaceLexicon, text: str) -> List[Mention]:
     return sorted(out, key=lambda m: m.start)
 
 
-def _singular(words: Tuple[str, ...]) -> Tuple[str, ...]:
+def _singulars(words: Tuple[str, ...]) -> List[Tuple[str, ...]]:
+    """Singular forms to try for a plural last word ('offices', 'labs', 'libraries')."""
     last = words[-1]
-    for suffix, repl in (("ies", "y"), ("es", ""), ("s", "")):
-        if last.endswith(suffix) and len(last) > len(suffix) + 2:
-            return words[:-1] + (last[:-len(suffix)] + repl,)
-    return words
+    return [words[:-1] + (last[:-len(suffix)] + repl,)
+            for suffix, repl in (("s", ""), ("es", ""), ("ies", "y"))
+            if last.endswith(suffix) and len(last) > len(suffix) + 2]
 
 
 def floor_of(mentions: Iterable[Mention]) -> Optional[str]:
