@@ -4,7 +4,7 @@ from datetime import datetime, timedelta
 
 import pytest
 
-from conftest import PAPER_MAP, SHARED, shared
+from conftest import SHARED, shared
 from osmag_copilot.compact_map import compact_map
 from osmag_copilot.events import time_window
 from osmag_copilot.experience import Experience, ExperienceError

@@ -352,6 +352,14 @@ def cmd_check_path(args: argparse.Namespace) -> int:
     return EXIT_OK
 
 
+def cmd_bench_copilot(args: argparse.Namespace) -> int:
+    from .copilot_bench import bench_copilot
+    m = load(args.map)
+    doc = bench_copilot(m, args.cases, args.messages, _llm(args, m))
+    _emit(args, doc, "\n".join(f"{k}: {v}" for k, v in doc.items()))
+    return EXIT_OK
+
+
 def llm_opts(sp: argparse.ArgumentParser) -> None:
     sp.add_argument("--llm", default=None,
                     help="offline (default, or $OSMAG_COPILOT_LLM) | openai:MODEL | "
@@ -463,6 +471,12 @@ def build_parser() -> argparse.ArgumentParser:
     sp.add_argument("--events", required=True, metavar="FILE", help="monitor --json output")
     sp.add_argument("--now", metavar="ISO")
     sp.add_argument("--stairs-ok", action="store_true", help="the robot can take stairs")
+    llm_opts(sp)
+    sp = add("bench-copilot", "path checks on the paper's 37 trials, compact map size",
+             cmd_bench_copilot)
+    sp.add_argument("map")
+    sp.add_argument("--cases", required=True, metavar="DIR", help="case*.json directory")
+    sp.add_argument("--messages", required=True, metavar="FILE", help="notifications.md")
     llm_opts(sp)
     sp = add("generate", "write the demo building or a synthetic campus", cmd_generate)
     sp.add_argument("what", choices=("building", "campus"))

@@ -1,0 +1,67 @@
+"""CLI contract of goal, monitor, check-path and bench-copilot (JSON fields, exit codes)."""
+import json
+
+
+from conftest import DEMO_MAP, PAPER_MAP, SHARED, shared
+from osmag_copilot.cli import main
+
+NOTES = SHARED / "shanghaitech" / "notifications.md"
+CASES = SHARED / "shanghaitech" / "cases"
+
+
+def run(capsys, *argv):
+    rc = main([*map(str, argv), "--json"])
+    return rc, json.loads(capsys.readouterr().out)
+
+
+def test_goal(capsys):
+    rc, doc = run(capsys, "goal", DEMO_MAP, "bring this to the networking lab")
+    assert rc == 0 and doc["goal_area"] == "SBc-F2-02" and doc["degraded"] is False
+    assert "networking lab" in doc["explanation"]
+    rc, doc = run(capsys, "goal", DEMO_MAP, "to the same room on floor 2", "--from",
+                  "SBa-F1-02")
+    assert rc == 0 and doc["goal_area"] == "SBa-F2-02"
+    rc, doc = run(capsys, "goal", DEMO_MAP, "to the bottom of the sea")
+    assert rc == 1 and "no area" in doc["error"]
+    rc, doc = run(capsys, "goal", DEMO_MAP, "to the lab", "--llm", "gpt-9")
+    assert rc == 2 and "unknown LLM setting" in doc["error"]
+
+
+def test_monitor_then_check_path(capsys, tmp_path):
+    rc, doc = run(capsys, "monitor", PAPER_MAP, "--messages", shared(NOTES))
+    assert rc == 0
+    assert {d["id"] for d in doc["decisions"] if d["relevant"]} >= {
+        "lobby6_7", "class_room_renovation", "fire_drill_7", "wireless_access_upgrade"}
+    for e in doc["events"]:
+        assert {"name", "start", "end", "areas", "soft_areas", "source"} <= set(e)
+    events = tmp_path / "events.json"
+    events.write_text(json.dumps(doc))
+    rc, chk = run(capsys, "check-path", PAPER_MAP, "--areas", "E1c-F1-07", "E1-F1-COR-01",
+                  "E1c-F1-COR-01", "E1c-F1-08", "--events", events)
+    assert rc == 0 and chk["is_valid"] is False and "E1-F1-COR-01" in chk["areas_to_avoid"]
+    assert {"is_valid", "areas_to_avoid", "areas_try_to_avoid", "reason"} <= set(chk)
+    rc, chk = run(capsys, "check-path", PAPER_MAP, "--areas", "E1c-F1-07", "E1c-F1-COR-01",
+                  "E1c-F1-08", "--events", events)
+    assert chk["is_valid"] is True
+    rc, chk = run(capsys, "check-path", PAPER_MAP, "--areas", "E1c-F1-07", "E1c-F1-COR-01",
+                  "E1c-F1-08", "--events", events, "--now", "2024-10-01T10:00")
+    assert chk["is_valid"] is True and "E1d-F1-COR-01" not in chk["areas_to_avoid"]
+    rc, chk = run(capsys, "check-path", PAPER_MAP, "--areas", "E1c-F1-07", "--events",
+                  tmp_path / "missing.json")
+    assert rc == 1 and "cannot read events" in chk["error"]
+
+
+def test_monitor_rejects_a_file_without_messages(capsys, tmp_path):
+    bad = tmp_path / "m.md"
+    bad.write_text("just text, no headers\n")
+    rc, doc = run(capsys, "monitor", DEMO_MAP, "--messages", bad)
+    assert rc == 1 and "### id" in doc["error"]
+
+
+def test_bench_copilot_reports_the_path_checks(capsys):
+    rc, doc = run(capsys, "bench-copilot", PAPER_MAP, "--cases", shared(CASES),
+                  "--messages", NOTES)
+    assert rc == 0 and doc["first_plans"] == 37
+    assert doc["first_recall"] == 1.0 and doc["approved_paths_entering_restricted"] == 0
+    assert doc["compact_map_bytes"] <= 32 * 1024 / 3
+    assert doc["cases"]["case2"]["closed_recall"] == 1.0
