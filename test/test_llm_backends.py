@@ -185,3 +185,36 @@ def test_prompts_delimit_untrusted_text(server, demo_map):
     prompt = server.requests[0]["body"]["messages"][1]["content"]
     assert prompt.count("MESSAGE>>>") == 1 and "›››" in prompt      # cannot close the block
     assert "SBc-F2-06|2C-206" in prompt                                 # the compact map
+
+
+def test_names_the_paper_lost_all_ground(paper_map):
+    """The 14 of 95 answers the paper could not parse named areas like these."""
+    from osmag_copilot.copilot_llm import Grounder
+    from osmag_copilot.mentions import PlaceLexicon
+    g = Grounder(paper_map, PlaceLexicon(paper_map))
+    expect = {"B sector": "E1b-F1-COR-01", "sector b": "E1b-F1-COR-01",
+              "1D-104": "E1d-F1-04", "1d104": "E1d-F1-04", "1D 103.A": "E1d-F1-08",
+              "D sector main corridor": "E1d-F1-COR-01",
+              "main corridor of D sector": "E1d-F1-COR-01", "the lobby": "E1-F1-COR-01",
+              "Lobby": "E1-F1-COR-01", "E1-F1-COR-01": "E1-F1-COR-01",
+              "E1d-F1-COR-1": "E1d-F1-COR-01", "Soeren's office": "E1d-F1-08",
+              "Mars Lab": "E1d-F1-13", "VIP conference room": "E1b-F1-12",
+              "robotics training lab": "E1c-F1-08"}
+    for name, member in expect.items():
+        got = {paper_map.display(a) for a in g.ground(name)}
+        assert member in got, (name, got)
+    assert g.ground("Atlantis") == set() and g.ground("") == set()
+
+
+def test_an_llm_event_cannot_replace_another_message_s_event(server, demo_map):
+    mon = NavigationEventMonitor(demo_map, now=datetime(2025, 3, 3, 8),
+                                 llm=copilot(server, demo_map))
+    server.answer({"relevant": True, "reason": "closed", "event": {
+        "name": "x", "areas": ["kitchen"], "soft_areas": []}})
+    mon.receive(parse_message("n1", "The kitchen is closed today.", "2025-03-03 08:00"))
+    server.answer({"relevant": True, "reason": "cancelled", "event": {
+        "name": "n1", "areas": [], "soft_areas": ["lobby"]}})
+    mon.receive(parse_message("n3", "The kitchen closure n1 is cancelled.",
+                              "2025-03-03 08:10"))
+    assert {demo_map.display(a) for a in mon.events["n1"].areas} == {"SBc-F1-08"}
+    assert set(mon.events) == {"n1", "n3"}
