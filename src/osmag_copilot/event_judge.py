@@ -73,6 +73,21 @@ def _clauses(sentence: str) -> List[str]:
             if c.strip()]
 
 
+def _qualify_floors(places: List[Mention], osm_map) -> List[Mention]:
+    """'the B sector corridor on the second floor': the floor narrows the other places;
+    a floor alone ('the second floor is closed') stands for the whole floor."""
+    floors = {p.level for p in places if p.kind == "floor"}
+    others = [p for p in places if p.kind != "floor"]
+    if not floors or not others:
+        return places
+    out = []
+    for p in others:
+        narrowed = frozenset(a for a in p.areas
+                             if floors & set(osm_map.levels_of(a)))
+        out.append(Mention(p.phrase, p.kind, narrowed or p.areas, p.vague, p.start, p.end))
+    return out
+
+
 def _norm(text: str) -> str:
     return " ".join(re.sub(r"[^0-9a-z]+", " ", text.lower()).split())
 
@@ -103,7 +118,8 @@ class EventJudge:
             cue_soft = _any(SOFT_CUES, low)
             if not (cue_hard or cue_soft):
                 continue
-            places = [p for p in find_mentions(self.lexicon, kept) if not p.vague]
+            places = _qualify_floors([p for p in find_mentions(self.lexicon, kept)
+                                      if not p.vague], self.lexicon.map)
             if re.search(UNIVERSAL, low):
                 places.append(Mention("the whole building", "universal", self.all_leaves))
             if not places:

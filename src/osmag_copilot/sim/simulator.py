@@ -51,6 +51,7 @@ class SimRobot:
     riding: Optional[Tuple[float, str]] = None
     restriction: Optional[Tuple[frozenset, frozenset]] = None
     scan_ms: List[float] = field(default_factory=list)
+    trace: List[Tuple[float, float, str]] = field(default_factory=list)
 
 
 @dataclass(frozen=True)
@@ -78,6 +79,7 @@ class Simulator:
         self.dt = 1.0 / world.physics_rate
         self.time = 0.0
         self.external_maps = external_maps
+        self.record_trace = False       # True: each robot's pose at every scan (odometry)
         self.robots: Dict[str, SimRobot] = {}
         for i, spec in enumerate(world.robots):
             p = (robot_params or {}).get(spec.name) or params or MoveBaseParams()
@@ -218,6 +220,8 @@ class Simulator:
         robot.scan_ms.append((time.perf_counter() - t0) * 1e3)
         robot.scan_time = self.time
         robot.area = self._area_of(robot)
+        if self.record_trace:
+            robot.trace.append((s.x, s.y, s.level))
         robot.move_base.on_scan(s.x, s.y, s.yaw, s.level, robot.spec.lidar.angles,
                                 robot.scan, self.time)
 

@@ -1,0 +1,289 @@
+"""The copilot's mission loop, ROS-free: plan → approve → execute → replan.
+
+An instruction → the PassageCostEvaluator's goal and pc_i → the passage planner → the
+NavigationEventMonitor approves, or names areas to avoid and to try to avoid → replan
+until approved (bounded) → drive passage by passage through an :class:`Executor` → each
+passage's outcome goes to the experience store; a failed passage is infeasible for the
+rest of the mission and the route is replanned from where the robot is.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from datetime import datetime
+from enum import IntEnum
+from typing import Callable, Dict, List, Optional, Protocol, Set, Tuple
+
+from .experience import Experience
+from .experience_store import ExperienceStore
+from .navigation_event_monitor import NavigationEventMonitor
+from .osmag_map import OsmAgMap
+from .passage_cost import GroundingError, PassageCostEvaluator
+from .passage_planner import PassagePlanner, PlanRequest, PlanResult, Waypoint
+
+
+class ErrorCode(IntEnum):
+    """Navigate.action's result codes."""
+
+    SUCCESS = 0
+    GOAL_NOT_UNDERSTOOD = 1
+    NO_APPROVABLE_PATH = 2
+    ALL_ROUTES_BLOCKED = 3
+    MOVE_BASE_FAILURE = 4
+    PREEMPTED = 5
+    CONFLICT = 6
+
+
+@dataclass(frozen=True)
+class MissionConfig:
+    approval_rounds: int = 6         # plans offered to the monitor per route
+    max_replans: int = 12            # route replans after failed passages
+    use_monitor: bool = True         # ablation: without NavigationEventMonitor
+    use_cost_evaluator: bool = True  # ablation: distance-only costs
+    no_stairs: bool = True
+    d_soft: float = 10.0
+
+
+@dataclass(frozen=True)
+class Drive:
+    """What the executor reports for one waypoint."""
+
+    reached: bool
+    reason: str = ""
+    length_m: float = 0.0
+
+
+class Executor(Protocol):
+    """Where the plan meets the robot (the simulator in-process, move_base over ROS)."""
+
+    def pose(self) -> Tuple[float, float, str]: ...
+
+    def restrict(self, areas: Tuple[str, ...], passages: Tuple[str, ...]) -> None: ...
+
+    def go(self, waypoint: Waypoint) -> Drive: ...
+
+
+@dataclass(frozen=True)
+class Approval:
+    found: bool
+    plan: Optional[PlanResult]
+    code: ErrorCode
+    message: str
+    rounds: int
+    avoid: Tuple[str, ...] = ()
+    soft: Tuple[str, ...] = ()
+
+
+@dataclass
+class MissionResult:
+    success: bool
+    error_code: ErrorCode
+    goal_area: str = ""
+    passages: List[str] = field(default_factory=list)
+    path_length: float = 0.0
+    message: str = ""
+    degraded: bool = False
+    replans: int = 0
+    approvals: int = 0
+    routes: List[Tuple[str, ...]] = field(default_factory=list)
+
+
+Feedback = Callable[[Dict[str, object]], None]
+
+
+class Copilot:
+    """The orchestration the node and the experiments share."""
+
+    def __init__(self, osm_map: OsmAgMap, planner: PassagePlanner,
+                 monitor: NavigationEventMonitor, evaluator: PassageCostEvaluator,
+                 store: Optional[ExperienceStore] = None,
+                 config: MissionConfig = MissionConfig(), robot: str = "") -> None:
+        self.map, self.planner, self.monitor = osm_map, planner, monitor
+        self.evaluator, self.store, self.config, self.robot = evaluator, store, config, robot
+
+    def _now(self) -> datetime:
+        return self.monitor.clock()
+
+    def _experience(self) -> Experience:
+        return self.store.experience() if self.store else self.evaluator.experience
+
+    def ground(self, instruction: str, goal_area: str, start_area: Optional[str]
+               ) -> Tuple[str, Dict[str, float], bool, str]:
+        """Goal area, pc_i, degraded, explanation."""
+        self.evaluator.experience = self._experience()
+        if goal_area:
+            goal = self.map.resolve_area(goal_area)
+            ev = self.evaluator.evaluate(instruction or goal_area, start_area, self._now())
+            costs, degraded, why = ev.costs, False, f"goal given: {self.map.display(goal)}"
+        else:
+            ev = self.evaluator.evaluate(instruction, start_area, self._now())
+            goal, costs, degraded, why = (ev.goal.goal_area, ev.costs, ev.degraded,
+                                          ev.goal.explanation)
+        if not self.config.use_cost_evaluator:
+            costs = {}
+        return goal, costs, degraded, why
+
+    def approve(self, goal: str, start_xy: Tuple[float, float], level: str,
+                costs: Dict[str, float], infeasible: Set[str]) -> Approval:
+        """Plan and ask the monitor until it approves (bounded rounds)."""
+        avoid: Set[str] = set()
+        soft: Set[str] = set()
+        last_reason = ""
+        for rnd in range(1, self.config.approval_rounds + 1):
+            res = self.planner.plan(PlanRequest(
+                goal_area=goal, start_xy=start_xy, start_level=level,
+                avoid=frozenset(avoid), soft_avoid=frozenset(soft),
+                infeasible=frozenset(infeasible), passage_costs=costs,
+                no_stairs=self.config.no_stairs, d_soft=self.config.d_soft))
+            if not res.found:
+                code = ErrorCode.ALL_ROUTES_BLOCKED if infeasible and not avoid else \
+                    ErrorCode.NO_APPROVABLE_PATH
+                msg = res.reason + (f"; the monitor had rejected: {last_reason}"
+                                    if last_reason else "")
+                return Approval(False, None, code, msg, rnd, tuple(avoid), tuple(soft))
+            if not self.config.use_monitor:
+                return Approval(True, res, ErrorCode.SUCCESS, "approved (no monitor)", rnd)
+            check = self.monitor.check_path(res.areas)
+            if check.conflicts:
+                return Approval(False, res, ErrorCode.CONFLICT, check.reason, rnd,
+                                tuple(avoid), tuple(soft))
+            if check.is_valid:
+                return Approval(True, res, ErrorCode.SUCCESS, check.reason, rnd,
+                                tuple(avoid), tuple(soft | set(check.areas_try_to_avoid)))
+            grew = set(check.areas_to_avoid) - avoid
+            soft |= set(check.areas_try_to_avoid)
+            if not grew:
+                return Approval(False, res, ErrorCode.NO_APPROVABLE_PATH,
+                                f"the monitor rejects the path without naming new areas "
+                                f"to avoid: {check.reason}", rnd, tuple(avoid), tuple(soft))
+            avoid |= grew
+            last_reason = check.reason
+        return Approval(False, None, ErrorCode.NO_APPROVABLE_PATH,
+                        f"no path approved in {self.config.approval_rounds} rounds: "
+                        f"{last_reason}", self.config.approval_rounds, tuple(avoid),
+                        tuple(soft))
+
+    def run(self, instruction: str, executor: Executor, goal_area: str = "",
+            feedback: Optional[Feedback] = None,
+            cancelled: Callable[[], bool] = lambda: False) -> MissionResult:
+        """One mission, to the goal area or to a stated failure."""
+        say = feedback or (lambda _doc: None)
+        x, y, level = executor.pose()
+        start_area = self.map.area_at(x, y, level)
+        try:
+            goal, costs, degraded, why = self.ground(instruction, goal_area, start_area)
+        except (GroundingError, ValueError) as err:
+            return MissionResult(False, ErrorCode.GOAL_NOT_UNDERSTOOD, message=str(err))
+        except Exception as err:   # noqa: BLE001 -- an unknown name from the goal_area field
+            return MissionResult(False, ErrorCode.GOAL_NOT_UNDERSTOOD, message=str(err))
+        result = MissionResult(False, ErrorCode.SUCCESS, self.map.display(goal),
+                               degraded=degraded, message=why)
+        infeasible: Set[str] = set()
+        seen_decisions = len(self.monitor.decisions)
+        while True:
+            if cancelled():
+                return self._end(result, ErrorCode.PREEMPTED, "cancelled")
+            x, y, level = executor.pose()
+            approval = self.approve(goal, (x, y), level, costs, infeasible)
+            result.approvals += approval.rounds
+            if not approval.found or approval.plan is None:
+                return self._end(result, approval.code, approval.message)
+            plan = approval.plan
+            result.routes.append(plan.passages)
+            executor.restrict(plan.areas, plan.passages)
+            say({"state": "driving", "route": [self.map.display_passage(p)
+                                                for p in plan.passages],
+                 "remaining": plan.length_m, "replans": result.replans,
+                 "avoid": [self.map.display(a) for a in approval.avoid]})
+            failed = None
+            replan = False
+            for i, wp in enumerate(plan.waypoints):
+                if cancelled():
+                    return self._end(result, ErrorCode.PREEMPTED, "cancelled")
+                if self.config.use_monitor and len(self.monitor.decisions) != seen_decisions:
+                    seen_decisions = len(self.monitor.decisions)
+                    ahead = _areas_ahead(self.map, plan, executor.pose())
+                    if not self.monitor.check_path(ahead).is_valid:
+                        replan = True               # a new event closed the route ahead
+                        break
+                remaining = _remaining(plan.waypoints, i, executor.pose())
+                say({"state": "driving", "passage": self.map.display_passage(wp.passage)
+                     if wp.passage else "goal", "remaining": remaining,
+                     "replans": result.replans})
+                drive = executor.go(wp)
+                result.path_length += drive.length_m
+                if cancelled():
+                    return self._end(result, ErrorCode.PREEMPTED, "cancelled")
+                if wp.passage is None:
+                    if not drive.reached:
+                        failed = ("goal", drive.reason)
+                    break
+                self._record(wp.passage, drive.reached, drive.reason)
+                if not drive.reached:
+                    failed = (wp.passage, drive.reason)
+                    break
+                if not result.passages or result.passages[-1] != \
+                        self.map.display_passage(wp.passage):
+                    result.passages.append(self.map.display_passage(wp.passage))
+            if failed is None and not replan:
+                result.success, result.error_code = True, ErrorCode.SUCCESS
+                result.message = f"arrived in {self.map.display(goal)}: {why}"
+                return result
+            if failed is not None:
+                if failed[0] == "goal":
+                    return self._end(result, ErrorCode.MOVE_BASE_FAILURE,
+                                     f"move_base could not reach the goal pose: {failed[1]}")
+                infeasible.add(failed[0])
+            result.replans += 1
+            if result.replans > self.config.max_replans:
+                return self._end(result, ErrorCode.ALL_ROUTES_BLOCKED,
+                                 f"gave up after {self.config.max_replans} replans")
+
+    def _record(self, passage: str, ok: bool, note: str) -> None:
+        now = self._now()
+        if self.store is not None:
+            self.store.record(passage, ok, now, note, self.robot)
+        else:
+            self.evaluator.experience.record(passage, ok, now, note)
+
+    @staticmethod
+    def _end(result: MissionResult, code: ErrorCode, message: str) -> MissionResult:
+        result.success, result.error_code = False, code
+        result.message = message
+        return result
+
+
+def _areas_ahead(osm_map: OsmAgMap, plan: PlanResult, pose: Tuple[float, float, str]
+                 ) -> List[str]:
+    """The route's areas from the one the robot stands in."""
+    here = osm_map.area_at(pose[0], pose[1], pose[2])
+    areas = list(plan.areas)
+    return areas[areas.index(here):] if here in areas else areas
+
+
+def _remaining(wps, i: int, pose: Tuple[float, float, str]) -> float:
+    pts = [(pose[0], pose[1])] + [(w.x, w.y) for w in wps[i:]]
+    return sum(math.dist(a, b) for a, b in zip(pts, pts[1:]))
+
+
+class SimExecutor:
+    """The in-process simulator as the executor (tests and experiments)."""
+
+    def __init__(self, sim, robot: str = "robot0", timeout_s: float = 600.0) -> None:
+        self.sim, self.name, self.timeout_s = sim, robot, timeout_s
+
+    def pose(self) -> Tuple[float, float, str]:
+        s = self.sim.robots[self.name].state
+        return s.x, s.y, s.level
+
+    def restrict(self, areas, passages) -> None:
+        self.sim.restrict(self.name, areas, passages)
+
+    def go(self, waypoint: Waypoint) -> Drive:
+        from .sim import Goal
+        x, y, level = self.pose()
+        if level == waypoint.level and math.dist((x, y), (waypoint.x, waypoint.y)) < 0.2:
+            return Drive(True, "already there")
+        out = self.sim.drive(self.name, Goal(waypoint.x, waypoint.y, None, waypoint.level),
+                             self.timeout_s)
+        return Drive(out.reached, out.reason, out.length_m)
