@@ -1,11 +1,12 @@
 cmake_minimum_required(VERSION 3.0.2)
 project(osmag_copilot)
 
-# Debian's ROS packages ship CMake configs only for rospy, std_msgs, geometry_msgs and the
-# generators; the other run-time dependencies (actionlib, nav_msgs, ...) are Python-only
+# Debian's ROS packages ship CMake configs only for rospy, std_msgs, geometry_msgs,
+# actionlib_msgs and the generators; the other run-time dependencies (actionlib, nav_msgs, ...) are Python-only
 # there and are declared in package.xml. Their .msg files are found under /usr/share.
-find_package(catkin REQUIRED COMPONENTS rospy std_msgs geometry_msgs message_generation)
-foreach(_dep nav_msgs actionlib_msgs sensor_msgs)
+find_package(catkin REQUIRED COMPONENTS rospy std_msgs geometry_msgs actionlib_msgs
+  message_generation)
+foreach(_dep nav_msgs sensor_msgs)
   if(NOT ${_dep}_FOUND AND EXISTS /usr/share/${_dep}/msg)
     set(${_dep}_MSG_INCLUDE_DIRS /usr/share/${_dep}/msg)
   endif()
@@ -27,10 +28,10 @@ if(_actions)
   add_action_files(FILES ${_actions})
 endif()
 if(_msgs OR _srvs OR _actions)
-  generate_messages(DEPENDENCIES std_msgs geometry_msgs)
+  generate_messages(DEPENDENCIES std_msgs geometry_msgs actionlib_msgs)
 endif()
 
-catkin_package(CATKIN_DEPENDS rospy std_msgs geometry_msgs message_runtime)
+catkin_package(CATKIN_DEPENDS rospy std_msgs geometry_msgs actionlib_msgs message_runtime)
 
 file(GLOB _nodes ${PROJECT_SOURCE_DIR}/scripts/*)
 if(_nodes)

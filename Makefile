@@ -6,15 +6,16 @@ WS ?= $(CURDIR)/.ws
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 APT_PACKAGES := catkin ros-message-generation ros-message-runtime ros-std-msgs \
   ros-geometry-msgs ros-nav-msgs ros-sensor-msgs ros-std-srvs ros-visualization-msgs \
-  ros-move-base-msgs ros-actionlib-msgs python3-rospy python3-actionlib python3-rostest \
+  ros-move-base-msgs ros-actionlib-msgs libactionlib-msgs-dev python3-rospy python3-actionlib python3-rostest \
   python3-roslaunch python3-rosmaster python3-rostopic python3-rosservice python3-rosnode rosbash python3-std-msgs python3-geometry-msgs \
   python3-nav-msgs python3-sensor-msgs python3-std-srvs python3-visualization-msgs \
   python3-move-base-msgs python3-actionlib-msgs python3-shapely python3-numpy python3-lxml \
   python3-skimage python3-scipy python3-matplotlib python3-jsonschema python3-dateutil \
   python3-yaml python3-pil python3-tf2-msgs ros-tf2-msgs python3-tf2-ros python3-rosgraph-msgs python3-requests python3-pytest python3-hypothesis python3-tqdm
 DEMO_OUT ?= $(CURDIR)/demo_out
+DEMO_PORT ?= 11321
 
-.PHONY: deps build demo test bench clean
+.PHONY: deps build demo demo-core test bench clean
 
 deps:
 	@dpkg -s $(APT_PACKAGES) >/dev/null 2>&1 || { \
@@ -30,6 +31,14 @@ build: deps
 	  { tail -40 $(WS)/build.log; exit 1; }
 
 demo: build
+	@mkdir -p $(DEMO_OUT)
+	source $(WS)/devel/setup.bash && export ROS_HOSTNAME=localhost \
+	  ROS_MASTER_URI=http://127.0.0.1:$(DEMO_PORT) && \
+	  roslaunch -p $(DEMO_PORT) osmag_copilot demo.launch out:=$(DEMO_OUT) 2>&1 | \
+	  tee $(DEMO_OUT)/demo.log | grep --line-buffered -E "demo:|copilot:|ERROR|FATAL"
+	@grep -q "demo: SUCCESS" $(DEMO_OUT)/demo.log
+
+demo-core: build
 	source $(WS)/devel/setup.bash && $(PY) scripts/osmag_demo --out $(DEMO_OUT)
 
 test: build

@@ -168,3 +168,28 @@ class MapServerCore:
                                   (tuple(p.a), tuple(p.b)), COLOURS[state.value], z + 0.05,
                                   width=0.15))
         return out
+
+
+def route_markers(osm_map: OsmAgMap, level: str, route_areas: Iterable[str],
+                  avoid: Iterable[str] = (), soft: Iterable[str] = (),
+                  infeasible: Iterable[str] = (), floor_height: float = 3.0
+                  ) -> List[MarkerSpec]:
+    """The copilot's view for rviz: route areas, avoided and soft areas, failed doors."""
+    z = elevation(level, floor_height) + 0.1
+    out: List[MarkerSpec] = []
+    groups = (("route", route_areas, COLOURS[PassageState.CHOSEN.value]),
+              ("avoid", avoid, COLOURS[PassageState.CLOSED.value]),
+              ("soft", soft, COLOURS[PassageState.INFEASIBLE.value]))
+    for ns, ids, colour in groups:
+        for i, aid in enumerate(sorted(set(ids))):
+            area = osm_map.areas.get(aid)
+            if area is None or level not in osm_map.levels_of(aid):
+                continue
+            ring = tuple((float(x), float(y)) for x, y in area.polygon.exterior.coords)
+            out.append(MarkerSpec(ns, i, "line_strip", ring, colour, z, width=0.12))
+    for i, pid in enumerate(sorted(set(infeasible))):
+        p = osm_map.passages.get(pid)
+        if p is not None and level in (p.from_level, p.to_level):
+            out.append(MarkerSpec("infeasible", i, "line_list", (tuple(p.a), tuple(p.b)),
+                                  COLOURS[PassageState.CLOSED.value], z, width=0.3))
+    return out

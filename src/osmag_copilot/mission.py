@@ -163,6 +163,14 @@ class Copilot:
                         f"{last_reason}", self.config.approval_rounds, tuple(avoid),
                         tuple(soft))
 
+    def plan(self, instruction: str, pose: Tuple[float, float, str], goal_area: str = ""
+             ) -> Tuple[Approval, str, bool, str]:
+        """The approved plan without moving: (approval, goal, degraded, explanation)."""
+        start_area = self.map.area_at(*pose)
+        goal, costs, degraded, why = self.ground(instruction, goal_area, start_area)
+        return self.approve(goal, (pose[0], pose[1]), pose[2], costs, set()), goal, \
+            degraded, why
+
     def run(self, instruction: str, executor: Executor, goal_area: str = "",
             feedback: Optional[Feedback] = None,
             cancelled: Callable[[], bool] = lambda: False) -> MissionResult:
@@ -191,10 +199,16 @@ class Copilot:
             plan = approval.plan
             result.routes.append(plan.passages)
             executor.restrict(plan.areas, plan.passages)
+            touched = set(approval.avoid) | set(approval.soft)
             say({"state": "driving", "route": [self.map.display_passage(p)
                                                 for p in plan.passages],
                  "remaining": plan.length_m, "replans": result.replans,
-                 "avoid": [self.map.display(a) for a in approval.avoid]})
+                 "avoid": [self.map.display(a) for a in approval.avoid],
+                 "soft": [self.map.display(a) for a in approval.soft],
+                 "infeasible": [self.map.display_passage(p) for p in sorted(infeasible)],
+                 "plan": plan,
+                 "events": sorted(e.name for e in self.monitor.active()
+                                  if touched & (set(e.areas) | set(e.soft_areas)))})
             failed = None
             replan = False
             for i, wp in enumerate(plan.waypoints):

@@ -1,0 +1,25 @@
+<!-- The paper's side-by-side set-up: one simulator, the copilot's robot (copilot/) and the
+     plain move_base baseline (baseline/, full map, never restricted). -->
+<launch>
+  <arg name="map" default="$(find osmag_copilot)/maps/demo_building.osm"/>
+  <arg name="world" default="$(find osmag_copilot)/config/two_robots_world.yaml"/>
+  <arg name="speedup" default="1.0"/>
+  <arg name="llm" default="offline"/>
+  <arg name="experience_file" default="$(env HOME)/.ros/osmag_copilot/experience.json"/>
+  <include file="$(find osmag_copilot)/launch/sim_two_robots.launch">
+    <arg name="map" value="$(arg map)"/>
+    <arg name="world" value="$(arg world)"/>
+    <arg name="speedup" value="$(arg speedup)"/>
+  </include>
+  <group ns="copilot">
+    <node pkg="osmag_copilot" type="copilot_node" name="copilot" output="screen">
+      <rosparam command="load" file="$(find osmag_copilot)/config/copilot.yaml"/>
+      <param name="map" value="$(arg map)"/>
+      <param name="llm" value="$(arg llm)"/>
+      <param name="experience_file" value="$(arg experience_file)"/>
+      <param name="base_frame" value="copilot/base_link"/>
+      <param name="robot_name" value="copilot"/>
+      <remap from="notifications" to="/notifications"/>
+    </node>
+  </group>
+</launch>

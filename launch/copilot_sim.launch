@@ -1,0 +1,23 @@
+<!-- Simulator + map server + copilot on a map and world (default: the demo building).
+     roslaunch osmag_copilot copilot_sim.launch [speedup:=max] [llm:=...] [rviz:=true] -->
+<launch>
+  <arg name="map" default="$(find osmag_copilot)/maps/demo_building.osm"/>
+  <arg name="world" default="$(find osmag_copilot)/config/demo_world.yaml"/>
+  <arg name="speedup" default="1.0"/>
+  <arg name="llm" default="offline"/>
+  <arg name="experience_file" default="$(env HOME)/.ros/osmag_copilot/experience.json"/>
+  <arg name="rviz" default="false"/>
+  <include file="$(find osmag_copilot)/launch/sim.launch">
+    <arg name="map" value="$(arg map)"/>
+    <arg name="world" value="$(arg world)"/>
+    <arg name="speedup" value="$(arg speedup)"/>
+  </include>
+  <node pkg="osmag_copilot" type="copilot_node" name="copilot" output="screen">
+    <rosparam command="load" file="$(find osmag_copilot)/config/copilot.yaml"/>
+    <param name="map" value="$(arg map)"/>
+    <param name="llm" value="$(arg llm)"/>
+    <param name="experience_file" value="$(arg experience_file)"/>
+  </node>
+  <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz"
+        args="-d $(find osmag_copilot)/config/copilot.rviz"/>
+</launch>
