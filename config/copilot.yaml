@@ -5,6 +5,7 @@ record: ""                    # a cassette file to record every LLM exchange to
 temperature: 0.0
 max_tokens: 1024
 llm_timeout: 30.0             # s per LLM request
+llm_retries: 3                # retries on 429, 5xx and network errors
 experience_file: ~/.ros/osmag_copilot/experience.json   # shared by every robot using it
 robot_name: ""                # written into each experience record
 failure_half_life_h: 24.0     # old door failures weigh half as much after this long

@@ -9,14 +9,16 @@ rest of the mission and the route is replanned from where the robot is.
 from __future__ import annotations
 
 import math
+from contextlib import nullcontext
 from dataclasses import dataclass, field
 from datetime import datetime
 from enum import IntEnum
-from typing import Callable, Dict, List, Optional, Protocol, Set, Tuple
+from typing import (Callable, ContextManager, Dict, List, Optional, Protocol, Set,
+                    Tuple)
 
 from .experience import Experience
 from .experience_store import ExperienceStore
-from .navigation_event_monitor import NavigationEventMonitor
+from .navigation_event_monitor import NavigationEventMonitor, PathCheck
 from .osmag_map import OsmAgMap
 from .passage_cost import GroundingError, PassageCostEvaluator
 from .passage_planner import PassagePlanner, PlanRequest, PlanResult, Waypoint
@@ -97,12 +99,24 @@ class Copilot:
     def __init__(self, osm_map: OsmAgMap, planner: PassagePlanner,
                  monitor: NavigationEventMonitor, evaluator: PassageCostEvaluator,
                  store: Optional[ExperienceStore] = None,
-                 config: MissionConfig = MissionConfig(), robot: str = "") -> None:
+                 config: MissionConfig = MissionConfig(), robot: str = "",
+                 lock: Optional[ContextManager] = None) -> None:
+        """``lock`` guards the monitor when notifications arrive on another thread."""
         self.map, self.planner, self.monitor = osm_map, planner, monitor
         self.evaluator, self.store, self.config, self.robot = evaluator, store, config, robot
+        self._lock = lock if lock is not None else nullcontext()
 
     def _now(self) -> datetime:
-        return self.monitor.clock()
+        with self._lock:
+            return self.monitor.clock()
+
+    def _check(self, areas) -> "PathCheck":
+        with self._lock:
+            return self.monitor.check_path(areas)
+
+    def _decisions(self) -> int:
+        with self._lock:
+            return len(self.monitor.decisions)
 
     def _experience(self) -> Experience:
         return self.store.experience() if self.store else self.evaluator.experience
@@ -143,7 +157,7 @@ class Copilot:
                 return Approval(False, None, code, msg, rnd, tuple(avoid), tuple(soft))
             if not self.config.use_monitor:
                 return Approval(True, res, ErrorCode.SUCCESS, "approved (no monitor)", rnd)
-            check = self.monitor.check_path(res.areas)
+            check = self._check(res.areas)
             if check.conflicts:
                 return Approval(False, res, ErrorCode.CONFLICT, check.reason, rnd,
                                 tuple(avoid), tuple(soft))
@@ -187,7 +201,7 @@ class Copilot:
         result = MissionResult(False, ErrorCode.SUCCESS, self.map.display(goal),
                                degraded=degraded, message=why)
         infeasible: Set[str] = set()
-        seen_decisions = len(self.monitor.decisions)
+        seen_decisions = self._decisions()
         while True:
             if cancelled():
                 return self._end(result, ErrorCode.PREEMPTED, "cancelled")
@@ -207,15 +221,14 @@ class Copilot:
                  "soft": [self.map.display(a) for a in approval.soft],
                  "infeasible": [self.map.display_passage(p) for p in sorted(infeasible)],
                  "plan": plan,
-                 "events": sorted(e.name for e in self.monitor.active()
-                                  if touched & (set(e.areas) | set(e.soft_areas)))})
+                 "events": self._events_touching(touched)})
             failed = None
             replan = False
             for i, wp in enumerate(plan.waypoints):
                 if cancelled():
                     return self._end(result, ErrorCode.PREEMPTED, "cancelled")
                 if self.config.use_monitor and len(self.monitor.decisions) != seen_decisions:
-                    seen_decisions = len(self.monitor.decisions)
+                    seen_decisions = self._decisions()
                     ahead = _areas_ahead(self.map, plan, executor.pose())
                     if not self.monitor.check_path(ahead).is_valid:
                         replan = True               # a new event closed the route ahead
@@ -252,6 +265,11 @@ class Copilot:
             if result.replans > self.config.max_replans:
                 return self._end(result, ErrorCode.ALL_ROUTES_BLOCKED,
                                  f"gave up after {self.config.max_replans} replans")
+
+    def _events_touching(self, areas: Set[str]) -> List[str]:
+        with self._lock:
+            active = self.monitor.active()
+        return sorted(e.name for e in active if areas & (set(e.areas) | set(e.soft_areas)))
 
     def _record(self, passage: str, ok: bool, note: str) -> None:
         now = self._now()

@@ -1,0 +1,97 @@
+"""Helpers of the copilot rostest nodes (not a test module)."""
+import json
+import math
+import threading
+import time
+from datetime import datetime
+
+import actionlib
+import rospy
+from geometry_msgs.msg import Pose2D
+from nav_msgs.msg import Odometry
+from std_msgs.msg import String
+
+from osmag_copilot import load
+from osmag_copilot.msg import NavigateAction, NavigateGoal, Notification
+from osmag_copilot.srv import GetExperience, ListEvents, PlanRoute, Teleport
+
+
+class CopilotClient:
+    def __init__(self, map_path: str) -> None:
+        self.map = load(map_path)
+        self.client = actionlib.SimpleActionClient("/copilot/navigate", NavigateAction)
+        assert self.client.wait_for_server(rospy.Duration(90.0)), "no /copilot/navigate"
+        for srv in ("/copilot/plan", "/copilot/list_events", "/copilot/get_experience",
+                    "/teleport"):
+            rospy.wait_for_service(srv, 60.0)
+        self.plan = rospy.ServiceProxy("/copilot/plan", PlanRoute)
+        self.events = rospy.ServiceProxy("/copilot/list_events", ListEvents)
+        self.experience = rospy.ServiceProxy("/copilot/get_experience", GetExperience)
+        self.teleport_srv = rospy.ServiceProxy("/teleport", Teleport)
+        self.pub = rospy.Publisher("/notifications", Notification, queue_size=None)
+        self.lock = threading.Lock()
+        self.trace = []
+        self.level = "2"
+        self.feedback = []
+        rospy.Subscriber("/level", String, self._on_level)
+        rospy.Subscriber("/base_pose_ground_truth", Odometry, self._on_pose)
+        deadline = time.monotonic() + 10.0
+        while self.pub.get_num_connections() == 0 and time.monotonic() < deadline:
+            time.sleep(0.1)
+
+    def _on_level(self, msg):
+        self.level = msg.data
+
+    def _on_pose(self, msg):
+        with self.lock:
+            self.trace.append((msg.pose.pose.position.x, msg.pose.pose.position.y,
+                               self.level))
+
+    def areas_visited(self):
+        with self.lock:
+            pts = list(self.trace)
+        return {self.map.area_at(x, y, lv) for x, y, lv in pts} - {None}
+
+    def reset_trace(self):
+        with self.lock:
+            self.trace = []
+
+    def teleport(self, x, y, level):
+        resp = self.teleport_srv(Pose2D(x, y, 0.0), level, True)
+        assert resp.success, resp.message
+        time.sleep(1.0)                      # the map server follows the level
+        self.reset_trace()
+
+    def notify(self, body, subject="", source="test"):
+        self.pub.publish(Notification(source=source, subject=subject, body=body,
+                                      send_time=datetime.now().strftime("%Y-%m-%d %H:%M")))
+
+    def navigate(self, instruction, timeout=240.0, cancel_after=None):
+        self.feedback = []
+        self.client.send_goal(NavigateGoal(instruction=instruction),
+                              feedback_cb=self.feedback.append)
+        if cancel_after is not None:
+            deadline = time.monotonic() + 60.0
+            while time.monotonic() < deadline and not any(
+                    f.current_passage for f in self.feedback):
+                time.sleep(0.05)
+            time.sleep(cancel_after)
+            self.client.cancel_goal()
+        assert self.wait(timeout), "no result in time"
+        return self.client.get_state(), self.client.get_result()
+
+    def wait(self, timeout: float) -> bool:
+        """Wait for the result on the wall clock (simulated time runs far faster)."""
+        deadline = time.monotonic() + timeout
+        while time.monotonic() < deadline:
+            if self.client.wait_for_result(rospy.Duration(0.1)):
+                return True
+            time.sleep(0.05)
+        return False
+
+    def experience_summary(self):
+        return json.loads(self.experience().json)
+
+
+def dist(a, b):
+    return math.dist(a, b)
