@@ -11,15 +11,17 @@
     <arg name="world" value="$(arg world)"/>
     <arg name="speedup" value="$(arg speedup)"/>
   </include>
-  <group ns="copilot">
-    <node pkg="osmag_copilot" type="copilot_node" name="copilot" output="screen">
-      <rosparam command="load" file="$(find osmag_copilot)/config/copilot.yaml"/>
-      <param name="map" value="$(arg map)"/>
-      <param name="llm" value="$(arg llm)"/>
-      <param name="experience_file" value="$(arg experience_file)"/>
-      <param name="base_frame" value="copilot/base_link"/>
-      <param name="robot_name" value="copilot"/>
-      <remap from="notifications" to="/notifications"/>
-    </node>
-  </group>
+  <!-- /copilot drives the copilot/ robot; the baseline/ robot gets plain move_base goals -->
+  <node pkg="osmag_copilot" type="copilot_node" name="copilot" output="screen">
+    <rosparam command="load" file="$(find osmag_copilot)/config/copilot.yaml"/>
+    <param name="map" value="$(arg map)"/>
+    <param name="llm" value="$(arg llm)"/>
+    <param name="experience_file" value="$(arg experience_file)"/>
+    <param name="move_base" value="/copilot/move_base"/>
+    <param name="restrict_service" value="/copilot/restrict_map"/>
+    <param name="base_frame" value="copilot/base_link"/>
+    <param name="robot_name" value="copilot"/>
+    <remap from="level" to="/copilot/level"/>
+    <remap from="odom" to="/copilot/odom"/>
+  </node>
 </launch>

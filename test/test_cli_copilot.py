@@ -65,3 +65,25 @@ def test_bench_copilot_reports_the_path_checks(capsys):
     assert doc["first_recall"] == 1.0 and doc["approved_paths_entering_restricted"] == 0
     assert doc["compact_map_bytes"] <= 32 * 1024 / 3
     assert doc["cases"]["case2"]["closed_recall"] == 1.0
+
+
+def test_experience_inspect_and_reset(capsys, tmp_path):
+    from datetime import datetime
+
+    from osmag_copilot import load
+    from osmag_copilot.experience_store import ExperienceStore
+    m = load(DEMO_MAP)
+    path = tmp_path / "exp.json"
+    store = ExperienceStore(str(path), m)
+    door = m.resolve_passage("SBa-F2-08_to_SBa-F2-COR")
+    store.record(door, False, datetime(2025, 1, 1, 9), "aborted")
+    store.record(door, True, datetime(2025, 1, 1, 10))
+    rc, doc = run(capsys, "experience", path, "--map", DEMO_MAP)
+    assert rc == 0 and doc["records"] == 2
+    assert doc["passages"]["SBa-F2-08_to_SBa-F2-COR"]["failures"] == 1
+    rc, doc = run(capsys, "experience", path, "--map", DEMO_MAP, "--reset",
+                  "SBa-F2-08_to_SBa-F2-COR")
+    assert rc == 0 and doc["removed"] == 2
+    path.write_text("{broken")
+    rc, doc = run(capsys, "experience", path)
+    assert rc == 1 and "unreadable" in doc["error"]

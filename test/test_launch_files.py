@@ -8,7 +8,11 @@ from conftest import ROOT
 
 EXPECTED = {"sim.launch": {"/osmag_map_server", "/stage_sim"},
             "sim_two_robots.launch": {"/copilot/osmag_map_server",
-                                      "/baseline/osmag_map_server", "/stage_sim"}}
+                                      "/baseline/osmag_map_server", "/stage_sim"},
+            "copilot_sim.launch": {"/osmag_map_server", "/stage_sim", "/copilot"},
+            "baseline_sim.launch": {"/copilot/osmag_map_server", "/baseline/osmag_map_server",
+                                    "/stage_sim", "/copilot"},
+            "demo.launch": {"/osmag_map_server", "/stage_sim", "/copilot", "/copilot_demo"}}
 
 
 @pytest.mark.parametrize("name", sorted(EXPECTED))

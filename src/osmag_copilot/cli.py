@@ -360,6 +360,30 @@ def cmd_bench_copilot(args: argparse.Namespace) -> int:
     return EXIT_OK
 
 
+def cmd_experience(args: argparse.Namespace) -> int:
+    from .experience import ExperienceError
+    from .experience_store import ExperienceStore
+    m = load(args.map) if args.map else None
+    store = ExperienceStore(args.file, m)
+    try:
+        if args.reset is not None:
+            pid = args.reset
+            if pid and m is not None:
+                pid = m.resolve_passage(pid)
+            removed = store.reset(pid or None)
+            doc: Dict[str, Any] = {"removed": removed, "passage": args.reset or None}
+            _emit(args, doc, f"removed {removed} records")
+            return EXIT_OK
+        summary = store.summary()
+    except ExperienceError as err:
+        return _fail(args, str(err), EXIT_FAILED)
+    doc = {"passages": summary,
+           "records": sum(v["successes"] + v["failures"] for v in summary.values())}
+    _emit(args, doc, "\n".join(f"{k}: {v['successes']} ok, {v['failures']} failed"
+                               for k, v in summary.items()) or "no experience yet")
+    return EXIT_OK
+
+
 def llm_opts(sp: argparse.ArgumentParser) -> None:
     sp.add_argument("--llm", default=None,
                     help="offline (default, or $OSMAG_COPILOT_LLM) | openai:MODEL | "
@@ -478,6 +502,11 @@ def build_parser() -> argparse.ArgumentParser:
     sp.add_argument("--cases", required=True, metavar="DIR", help="case*.json directory")
     sp.add_argument("--messages", required=True, metavar="FILE", help="notifications.md")
     llm_opts(sp)
+    sp = add("experience", "inspect or reset an experience store", cmd_experience)
+    sp.add_argument("file", help="experience JSON (copilot's ~experience_file)")
+    sp.add_argument("--map", help="show passage names of this map")
+    sp.add_argument("--reset", nargs="?", const="", default=None, metavar="PASSAGE",
+                    help="forget one passage's records, or all without PASSAGE")
     sp = add("generate", "write the demo building or a synthetic campus", cmd_generate)
     sp.add_argument("what", choices=("building", "campus"))
     sp.add_argument("--out", required=True)
