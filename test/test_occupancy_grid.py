@@ -60,3 +60,16 @@ def test_door_cuts_through_a_gap_between_mapped_walls():
     across = [grid.value_at(x, 2.0) for x in np.arange(4.6, 5.7, 0.025)]
     assert all(v == FREE for v in across)
     assert grid.value_at(5.1, 3.5) != FREE          # beside the door the gap stays shut
+
+
+def test_an_outside_area_drawn_over_the_building_frees_only_the_outdoors():
+    """osmAG outside polygons often enclose the building: its rooms stay rooms."""
+    from conftest import build_xml, rect
+    from osmag_copilot import parse
+    m = parse(build_xml([("outside", rect(0, 0, 20, 20), {"osmAG:areaType": "outside"}),
+                         ("hall", rect(5, 5, 15, 15), {})],
+                        [("door", (5, 9), (5, 11), "hall", "outside", {})]))
+    outside = m.resolve_area("outside")
+    grid = render_level(m, "1", areas=[outside], passages=[])
+    assert grid.value_at(2.0, 2.0) == FREE
+    assert grid.value_at(10.0, 10.0) == OCCUPIED          # the hall is not outdoors

@@ -18,6 +18,7 @@ from skimage.draw import line as draw_line
 from shapely.geometry import Point
 from skimage.draw import polygon as draw_polygon
 
+from .area import AreaType
 from .osmag_map import OsmAgMap
 
 FREE, OCCUPIED, UNKNOWN = 0, 100, -1
@@ -104,6 +105,18 @@ class LevelRaster:
             r1 = min(int(math.ceil(r.max())) + 1, self.shape[0])
             c1 = min(int(math.ceil(c.max())) + 1, self.shape[1])
             mask = _fill_polygon(r - r0, c - c0, (max(r1 - r0, 0), max(c1 - c0, 0)))
+            if self.map.areas[area_id].area_type is AreaType.OUTSIDE:
+                # an outside area drawn over the building is not the building's rooms
+                for other in self.area_ids:
+                    if other != area_id and \
+                            self.map.areas[other].area_type is not AreaType.OUTSIDE:
+                        orr, occ, omask = self.area_mask(other)
+                        rs = slice(max(orr.start, r0), min(orr.stop, r1))
+                        cs = slice(max(occ.start, c0), min(occ.stop, c1))
+                        if rs.start < rs.stop and cs.start < cs.stop:
+                            mask[rs.start - r0:rs.stop - r0, cs.start - c0:cs.stop - c0] &= \
+                                ~omask[rs.start - orr.start:rs.stop - orr.start,
+                                       cs.start - occ.start:cs.stop - occ.start]
             self._masks[area_id] = (slice(r0, r1), slice(c0, c1), mask)
         return self._masks[area_id]
 
@@ -168,7 +181,7 @@ def _fill_polygon(r: np.ndarray, c: np.ndarray, shape: Tuple[int, int]) -> np.nd
         return np.zeros(shape, dtype=bool)
     img = Image.new("1", (shape[1], shape[0]), 0)
     ImageDraw.Draw(img).polygon([(float(x), float(y)) for x, y in zip(c, r)], fill=1)
-    return np.asarray(img, dtype=bool)
+    return np.array(img, dtype=bool)
 
 
 def _stroke(mask: np.ndarray, r: np.ndarray, c: np.ndarray) -> None:

@@ -94,6 +94,7 @@ class PassagePlanner:
         self.dij_config = table.config if table is not None else dij_config
         self.table = table if table is not None else load_or_compute(osm_map, dij_config)
         self.graph = PassageGraph(osm_map, self.table, graph_config)
+        self._point_cache: Dict[Tuple[str, float, float], List[float]] = {}
         g = self.graph
         self._vertex_pid = [v[0] for v in g.vertices]
         self._edge_u = [e.u for e in g.edges]
@@ -151,9 +152,15 @@ class PassagePlanner:
             lengths = [dist.length(g.vertices[v][0], ANCHOR) for v in sverts]
         else:
             start_xy = (float(r.start_xy[0]), float(r.start_xy[1]))
-            pts = [g.xy[v] for v in sverts]
-            lengths = list(point_distances(m.areas[start_area].polygon, start_xy, pts,
-                                           self.dij_config))
+            key = (start_area, round(start_xy[0], 2), round(start_xy[1], 2))
+            lengths = self._point_cache.get(key)
+            if lengths is None:          # replanning rounds start from the same pose
+                pts = [g.xy[v] for v in sverts]
+                lengths = list(point_distances(m.areas[start_area].polygon, start_xy, pts,
+                                               self.dij_config))
+                if len(self._point_cache) > 256:
+                    self._point_cache.clear()
+                self._point_cache[key] = lengths
         start_level = level or m.areas[start_area].level
         gdist = self.table.areas[r.goal_area]
         goal_edges = {v: gdist.length(g.vertices[v][0], ANCHOR) for v in g.area_vertices[ga]}

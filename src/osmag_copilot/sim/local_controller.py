@@ -98,6 +98,14 @@ class LocalController:
         v_stop = math.sqrt(2.0 * p.acc_lim_x * math.hypot(gx - x, gy - y))
         return self._sample(x, y, yaw, v, w, costmap, dt, (tx, ty), v_stop)
 
+    def _escape(self, x: float, y: float, yaw: float, costmap: Costmap) -> Command:
+        """Boxed in going forward: back off slowly if the way behind is clear."""
+        back = np.arange(1, 6) * 0.05
+        bx, by = x - back * math.cos(yaw), y - back * math.sin(yaw)
+        if (costmap.cost_at(bx, by) < LETHAL).all():
+            return Command(-0.1, 0.0)
+        return Command(0.0, 0.0, ok=False)
+
     def _turn(self, err: float, w: float, dt: float) -> float:
         p = self.p
         target = max(-p.max_vel_theta, min(p.max_vel_theta, 2.0 * err))
@@ -126,7 +134,7 @@ class LocalController:
         limit = LETHAL if here >= INSCRIBED else INSCRIBED
         valid = (costs < limit).all(axis=1)
         if not valid.any():
-            return Command(0.0, 0.0, ok=False)
+            return self._escape(x, y, yaw, costmap)
         ex, ey = px[:, -1], py[:, -1]
         i0 = self._index
         seg = self.path[i0:i0 + 200]

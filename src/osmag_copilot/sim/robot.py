@@ -29,8 +29,9 @@ def wrap(angle: float) -> float:
 
 
 def footprint_free(level: TrueLevel, x: float, y: float, radius: float) -> bool:
-    """True when a disc of ``radius`` at (x, y) touches no solid cell."""
-    return level.clearance_at(x, y) - 0.5 * level.resolution >= radius
+    """True when a disc of ``radius`` at (x, y) overlaps no solid cell by more than half a
+    cell (clearance is measured between cell centres, as the costmap's inflation is)."""
+    return level.clearance_at(x, y) + 0.5 * level.resolution >= radius
 
 
 def step(state: RobotState, cmd_v: float, cmd_w: float, dt: float, spec: RobotSpec,
@@ -40,7 +41,7 @@ def step(state: RobotState, cmd_v: float, cmd_w: float, dt: float, spec: RobotSp
     Velocities follow the command within the acceleration and speed limits. A pose that
     would overlap a wall is refused: the robot keeps its place and only turns.
     """
-    v_target = max(-spec.max_vel_x, min(spec.max_vel_x, cmd_v))
+    v_target = max(-0.2, min(spec.max_vel_x, cmd_v))        # reverse only to back off
     w_target = max(-spec.max_vel_theta, min(spec.max_vel_theta, cmd_w))
     state.v = _approach(state.v, v_target, spec.acc_lim_x * dt)
     state.w = _approach(state.w, w_target, spec.acc_lim_theta * dt)
