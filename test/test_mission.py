@@ -119,6 +119,10 @@ def test_goal_not_understood_and_no_approvable_path(demo_map, planner, tmp_path)
     sim, mon, cp = mission(demo_map, planner, tmp_path)
     res = cp.run("bring this to the moon", SimExecutor(sim))
     assert res.error_code is ErrorCode.GOAL_NOT_UNDERSTOOD
+    res = cp.run("", SimExecutor(sim), goal_area="no such room")
+    assert res.error_code is ErrorCode.GOAL_NOT_UNDERSTOOD and "no such room" in res.message
+    res = cp.plan("", SimExecutor(sim).pose(), goal_area="2C-206")[0]
+    assert res.found and res.plan.areas[-1] == demo_map.resolve_area("SBc-F2-06")
     mon.receive(parse_message("b2", "The B sector main corridor on the second floor is "
                                     "closed today.", "2025-03-03 08:00"))
     res = cp.run("bring this to the human-robot interaction lab", SimExecutor(sim))

@@ -138,7 +138,7 @@ class EventJudge:
         start, end, how = time_window(body, msg.send_time, now)
         places = ", ".join(dict.fromkeys(named))
         reason = f"'{', '.join(dict.fromkeys(cues))}' at {places}; window {how}"
-        summary = msg.subject or _sentences(msg.text)[0][:160] if msg.text else msg.id
+        summary = msg.subject or (_sentences(msg.text)[0][:160] if msg.text.strip() else msg.id)
         event = Event(msg.id, summary, start, end, tuple(sorted(hard)), tuple(sorted(soft)),
                       msg.id, reason)
         return Judgement(True, reason, event, named=tuple(dict.fromkeys(named)))

@@ -16,6 +16,7 @@ from enum import IntEnum
 from typing import (Callable, ContextManager, Dict, List, Optional, Protocol, Set,
                     Tuple)
 
+from .errors import UnknownNameError
 from .experience import Experience
 from .experience_store import ExperienceStore
 from .navigation_event_monitor import NavigationEventMonitor, PathCheck
@@ -194,9 +195,7 @@ class Copilot:
         start_area = self.map.area_at(x, y, level)
         try:
             goal, costs, degraded, why = self.ground(instruction, goal_area, start_area)
-        except (GroundingError, ValueError) as err:
-            return MissionResult(False, ErrorCode.GOAL_NOT_UNDERSTOOD, message=str(err))
-        except Exception as err:   # noqa: BLE001 -- an unknown name from the goal_area field
+        except (GroundingError, UnknownNameError, ValueError) as err:
             return MissionResult(False, ErrorCode.GOAL_NOT_UNDERSTOOD, message=str(err))
         result = MissionResult(False, ErrorCode.SUCCESS, self.map.display(goal),
                                degraded=degraded, message=why)

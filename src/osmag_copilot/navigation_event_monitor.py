@@ -7,7 +7,6 @@ forbid the robot's own area or the goal is reported as a conflict, not obeyed si
 """
 from __future__ import annotations
 
-import json
 from dataclasses import dataclass, field
 from datetime import datetime
 from typing import Any, Dict, List, Optional, Sequence, Tuple
@@ -150,10 +149,3 @@ def check_path(osm_map: OsmAgMap, areas: Sequence[str], active: Sequence[Event],
     if soft_hit:
         reason += f"; it crosses areas to try to avoid: {', '.join(soft_hit)}"
     return PathCheck(True, avoid, try_avoid, reason)
-
-
-def load_events(text: str) -> List[Event]:
-    """Events from what ``monitor --json`` printed (names resolved by the caller)."""
-    doc = json.loads(text)
-    items = doc.get("events", doc) if isinstance(doc, dict) else doc
-    return [Event.from_json(e) for e in items]
