@@ -113,3 +113,18 @@ def test_paper_building_has_no_unreachable_pair(paper_map):
     corridor = table.areas[paper_map.resolve_area("E1-F1-COR-01")]
     assert len(corridor.keys) > 10
     assert np.all(corridor.lengths[np.isfinite(corridor.lengths)] >= 0)
+
+
+def test_outside_d_ij_goes_round_the_building_it_encloses():
+    """osmAG outside polygons often enclose the building: d_ij must not cut through it."""
+    from conftest import build_xml, rect
+    from osmag_copilot import parse
+    from osmag_copilot.distance_table import compute_area
+    m = parse(build_xml([("outside", rect(0, 0, 30, 20), {"osmAG:areaType": "outside"}),
+                         ("hall", rect(5, 5, 25, 15), {})],
+                        [("west", (5, 9), (5, 11), "hall", "outside", {}),
+                         ("east", (25, 9), (25, 11), "hall", "outside", {})]))
+    d = compute_area(m, m.resolve_area("outside"), DijConfig())
+    w, e = d.keys.index(m.resolve_passage("west")), d.keys.index(m.resolve_passage("east"))
+    assert 29.0 < d.lengths[w, e] < 34.0           # round: 5 + 20 + 5 m, not 20 through
+    assert np.isfinite(d.lengths).all()            # the anchor too (snapped outdoors)

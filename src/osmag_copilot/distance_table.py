@@ -16,12 +16,16 @@ from typing import Dict, List, Optional, Tuple
 
 import numpy as np
 
+from shapely.geometry import MultiPolygon
+from shapely.ops import unary_union
+
+from .area import AreaType
 from .d_ij import DijConfig, in_area_distances
 from .errors import CacheError
 from .osmag_map import OsmAgMap
 
 ANCHOR = "anchor"
-CACHE_VERSION = 1
+CACHE_VERSION = 2          # 2: outside areas less the building drawn over them
 
 
 @dataclass(frozen=True)
@@ -66,9 +70,40 @@ def area_points(osm_map: OsmAgMap, area_id: str) -> Tuple[Tuple[str, ...], list]
     return tuple(pids) + (ANCHOR,), pts
 
 
+OUTSIDE_RESOLUTION = 0.25     # m: grid d_ij of outside areas less the building
+
+
+def driving_polygon(osm_map: OsmAgMap, area_id: str):
+    """Where a robot drives in an area; an outside area drawn over the building (common
+    in osmAG) loses the building's areas, so its d_ij go round the building."""
+    area = osm_map.areas[area_id]
+    if area.area_type is not AreaType.OUTSIDE:
+        return area.polygon
+    levels = set(osm_map.levels_of(area_id))
+    others = [osm_map.areas[a].polygon for a in osm_map.leaf_ids
+              if a != area_id and osm_map.areas[a].area_type is not AreaType.OUTSIDE
+              and levels & set(osm_map.levels_of(a))
+              and osm_map.areas[a].polygon.intersects(area.polygon)]
+    if not others:
+        return area.polygon
+    free = area.polygon.difference(unary_union(others))
+    if free.is_empty:
+        return area.polygon
+    parts = list(getattr(free, "geoms", [free]))
+    big = max(p.area for p in parts)
+    kept = [p for p in parts if p.area >= max(0.05 * big, 1.0)]   # slivers between outlines
+    return kept[0] if len(kept) == 1 else MultiPolygon(kept)
+
+
 def compute_area(osm_map: OsmAgMap, area_id: str, config: DijConfig) -> AreaDistances:
     keys, pts = area_points(osm_map, area_id)
-    res = in_area_distances(osm_map.areas[area_id].polygon, pts, config)
+    polygon = driving_polygon(osm_map, area_id)
+    if polygon is not osm_map.areas[area_id].polygon:
+        # the carved outdoor polygon has hundreds of building vertices: a visibility graph
+        # over it is slow, a coarse grid is fast and its few-percent excess is harmless
+        config = DijConfig(config.clearance, "grid", max(config.resolution,
+                                                        OUTSIDE_RESOLUTION))
+    res = in_area_distances(polygon, pts, config)
     return AreaDistances(area_id, keys, res.lengths, res.clearance)
 
 
