@@ -20,6 +20,7 @@ restrict_service: restrict_map  # the map server's restriction service
 map_frame: map
 base_frame: base_link
 waypoint_timeout: 300.0       # s (ROS time) per passage before giving it up
-map_settle: 0.5               # s (ROS time) for move_base to take a restricted map
+map_settle: 0.2               # s (wall) after the restricted map is published
+map_topic: map                # where the restricted map is seen published
 nominal_speed: 0.6            # m/s for the ETA in the feedback
 floor_height: 3.0

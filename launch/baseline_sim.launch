@@ -19,6 +19,7 @@
     <param name="experience_file" value="$(arg experience_file)"/>
     <param name="move_base" value="/copilot/move_base"/>
     <param name="restrict_service" value="/copilot/restrict_map"/>
+    <param name="map_topic" value="/copilot/map"/>
     <param name="base_frame" value="copilot/base_link"/>
     <param name="robot_name" value="copilot"/>
     <remap from="level" to="/copilot/level"/>

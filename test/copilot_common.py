@@ -20,7 +20,10 @@ class CopilotClient:
     def __init__(self, map_path: str) -> None:
         self.map = load(map_path)
         self.client = actionlib.SimpleActionClient("/copilot/navigate", NavigateAction)
-        assert self.client.wait_for_server(rospy.Duration(90.0)), "no /copilot/navigate"
+        deadline = time.monotonic() + 90.0          # wall clock: sim time runs faster
+        while not self.client.wait_for_server(rospy.Duration(0.1)):
+            assert time.monotonic() < deadline, "no /copilot/navigate"
+            time.sleep(0.1)
         for srv in ("/copilot/plan", "/copilot/list_events", "/copilot/get_experience",
                     "/teleport"):
             rospy.wait_for_service(srv, 60.0)
