@@ -1,0 +1,248 @@
+"""Reproduction of the paper's experiments in the in-process simulator.
+
+A case: an instruction, its notification(s) in event order, restricted areas (for
+scoring), doors closed in the simulated world, and trials (start area, goal area).
+Each (case, configuration) runs its trials in order with experience kept across them;
+units run in parallel processes. Configurations: ``ours``, ``no_monitor``,
+``no_cost_evaluator``, ``move_base_cleared``, ``move_base_kept``.
+"""
+from __future__ import annotations
+
+import json
+import multiprocessing
+import tempfile
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, Dict, List, Optional, Sequence, Tuple
+
+import yaml
+
+from .errors import OsmAgError, UnknownNameError
+from .experience_store import ExperienceStore
+from .loader import load
+from .messages import Message, load_messages, parse_message
+from .mission import Copilot, MissionConfig, SimExecutor
+from .navigation_event_monitor import NavigationEventMonitor
+from .osmag_map import OsmAgMap
+from .passage_cost import PassageCostEvaluator
+from .passage_planner import PassagePlanner
+from .sim import Goal, Simulator, parse_world
+
+CONFIGS = ("ours", "no_monitor", "no_cost_evaluator", "move_base_cleared",
+           "move_base_kept")
+PAPER_TRIALS = {"case1": 13, "case2": 8, "case3": 8, "case4": 8}
+PAPER_TABLE = {   # Table II, mean path length (m)
+    "ours": {"case1": 192.5, "case2": 126.5, "case3": 236.3, "case4": 214.7},
+    "no_monitor": {"case1": 221.2, "case2": 135.4, "case3": 264.3, "case4": 223.3},
+    "no_cost_evaluator": {"case1": 234.6, "case2": 171.4, "case3": 270.0, "case4": 215.9},
+    "move_base_cleared": {"case1": 347.3, "case2": 202.2, "case3": 398.5, "case4": 267.5},
+    "move_base_kept": {"case1": 220.1, "case2": 158.7, "case3": 248.1, "case4": 183.1},
+}
+
+
+class CaseError(OsmAgError):
+    """A case file that cannot be used."""
+
+
+@dataclass
+class Case:
+    name: str
+    instruction: str
+    messages: List[Message]
+    closed_areas: List[str]
+    closed_passages: List[str]
+    trials: List[Tuple[str, str]]
+    source: str = ""
+    floor: str = "1"
+    timeout_s: float = 1500.0
+    extra: Dict[str, Any] = field(default_factory=dict)
+
+
+def load_case(path: str, messages_file: Optional[str] = None) -> Case:
+    """A paper case JSON (with its notifications file) or a project YAML case."""
+    p = Path(path)
+    try:
+        raw = p.read_text(encoding="utf-8")
+        doc = json.loads(raw) if p.suffix == ".json" else yaml.safe_load(raw)
+    except (OSError, ValueError, yaml.YAMLError) as err:
+        raise CaseError(f"cannot read case {path}: {err}") from err
+    if not isinstance(doc, dict):
+        raise CaseError(f"case {path}: expected a mapping")
+    if "human_natural_language_command" in next(iter(doc.values()), {}):
+        return _paper_case(p, next(iter(doc.values())), messages_file)
+    return _yaml_case(p, doc)
+
+
+def _paper_case(p: Path, d: Dict[str, Any], messages_file: Optional[str]) -> Case:
+    notes = Path(messages_file) if messages_file else p.parent.parent / "notifications.md"
+    by_id = {m.id: m for m in load_messages(str(notes))}
+    name = str(d.get("case_num", p.stem))
+    msgs = [by_id[e] for e in d.get("events", []) if e in by_id]
+    trials = [tuple(v) for v in d["free_passes"].values()]
+    return Case(name, d["human_natural_language_command"], msgs, list(d["closed_area"]),
+                list(d.get("closed_passage", [])),
+                trials[:PAPER_TRIALS.get(name, len(trials))], str(p))
+
+
+def _yaml_case(p: Path, d: Dict[str, Any]) -> Case:
+    try:
+        msgs = [parse_message(str(m.get("id", f"m{i}")), str(m.get("body", "")),
+                              m.get("send_time"), str(m.get("subject", "")))
+                for i, m in enumerate(d.get("messages", []))]
+        return Case(str(d["name"]), str(d["instruction"]), msgs,
+                    list(d.get("closed_areas", [])), list(d.get("closed_passages", [])),
+                    [tuple(t) for t in d["trials"]], str(p), str(d.get("floor", "1")),
+                    float(d.get("timeout_s", 1500.0)),
+                    {"map": d.get("map"), "stairs_ok": bool(d.get("stairs_ok", False))})
+    except (KeyError, TypeError, ValueError) as err:
+        raise CaseError(f"case {p}: {err}") from err
+
+
+def _passage(m: OsmAgMap, name: str, floor: str) -> Optional[str]:
+    try:
+        return m.resolve_passage(name)
+    except UnknownNameError as err:
+        for cand in err.candidates:
+            if cand.endswith(f"@{floor}"):
+                return m.resolve_passage(cand)
+        return None
+
+
+def _area_leaves(m: OsmAgMap, name: str) -> List[str]:
+    aid = m.resolve_area(name)
+    return m.leaves_under(aid) or [aid]
+
+
+def _entries(m: OsmAgMap, trace, closed: set) -> Tuple[int, int]:
+    """(entries into closed areas, samples inside them) along a trace."""
+    polys = [(a, m.areas[a]) for a in closed]
+    inside_prev, entries, samples = False, 0, 0
+    for x, y, lv in trace:
+        inside = any(lv in m.levels_of(a) and area.contains_xy(x, y) for a, area in polys)
+        samples += inside
+        entries += inside and not inside_prev
+        inside_prev = inside
+    return entries, samples
+
+
+_MAPS: Dict[str, OsmAgMap] = {}
+
+
+def _map(path: str) -> OsmAgMap:
+    if path not in _MAPS:
+        _MAPS[path] = load(path)
+    return _MAPS[path]
+
+
+def run_unit(args: Tuple[str, Case, str, int, str]) -> Dict[str, Any]:
+    """All trials of one case under one configuration (runs in a worker process)."""
+    map_path, case, config, seed, llm_setting = args
+    t0 = time.perf_counter()
+    m = _map(case.extra.get("map") or map_path)
+    closed_doors = [pid for pid in (_passage(m, n, case.floor) for n in case.closed_passages)
+                    if pid]
+    closed = {a for n in case.closed_areas for a in _area_leaves(m, n)}
+    start0 = m.areas[m.resolve_area(case.trials[0][0])]
+    x0, y0 = start0.anchor()
+    world = parse_world({"closed_passages": closed_doors, "lidar": {"seed": seed},
+                         "robot": {"start": {"x": x0, "y": y0, "level": start0.level}}}, m)
+    sim = Simulator(m, world)
+    sim.record_trace = True
+    robot = sim.robots["robot0"]
+    llm = None
+    if llm_setting and llm_setting != "offline" and config in CONFIGS[:3]:
+        from .copilot_llm import LLMCopilot
+        from .llm_backend import make_backend
+        backend = make_backend(llm_setting)
+        llm = LLMCopilot(backend, m) if backend else None
+    trials = []
+    with tempfile.TemporaryDirectory() as tmp:
+        copilot = None
+        if config in CONFIGS[:3]:
+            monitor = NavigationEventMonitor(m, stairs_ok=case.extra.get("stairs_ok", False),
+                                             llm=llm)
+            for msg in case.messages:
+                monitor.receive(msg)
+            copilot = Copilot(m, PassagePlanner(m), monitor,
+                              PassageCostEvaluator(m, llm=llm),
+                              ExperienceStore(str(Path(tmp) / "experience.json"), m),
+                              MissionConfig(use_monitor=config != "no_monitor",
+                                            use_cost_evaluator=config != "no_cost_evaluator",
+                                            no_stairs=not case.extra.get("stairs_ok", False)))
+        for start, goal in case.trials:
+            sa = m.areas[m.resolve_area(start)]
+            sx, sy = sa.anchor()
+            sim.teleport("robot0", sx, sy, 0.0, sa.level,
+                         clear_costmaps=config != "move_base_kept")
+            robot.trace = []
+            d0, t_sim, t_wall = robot.distance, sim.time, time.perf_counter()
+            calls0 = dict(llm.stats) if llm else {}
+            replans, reached_goal, message = 0, "", ""
+            if copilot is not None:
+                res = copilot.run(case.instruction, SimExecutor(sim, timeout_s=case.timeout_s))
+                replans, message = res.replans, res.message
+                here = m.area_at(robot.state.x, robot.state.y, robot.state.level)
+                failed = not res.success or (here is not None and
+                                             m.display(here) != goal and
+                                             here != m.resolve_area(goal))
+                reached_goal = res.goal_area
+            else:
+                sim.reset_map("robot0")
+                ga = m.areas[m.resolve_area(goal)]
+                gx, gy = ga.anchor()
+                out = sim.drive("robot0", Goal(gx, gy, None, ga.level), case.timeout_s)
+                failed, message, reached_goal = not out.reached, out.reason, goal
+                replans = max(robot.move_base.plans_made - 1, 0)
+            entries, samples = _entries(m, robot.trace, closed)
+            trials.append({"start": start, "goal": goal, "goal_grounded": reached_goal,
+                           "length_m": round(robot.distance - d0, 2),
+                           "restricted_entries": entries, "restricted_samples": samples,
+                           "failed": bool(failed), "replans": replans,
+                           "llm_calls": (llm.stats["requests"] - calls0.get("requests", 0))
+                           if llm else 0,
+                           "sim_s": round(sim.time - t_sim, 1),
+                           "wall_s": round(time.perf_counter() - t_wall, 2),
+                           "message": message[:200],
+                           "path": [(round(x, 2), round(y, 2), lv)
+                                    for x, y, lv in robot.trace[::5]]})
+    lengths = [t["length_m"] for t in trials]
+    return {"case": case.name, "config": config,
+            "mean_length_m": round(sum(lengths) / len(lengths), 1) if lengths else None,
+            "restricted_entries": sum(t["restricted_entries"] for t in trials),
+            "failures": sum(t["failed"] for t in trials),
+            "replans": sum(t["replans"] for t in trials), "trials": trials,
+            "wall_s": round(time.perf_counter() - t0, 1)}
+
+
+def run_experiment(map_path: str, cases: Sequence[Case], configs: Sequence[str] = CONFIGS,
+                   seed: int = 0, llm: str = "offline", processes: int = 2,
+                   progress: bool = True) -> Dict[str, Any]:
+    units = [(map_path, c, cfg, seed, llm) for c in cases for cfg in configs]
+    units.sort(key=lambda u: -len(u[1].trials))           # long units first
+    t0 = time.perf_counter()
+    results: List[Dict[str, Any]] = []
+    if processes > 1 and len(units) > 1:
+        ctx = multiprocessing.get_context("fork")
+        with ctx.Pool(processes) as pool:
+            it = pool.imap_unordered(run_unit, units)
+            results = list(_progress(it, len(units), progress))
+    else:
+        results = list(_progress(map(run_unit, units), len(units), progress))
+    out: Dict[str, Any] = {"cases": {}, "seed": seed, "llm": llm}
+    for r in sorted(results, key=lambda r: (r["case"], CONFIGS.index(r["config"]))):
+        out["cases"].setdefault(r["case"], {"configs": {}})["configs"][r["config"]] = r
+    out["wall_s"] = round(time.perf_counter() - t0, 1)
+    return out
+
+
+def _progress(it, total: int, enabled: bool):
+    if not enabled:
+        return it
+    try:
+        from tqdm import tqdm
+    except ImportError:
+        return it
+    return tqdm(it, total=total, desc="experiment units", unit="unit")
+
+
