@@ -225,3 +225,9 @@ def test_malformed_goals_abort_at_once(hall_map):
     assert not out.reached and "'B7' is not in the map" in out.reason
     out = sim.drive("robot0", Goal(99.0, 4.0, None, "1"))
     assert not out.reached and "off the map" in out.reason
+
+
+def test_global_plan_within_one_coarse_block(hall_map):
+    cm = Costmap(render_level(hall_map, "1"), CostmapParams())
+    out = make_plan(cm, (5.0, 4.0), (5.05, 4.02), 0.25)
+    assert out.ok and out.length_m < 0.2

@@ -384,6 +384,33 @@ def cmd_experience(args: argparse.Namespace) -> int:
     return EXIT_OK
 
 
+def cmd_experiment(args: argparse.Namespace) -> int:
+    from .experiment import CONFIGS, CaseError, load_case, run_experiment
+    from .experiment_report import summary_json, write_report
+    m = load(args.map)
+    files: List[Path] = []
+    for item in args.cases:
+        p = Path(item)
+        files += sorted(list(p.glob("*.json")) + list(p.glob("*.yaml"))) if p.is_dir() else [p]
+    try:
+        cases = [load_case(str(f), args.messages) for f in files]
+    except CaseError as err:
+        return _fail(args, str(err), EXIT_FAILED)
+    if not cases:
+        raise UsageError("no case file found in --cases")
+    configs = _names(args.configs) or list(CONFIGS)
+    bad = [c for c in configs if c not in CONFIGS]
+    if bad:
+        raise UsageError(f"unknown configurations {bad}; choose from {list(CONFIGS)}")
+    results = run_experiment(args.map, cases, configs, args.seed, args.llm or "offline",
+                             args.processes, progress=not args.json, trials=args.trials)
+    paths = write_report(results, m, Path(args.out), figures=not args.no_figures)
+    doc = summary_json(results)
+    doc["outputs"] = {k: str(v) for k, v in paths.items()}
+    _emit(args, doc, Path(paths["report"]).read_text(encoding="utf-8"))
+    return EXIT_OK
+
+
 def llm_opts(sp: argparse.ArgumentParser) -> None:
     sp.add_argument("--llm", default=None,
                     help="offline (default, or $OSMAG_COPILOT_LLM) | openai:MODEL | "
@@ -507,6 +534,22 @@ def build_parser() -> argparse.ArgumentParser:
     sp.add_argument("--map", help="show passage names of this map")
     sp.add_argument("--reset", nargs="?", const="", default=None, metavar="PASSAGE",
                     help="forget one passage's records, or all without PASSAGE")
+    sp = add("experiment", "reproduce the paper's experiments in the simulator",
+             cmd_experiment)
+    sp.add_argument("--map", required=True)
+    sp.add_argument("--cases", nargs="+", required=True, metavar="DIR_OR_FILE",
+                    help="case*.json (the paper's) and/or *.yaml (docs/REPRODUCTION.md)")
+    sp.add_argument("--messages", help="notifications.md for the paper's JSON cases "
+                                       "(default: next to their cases/ directory)")
+    sp.add_argument("--configs", action="append", metavar="CFG[,CFG...]",
+                    help="ours, no_monitor, no_cost_evaluator, move_base_cleared, "
+                         "move_base_kept (default all)")
+    sp.add_argument("--trials", type=int, help="only the first N trials of each case")
+    sp.add_argument("--seed", type=int, default=0)
+    sp.add_argument("--processes", type=int, default=2)
+    sp.add_argument("--no-figures", action="store_true")
+    sp.add_argument("--out", required=True, metavar="DIR")
+    llm_opts(sp)
     sp = add("generate", "write the demo building or a synthetic campus", cmd_generate)
     sp.add_argument("what", choices=("building", "campus"))
     sp.add_argument("--out", required=True)

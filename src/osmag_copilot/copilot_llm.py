@@ -11,6 +11,7 @@ from __future__ import annotations
 import json
 import os
 import re
+import time
 from datetime import datetime
 from pathlib import Path
 from string import Template
@@ -131,7 +132,7 @@ class LLMCopilot:
         self.lexicon = PlaceLexicon(osm_map)
         self.grounder = Grounder(osm_map, self.lexicon)
         self.map_text = compact_map(osm_map)
-        self.stats = {"requests": 0, "repairs": 0, "fallbacks": 0}
+        self.stats = {"requests": 0, "repairs": 0, "fallbacks": 0, "latency_s": 0.0}
 
     def ask(self, prompt: str, fields: Dict[str, str], schema: Dict[str, Any],
             check: Callable[[Any], List[str]]) -> Any:
@@ -143,7 +144,11 @@ class LLMCopilot:
         problem = ""
         for attempt in range(2):
             self.stats["requests"] += 1
-            raw = self.backend.complete(messages, self.config)
+            t0 = time.perf_counter()
+            try:
+                raw = self.backend.complete(messages, self.config)
+            finally:
+                self.stats["latency_s"] += time.perf_counter() - t0
             try:
                 doc = parse_json(raw)
                 jsonschema.validate(doc, schema)

@@ -73,6 +73,16 @@ def _clauses(sentence: str) -> List[str]:
             if c.strip()]
 
 
+def _narrow(m: Mention, specific: List[Mention]) -> Mention:
+    if m.kind not in ("usage", "alias"):
+        return m
+    named = [s.areas for s in specific if s.areas and s.areas <= m.areas]
+    if not named:
+        return m
+    return Mention(m.phrase, m.kind, frozenset().union(*named), m.vague, m.start, m.end,
+                   m.level)
+
+
 def _qualify_floors(places: List[Mention], osm_map) -> List[Mention]:
     """'the B sector corridor on the second floor': the floor narrows the other places;
     a floor alone ('the second floor is closed') stands for the whole floor."""
@@ -110,6 +120,10 @@ class EventJudge:
         soft: Set[str] = set()
         named: List[str] = []
         cues: List[str] = []
+        # "Elevator maintenance ... elevator E2-P4 is out of service": a category the
+        # notice also names specifically stands for those places only
+        specific = [p for p in find_mentions(self.lexicon, msg.subject + "\n" + msg.text)
+                    if p.kind in ("name", "room_number", "occupant")]
         for sentence in _sentences(msg.subject + "\n\n" + msg.text):
             kept = " , ".join(c for c in _clauses(sentence)
                               if not _any(AVAILABLE_CUES, _norm(c)))
@@ -118,7 +132,8 @@ class EventJudge:
             cue_soft = _any(SOFT_CUES, low)
             if not (cue_hard or cue_soft):
                 continue
-            places = _qualify_floors([p for p in find_mentions(self.lexicon, kept)
+            places = _qualify_floors([_narrow(p, specific)
+                                      for p in find_mentions(self.lexicon, kept)
                                       if not p.vague], self.lexicon.map)
             if re.search(UNIVERSAL, low):
                 places.append(Mention("the whole building", "universal", self.all_leaves))

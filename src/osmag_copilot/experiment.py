@@ -94,7 +94,8 @@ def _yaml_case(p: Path, d: Dict[str, Any]) -> Case:
                     list(d.get("closed_areas", [])), list(d.get("closed_passages", [])),
                     [tuple(t) for t in d["trials"]], str(p), str(d.get("floor", "1")),
                     float(d.get("timeout_s", 1500.0)),
-                    {"map": d.get("map"), "stairs_ok": bool(d.get("stairs_ok", False))})
+                    {"map": d.get("map"), "stairs_ok": bool(d.get("stairs_ok", False)),
+                     "configs": list(d.get("configs", CONFIGS))})
     except (KeyError, TypeError, ValueError) as err:
         raise CaseError(f"case {p}: {err}") from err
 
@@ -201,13 +202,16 @@ def run_unit(args: Tuple[str, Case, str, int, str]) -> Dict[str, Any]:
                            "failed": bool(failed), "replans": replans,
                            "llm_calls": (llm.stats["requests"] - calls0.get("requests", 0))
                            if llm else 0,
+                           "llm_latency_s": round(llm.stats["latency_s"] -
+                                                  calls0.get("latency_s", 0.0), 3)
+                           if llm else 0.0,
                            "sim_s": round(sim.time - t_sim, 1),
                            "wall_s": round(time.perf_counter() - t_wall, 2),
                            "message": message[:200],
                            "path": [(round(x, 2), round(y, 2), lv)
                                     for x, y, lv in robot.trace[::5]]})
     lengths = [t["length_m"] for t in trials]
-    return {"case": case.name, "config": config,
+    return {"case": case.name, "config": config, "closed_areas": case.closed_areas,
             "mean_length_m": round(sum(lengths) / len(lengths), 1) if lengths else None,
             "restricted_entries": sum(t["restricted_entries"] for t in trials),
             "failures": sum(t["failed"] for t in trials),
@@ -217,8 +221,13 @@ def run_unit(args: Tuple[str, Case, str, int, str]) -> Dict[str, Any]:
 
 def run_experiment(map_path: str, cases: Sequence[Case], configs: Sequence[str] = CONFIGS,
                    seed: int = 0, llm: str = "offline", processes: int = 2,
-                   progress: bool = True) -> Dict[str, Any]:
-    units = [(map_path, c, cfg, seed, llm) for c in cases for cfg in configs]
+                   progress: bool = True, trials: Optional[int] = None) -> Dict[str, Any]:
+    if trials is not None:
+        cases = [Case(c.name, c.instruction, c.messages, c.closed_areas, c.closed_passages,
+                      c.trials[:trials], c.source, c.floor, c.timeout_s, c.extra)
+                 for c in cases]
+    units = [(map_path, c, cfg, seed, llm) for c in cases for cfg in configs
+             if cfg in c.extra.get("configs", CONFIGS)]
     units.sort(key=lambda u: -len(u[1].trials))           # long units first
     t0 = time.perf_counter()
     results: List[Dict[str, Any]] = []

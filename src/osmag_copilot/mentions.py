@@ -140,7 +140,22 @@ def find_mentions(lexicon: PlaceLexicon, text: str) -> List[Mention]:
     for i, w in enumerate(words):                     # "Soeren's office": one name of a person
         if not taken[i] and w in lexicon.people:
             claim(i, i + 1, "occupant", lexicon.people[w])
-    return sorted(out, key=lambda m: m.start)
+    return _drop_qualifiers(sorted(out, key=lambda m: m.start))
+
+
+def _drop_qualifiers(ms: List[Mention]) -> List[Mention]:
+    """'elevator E2-P4', 'room 1D-104': a category word next to a named place of that
+    category only qualifies it; it does not name every place of the category."""
+    specific = [m for m in ms if m.kind in ("name", "room_number", "occupant")]
+    out = []
+    for m in ms:
+        if m.kind in ("usage", "alias") and any(
+                (s.start == m.end or s.end == m.start) and s.areas <= m.areas
+                for s in specific):
+            out.append(Mention(m.phrase, m.kind, m.areas, True, m.start, m.end, m.level))
+        else:
+            out.append(m)
+    return out
 
 
 def _singulars(words: Tuple[str, ...]) -> List[Tuple[str, ...]]:

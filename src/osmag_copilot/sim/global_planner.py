@@ -92,8 +92,8 @@ def _refine(cost: np.ndarray, coarse_path: List[Cell], start: Cell, goal: Cell,
             p: PlannerParams) -> Optional[List[Cell]]:
     k, seg = p.coarse_factor, max(2, p.segment_cells)
     marks = list(range(0, len(coarse_path), seg))
-    if marks[-1] != len(coarse_path) - 1:
-        marks.append(len(coarse_path) - 1)
+    if len(marks) == 1 or marks[-1] != len(coarse_path) - 1:
+        marks.append(len(coarse_path) - 1)          # start and goal in one block: [0, 0]
     points = [start] + [_best_in_block(cost, coarse_path[i], k) for i in marks[1:-1]] + [goal]
     out: List[Cell] = []
     for i in range(len(points) - 1):

@@ -12,6 +12,7 @@ from dataclasses import dataclass, field, replace
 from typing import Callable, Dict, Iterable, List, Optional, Tuple
 
 import numpy as np
+from shapely.geometry import Point
 
 from ..area import VerticalKind
 from ..errors import OsmAgError
@@ -24,6 +25,7 @@ from .world import RobotSpec, TrueWorld, WorldConfig
 
 
 _EPS = 1e-9                 # clock comparisons: periods are sums of physics ticks
+ELEVATOR_REACH = 1.0        # m: a robot at an elevator's door may step in and ride
 
 
 class SimError(OsmAgError):
@@ -238,19 +240,44 @@ class Simulator:
         return self.map.area_at(s.x, s.y, s.level)
 
     def _start_ride(self, robot: SimRobot, level: str) -> None:
+        """Ride the elevator the robot is in (or stands at the door of, within
+        ``ELEVATOR_REACH``) to ``level``; it goes on from the same x, y there."""
         s = robot.state
-        here = robot.area
-        there = self.map.area_at(s.x, s.y, level)
-        if here is None or self.map.areas[here].vertical is not VerticalKind.ELEVATOR:
+        elevator = self._elevator_at(s.x, s.y, s.level, level)
+        if elevator is None:
             robot.move_base.abort(f"the goal is on level {level}, the robot is on level "
-                                  f"{s.level} and not inside an elevator")
+                                  f"{s.level} and not inside an elevator that reaches it")
             return
-        if there is None or self.map.areas[there].vertical is not VerticalKind.ELEVATOR:
-            robot.move_base.abort(f"elevator {self.map.display(here)} does not reach "
-                                  f"level {level} here")
+        ax, ay = self.map.areas[elevator].anchor()      # it steps into the car
+        if footprint_free(self.truth.level(s.level), ax, ay, robot.spec.radius) and \
+                footprint_free(self.truth.level(level), ax, ay, robot.spec.radius):
+            robot.distance += math.hypot(ax - s.x, ay - s.y)
+            s.x, s.y = ax, ay
+            if self.record_trace:
+                robot.trace.append((s.x, s.y, s.level))
+        if not footprint_free(self.truth.level(level), s.x, s.y, robot.spec.radius):
+            robot.move_base.abort(f"elevator {self.map.display(elevator)} does not open "
+                                  f"onto free space at ({s.x:.2f}, {s.y:.2f}) on level "
+                                  f"{level}")
             return
         robot.cmd, s.v, s.w = (0.0, 0.0), 0.0, 0.0
         robot.riding = (self.time + self.config.elevator_ride_time, level)
+
+    def _elevator_at(self, x: float, y: float, level: str, target: str) -> Optional[str]:
+        point = Point(x, y)
+        best, best_d = None, ELEVATOR_REACH
+        for a in self.map.leaves_on_level(level):
+            area = self.map.areas[a]
+            if area.vertical is not VerticalKind.ELEVATOR:
+                continue
+            serves = target in self.map.levels_of(a) or any(
+                self.map.areas[b].vertical is VerticalKind.ELEVATOR and
+                self.map.areas[b].polygon.intersects(area.polygon)
+                for b in self.map.leaves_on_level(target))
+            d = area.polygon.distance(point)
+            if serves and d <= best_d:
+                best, best_d = a, d
+        return best
 
     def run(self, until: Callable[[], bool], timeout_s: float) -> bool:
         """Step until ``until()`` holds or ``timeout_s`` of simulated time pass."""
