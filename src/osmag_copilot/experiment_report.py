@@ -45,6 +45,10 @@ def _explain(case: str, doc: Dict[str, Any]) -> List[str]:
                          f" m; {r['replans']} global replans (closed doors seen by the "
                          f"6 m LiDAR), {r['restricted_entries']} restricted entries, "
                          f"{r['failures']} failures")
+    if ours and not paper:
+        notes.append(f"ours {ours['mean_length_m']:.1f} m, {ours['restricted_entries']} "
+                     f"restricted entries, {ours['failures']} failures over "
+                     f"{len(ours['trials'])} trials")
     if ours and cfg.get("move_base_cleared"):
         mb = cfg["move_base_cleared"]["mean_length_m"]
         rel = "shorter" if ours["mean_length_m"] < mb else "NOT shorter"
