@@ -57,6 +57,23 @@ def _explain(case: str, doc: Dict[str, Any]) -> List[str]:
     return notes
 
 
+def _length_cell(r: Dict[str, Any], cfg: str, case: str) -> str:
+    paper = PAPER_TABLE.get(cfg, {}).get(case)
+    return f"{r['mean_length_m']:.1f}" + (f" ({paper:.1f})" if paper else "")
+
+
+def _table(results: Dict[str, Any], cases: List[str], cell) -> List[str]:
+    """A markdown table: configurations down, cases across, ``cell(r, cfg, case)``."""
+    lines = ["| configuration | " + " | ".join(cases) + " |", "|---|" + "---|" * len(cases)]
+    for cfg in CONFIGS:
+        row = []
+        for c in cases:
+            r = results["cases"][c]["configs"].get(cfg)
+            row.append(cell(r, cfg, c) if r else "")
+        lines.append(f"| {cfg} | " + " | ".join(row) + " |")
+    return lines
+
+
 def write_report(results: Dict[str, Any], osm_map: OsmAgMap, out: Path,
                  figures: bool = True) -> Dict[str, Path]:
     out.mkdir(parents=True, exist_ok=True)
@@ -67,27 +84,10 @@ def write_report(results: Dict[str, Any], osm_map: OsmAgMap, out: Path,
              f"Seed {results['seed']}, LLM `{results['llm']}`, wall time "
              f"{results['wall_s']:.0f} s. Mean driven path length per trial in metres "
              "(paper's Table II in brackets).", "",
-             "| configuration | " + " | ".join(cases) + " |",
-             "|---|" + "---|" * len(cases)]
-    for cfg in CONFIGS:
-        cells = []
-        for c in cases:
-            r = results["cases"][c]["configs"].get(cfg)
-            if r is None:
-                cells.append("")
-                continue
-            paper = PAPER_TABLE.get(cfg, {}).get(c)
-            cells.append(f"{r['mean_length_m']:.1f}" + (f" ({paper:.1f})" if paper else ""))
-        lines.append(f"| {cfg} | " + " | ".join(cells) + " |")
-    lines += ["", "Restricted-area entries / failures (over all trials):", "",
-              "| configuration | " + " | ".join(cases) + " |",
-              "|---|" + "---|" * len(cases)]
-    for cfg in CONFIGS:
-        cells = []
-        for c in cases:
-            r = results["cases"][c]["configs"].get(cfg)
-            cells.append(f"{r['restricted_entries']} / {r['failures']}" if r else "")
-        lines.append(f"| {cfg} | " + " | ".join(cells) + " |")
+             *_table(results, cases, _length_cell),
+             "", "Restricted-area entries / failures (over all trials):", "",
+             *_table(results, cases, lambda r, cfg, c: f"{r['restricted_entries']} / "
+                                                       f"{r['failures']}")]
     lines += ["", "## Per case, from the measurements", ""]
     for c in cases:
         lines.append(f"- **{c}**: " + "; ".join(_explain(c, results["cases"][c])))
