@@ -75,14 +75,6 @@ def test_the_four_case_instructions_ground_to_their_goals(paper_map):
         assert paper_map.display(g.goal_area) == goal, (path.name, g.explanation)
 
 
-def _closed(m, case):
-    out = set()
-    for a in case["closed_area"]:
-        aid = m.resolve_area(a)
-        out |= set(m.leaves_under(aid)) or {aid}
-    return out
-
-
 def test_offline_monitor_finds_each_case_s_restricted_areas(paper_map):
     notes = {m.id: m for m in load_messages(str(shared(NOTES)))}
     recall = {}
@@ -94,7 +86,7 @@ def test_offline_monitor_finds_each_case_s_restricted_areas(paper_map):
                 mon.receive(notes[eid])
         assert mon.clock() == JUL7
         active = set().union(*(e.areas for e in mon.active()))
-        closed = _closed(paper_map, case)
+        closed = paper_map.leaves_named(case["closed_area"])
         recall[path.stem] = len(closed & active) / len(closed)
     # case 3 lists two D-sector rooms (1D-107, 1D-108) its fire-drill notice never names
     assert recall == {"case1": 1.0, "case2": 1.0, "case3": 7 / 9, "case4": 1.0}

@@ -22,14 +22,6 @@ from .passage_planner import PassagePlanner, PlanRequest
 TRIALS = {"case1": 13, "case2": 8, "case3": 8, "case4": 8}      # the paper's 37 trials
 
 
-def _closed(m: OsmAgMap, names: List[str]) -> set:
-    out = set()
-    for n in names:
-        aid = m.resolve_area(n)
-        out |= set(m.leaves_under(aid)) or {aid}
-    return out
-
-
 def bench_copilot(m: OsmAgMap, cases_dir: str, messages_file: str,
                   llm: Any = None, max_rounds: int = 5) -> Dict[str, Any]:
     messages = {x.id: x for x in load_messages(messages_file)}
@@ -39,7 +31,7 @@ def bench_copilot(m: OsmAgMap, cases_dir: str, messages_file: str,
     for path in sorted(Path(cases_dir).glob("case*.json")):
         case = next(iter(json.loads(path.read_text(encoding="utf-8")).values()))
         name = path.stem
-        closed = _closed(m, case["closed_area"])
+        closed = m.leaves_named(case["closed_area"])
         mon = NavigationEventMonitor(m, llm=llm)
         for eid in case["events"]:
             if eid in messages:

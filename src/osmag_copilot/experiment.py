@@ -110,11 +110,6 @@ def _passage(m: OsmAgMap, name: str, floor: str) -> Optional[str]:
         return None
 
 
-def _area_leaves(m: OsmAgMap, name: str) -> List[str]:
-    aid = m.resolve_area(name)
-    return m.leaves_under(aid) or [aid]
-
-
 def _entries(m: OsmAgMap, trace, closed: set) -> Tuple[int, int]:
     """(entries into closed areas, samples inside them) along a trace."""
     polys = [(a, m.areas[a]) for a in closed]
@@ -143,7 +138,7 @@ def run_unit(args: Tuple[str, Case, str, int, str]) -> Dict[str, Any]:
     m = _map(case.extra.get("map") or map_path)
     closed_doors = [pid for pid in (_passage(m, n, case.floor) for n in case.closed_passages)
                     if pid]
-    closed = {a for n in case.closed_areas for a in _area_leaves(m, n)}
+    closed = m.leaves_named(case.closed_areas)
     start0 = m.areas[m.resolve_area(case.trials[0][0])]
     x0, y0 = start0.anchor()
     world = parse_world({"closed_passages": closed_doors, "lidar": {"seed": seed},

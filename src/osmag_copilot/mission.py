@@ -23,6 +23,7 @@ from .navigation_event_monitor import NavigationEventMonitor, PathCheck
 from .osmag_map import OsmAgMap
 from .passage_cost import GroundingError, PassageCostEvaluator
 from .passage_planner import PassagePlanner, PlanRequest, PlanResult, Waypoint
+from .sim import Goal
 
 
 class ErrorCode(IntEnum):
@@ -311,7 +312,6 @@ class SimExecutor:
         self.sim.restrict(self.name, areas, passages)
 
     def go(self, waypoint: Waypoint) -> Drive:
-        from .sim import Goal
         x, y, level = self.pose()
         if level == waypoint.level and math.dist((x, y), (waypoint.x, waypoint.y)) < 0.2:
             return Drive(True, "already there")

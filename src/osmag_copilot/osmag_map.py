@@ -173,6 +173,14 @@ class OsmAgMap:
                 return hits.pop()
             raise
 
+    def leaves_named(self, names: Sequence[str]) -> Set[str]:
+        """The leaf areas that typed area names stand for (a structure: all its leaves)."""
+        out: Set[str] = set()
+        for n in names:
+            aid = self.resolve_area(n)
+            out |= set(self.leaves_under(aid)) or {aid}
+        return out
+
     def resolve_passage(self, text: str) -> str:
         return _resolve(text, "passage", self.passages,
                         lambda p: p.name, lambda p: {p.from_level, p.to_level},
