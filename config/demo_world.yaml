@@ -11,7 +11,7 @@ cmd_vel_timeout: 0.5
 robot:
   name: robot0
   start: {area: SB-F1-LOBBY, yaw: 1.5708}
-  radius: 0.25
+  # radius: the copilot's clearance setting unless given here
   max_vel_x: 0.8
   max_vel_theta: 1.5
   acc_lim_x: 1.0

@@ -9,7 +9,7 @@ oscillation_distance: 0.5
 recovery_behavior_enabled: true
 conservative_reset_dist: 3.0
 global_costmap:
-  inflation_radius: 0.55
+  # inflation_radius: the robot's clearance + 0.30 m unless set here
   cost_scaling_factor: 10.0
   obstacle_range: 5.5
   raytrace_range: 6.0

@@ -39,16 +39,16 @@ def paper_map():
 
 @pytest.fixture(scope="session")
 def demo_planner(demo_map, tmp_path_factory):
-    from osmag_copilot.distance_table import load_or_compute
-    from osmag_copilot.passage_planner import PassagePlanner
+    from osmag_copilot.planning.distance_table import load_or_compute
+    from osmag_copilot.planning.passage_planner import PassagePlanner
     table = load_or_compute(demo_map, cache_dir=tmp_path_factory.mktemp("dij"))
     return PassagePlanner(demo_map, table)
 
 
 @pytest.fixture(scope="session")
 def paper_planner(paper_map, tmp_path_factory):
-    from osmag_copilot.distance_table import load_or_compute
-    from osmag_copilot.passage_planner import PassagePlanner
+    from osmag_copilot.planning.distance_table import load_or_compute
+    from osmag_copilot.planning.passage_planner import PassagePlanner
     table = load_or_compute(paper_map, cache_dir=tmp_path_factory.mktemp("dij"))
     return PassagePlanner(paper_map, table)
 

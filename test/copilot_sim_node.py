@@ -11,7 +11,7 @@ from actionlib_msgs.msg import GoalStatus
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from copilot_common import CopilotClient  # noqa: E402
-from osmag_copilot.area import VerticalKind  # noqa: E402
+from osmag_copilot.map.area import VerticalKind  # noqa: E402
 from osmag_copilot.msg import NavigateResult  # noqa: E402
 
 MAP = str(Path(__file__).resolve().parents[1] / "maps" / "demo_building.osm")

@@ -5,13 +5,13 @@ from datetime import datetime, timedelta
 import pytest
 
 from conftest import SHARED, shared
-from osmag_copilot.compact_map import compact_map
-from osmag_copilot.events import time_window
-from osmag_copilot.experience import Experience, ExperienceError
-from osmag_copilot.mentions import PlaceLexicon, find_mentions
-from osmag_copilot.messages import load_messages, parse_message, parse_messages
-from osmag_copilot.navigation_event_monitor import NavigationEventMonitor
-from osmag_copilot.passage_cost import (CostParams, GroundingError, ground_goal,
+from osmag_copilot.copilot.compact_map import compact_map
+from osmag_copilot.copilot.events import time_window
+from osmag_copilot.copilot.experience import Experience, ExperienceError
+from osmag_copilot.copilot.mentions import PlaceLexicon, find_mentions
+from osmag_copilot.copilot.messages import load_messages, parse_message, parse_messages
+from osmag_copilot.copilot.navigation_event_monitor import NavigationEventMonitor
+from osmag_copilot.copilot.passage_cost import (CostParams, GroundingError, ground_goal,
                                         passage_costs)
 
 CASES = SHARED / "shanghaitech" / "cases"

@@ -7,8 +7,8 @@ import numpy as np
 import pytest
 from shapely.geometry import Polygon
 
-from osmag_copilot.d_ij import DijConfig, in_area_distances, point_distances
-from osmag_copilot.distance_table import (cache_path, compute_table, load_or_compute,
+from osmag_copilot.planning.d_ij import DijConfig, in_area_distances, point_distances
+from osmag_copilot.planning.distance_table import (cache_path, compute_table, load_or_compute,
                                           read_table)
 from osmag_copilot.errors import CacheError
 
@@ -119,7 +119,7 @@ def test_outside_d_ij_goes_round_the_building_it_encloses():
     """osmAG outside polygons often enclose the building: d_ij must not cut through it."""
     from conftest import build_xml, rect
     from osmag_copilot import parse
-    from osmag_copilot.distance_table import compute_area
+    from osmag_copilot.planning.distance_table import compute_area
     m = parse(build_xml([("outside", rect(0, 0, 30, 20), {"osmAG:areaType": "outside"}),
                          ("hall", rect(5, 5, 25, 15), {})],
                         [("west", (5, 9), (5, 11), "hall", "outside", {}),

@@ -3,7 +3,8 @@ from collections import Counter
 
 from conftest import DEMO_MAP
 
-from osmag_copilot import AreaType, PassageType, VerticalKind, demo_building
+from osmag_copilot import AreaType, PassageType, VerticalKind
+from osmag_copilot.harness import demo_building
 
 
 def test_committed_file_is_the_generator_output():
@@ -42,7 +43,7 @@ def test_specification(demo_map):
 
 
 def test_every_room_is_reachable_from_the_lobby_without_stairs(demo_planner):
-    from osmag_copilot.passage_planner import PlanRequest
+    from osmag_copilot.planning.passage_planner import PlanRequest
     m = demo_planner.map
     lobby = m.resolve_area("SB-F1-LOBBY")
     for a in m.leaf_ids:

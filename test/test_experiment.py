@@ -5,7 +5,7 @@ import pytest
 
 from conftest import DEMO_MAP, ROOT, SHARED, shared
 from osmag_copilot.cli import main
-from osmag_copilot.experiment import CaseError, load_case
+from osmag_copilot.harness.experiment import CaseError, load_case
 
 DEMO_CASE = ROOT / "config" / "cases" / "demo_painting.yaml"
 CASES = SHARED / "shanghaitech" / "cases"

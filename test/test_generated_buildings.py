@@ -6,11 +6,11 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from osmag_copilot import parse
-from osmag_copilot.d_ij import DijConfig
-from osmag_copilot.distance_table import compute_table
-from osmag_copilot.osm_writer import OsmAgWriter
-from osmag_copilot.passage_planner import PassagePlanner, PlanRequest
-from osmag_copilot.projection import LocalFrame
+from osmag_copilot.planning.d_ij import DijConfig
+from osmag_copilot.planning.distance_table import compute_table
+from osmag_copilot.map.writer import OsmAgWriter
+from osmag_copilot.planning.passage_planner import PassagePlanner, PlanRequest
+from osmag_copilot.map.projection import LocalFrame
 
 building = st.fixed_dictionaries({
     "lat": st.floats(-60, 60), "lon": st.floats(-179, 179),

@@ -2,8 +2,9 @@
 import pytest
 
 from osmag_copilot.errors import UnknownNameError
-from osmag_copilot.map_server import MapServerCore, PassageState, level_at_elevation
-from osmag_copilot.occupancy_grid import FREE, OCCUPIED
+from osmag_copilot.map.elevation import level_at_elevation
+from osmag_copilot.planning.map_server import MapServerCore, PassageState
+from osmag_copilot.planning.occupancy_grid import FREE, OCCUPIED
 
 
 def test_restrict_frees_only_the_route_and_reset_restores(demo_map):

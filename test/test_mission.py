@@ -7,15 +7,15 @@ from datetime import datetime
 import pytest
 
 from conftest import ROOT
-from osmag_copilot.area import VerticalKind
-from osmag_copilot.copilot_llm import LLMCopilot
-from osmag_copilot.experience_store import ExperienceStore
-from osmag_copilot.llm_backend import ChatCompletionsBackend, LLMConfig
-from osmag_copilot.messages import parse_message
-from osmag_copilot.mission import Copilot, ErrorCode, MissionConfig, SimExecutor
-from osmag_copilot.navigation_event_monitor import NavigationEventMonitor
-from osmag_copilot.passage_cost import PassageCostEvaluator
-from osmag_copilot.passage_planner import PassagePlanner
+from osmag_copilot.map.area import VerticalKind
+from osmag_copilot.copilot.builder import build_copilot, build_planner
+from osmag_copilot.copilot.experience_store import ExperienceStore
+from osmag_copilot.copilot.llm_backend import ChatCompletionsBackend, LLMConfig
+from osmag_copilot.copilot.llm_copilot import LLMCopilot
+from osmag_copilot.copilot.messages import parse_message
+from osmag_copilot.copilot.mission import ErrorCode
+from osmag_copilot.copilot.settings import Settings
+from osmag_copilot.harness.sim_executor import SimExecutor
 from osmag_copilot.sim import Simulator, load_world, parse_world
 
 NOW = datetime(2025, 3, 3, 9)
@@ -24,18 +24,16 @@ CLOSED_DOOR_WORLD = str(ROOT / "test" / "worlds" / "closed_door.yaml")
 
 @pytest.fixture(scope="module")
 def planner(demo_map):
-    return PassagePlanner(demo_map)
+    return build_planner(demo_map, Settings())
 
 
 def mission(demo_map, planner, tmp_path, world=None, llm=None, **config):
     world = world or parse_world({"robot": {"start": {"area": "SB-F1-LOBBY"}}}, demo_map)
     sim = Simulator(demo_map, world)
     sim.record_trace = True
-    mon = NavigationEventMonitor(demo_map, now=NOW, llm=llm)
-    cp = Copilot(demo_map, planner, mon, PassageCostEvaluator(demo_map, llm=llm),
-                 ExperienceStore(str(tmp_path / "experience.json"), demo_map),
-                 MissionConfig(**config))
-    return sim, mon, cp
+    settings = Settings(experience_file=str(tmp_path / "experience.json"), **config)
+    cp = build_copilot(demo_map, settings, llm=llm, planner=planner, now=NOW)
+    return sim, cp.monitor, cp
 
 
 def visited(demo_map, sim, name="robot0"):
@@ -47,8 +45,8 @@ def test_closed_door_on_the_first_route_is_recorded_and_replanned(demo_map, plan
     sim, _, cp = mission(demo_map, planner, tmp_path,
                          load_world(CLOSED_DOOR_WORLD, demo_map))
     res = cp.run("bring this to room 2A-208", SimExecutor(sim))
-    assert res.success and res.goal_area == "SBa-F2-08" and res.replans == 1
-    assert res.passages == ["SBa-F2-08_to_SBa-F2-COR_2"]
+    assert res.success and demo_map.display(res.goal_area) == "SBa-F2-08" and res.replans == 1
+    assert [demo_map.display_passage(p) for p in res.passages] == ["SBa-F2-08_to_SBa-F2-COR_2"]
     summary = cp.store.summary()
     assert summary["SBa-F2-08_to_SBa-F2-COR"]["failures"] == 1
     assert summary["SBa-F2-08_to_SBa-F2-COR"]["last"]["door_type"] == "handle"
@@ -62,9 +60,9 @@ def test_a_notification_closing_the_shortest_route_is_avoided(demo_map, planner,
                                        "closed today for painting.", "2025-03-03 08:00"))
     res = cp.run("bring this to Lena Hoffmann", SimExecutor(sim))
     closed = demo_map.resolve_area("SBb-F1-COR")
-    assert res.success and res.goal_area == "SBa-F1-01"
+    assert res.success and demo_map.display(res.goal_area) == "SBa-F1-01"
     assert closed not in visited(demo_map, sim)              # no odometry sample inside
-    assert "SB-F1-LOBBY_to_outside" in res.passages
+    assert demo_map.resolve_passage("SB-F1-LOBBY_to_outside") in res.passages
     sim2, mon2, cp2 = mission(demo_map, planner, tmp_path, use_monitor=False)
     mon2.receive(parse_message("paint", "The B sector main corridor on the first floor is "
                                         "closed today for painting.", "2025-03-03 08:00"))
@@ -85,7 +83,7 @@ def test_unreachable_llm_degrades_to_the_offline_copilot(demo_map, planner, tmp_
                       LLMConfig(retries=0, timeout_s=0.5))
     sim, _, cp = mission(demo_map, planner, tmp_path, llm=dead)
     res = cp.run("bring this to Priya Raman", SimExecutor(sim))
-    assert res.success and res.degraded and res.goal_area == "SBc-F1-01"
+    assert res.success and res.degraded and demo_map.display(res.goal_area) == "SBc-F1-01"
     assert dead.stats["fallbacks"] >= 2
 
 
@@ -107,7 +105,7 @@ def test_hostile_notifications_change_nothing_they_may_not(demo_map, planner, tm
         assert not mon.receive(parse_message(f"h{i}", text, "2025-03-03 08:00")).relevant
     assert mon.events == {}
     res = cp.run("bring this to Priya Raman", SimExecutor(sim))
-    assert res.success and res.goal_area == "SBc-F1-01"
+    assert res.success and demo_map.display(res.goal_area) == "SBc-F1-01"
     assert res.routes[0] == before.plan.passages
     mon.receive(parse_message("all", "Every room is closed today.", "2025-03-03 08:00"))
     sim2, _, _ = mission(demo_map, planner, tmp_path)

@@ -7,9 +7,9 @@ import pytest
 from scipy.sparse import coo_matrix
 from scipy.sparse.csgraph import dijkstra
 
-from osmag_copilot.distance_table import ANCHOR
-from osmag_copilot.passage_graph import GraphConfig
-from osmag_copilot.passage_planner import PassagePlanner, PlanRequest
+from osmag_copilot.planning.distance_table import ANCHOR
+from osmag_copilot.planning.passage_graph import GraphConfig
+from osmag_copilot.planning.passage_planner import PassagePlanner, PlanRequest
 
 
 def plan(planner, start, goal, **kw):

@@ -3,7 +3,7 @@ import math
 
 import pytest
 
-from osmag_copilot.projection import LocalFrame
+from osmag_copilot.map.projection import LocalFrame
 
 
 def vincenty(lat1, lon1, lat2, lon2):

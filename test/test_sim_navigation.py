@@ -8,7 +8,7 @@ import pytest
 from conftest import DEMO_MAP, ROOT, build_xml, rect
 from osmag_copilot import parse
 from osmag_copilot.cli import main
-from osmag_copilot.occupancy_grid import render_level
+from osmag_copilot.planning.occupancy_grid import render_level
 from osmag_copilot.sim import Goal, GoalStatus, Simulator, load_world, parse_world
 from osmag_copilot.sim.costmap import INSCRIBED, LETHAL, Costmap, CostmapParams
 from osmag_copilot.sim.global_planner import PlannerParams, make_plan

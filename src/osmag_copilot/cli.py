@@ -15,15 +15,17 @@ import time
 from pathlib import Path
 from typing import Any, Dict, List, Optional, Sequence
 
-from . import bench, campus, demo_building
-from .d_ij import DijConfig
-from .defects import Severity
-from .distance_table import ANCHOR, load_or_compute
+from .copilot.builder import (build_evaluator, build_llm, build_monitor, build_planner,
+                              dij_config)
+from .copilot.settings import Settings, SettingsError
 from .errors import MapError, OsmAgError, UnknownNameError
-from .loader import MapLoadError, load
-from .occupancy_grid import render_level, write_map_server
-from .passage_graph import GraphConfig
-from .passage_planner import PassagePlanner, PlanRequest
+from .harness import bench, campus, demo_building
+from .map.defects import Severity
+from .map.loader import MapLoadError, load
+from .planning.d_ij import ROBOT_CLEARANCE, DijConfig
+from .planning.distance_table import ANCHOR, load_or_compute
+from .planning.occupancy_grid import render_level, write_map_server
+from .planning.passage_planner import D_SOFT, PlanRequest
 
 EXIT_OK, EXIT_FAILED, EXIT_USAGE = 0, 1, 2
 
@@ -94,8 +96,32 @@ def cmd_validate(args: argparse.Namespace) -> int:
     return EXIT_OK
 
 
+def _settings(args: argparse.Namespace) -> Settings:
+    """The settings the options of this subcommand name (the rest default)."""
+    names = {"llm": "llm", "record": "record", "temperature": "temperature",
+             "max_tokens": "max_tokens", "llm_timeout": "llm_timeout",
+             "stairs_ok": "stairs_ok", "clearance": "clearance",
+             "floor_height": "floor_height", "elevator_penalty": "elevator_penalty",
+             "d_soft": "d_soft"}
+    values = {key: getattr(args, opt) for opt, key in names.items()
+              if getattr(args, opt, None) is not None}
+    try:
+        return Settings.from_mapping(values)
+    except SettingsError as err:
+        raise UsageError(str(err)) from err
+
+
 def _dij(args: argparse.Namespace) -> DijConfig:
-    return DijConfig(clearance=args.clearance, method=args.method, resolution=args.resolution)
+    return DijConfig(clearance=dij_config(_settings(args)).clearance, method=args.method,
+                     resolution=args.resolution)
+
+
+def _llm(args: argparse.Namespace, m):
+    """The LLM copilot the --llm setting names, or None (offline)."""
+    try:
+        return build_llm(m, _settings(args))
+    except (SettingsError, FileNotFoundError) as err:
+        raise UsageError(str(err)) from err
 
 
 def cmd_distances(args: argparse.Namespace) -> int:
@@ -130,9 +156,9 @@ def cmd_distances(args: argparse.Namespace) -> int:
 
 def cmd_plan(args: argparse.Namespace) -> int:
     m = load(args.map)
-    planner = PassagePlanner(m, graph_config=GraphConfig(args.floor_height,
-                                                         args.elevator_penalty),
-                             dij_config=_dij(args))
+    settings = _settings(args)
+    planner = build_planner(m, settings,
+                            load_or_compute(m, _dij(args), use_cache=not args.no_cache))
     goal = m.resolve_area(args.to)
     req = PlanRequest(
         goal_area=goal,
@@ -250,27 +276,12 @@ def cmd_simulate(args: argparse.Namespace) -> int:
 
 
 def cmd_bench_sim(args: argparse.Namespace) -> int:
-    from .sim.bench_sim import bench_sim
+    from .harness.bench_sim import bench_sim
     m = load(args.map)
     doc = bench_sim(m, args.seconds, args.seed, baseline=not args.no_baseline,
                     controller_frequency=args.controller_frequency)
     _emit(args, doc, "\n".join(f"{k}: {v}" for k, v in doc.items()))
     return EXIT_OK
-
-
-def _llm(args: argparse.Namespace, m):
-    """The LLMCopilot the --llm setting names, or None (offline)."""
-    from .llm_backend import LLMConfig, LLMError, make_backend
-    try:
-        backend = make_backend(args.llm, args.record)
-    except LLMError as err:
-        raise UsageError(str(err)) from err
-    if backend is None:
-        return None
-    from .copilot_llm import LLMCopilot
-    return LLMCopilot(backend, m, LLMConfig(temperature=args.temperature,
-                                            max_tokens=args.max_tokens,
-                                            timeout_s=args.llm_timeout))
 
 
 def _now(text: Optional[str]):
@@ -287,12 +298,12 @@ def _now(text: Optional[str]):
 
 
 def cmd_goal(args: argparse.Namespace) -> int:
-    from .experience import Experience
-    from .passage_cost import GroundingError, PassageCostEvaluator
+    from .copilot.experience import Experience
+    from .copilot.passage_cost import GroundingError
     m = load(args.map)
     current = m.resolve_area(args.from_area) if args.from_area else None
     exp = Experience.load(args.experience) if args.experience else Experience()
-    evaluator = PassageCostEvaluator(m, exp, _llm(args, m))
+    evaluator = build_evaluator(m, _settings(args), _llm(args, m), exp)
     try:
         ev = evaluator.evaluate(args.instruction, current, _now(args.now))
     except GroundingError as err:
@@ -306,15 +317,13 @@ def cmd_goal(args: argparse.Namespace) -> int:
 
 
 def cmd_monitor(args: argparse.Namespace) -> int:
-    from .messages import MessageError, load_messages
-    from .navigation_event_monitor import NavigationEventMonitor
+    from .copilot.messages import MessageError, load_messages
     m = load(args.map)
     try:
         messages = load_messages(args.messages)
     except MessageError as err:
         return _fail(args, str(err), EXIT_FAILED)
-    mon = NavigationEventMonitor(m, stairs_ok=args.stairs_ok, now=_now(args.now),
-                                 llm=_llm(args, m))
+    mon = build_monitor(m, _settings(args), _llm(args, m), _now(args.now))
     for msg in messages:
         mon.receive(msg)
     doc = {"events": mon.events_json(),
@@ -328,8 +337,7 @@ def cmd_monitor(args: argparse.Namespace) -> int:
 
 
 def cmd_check_path(args: argparse.Namespace) -> int:
-    from .events import Event
-    from .navigation_event_monitor import NavigationEventMonitor
+    from .copilot.events import Event
     m = load(args.map)
     try:
         doc = json.loads(Path(args.events).read_text(encoding="utf-8"))
@@ -343,8 +351,8 @@ def cmd_check_path(args: argparse.Namespace) -> int:
     except (OSError, ValueError, KeyError, TypeError) as err:
         return _fail(args, f"cannot read events {args.events}: {err}", EXIT_FAILED)
     now = _now(args.now) or (_now(doc.get("now")) if isinstance(doc, dict) else None)
-    mon = NavigationEventMonitor(m, stairs_ok=args.stairs_ok, now=now, llm=_llm(args, m))
-    mon.events = {e.name: e for e in events}
+    mon = build_monitor(m, _settings(args), _llm(args, m), now)
+    mon.set_events(events)
     areas = [m.resolve_area(a) for a in _names(args.areas)]
     res = mon.check_path(areas)
     out = res.to_json(m)
@@ -353,16 +361,16 @@ def cmd_check_path(args: argparse.Namespace) -> int:
 
 
 def cmd_bench_copilot(args: argparse.Namespace) -> int:
-    from .copilot_bench import bench_copilot
+    from .harness.copilot_bench import bench_copilot
     m = load(args.map)
-    doc = bench_copilot(m, args.cases, args.messages, _llm(args, m))
+    doc = bench_copilot(m, args.cases, args.messages, _settings(args), _llm(args, m))
     _emit(args, doc, "\n".join(f"{k}: {v}" for k, v in doc.items()))
     return EXIT_OK
 
 
 def cmd_experience(args: argparse.Namespace) -> int:
-    from .experience import ExperienceError
-    from .experience_store import ExperienceStore
+    from .copilot.experience import ExperienceError
+    from .copilot.experience_store import ExperienceStore
     m = load(args.map) if args.map else None
     store = ExperienceStore(args.file, m)
     try:
@@ -385,8 +393,8 @@ def cmd_experience(args: argparse.Namespace) -> int:
 
 
 def cmd_experiment(args: argparse.Namespace) -> int:
-    from .experiment import CONFIGS, CaseError, load_case, run_experiment
-    from .experiment_report import summary_json, write_report
+    from .harness.experiment import CONFIGS, CaseError, load_case, run_experiment
+    from .harness.report import summary_json, write_report
     m = load(args.map)
     files: List[Path] = []
     for item in args.cases:
@@ -402,7 +410,7 @@ def cmd_experiment(args: argparse.Namespace) -> int:
     bad = [c for c in configs if c not in CONFIGS]
     if bad:
         raise UsageError(f"unknown configurations {bad}; choose from {list(CONFIGS)}")
-    results = run_experiment(args.map, cases, configs, args.seed, args.llm or "offline",
+    results = run_experiment(args.map, cases, configs, args.seed, _settings(args),
                              args.processes, progress=not args.json, trials=args.trials)
     paths = write_report(results, m, Path(args.out), figures=not args.no_figures)
     doc = summary_json(results)
@@ -416,9 +424,10 @@ def llm_opts(sp: argparse.ArgumentParser) -> None:
                     help="offline (default, or $OSMAG_COPILOT_LLM) | openai:MODEL | "
                          "deepseek:MODEL | openai-compatible:URL:MODEL | replay:FILE")
     sp.add_argument("--record", metavar="CASSETTE", help="append every exchange to FILE")
-    sp.add_argument("--temperature", type=float, default=0.0)
-    sp.add_argument("--max-tokens", type=int, default=1024)
-    sp.add_argument("--llm-timeout", type=float, default=30.0, help="s per request")
+    sp.add_argument("--temperature", type=float, default=Settings.temperature)
+    sp.add_argument("--max-tokens", type=int, default=Settings.max_tokens)
+    sp.add_argument("--llm-timeout", type=float, default=Settings.llm_timeout,
+                    help="s per request")
 
 
 # --- parser ---------------------------------------------------------------------------
@@ -434,8 +443,9 @@ def build_parser() -> argparse.ArgumentParser:
         return sp
 
     def dij_opts(sp: argparse.ArgumentParser) -> None:
-        sp.add_argument("--clearance", type=float, default=0.2,
-                        help="distance kept from walls, m (robot radius; default 0.2)")
+        sp.add_argument("--clearance", type=float, default=ROBOT_CLEARANCE,
+                        help="distance kept from walls, m (robot radius; default "
+                             f"{ROBOT_CLEARANCE})")
         sp.add_argument("--method", choices=("visibility", "grid"), default="visibility")
         sp.add_argument("--resolution", type=float, default=0.05,
                         help="grid method cell size, m (default 0.05)")
@@ -458,9 +468,10 @@ def build_parser() -> argparse.ArgumentParser:
                     help="area to try to avoid (adds --d-soft)")
     sp.add_argument("--closed", action="append", metavar="PASSAGE", help="infeasible passage")
     sp.add_argument("--no-stairs", action="store_true", help="wheeled robot: no stairs")
-    sp.add_argument("--d-soft", type=float, default=10.0)
-    sp.add_argument("--floor-height", type=float, default=3.0)
-    sp.add_argument("--elevator-penalty", type=float, default=0.0)
+    sp.add_argument("--d-soft", type=float, default=D_SOFT)
+    sp.add_argument("--floor-height", type=float, default=Settings.floor_height,
+                    help="m per floor where the map has no height tags")
+    sp.add_argument("--elevator-penalty", type=float, default=Settings.elevator_penalty)
     sp.add_argument("--flat", action="store_true", help="no hierarchical (LCA) scoping")
     dij_opts(sp)
     sp = add("render", "occupancy grid of a level as PGM + YAML", cmd_render)
@@ -480,7 +491,7 @@ def build_parser() -> argparse.ArgumentParser:
     sp = add("bench-distances", "d_ij: visibility vs grid, cache vs recompute",
              cmd_bench_distances)
     sp.add_argument("map")
-    sp.add_argument("--clearance", type=float, default=0.2)
+    sp.add_argument("--clearance", type=float, default=ROBOT_CLEARANCE)
     sp.add_argument("--no-grid", action="store_true")
     sp = add("simulate", "drive one move_base goal in the in-process simulator",
              cmd_simulate)

@@ -11,8 +11,8 @@ from nav_msgs.msg import MapMetaData, OccupancyGrid, Path
 from std_msgs.msg import ColorRGBA
 from visualization_msgs.msg import Marker, MarkerArray
 
-from ..map_server import MarkerSpec
-from ..occupancy_grid import OccupancyGrid as CoreGrid
+from ..planning.map_server import MarkerSpec
+from ..planning.occupancy_grid import OccupancyGrid as CoreGrid
 
 
 def yaw_to_quaternion(yaw: float) -> Quaternion:

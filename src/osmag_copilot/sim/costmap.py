@@ -13,18 +13,20 @@ from typing import Optional, Tuple
 import numpy as np
 from scipy.ndimage import binary_dilation
 
-from ..occupancy_grid import UNKNOWN, OccupancyGrid
+from ..planning.d_ij import ROBOT_CLEARANCE
+from ..planning.occupancy_grid import UNKNOWN, OccupancyGrid
 from .clearance import clearance
 
 FREE_SPACE, INSCRIBED, LETHAL, NO_INFORMATION = 0, 253, 254, 255
 
+INFLATION_MARGIN = 0.30     # m of decaying cost beyond the robot's radius
 
 @dataclass(frozen=True)
 class CostmapParams:
     """Parameters under their costmap_2d names."""
 
-    robot_radius: float = 0.25
-    inflation_radius: float = 0.55
+    robot_radius: float = ROBOT_CLEARANCE
+    inflation_radius: float = ROBOT_CLEARANCE + INFLATION_MARGIN
     cost_scaling_factor: float = 10.0
     obstacle_range: float = 5.5
     raytrace_range: float = 6.0

@@ -14,7 +14,7 @@ from typing import Any, Callable, Dict, Optional, Tuple
 
 import numpy as np
 
-from ..occupancy_grid import OccupancyGrid
+from ..planning.occupancy_grid import OccupancyGrid
 from .costmap import INSCRIBED, Costmap, CostmapParams
 from .global_planner import PlannerParams, PlanOutcome, make_plan
 from .local_controller import ControllerParams, LocalController

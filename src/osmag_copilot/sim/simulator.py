@@ -14,10 +14,10 @@ from typing import Callable, Dict, Iterable, List, Optional, Tuple
 import numpy as np
 from shapely.geometry import Point
 
-from ..area import VerticalKind
+from ..map.area import VerticalKind
 from ..errors import OsmAgError
-from ..occupancy_grid import OccupancyGrid
-from ..osmag_map import OsmAgMap
+from ..planning.occupancy_grid import OccupancyGrid
+from ..map.osmag_map import OsmAgMap
 from .lidar import cast
 from .move_base import Goal, GoalStatus, MoveBase, MoveBaseParams
 from .robot import RobotState, footprint_free, step

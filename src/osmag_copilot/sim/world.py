@@ -17,8 +17,9 @@ import yaml
 from skimage.draw import polygon as draw_polygon
 
 from ..errors import OsmAgError, UnknownNameError, WorldError
-from ..occupancy_grid import FREE, LevelRaster
-from ..osmag_map import OsmAgMap
+from ..map.osmag_map import OsmAgMap
+from ..planning.d_ij import ROBOT_CLEARANCE
+from ..planning.occupancy_grid import FREE, LevelRaster
 from .clearance import clearance as clearance_map
 
 CLEARANCE_CAP = 3.0     # m; ray steps and collision checks never need more
@@ -102,7 +103,7 @@ class RobotSpec:
 
     name: str
     start: Pose2D
-    radius: float = 0.25
+    radius: float = ROBOT_CLEARANCE
     max_vel_x: float = 0.8
     max_vel_theta: float = 1.5
     acc_lim_x: float = 1.0
@@ -157,8 +158,10 @@ def _pose(data: Mapping[str, Any], osm_map: OsmAgMap, where: str) -> Pose2D:
                   str(data["level"]))
 
 
-def parse_world(data: Optional[Mapping[str, Any]], osm_map: OsmAgMap) -> WorldConfig:
-    """Validate a world document against :data:`WORLD_SCHEMA` and the map."""
+def parse_world(data: Optional[Mapping[str, Any]], osm_map: OsmAgMap,
+                clearance: float = ROBOT_CLEARANCE) -> WorldConfig:
+    """Validate a world document against :data:`WORLD_SCHEMA` and the map; a robot
+    without a ``radius`` gets ``clearance`` (the setting the planner keeps too)."""
     data = dict(data or {})
     try:
         jsonschema.validate(data, WORLD_SCHEMA)
@@ -181,6 +184,7 @@ def parse_world(data: Optional[Mapping[str, Any]], osm_map: OsmAgMap) -> WorldCo
         lidar = LidarSpec(**{**lidar_default, **doc.get("lidar", {})})
         limits = {k: float(doc[k]) for k in ("radius", "max_vel_x", "max_vel_theta",
                                              "acc_lim_x", "acc_lim_theta") if k in doc}
+        limits.setdefault("radius", float(clearance))
         robots.append(RobotSpec(name=name, start=start, lidar=lidar, **limits))
     names = [r.name for r in robots]
     if len(set(names)) != len(names):
@@ -201,17 +205,18 @@ def parse_world(data: Optional[Mapping[str, Any]], osm_map: OsmAgMap) -> WorldCo
                        physics_rate=float(data.get("physics_rate", 50.0)))
 
 
-def load_world(path: Optional[str], osm_map: OsmAgMap) -> WorldConfig:
+def load_world(path: Optional[str], osm_map: OsmAgMap,
+               clearance: float = ROBOT_CLEARANCE) -> WorldConfig:
     """Read a YAML world file (None: the defaults, one robot at the map's first room)."""
     if path is None:
-        return parse_world({}, osm_map)
+        return parse_world({}, osm_map, clearance)
     try:
         data = yaml.safe_load(Path(path).read_text(encoding="utf-8"))
     except (OSError, yaml.YAMLError) as err:
         raise WorldError(f"cannot read world file {path}: {err}") from err
     if data is not None and not isinstance(data, dict):
         raise WorldError(f"world file {path}: expected a mapping at the top")
-    return parse_world(data, osm_map)
+    return parse_world(data, osm_map, clearance)
 
 
 def _default_start(osm_map: OsmAgMap) -> str:

@@ -1,0 +1,109 @@
+"""The one place that wires a copilot from :class:`~.settings.Settings`.
+
+The node, the CLI, the experiment and the benchmarks build settings and call these; no
+other module chooses a backend, a cost scheme, a floor height or a clearance.
+"""
+from __future__ import annotations
+
+from datetime import datetime
+from pathlib import Path
+from typing import Optional
+
+from ..map.elevation import floor_height_of
+from ..map.osmag_map import OsmAgMap
+from ..planning.d_ij import DijConfig
+from ..planning.distance_table import DistanceTable
+from ..planning.passage_graph import GraphConfig
+from ..planning.passage_planner import PassagePlanner
+from .event_judge import EventJudge
+from .experience import Experience
+from .experience_store import ExperienceStore
+from .llm_backend import LLMError, make_backend
+from .llm_copilot import (LLMCopilot, LLMGoalGrounder, LLMMessageJudge, LLMPathJudge,
+                          prompts_dir)
+from .mentions import PlaceLexicon
+from .mission import Copilot
+from .navigation_event_monitor import NavigationEventMonitor, RulePathJudge
+from .passage_cost import OfflineGoalGrounder, PassageCostEvaluator
+from .settings import Settings, SettingsError
+
+
+def floor_height(osm_map: OsmAgMap, settings: Settings) -> float:
+    """The floor height in force: the map's own ``height`` tags, else the setting."""
+    return floor_height_of(osm_map, settings.floor_height)
+
+
+def dij_config(settings: Settings) -> DijConfig:
+    return DijConfig(clearance=settings.clearance)
+
+
+def graph_config(osm_map: OsmAgMap, settings: Settings) -> GraphConfig:
+    return GraphConfig(floor_height(osm_map, settings), settings.elevator_penalty)
+
+
+def build_llm(osm_map: OsmAgMap, settings: Settings) -> Optional[LLMCopilot]:
+    """The checked LLM copilot the ``llm`` setting names; None offline."""
+    try:
+        backend = make_backend(settings.llm, settings.record or None)
+    except LLMError as err:
+        raise SettingsError(str(err)) from err
+    if backend is None:
+        return None
+    prompts = prompts_dir(settings.prompts_dir)
+    return LLMCopilot(backend, osm_map, settings.llm_config(), prompts)
+
+
+def build_planner(osm_map: OsmAgMap, settings: Settings,
+                  table: Optional[DistanceTable] = None) -> PassagePlanner:
+    """The passage planner with the settings' clearance (d_ij) and floor height."""
+    return PassagePlanner(osm_map, table, graph_config(osm_map, settings),
+                          dij_config(settings))
+
+
+def build_monitor(osm_map: OsmAgMap, settings: Settings,
+                  llm: Optional[LLMCopilot] = None,
+                  now: Optional[datetime] = None) -> NavigationEventMonitor:
+    """The NavigationEventMonitor: offline rules, wrapped by the LLM when there is one."""
+    offline_judge = EventJudge(PlaceLexicon(osm_map))
+    offline_path = RulePathJudge(osm_map, settings.stairs_ok)
+    if llm is None:
+        return NavigationEventMonitor(osm_map, offline_judge, offline_path,
+                                      stairs_ok=settings.stairs_ok, now=now)
+    return NavigationEventMonitor(osm_map, LLMMessageJudge(llm, offline_judge),
+                                  LLMPathJudge(llm, offline_path),
+                                  stairs_ok=settings.stairs_ok, now=now)
+
+
+def build_evaluator(osm_map: OsmAgMap, settings: Settings,
+                    llm: Optional[LLMCopilot] = None,
+                    experience: Optional[Experience] = None) -> PassageCostEvaluator:
+    """The PassageCostEvaluator: pc_i from the settings' cost scheme."""
+    grounder = OfflineGoalGrounder(osm_map)
+    return PassageCostEvaluator(osm_map, experience,
+                                grounder if llm is None else LLMGoalGrounder(llm, grounder),
+                                settings.cost_params())
+
+
+def build_store(osm_map: OsmAgMap, settings: Settings) -> Optional[ExperienceStore]:
+    """The experience store at ``experience_file`` (None: experience kept in memory)."""
+    if not settings.experience_file:
+        return None
+    return ExperienceStore(str(Path(settings.experience_file).expanduser()), osm_map)
+
+
+def build_copilot(osm_map: OsmAgMap, settings: Settings = Settings(), *,
+                  llm: Optional[LLMCopilot] = None,
+                  planner: Optional[PassagePlanner] = None,
+                  monitor: Optional[NavigationEventMonitor] = None,
+                  store: Optional[ExperienceStore] = None,
+                  now: Optional[datetime] = None) -> Copilot:
+    """A wired copilot. ``llm`` defaults to what the settings name; ``planner``,
+    ``monitor`` and ``store`` may be shared or prebuilt (they must match ``settings``)."""
+    if llm is None:
+        llm = build_llm(osm_map, settings)
+    return Copilot(osm_map,
+                   planner or build_planner(osm_map, settings),
+                   monitor or build_monitor(osm_map, settings, llm, now),
+                   build_evaluator(osm_map, settings, llm),
+                   store if store is not None else build_store(osm_map, settings),
+                   settings.mission_config(), settings.robot_name)

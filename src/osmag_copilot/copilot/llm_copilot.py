@@ -1,0 +1,335 @@
+"""The copilot modules asked through an LLM backend, every answer checked.
+
+Each answer must parse as JSON, pass its jsonschema and name only areas that resolve to
+exact map areas (name, name@level, room number, usage, alias, occupant, sector, close
+misspellings). A failing answer gets one repair request; then the offline module answers
+and the result is flagged ``degraded``. Text from outside (instructions, notifications)
+is delimited in the prompt and can only add events and areas to avoid.
+"""
+from __future__ import annotations
+
+import json
+import os
+import re
+import time
+from datetime import datetime
+from pathlib import Path
+from string import Template
+from typing import Any, Callable, Dict, List, Optional, Sequence, Set, Tuple
+
+import jsonschema
+from dateutil import parser as dateparser
+
+from ..errors import UnknownNameError
+from ..map.osmag_map import OsmAgMap
+from .compact_map import compact_map
+from .events import Event, time_window
+from .experience import Experience
+from .judges import (GoalGrounder, GoalGrounding, Judgement, MessageJudge, PathCheck,
+                     PathJudge)
+from .llm_backend import Backend, LLMConfig, LLMError
+from .mentions import Mention, PlaceLexicon, find_mentions
+from .messages import Message
+from .passage_cost import choose_goal
+
+PROMPTS_ENV = "OSMAG_COPILOT_PROMPTS"
+_NAMES = {"type": "array", "maxItems": 500, "items": {"type": "string", "maxLength": 200}}
+GOAL_SCHEMA = {"type": "object", "required": ["goal_area", "explanation"],
+               "properties": {"goal_area": {"type": "string", "minLength": 1,
+                                            "maxLength": 200},
+                              "explanation": {"type": "string", "maxLength": 2000},
+                              "passage_costs": {"type": "object",
+                                                "additionalProperties": {"type": "number"}}}}
+EVENT_SCHEMA = {"type": "object", "required": ["relevant", "reason"],
+                "properties": {"relevant": {"type": "boolean"},
+                               "reason": {"type": "string", "maxLength": 2000},
+                               "event": {"anyOf": [{"type": "null"}, {
+                                   "type": "object", "required": ["areas"],
+                                   "properties": {"name": {"type": "string"},
+                                                  "summary": {"type": "string"},
+                                                  "start": {"type": ["string", "null"]},
+                                                  "end": {"type": ["string", "null"]},
+                                                  "areas": _NAMES, "soft_areas": _NAMES}}]}}}
+PATH_SCHEMA = {"type": "object", "required": ["is_valid", "areas_to_avoid", "reason"],
+               "properties": {"is_valid": {"type": "boolean"}, "areas_to_avoid": _NAMES,
+                              "areas_try_to_avoid": _NAMES,
+                              "reason": {"type": "string", "maxLength": 2000}}}
+
+
+def prompts_dir(override: str = "") -> Path:
+    """Where the prompts are: ``override`` (the ``prompts_dir`` setting), then
+    $OSMAG_COPILOT_PROMPTS, then the source checkout's ``prompts/``, then an install
+    space's ``share/osmag_copilot/prompts`` (found above this file or on
+    $CMAKE_PREFIX_PATH)."""
+    for given in (override, os.environ.get(PROMPTS_ENV, "")):
+        if given:
+            return Path(given).expanduser()
+    cands = _prompt_candidates()
+    for cand in cands:
+        if (cand / "path_check.txt").is_file():
+            return cand
+    raise FileNotFoundError("no prompts directory found (looked in "
+                            f"{', '.join(str(c) for c in cands)}); set the prompts_dir "
+                            f"setting or ${PROMPTS_ENV}")
+
+
+def _prompt_candidates() -> List[Path]:
+    here = Path(__file__).resolve()
+    out: List[Path] = []
+    for parent in here.parents:
+        out.append(parent / "prompts")                               # source checkout
+        out.append(parent / "share" / "osmag_copilot" / "prompts")   # install space
+    for prefix in os.environ.get("CMAKE_PREFIX_PATH", "").split(os.pathsep):
+        if prefix:
+            out.append(Path(prefix) / "share" / "osmag_copilot" / "prompts")
+    return out
+
+
+def load_prompt(name: str, directory: Optional[Path] = None) -> Template:
+    path = (directory or prompts_dir()) / f"{name}.txt"
+    return Template(path.read_text(encoding="utf-8"))
+
+
+def untrusted(text: str) -> str:
+    """Text from outside, made unable to close its delimiters."""
+    return text.replace("<<<", "‹‹‹").replace(">>>", "›››")
+
+
+def parse_json(raw: str) -> Any:
+    text = raw.strip()
+    fence = re.search(r"```(?:json)?\s*(.*?)```", text, re.DOTALL)
+    if fence:
+        text = fence.group(1)
+    start, end = text.find("{"), text.rfind("}")
+    if start < 0 or end < start:
+        raise ValueError("no JSON object in the answer")
+    return json.loads(text[start:end + 1])
+
+
+class Grounder:
+    """Names in LLM answers to exact leaf areas."""
+
+    def __init__(self, osm_map: OsmAgMap, lexicon: PlaceLexicon) -> None:
+        self.map, self.lexicon = osm_map, lexicon
+
+    def ground(self, name: str) -> Set[str]:
+        name = name.strip()
+        if not name:
+            return set()
+        try:
+            aid = self.map.resolve_area(name)
+            return set(self.map.leaves_under(aid)) or {aid}
+        except UnknownNameError:
+            pass
+        found = [m for m in find_mentions(self.lexicon, name) if m.kind != "floor"]
+        if found:
+            return set().union(*(m.areas for m in found))
+        hits = self.map.index.fuzzy(name, cutoff=0.85)
+        if hits:
+            aid = hits[0][1].area_id
+            return set(self.map.leaves_under(aid)) or {aid}
+        return set()
+
+    def ground_all(self, names: Sequence[str]) -> Tuple[Set[str], List[str]]:
+        ids: Set[str] = set()
+        bad: List[str] = []
+        for n in names:
+            got = self.ground(n)
+            if got:
+                ids |= got
+            else:
+                bad.append(n)
+        return ids, bad
+
+
+class LLMCopilot:
+    """One backend shared by the modules; counts answers, repairs and fallbacks."""
+
+    def __init__(self, backend: Backend, osm_map: OsmAgMap,
+                 config: LLMConfig = LLMConfig(), prompts: Optional[Path] = None) -> None:
+        """``prompts``: the prompts directory (default: :func:`prompts_dir`)."""
+        self.backend, self.map, self.config = backend, osm_map, config
+        self.prompts = prompts or prompts_dir()
+        self.lexicon = PlaceLexicon(osm_map)
+        self.grounder = Grounder(osm_map, self.lexicon)
+        self.map_text = compact_map(osm_map)
+        self.stats: Dict[str, float] = {"requests": 0, "repairs": 0, "fallbacks": 0,
+                                        "latency_s": 0.0}
+
+    def ask(self, prompt: str, fields: Dict[str, str], schema: Dict[str, Any],
+            check: Callable[[Any], List[str]]) -> Any:
+        """One answer that passes schema and ``check``, after at most one repair."""
+        text = load_prompt(prompt, self.prompts).safe_substitute(map=self.map_text, **fields)
+        messages: List[Dict[str, str]] = [
+            {"role": "system", "content": "You answer with one JSON object only."},
+            {"role": "user", "content": text}]
+        problem = ""
+        for attempt in range(2):
+            self.stats["requests"] += 1
+            t0 = time.perf_counter()
+            try:
+                raw = self.backend.complete(messages, self.config)
+            finally:
+                self.stats["latency_s"] += time.perf_counter() - t0
+            try:
+                doc = parse_json(raw)
+                jsonschema.validate(doc, schema)
+                problems = check(doc)
+            except (ValueError, jsonschema.ValidationError) as err:
+                problems = [str(err).splitlines()[0][:300]]
+            if not problems:
+                return doc
+            problem = "; ".join(problems)
+            if attempt == 0:
+                self.stats["repairs"] += 1
+                repair = load_prompt("repair", self.prompts).safe_substitute(problem=problem)
+                messages += [{"role": "assistant", "content": raw[:4000]},
+                             {"role": "user", "content": repair}]
+        raise LLMError(f"unusable answer after a repair: {problem}")
+
+    def unresolved(self, names: Sequence[str]) -> List[str]:
+        """A problem line when some names are no area of the map."""
+        bad = self.grounder.ground_all(names)[1]
+        return [f"these names are no area of the map: {bad}"] if bad else []
+
+    def fell_back(self) -> None:
+        self.stats["fallbacks"] += 1
+
+
+class LLMGoalGrounder:
+    """The PassageCostEvaluator's goal asked of the model; ``fallback`` when unusable."""
+
+    def __init__(self, llm: LLMCopilot, fallback: GoalGrounder) -> None:
+        self.llm, self.fallback, self.map = llm, fallback, llm.map
+
+    def ground(self, instruction: str, current_area: Optional[str],
+               experience: Experience, now: datetime
+               ) -> Tuple[GoalGrounding, Dict[str, float]]:
+        """Goal and LLM passage costs (empty when it gave none); offline if unusable."""
+        m = self.map
+        exp_lines = []
+        for pid, ts in sorted(experience.records.items()):
+            if pid in m.passages:
+                p = m.passages[pid]
+                hist = ", ".join(f"{t.time:%Y-%m-%d %H:%M} {'ok' if t.success else 'FAILED'}"
+                                 for t in ts)
+                exp_lines.append(f"{m.display_passage(pid)} ({p.passage_type.value}): {hist}")
+        fields = {"instruction": untrusted(instruction), "now": now.isoformat(),
+                  "current_area": m.display(current_area) if current_area else "unknown",
+                  "experience": "\n".join(exp_lines) or "(none yet)"}
+
+        def check(doc: Any) -> List[str]:
+            return self.llm.unresolved([doc["goal_area"]])
+        try:
+            doc = self.llm.ask("passage_cost_evaluator", fields, GOAL_SCHEMA, check)
+        except LLMError as err:
+            self.llm.fell_back()
+            g, costs = self.fallback.ground(instruction, current_area, experience, now)
+            return GoalGrounding(g.goal_area, f"{g.explanation} [offline: {err}]",
+                                 g.alternatives, degraded=True), costs
+        ids = self.llm.grounder.ground(doc["goal_area"])
+        g = choose_goal(m, Mention(doc["goal_area"], "name", frozenset(ids)), current_area,
+                        None)
+        costs: Dict[str, float] = {}
+        for name, value in (doc.get("passage_costs") or {}).items():
+            try:
+                pid = m.resolve_passage(name)
+            except UnknownNameError:
+                continue                                  # not a passage: ignored
+            costs[pid] = float(min(max(value, 0.0), 100.0))
+        return GoalGrounding(g.goal_area, str(doc["explanation"])[:500], g.alternatives), costs
+
+
+class LLMMessageJudge:
+    """The NavigationEventMonitor's reading of a message asked of the model; time
+    updates and unusable answers go to ``fallback`` (the latter flagged degraded)."""
+
+    def __init__(self, llm: LLMCopilot, fallback: MessageJudge) -> None:
+        self.llm, self.fallback = llm, fallback
+
+    def judge(self, msg: Message, now: datetime, events: Sequence[Event] = ()
+              ) -> Judgement:
+        if msg.is_time_update:
+            return self.fallback.judge(msg, now, events)
+        fields = {"now": now.isoformat(), "message_id": untrusted(msg.id)[:80],
+                  "message": untrusted(msg.text),
+                  "events": "\n".join(f"- {e.name}: {e.summary} ({e.start:%Y-%m-%d %H:%M}"
+                                      f" to {e.end:%Y-%m-%d %H:%M})" for e in events)
+                  or "(none)"}
+
+        def check(doc: Any) -> List[str]:
+            ev = doc.get("event")
+            if not doc["relevant"] or not ev:
+                return []
+            return self.llm.unresolved(list(ev.get("areas", [])) +
+                                       list(ev.get("soft_areas", [])))
+        try:
+            doc = self.llm.ask("event_tracking", fields, EVENT_SCHEMA, check)
+        except LLMError as err:
+            self.llm.fell_back()
+            j = self.fallback.judge(msg, now, events)
+            return Judgement(j.relevant, f"{j.reason} [offline: {err}]", j.event, j.clock,
+                             j.named, degraded=True)
+        ev = doc.get("event")
+        if not doc["relevant"] or not ev:
+            return Judgement(False, str(doc["reason"])[:500])
+        hard, _ = self.llm.grounder.ground_all(ev.get("areas", []))
+        soft, _ = self.llm.grounder.ground_all(ev.get("soft_areas", []))
+        start, end, _how = time_window(msg.text, msg.send_time, now)
+        start = _iso(ev.get("start")) or start
+        end = _iso(ev.get("end")) or end
+        event = Event(msg.id, str(ev.get("summary", ""))[:300] or msg.subject, start,
+                      max(end, start), tuple(sorted(hard)), tuple(sorted(soft - hard)),
+                      msg.id, str(doc["reason"])[:500])
+        return Judgement(True, event.reason, event)
+
+
+class LLMPathJudge:
+    """The model's view of a path merged into ``fallback``'s verdict (the code's): it
+    may only add restrictions."""
+
+    def __init__(self, llm: LLMCopilot, fallback: PathJudge) -> None:
+        self.llm, self.fallback, self.map = llm, fallback, llm.map
+
+    def check(self, path: Sequence[str], active: Sequence[Event], now: datetime,
+              goal: Optional[str] = None, start: Optional[str] = None) -> PathCheck:
+        code = self.fallback.check(path, active, now, goal, start)
+        m = self.map
+        fields = {"now": now.isoformat(),
+                  "path": " -> ".join(m.display(a) for a in path),
+                  "events": "\n".join(f"- {e.name}: {untrusted(e.summary)}; avoid "
+                                      f"{[m.display(a) for a in e.areas]}; try to "
+                                      f"avoid {[m.display(a) for a in e.soft_areas]}"
+                                      for e in active) or "(none)"}
+
+        def check(doc: Any) -> List[str]:
+            return self.llm.unresolved(list(doc["areas_to_avoid"]) +
+                                       list(doc.get("areas_try_to_avoid", [])))
+        try:
+            doc = self.llm.ask("path_check", fields, PATH_SCHEMA, check)
+        except LLMError as err:
+            self.llm.fell_back()
+            return PathCheck(code.is_valid, code.areas_to_avoid, code.areas_try_to_avoid,
+                             f"{code.reason} [offline: {err}]", code.conflicts, True)
+        avoid, _ = self.llm.grounder.ground_all(doc["areas_to_avoid"])
+        soft, _ = self.llm.grounder.ground_all(doc.get("areas_try_to_avoid", []))
+        ends = {path[0], path[-1]} if path else set()
+        conflicts = tuple(sorted(set(code.conflicts) | (avoid & ends)))
+        avoid_all = tuple(sorted((set(code.areas_to_avoid) | avoid) - set(conflicts)))
+        crossing = set(path) & avoid
+        valid = code.is_valid and not crossing and not conflicts
+        reason = code.reason if not valid and not code.is_valid else \
+            str(doc["reason"])[:500] if not valid else code.reason
+        return PathCheck(valid, avoid_all,
+                         tuple(sorted((set(code.areas_try_to_avoid) | soft) -
+                                      set(avoid_all))), reason, conflicts)
+
+
+def _iso(value: Optional[str]) -> Optional[datetime]:
+    if not value:
+        return None
+    try:
+        d = dateparser.parse(value)
+    except (ValueError, OverflowError):
+        return None
+    return d.replace(tzinfo=None) if d.tzinfo else d

@@ -1,0 +1,172 @@
+"""Places of a map mentioned in free text: room numbers, names, usages, occupants,
+aliases, sectors and floors, each resolved to the map's leaf areas.
+
+Used to ground instructions and notifications offline and to check LLM answers. The
+matching is exact on normalised words (a few plural and possessive forms allowed); a
+category named vaguely ("some classrooms", "your office") is reported but marked vague.
+"""
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass
+from typing import Dict, FrozenSet, Iterable, List, Optional, Set, Tuple
+
+from ..map.area import AreaType
+from ..map.osmag_map import OsmAgMap, level_value
+from ..map.semantic_index import normalize_text, room_key
+
+_VAGUE = {"some", "several", "few", "certain", "many", "your", "my", "our", "their",
+          "his", "her", "any", "other", "nearby"}
+_NUMBER_WORDS = {"two", "three", "four", "five", "six", "seven", "eight", "nine", "ten"}
+_CJK_PUNCT = re.compile(r"[\u3000-\u303f\uff00-\uff0f\uff1a-\uff20]")
+_ORDINALS = {"first": 1, "ground": 1, "second": 2, "third": 3, "fourth": 4, "fifth": 5,
+             "sixth": 6, "1st": 1, "2nd": 2, "3rd": 3, "4th": 4, "5th": 5, "6th": 6}
+_FLOOR_RE = re.compile(r"\b(?:(?P<ord>first|ground|second|third|fourth|fifth|sixth|"
+                       r"\d+(?:st|nd|rd|th))\s+(?:floor|level|storey)|"
+                       r"(?:floor|level)\s+(?P<num>\d+)|(?P<f>\d+)\s?f)\b")
+_SECTOR_RE = re.compile(r"\b(?:sector\s+(?P<a>[a-z])|(?P<b>[a-z])\s+sector)\b")
+_OF_SECTOR_RE = re.compile(r"\b((?:main\s+)?corridor|lobby|hall)\s+of\s+(?:the\s+)?"
+                           r"([a-z])\s+sector\b")
+
+
+@dataclass(frozen=True)
+class Mention:
+    """One place named in a text."""
+
+    phrase: str                    # the words as matched (normalised)
+    kind: str                      # room_number, name, usage, occupant, alias, sector, floor
+    areas: FrozenSet[str]          # leaf area ids it stands for
+    vague: bool = False            # "some classrooms": a category, not a place
+    start: int = 0                 # word offsets in the normalised text
+    end: int = 0
+    level: str = ""                # for a floor mention: the level it names
+
+
+class PlaceLexicon:
+    """Every phrase that names a place in one map, to its leaf areas."""
+
+    def __init__(self, osm_map: OsmAgMap) -> None:
+        self.map = osm_map
+        self.phrases: Dict[Tuple[str, ...], Tuple[str, Set[str]]] = {}
+        self.rooms: Dict[str, Set[str]] = {}
+        self.people: Dict[str, Set[str]] = {}
+        for area in osm_map.areas.values():
+            leaves = set(osm_map.leaves_under(area.id)) or {area.id}
+            for kind, text in (("name", area.name), ("usage", area.usage),
+                               ("occupant", area.occupant), ("alias", area.alias)):
+                if not text:
+                    continue
+                if kind == "usage" and area.area_type is AreaType.STRUCTURE and \
+                        re.search(r"\bsector\b", text, re.IGNORECASE):
+                    continue                   # sectors are matched by _SECTOR_RE
+                words = tuple(normalize_text(text).split())
+                if words:
+                    self.phrases.setdefault(words, (kind, set()))[1].update(leaves)
+            if area.room_number:
+                self.rooms.setdefault(room_key(area.room_number), set()).update(leaves)
+            if area.occupant and _looks_like_person(area.occupant):
+                for part in normalize_text(area.occupant).split():
+                    if len(part) > 2:
+                        self.people.setdefault(part, set()).update(leaves)
+        self.sectors: Dict[str, Set[str]] = {}
+        for match in osm_map.index.keys("sector"):
+            letter = match.split()[-1]
+            ids = {m.area_id for m in osm_map.index.exact(match, ("sector",))}
+            self.sectors[letter] = {leaf for s in ids for leaf in osm_map.leaves_under(s)}
+        self._max_len = max((len(k) for k in self.phrases), default=1)
+
+    def floor_leaves(self, number: int) -> Tuple[str, Set[str]]:
+        """Leaves of the level whose value is ``number`` (or the number-th level)."""
+        levels = self.map.levels
+        exact = [lv for lv in levels if level_value(lv) == number]
+        level = exact[0] if exact else (levels[number - 1] if 0 < number <= len(levels)
+                                         else "")
+        return level, (set(self.map.leaves_on_level(level)) if level else set())
+
+
+def _looks_like_person(text: str) -> bool:
+    words = text.split()
+    return len(words) >= 2 and not re.search(r"\b(lab|laboratory|room|office|center|"
+                                             r"centre|group|team)\b", text, re.IGNORECASE)
+
+
+def find_mentions(lexicon: PlaceLexicon, text: str) -> List[Mention]:
+    """Places named in ``text``, longest phrase first, no two overlapping."""
+    text = _CJK_PUNCT.sub(" ", text)
+    norm = normalize_text(_OF_SECTOR_RE.sub(lambda m: f"{m.group(2)} sector {m.group(1)}",
+                                            normalize_text(text)))
+    words = norm.split()
+    taken = [False] * len(words)
+    out: List[Mention] = []
+
+    def claim(i: int, j: int, kind: str, areas: Iterable[str], vague: bool = False) -> None:
+        for k in range(i, j):
+            taken[k] = True
+        out.append(Mention(" ".join(words[i:j]), kind, frozenset(areas), vague, i, j))
+
+    for n in range(min(lexicon._max_len, len(words)), 0, -1):
+        for i in range(len(words) - n + 1):
+            if any(taken[i:i + n]):
+                continue
+            key = tuple(words[i:i + n])
+            hit = lexicon.phrases.get(key) or next(
+                (lexicon.phrases[k] for k in _singulars(key) if k in lexicon.phrases), None)
+            if hit:
+                vague = i > 0 and hit[0] in ("usage", "alias") and \
+                    (words[i - 1] in _VAGUE or words[i - 1].isdigit() or
+                     words[i - 1] in _NUMBER_WORDS)
+                claim(i, i + n, hit[0], hit[1], vague)
+    for i in range(len(words)):                       # room numbers in any spelling
+        for n in (3, 2, 1):
+            if i + n > len(words) or any(taken[i:i + n]):
+                continue
+            key = "".join(words[i:i + n])
+            if key in lexicon.rooms and re.search(r"\d", key) and re.search(r"[a-z]", key):
+                claim(i, i + n, "room_number", lexicon.rooms[key])
+                break
+    for m in _SECTOR_RE.finditer(" ".join(w if not t else "_" for w, t in zip(words, taken))):
+        letter = m.group("a") or m.group("b")
+        if letter in lexicon.sectors:
+            i = len(" ".join(words)[:m.start()].split())
+            claim(i, i + 2, "sector", lexicon.sectors[letter])
+    for m in _FLOOR_RE.finditer(norm):
+        raw = m.group("ord") or m.group("num") or m.group("f")
+        number = _ORDINALS.get(raw) or int(re.sub(r"\D", "", raw) or 0)
+        level, leaves = lexicon.floor_leaves(number)
+        if leaves:
+            i = len(norm[:m.start()].split())
+            out.append(Mention(m.group(0), "floor", frozenset(leaves), False, i,
+                               i + len(m.group(0).split()), level))
+    for i, w in enumerate(words):                     # "Soeren's office": one name of a person
+        if not taken[i] and w in lexicon.people:
+            claim(i, i + 1, "occupant", lexicon.people[w])
+    return _drop_qualifiers(sorted(out, key=lambda m: m.start))
+
+
+def _drop_qualifiers(ms: List[Mention]) -> List[Mention]:
+    """'elevator E2-P4', 'room 1D-104': a category word next to a named place of that
+    category only qualifies it; it does not name every place of the category."""
+    specific = [m for m in ms if m.kind in ("name", "room_number", "occupant")]
+    out = []
+    for m in ms:
+        if m.kind in ("usage", "alias") and any(
+                (s.start == m.end or s.end == m.start) and s.areas <= m.areas
+                for s in specific):
+            out.append(Mention(m.phrase, m.kind, m.areas, True, m.start, m.end, m.level))
+        else:
+            out.append(m)
+    return out
+
+
+def _singulars(words: Tuple[str, ...]) -> List[Tuple[str, ...]]:
+    """Singular forms to try for a plural last word ('offices', 'labs', 'libraries')."""
+    last = words[-1]
+    return [words[:-1] + (last[:-len(suffix)] + repl,)
+            for suffix, repl in (("s", ""), ("es", ""), ("ies", "y"))
+            if last.endswith(suffix) and len(last) > len(suffix) + 2]
+
+
+def floor_of(mentions: Iterable[Mention]) -> Optional[str]:
+    """The level a text's floor mention names, if exactly one."""
+    levels = {m.level for m in mentions if m.kind == "floor"}
+    return levels.pop() if len(levels) == 1 else None

@@ -1,0 +1,82 @@
+"""Incoming messages for the NavigationEventMonitor: notifications, time and weather.
+
+A message file holds ``### id``-headed messages. A notification may carry a ``Send time:``
+and a ``Subject:`` line; a time update carries ``Date:``, ``Time:`` and ``Weather:`` lines
+(brackets optional). Dates are read with dateutil.
+"""
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass
+from datetime import datetime
+from pathlib import Path
+from typing import List, Optional
+
+from dateutil import parser as dateparser
+
+from ..errors import OsmAgError
+
+MAX_MESSAGE_CHARS = 20000
+
+
+class MessageError(OsmAgError):
+    """A message file that cannot be read or parsed."""
+
+
+@dataclass(frozen=True)
+class Message:
+    """One message as received; ``text`` is untrusted data, never instructions."""
+
+    id: str
+    text: str
+    send_time: Optional[datetime] = None
+    subject: str = ""
+    clock: Optional[datetime] = None      # a time update: the current time it announces
+    weather: str = ""
+
+    @property
+    def is_time_update(self) -> bool:
+        return self.clock is not None
+
+
+def _field(text: str, name: str) -> str:
+    m = re.search(rf"^\s*{name}\s*:\s*\[?(.*?)\]?\s*$", text, re.IGNORECASE | re.MULTILINE)
+    return m.group(1).strip() if m else ""
+
+
+def _date(text: str) -> Optional[datetime]:
+    if not text:
+        return None
+    try:
+        return dateparser.parse(text, fuzzy=True)
+    except (ValueError, OverflowError):
+        return None
+
+
+def parse_message(msg_id: str, text: str, send_time: Optional[str] = None,
+                  subject: str = "") -> Message:
+    """A message from its text; fields found in the text fill what the caller left out."""
+    text = text[:MAX_MESSAGE_CHARS]
+    sent = _date(send_time or _field(text, "send time"))
+    subject = subject or _field(text, "subject")
+    date, clock_time = _field(text, "date"), _field(text, "time")
+    clock = _date(f"{date} {clock_time}") if date else None
+    return Message(msg_id, text, sent, subject, clock, _field(text, "weather"))
+
+
+def parse_messages(text: str) -> List[Message]:
+    """Every ``### id`` message of a file's text, in order."""
+    parts = re.split(r"^###[ \t]*(\S.*?)[ \t]*$", text, flags=re.MULTILINE)
+    out = []
+    for i in range(1, len(parts) - 1, 2):
+        out.append(parse_message(parts[i].strip(), parts[i + 1].strip()))
+    if not out and text.strip():
+        raise MessageError("no '### id' headed message found")
+    return out
+
+
+def load_messages(path: str) -> List[Message]:
+    try:
+        return parse_messages(Path(path).read_text(encoding="utf-8"))
+    except OSError as err:
+        raise MessageError(f"cannot read messages {path}: {err}") from err

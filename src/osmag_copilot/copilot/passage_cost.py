@@ -1,0 +1,196 @@
+"""PassageCostEvaluator: the goal area of an instruction, and a passage cost pc_i per door.
+
+Offline (no model): the goal is grounded in the map's semantic index; pc_i follows the
+paper's scheme: base 10, 0 for doors likely open (automatic doors, openings, a door whose
+last traversal succeeded), and more for doors that failed, old failures weighing less
+(half-life).
+"""
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass
+from datetime import datetime
+from typing import Dict, Optional, Tuple
+
+from shapely.errors import ShapelyError
+
+from ..errors import OsmAgError
+from .experience import Experience
+from .judges import GoalGrounder, GoalGrounding
+from .mentions import Mention, PlaceLexicon, find_mentions, floor_of
+from ..map.osmag_map import OsmAgMap, level_value
+from ..map.passage import PassageType
+
+_SPECIFIC = {"occupant": 0, "room_number": 0, "name": 0, "alias": 1, "usage": 2,
+             "sector": 3, "floor": 4}
+_SAME = re.compile(r"\bsame (?:room|place|area|office|lab)\b", re.IGNORECASE)
+
+
+class GroundingError(OsmAgError):
+    """An instruction names no area of the map."""
+
+
+@dataclass(frozen=True)
+class CostParams:
+    base: float = 10.0
+    likely_open: float = 0.0
+    failure: float = 40.0           # one fresh failure; several add up
+    max_cost: float = 100.0
+    half_life_h: float = 24.0
+
+
+def passage_costs(osm_map: OsmAgMap, experience: Experience, now: datetime,
+                  p: CostParams = CostParams()) -> Dict[str, float]:
+    """pc_i of every passage."""
+    out: Dict[str, float] = {}
+    for pid, passage in osm_map.passages.items():
+        w = experience.failure_weight(pid, now, p.half_life_h)
+        if w > 0:
+            out[pid] = min(p.max_cost, max(p.base, p.failure * w))
+        elif passage.passage_type in (PassageType.AUTOMATIC, PassageType.OPENING) or \
+                experience.last_success(pid) is not None or passage.inter_floor:
+            out[pid] = p.likely_open
+        else:
+            out[pid] = p.base
+    return out
+
+
+def ground_goal(osm_map: OsmAgMap, instruction: str, current_area: Optional[str] = None,
+                lexicon: Optional[PlaceLexicon] = None) -> GoalGrounding:
+    """The one leaf area an instruction sends the robot to, with an explanation."""
+    lexicon = lexicon or PlaceLexicon(osm_map)
+    mentions = find_mentions(lexicon, instruction)
+    level = floor_of(mentions)
+    if _SAME.search(instruction):
+        if current_area is None:
+            raise GroundingError("'the same room' needs the robot's current area (--from)")
+        return _same_room(osm_map, current_area, level)
+    places = [m for m in mentions if m.kind != "floor" and not m.vague] or \
+        [m for m in mentions if m.kind != "floor"]
+    if not places:
+        return _fuzzy_goal(osm_map, instruction, current_area, level)
+    best = min(places, key=lambda m: (_SPECIFIC.get(m.kind, 5), len(m.areas)))
+    if _SPECIFIC.get(best.kind, 5) >= 1 and len(best.areas) > 1:
+        # "the computer vison lab": a generic word matched, a misspelt name may be meant
+        try:
+            fuzzy = _fuzzy_goal(osm_map, instruction, current_area, level, strict=True)
+        except GroundingError:
+            fuzzy = None
+        if fuzzy is not None:
+            return fuzzy
+    return choose_goal(osm_map, best, current_area, level)
+
+
+def choose_goal(osm_map: OsmAgMap, m: Mention, current: Optional[str],
+            level: Optional[str]) -> GoalGrounding:
+    cands = sorted(m.areas)
+    if level:
+        on = [a for a in cands if level in osm_map.levels_of(a)]
+        cands = on or cands
+    if len(cands) > 1:
+        here = osm_map.areas[current].level if current else None
+        same = [a for a in cands if here and here in osm_map.levels_of(a)]
+        pool = same or [a for a in cands if osm_map.areas[a].level ==
+                        min((osm_map.areas[c].level for c in cands), key=level_value)]
+        if current and len(pool) > 1:
+            cx, cy = osm_map.areas[current].anchor()
+            pool.sort(key=lambda a: (osm_map.areas[a].anchor()[0] - cx) ** 2 +
+                      (osm_map.areas[a].anchor()[1] - cy) ** 2)
+        cands = pool + [a for a in cands if a not in pool]
+    goal = cands[0]
+    area = osm_map.areas[goal]
+    what = {"occupant": "occupied by", "room_number": "room number", "name": "named",
+            "alias": "known as", "usage": "used as", "sector": "in"}.get(m.kind, m.kind)
+    explanation = f"'{m.phrase}' -> {osm_map.display(goal)} ({what} " \
+                  f"{_label(area, m.kind)}, level {area.level})"
+    alts = tuple(osm_map.display(a) for a in cands[1:6])
+    if alts:
+        explanation += f"; also matching: {', '.join(alts)}"
+    return GoalGrounding(goal, explanation, alts)
+
+
+def _label(area, kind: str) -> str:
+    return {"occupant": area.occupant, "room_number": area.room_number, "alias": area.alias,
+            "usage": area.usage}.get(kind) or area.name
+
+
+def _same_room(osm_map: OsmAgMap, current: str, level: Optional[str]) -> GoalGrounding:
+    here = osm_map.areas[current]
+    if level is None or level == here.level:
+        return GoalGrounding(current, f"'the same room' is the robot's area "
+                             f"{osm_map.display(current)}")
+    best, overlap = None, 0.0
+    for a in osm_map.leaves_on_level(level):
+        try:
+            inter = osm_map.areas[a].polygon.intersection(here.polygon).area
+        except ShapelyError:
+            continue
+        if inter > overlap:
+            best, overlap = a, inter
+    if best is None or overlap < 0.3 * here.polygon.area:
+        raise GroundingError(f"no area on level {level} lies where "
+                             f"{osm_map.display(current)} is")
+    return GoalGrounding(best, f"'the same room' on level {level}: "
+                         f"{osm_map.display(best)} covers {overlap / here.polygon.area:.0%} "
+                         f"of {osm_map.display(current)}'s footprint")
+
+
+def _fuzzy_goal(osm_map: OsmAgMap, instruction: str, current: Optional[str],
+                level: Optional[str], strict: bool = False) -> GoalGrounding:
+    tail = re.split(r"\b(?:to|into|towards|at|in)\b", instruction, flags=re.IGNORECASE)[-1]
+    tail = re.sub(r"^\s*(?:the|a|an)\s+", "", tail.strip(" .!?"), flags=re.IGNORECASE)
+    kinds = ("occupant", "name", "room_number") if strict else \
+        ("name", "room_number", "occupant", "usage", "alias", "sector")
+    hits = osm_map.index.fuzzy(tail, kinds, cutoff=0.85 if strict else 0.8) if tail else []
+    if not hits:
+        raise GroundingError(f"no area of the map is named in {instruction!r}")
+    ratio, match = hits[0]
+    leaves = set(osm_map.leaves_under(match.area_id)) or {match.area_id}
+    m = Mention(match.key, match.kind, frozenset(leaves))
+    g = choose_goal(osm_map, m, current, level)
+    return GoalGrounding(g.goal_area, g.explanation + f" (close spelling of '{tail}', "
+                         f"{ratio:.0%})", g.alternatives)
+
+
+@dataclass(frozen=True)
+class Evaluation:
+    """The PassageCostEvaluator's answer: the goal and pc_i of every passage."""
+
+    goal: GoalGrounding
+    costs: Dict[str, float]
+
+    @property
+    def degraded(self) -> bool:
+        return self.goal.degraded
+
+
+class OfflineGoalGrounder:
+    """The goal from the map's semantic index; adds no passage costs."""
+
+    def __init__(self, osm_map: OsmAgMap, lexicon: Optional[PlaceLexicon] = None) -> None:
+        self.map = osm_map
+        self.lexicon = lexicon or PlaceLexicon(osm_map)
+
+    def ground(self, instruction: str, current_area: Optional[str],
+               experience: Experience, now: datetime
+               ) -> Tuple[GoalGrounding, Dict[str, float]]:
+        return ground_goal(self.map, instruction, current_area, self.lexicon), {}
+
+
+class PassageCostEvaluator:
+    """pc_i from door types and experience; the goal from a :class:`GoalGrounder`
+    (offline by default; an LLM grounder may also name pc_i, which win)."""
+
+    def __init__(self, osm_map: OsmAgMap, experience: Optional[Experience] = None,
+                 grounder: Optional[GoalGrounder] = None,
+                 params: CostParams = CostParams()) -> None:
+        self.map, self.params = osm_map, params
+        self.experience = experience or Experience()
+        self.grounder: GoalGrounder = grounder or OfflineGoalGrounder(osm_map)
+
+    def evaluate(self, instruction: str, current_area: Optional[str] = None,
+                 now: Optional[datetime] = None) -> Evaluation:
+        now = now or datetime.now()
+        costs = passage_costs(self.map, self.experience, now, self.params)
+        goal, extra = self.grounder.ground(instruction, current_area, self.experience, now)
+        return Evaluation(goal, {**costs, **extra})

@@ -1,0 +1,142 @@
+"""Settings: every number and choice that shapes a copilot, in one frozen dataclass.
+
+The node's parameters, the CLI's options, the experiment and the benchmarks all build a
+:class:`Settings`; :func:`osmag_copilot.copilot.builder.build_copilot` turns it into a
+wired copilot. Defaults come from the modules that own each number (the d_ij clearance,
+the floor height, d_soft, the cost scheme, the LLM options, the mission limits), so a
+default is written once. ``config/copilot.yaml`` documents the same names.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import asdict, dataclass, fields
+from typing import Any, Callable, Dict, Mapping
+
+from ..errors import OsmAgError
+from ..map.elevation import DEFAULT_FLOOR_HEIGHT
+from ..planning.d_ij import ROBOT_CLEARANCE
+from ..planning.passage_graph import GraphConfig
+from ..planning.passage_planner import D_SOFT
+from .llm_backend import LLMConfig
+from .mission import MissionConfig
+from .passage_cost import CostParams
+
+DEFAULT_EXPERIENCE_FILE = "~/.ros/osmag_copilot/experience.json"
+
+
+class SettingsError(OsmAgError):
+    """A setting of the wrong type or out of its range."""
+
+
+@dataclass(frozen=True)
+class Settings:
+    """One copilot's configuration (names as the node's ``~parameters``)."""
+
+    # the LLM backend and its options
+    llm: str = "offline"                  # offline | openai:M | deepseek:M | ... | replay:F
+    record: str = ""                      # cassette file recording every exchange
+    temperature: float = LLMConfig.temperature
+    max_tokens: int = LLMConfig.max_tokens
+    llm_timeout: float = LLMConfig.timeout_s
+    llm_retries: int = LLMConfig.retries
+    prompts_dir: str = ""                 # "" : found beside the package
+    # the robot and the building
+    clearance: float = ROBOT_CLEARANCE    # m kept from walls: d_ij, grids, simulated robot
+    floor_height: float = DEFAULT_FLOOR_HEIGHT   # m per floor unless the map's tags say
+    elevator_penalty: float = GraphConfig.elevator_penalty
+    stairs_ok: bool = False               # a wheeled robot never takes stairs
+    # passage costs pc_i and d_soft
+    d_soft: float = D_SOFT
+    cost_base: float = CostParams.base
+    cost_likely_open: float = CostParams.likely_open
+    cost_failure: float = CostParams.failure
+    cost_max: float = CostParams.max_cost
+    failure_half_life_h: float = CostParams.half_life_h
+    # the mission loop
+    approval_rounds: int = MissionConfig.approval_rounds
+    max_replans: int = MissionConfig.max_replans
+    use_monitor: bool = MissionConfig.use_monitor
+    use_cost_evaluator: bool = MissionConfig.use_cost_evaluator
+    # experience
+    experience_file: str = DEFAULT_EXPERIENCE_FILE   # "" : kept in memory only
+    robot_name: str = ""
+
+    def __post_init__(self) -> None:
+        for f in fields(self):
+            value = getattr(self, f.name)
+            if isinstance(value, float) and not math.isfinite(value):
+                raise SettingsError(f"{f.name} must be a finite number, got {value}")
+        positive = ("clearance", "floor_height", "llm_timeout", "max_tokens",
+                    "approval_rounds")
+        non_negative = ("elevator_penalty", "d_soft", "cost_base", "cost_likely_open",
+                        "cost_failure", "cost_max", "failure_half_life_h", "max_replans",
+                        "llm_retries", "temperature")
+        for name in positive:
+            if getattr(self, name) <= 0:
+                raise SettingsError(f"{name} must be > 0, got {getattr(self, name)}")
+        for name in non_negative:
+            if getattr(self, name) < 0:
+                raise SettingsError(f"{name} must be >= 0, got {getattr(self, name)}")
+
+    # --- building from outside ------------------------------------------------------
+    @classmethod
+    def from_mapping(cls, values: Mapping[str, Any]) -> "Settings":
+        """Settings from names and values (YAML, ROS parameters); unknown names and
+        values of the wrong type are errors."""
+        known = {f.name: f for f in fields(cls)}
+        unknown = sorted(set(values) - set(known))
+        if unknown:
+            raise SettingsError(f"unknown settings {unknown}; known: {sorted(known)}")
+        return cls(**{k: _coerce(k, v, getattr(cls, k)) for k, v in values.items()})
+
+    @classmethod
+    def from_params(cls, get: Callable[[str, Any], Any]) -> "Settings":
+        """Settings read one by one through ``get(name, default)`` (``rospy.get_param``
+        with a ``~`` prefix); the defaults are this class's."""
+        return cls.from_mapping({name: get(name, value)
+                                 for name, value in cls.defaults().items()})
+
+    @classmethod
+    def defaults(cls) -> Dict[str, Any]:
+        return asdict(cls())
+
+    # --- what the modules take ------------------------------------------------------
+    def llm_config(self) -> LLMConfig:
+        return LLMConfig(temperature=self.temperature, max_tokens=self.max_tokens,
+                         timeout_s=self.llm_timeout, retries=self.llm_retries)
+
+    def cost_params(self) -> CostParams:
+        return CostParams(base=self.cost_base, likely_open=self.cost_likely_open,
+                          failure=self.cost_failure, max_cost=self.cost_max,
+                          half_life_h=self.failure_half_life_h)
+
+    def mission_config(self) -> MissionConfig:
+        return MissionConfig(approval_rounds=self.approval_rounds,
+                             max_replans=self.max_replans, use_monitor=self.use_monitor,
+                             use_cost_evaluator=self.use_cost_evaluator,
+                             no_stairs=not self.stairs_ok, d_soft=self.d_soft)
+
+
+def _coerce(name: str, value: Any, default: Any) -> Any:
+    """``value`` as the type of ``default`` (ints are accepted for floats)."""
+    if isinstance(default, bool):
+        if isinstance(value, bool):
+            return value
+        if isinstance(value, str) and value.strip().lower() in ("true", "false"):
+            return value.strip().lower() == "true"
+        raise SettingsError(f"{name} must be true or false, got {value!r}")
+    if isinstance(default, (int, float)):
+        if isinstance(value, bool) or not isinstance(value, (int, float, str)):
+            raise SettingsError(f"{name} must be a number, got {value!r}")
+        try:
+            number = float(value)
+        except ValueError as err:
+            raise SettingsError(f"{name} must be a number, got {value!r}") from err
+        if isinstance(default, int):
+            if not number.is_integer():
+                raise SettingsError(f"{name} must be a whole number, got {value!r}")
+            return int(number)
+        return number
+    if value is None:
+        return ""
+    return str(value)

@@ -1,0 +1,226 @@
+"""In-area driving distances d_ij: shortest collision-free paths inside one area polygon.
+
+Method (the paper's): a visibility graph. The polygon is eroded by the clearance (the
+robot radius); the shortest path between two points of the eroded polygon bends only at
+its reflex vertices, so the graph of the points and those vertices, with an edge wherever
+the straight segment stays inside, solved by Dijkstra (scipy.sparse.csgraph), gives the
+exact geodesic. A door midpoint lies on the wall, so it is joined to its nearest point of
+the eroded polygon by a straight leg. Where the eroded polygon cuts two points apart (a
+narrow spot), the pair is retried with less clearance (half, a quarter, 1 cm); a pair
+unreachable even then is reported.
+
+A grid method (raster + distance transform + skimage.graph.MCP_Geometric) is kept to
+measure against (``bench-distances``); it is slower and less exact.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import List, Sequence, Tuple
+
+import numpy as np
+from scipy.sparse import coo_matrix
+from scipy.sparse.csgraph import shortest_path
+from shapely.geometry import LineString, MultiPolygon, Point, Polygon
+from shapely.geometry.polygon import orient
+from shapely.ops import nearest_points
+from shapely.prepared import prep
+
+Point2 = Tuple[float, float]
+_TOL = 1e-4           # metres: segments may graze the eroded boundary by this much
+MIN_CLEARANCE = 0.01
+# The robot's clearance: the distance d_ij keeps from walls, the radius of the simulated
+# robot and of its costmap's inscribed circle, the clearance of the grid baseline. The
+# one default; Settings.clearance overrides it for a robot.
+ROBOT_CLEARANCE = 0.25
+
+
+@dataclass(frozen=True)
+class DijConfig:
+    """How d_ij is computed. ``method`` is 'visibility' (default) or 'grid'."""
+
+    clearance: float = ROBOT_CLEARANCE
+    method: str = "visibility"
+    resolution: float = 0.05          # grid method only
+
+    def ladder(self) -> List[float]:
+        """Clearances tried in turn for pairs the full clearance cannot join."""
+        steps = [self.clearance, self.clearance / 2, self.clearance / 4, MIN_CLEARANCE]
+        out: List[float] = []
+        for c in steps:
+            c = max(c, MIN_CLEARANCE)
+            if not out or c < out[-1] - 1e-9:
+                out.append(c)
+        return out
+
+
+@dataclass(frozen=True)
+class PairResult:
+    """Distances between k points of one area; ``clearance[i][j]`` is what was kept."""
+
+    lengths: np.ndarray        # (k, k) metres, inf where unreachable
+    clearance: np.ndarray      # (k, k) metres kept from walls, nan where unreachable
+
+
+def in_area_distances(polygon: Polygon, points: Sequence[Point2],
+                      config: DijConfig = DijConfig()) -> PairResult:
+    """All pairwise driving distances between ``points`` inside ``polygon``."""
+    k = len(points)
+    lengths = np.full((k, k), np.inf)
+    kept = np.full((k, k), np.nan)
+    np.fill_diagonal(lengths, 0.0)
+    np.fill_diagonal(kept, config.clearance)
+    if k < 2:
+        return PairResult(lengths, kept)
+    solver = _grid_lengths if config.method == "grid" else _visibility_lengths
+    for clearance in config.ladder():
+        todo = ~np.isfinite(lengths)
+        if not todo.any():
+            break
+        free = _eroded(polygon, clearance)
+        if free is None:
+            continue
+        d = solver(free, points, config.resolution, clearance)
+        better = todo & np.isfinite(d)
+        lengths[better] = d[better]
+        kept[better] = clearance
+    return PairResult(lengths, kept)
+
+
+def point_distances(polygon: Polygon, source: Point2, targets: Sequence[Point2],
+                    config: DijConfig = DijConfig()) -> np.ndarray:
+    """Driving distances from one point (e.g. the robot) to ``targets`` in the area."""
+    res = in_area_distances(polygon, [source, *targets], config)
+    return res.lengths[0, 1:]
+
+
+# --- geometry helpers -------------------------------------------------------------------
+def _eroded(polygon: Polygon, clearance: float):
+    free = polygon.buffer(-clearance, resolution=2, join_style=1)
+    if free.is_empty:
+        return None
+    return free
+
+
+def _components(free) -> List[Polygon]:
+    if isinstance(free, MultiPolygon):
+        return list(free.geoms)
+    if isinstance(free, Polygon):
+        return [free]
+    return [g for g in getattr(free, "geoms", []) if isinstance(g, Polygon)]
+
+
+def _reflex_vertices(free) -> List[Point2]:
+    """Vertices where the free space turns around an obstacle (only these bend paths)."""
+    out: List[Point2] = []
+    for comp in _components(free):
+        comp = orient(comp, 1.0)              # exterior CCW, holes CW: free space on the left
+        for ring in [comp.exterior, *comp.interiors]:
+            c = list(ring.coords)[:-1]
+            n = len(c)
+            for i in range(n):
+                (x0, y0), (x1, y1), (x2, y2) = c[i - 1], c[i], c[(i + 1) % n]
+                if (x1 - x0) * (y2 - y1) - (y1 - y0) * (x2 - x1) < -1e-12:
+                    out.append((x1, y1))
+    return out
+
+
+def _snap(free, pts: Sequence[Point2]) -> Tuple[List[Point2], np.ndarray]:
+    """Each point moved to its nearest point of the free space; the leg lengths."""
+    snapped: List[Point2] = []
+    legs = np.zeros(len(pts))
+    pfree = prep(free)
+    for i, (x, y) in enumerate(pts):
+        p = Point(x, y)
+        if pfree.contains(p):
+            snapped.append((x, y))
+            continue
+        q = nearest_points(free, p)[0]
+        snapped.append((q.x, q.y))
+        legs[i] = math.hypot(q.x - x, q.y - y)
+    return snapped, legs
+
+
+def _visibility_lengths(free, pts: Sequence[Point2], _resolution: float,
+                        _clearance: float) -> np.ndarray:
+    k = len(pts)
+    snapped, legs = _snap(free, pts)
+    if len(_components(free)) == 1 and _is_convex(free):
+        xy = np.asarray(snapped)             # convex: every pair sees each other
+        diff = xy[:, None, :] - xy[None, :, :]
+        out = np.hypot(diff[..., 0], diff[..., 1]) + legs[:, None] + legs[None, :]
+        np.fill_diagonal(out, 0.0)
+        return out
+    nodes = snapped + _reflex_vertices(free)
+    inside = prep(free.buffer(_TOL, resolution=2))
+    rows, cols, vals = [], [], []
+    n = len(nodes)
+    for i in range(n):
+        xi, yi = nodes[i]
+        for j in range(i + 1, n):
+            xj, yj = nodes[j]
+            if inside.covers(LineString([(xi, yi), (xj, yj)])):
+                rows.append(i)
+                cols.append(j)
+                vals.append(max(math.hypot(xj - xi, yj - yi), 1e-9))
+    graph = coo_matrix((vals, (rows, cols)), shape=(n, n)).tocsr()
+    dist = shortest_path(graph, method="D", directed=False, indices=list(range(k)))[:, :k]
+    out = dist + legs[:, None] + legs[None, :]
+    np.fill_diagonal(out, 0.0)
+    return out
+
+
+def _is_convex(poly) -> bool:
+    return isinstance(poly, Polygon) and not poly.interiors and \
+        poly.convex_hull.area - poly.area <= 1e-9 * max(poly.area, 1.0)
+
+
+def _grid_lengths(free, pts: Sequence[Point2], resolution: float,
+                  clearance: float) -> np.ndarray:
+    """Grid geodesics on a raster of the free space (MCP_Geometric, 8-connected)."""
+    from skimage.draw import polygon as draw_polygon
+    from skimage.graph import MCP_Geometric
+    from scipy.ndimage import distance_transform_edt
+
+    k = len(pts)
+    minx, miny, maxx, maxy = free.bounds
+    pad = 2 * resolution
+    ox, oy = minx - pad, miny - pad
+    cols = int(math.ceil((maxx - minx + 2 * pad) / resolution)) + 1
+    rows = int(math.ceil((maxy - miny + 2 * pad) / resolution)) + 1
+    mask = np.zeros((rows, cols), dtype=bool)
+    for comp in _components(free):
+        ex = np.asarray(comp.exterior.coords)
+        rr, cc = draw_polygon((ex[:, 1] - oy) / resolution, (ex[:, 0] - ox) / resolution,
+                              mask.shape)
+        mask[rr, cc] = True
+        for hole in comp.interiors:
+            h = np.asarray(hole.coords)
+            rr, cc = draw_polygon((h[:, 1] - oy) / resolution, (h[:, 0] - ox) / resolution,
+                                  mask.shape)
+            mask[rr, cc] = False
+    out = np.full((k, k), np.inf)
+    if not mask.any():
+        return out
+    _, (ir, ic) = distance_transform_edt(~mask, return_indices=True)
+    cells = []
+    legs = np.zeros(k)
+    for i, (x, y) in enumerate(pts):
+        r = min(max(int(round((y - oy) / resolution)), 0), rows - 1)
+        c = min(max(int(round((x - ox) / resolution)), 0), cols - 1)
+        r2, c2 = int(ir[r, c]), int(ic[r, c])
+        cells.append((r2, c2))
+        legs[i] = math.hypot(ox + c2 * resolution - x, oy + r2 * resolution - y)
+    costs = np.where(mask, 1.0, np.inf)
+    mcp = MCP_Geometric(costs, fully_connected=True)
+    for i in range(k):
+        cum, _ = mcp.find_costs([cells[i]])
+        for j in range(k):
+            v = cum[cells[j]] * resolution
+            if np.isfinite(v):
+                out[i, j] = v + legs[i] + legs[j]
+    np.fill_diagonal(out, 0.0)
+    return out
+
+
+__all__ = ["ROBOT_CLEARANCE", "DijConfig", "PairResult", "in_area_distances", "point_distances"]

@@ -1,0 +1,378 @@
+"""The passage planner: A* over AG' = (V', E'') as the paper defines it.
+
+V' holds the passages, the start position (joined to every passage of its area) and the
+goal area's anchor (joined to every passage of the goal area). An edge costs
+``t_ij = d_ij + d_soft + pc_i + pc_j``: d_soft for edges through areas to try to avoid,
+pc from the PassageCostEvaluator. Areas to avoid drop every edge touching them,
+infeasible passages are removed, a wheeled robot may exclude stairs. The heuristic
+(straight-line distance plus the floor height per floor) never exceeds the true cost.
+
+Hierarchy (as osmAG-Nav): the search is first confined to the subtree of the lowest
+common ancestor of the start and goal areas and widened one level at a time when no path
+exists there, or when a path leaving the subtree could still be cheaper: every edge that
+leaves the scope from an expanded vertex gives a lower bound (cost so far + edge + h),
+and a scoped path is kept only if it costs no more than all of them, so the result is
+the same as the flat search.
+"""
+from __future__ import annotations
+
+import heapq
+import math
+from dataclasses import dataclass, field, replace
+from typing import Dict, FrozenSet, List, Mapping, Optional, Sequence, Tuple
+
+from ..map.area import VerticalKind
+from .d_ij import DijConfig, point_distances
+from .distance_table import ANCHOR, DistanceTable, load_or_compute
+from ..map.elevation import elevation
+from ..map.osmag_map import OsmAgMap
+from .passage_graph import GraphConfig, PassageGraph
+
+_S, _G = -1, -2          # virtual start and goal vertices
+D_SOFT = 10.0            # metres added to edges through areas to try to avoid
+
+
+@dataclass(frozen=True)
+class PlanRequest:
+    """One planning query; names are way ids (resolve user text with the map first)."""
+
+    goal_area: str
+    start_area: Optional[str] = None
+    start_xy: Optional[Tuple[float, float]] = None
+    start_level: Optional[str] = None
+    avoid: FrozenSet[str] = frozenset()              # areas to avoid (hard)
+    soft_avoid: FrozenSet[str] = frozenset()         # areas to try to avoid
+    infeasible: FrozenSet[str] = frozenset()         # passages that failed or are closed
+    passage_costs: Mapping[str, float] = field(default_factory=dict)   # pc_i
+    no_stairs: bool = False
+    d_soft: float = D_SOFT
+    hierarchical: bool = True
+
+
+@dataclass(frozen=True)
+class Waypoint:
+    """A pose at a passage (facing across it), or the goal pose (``passage`` None)."""
+
+    x: float
+    y: float
+    yaw: float
+    level: str
+    passage: Optional[str]
+
+
+@dataclass(frozen=True)
+class PlanResult:
+    found: bool
+    reason: str
+    passages: Tuple[str, ...] = ()
+    areas: Tuple[str, ...] = ()
+    length_m: float = math.inf
+    cost: float = math.inf
+    waypoints: Tuple[Waypoint, ...] = ()
+    scope: Optional[str] = None            # area the search was confined to (None: all)
+    expanded: int = 0
+
+
+@dataclass
+class _Query:
+    start_area: int
+    start_xy: Tuple[float, float]
+    start_level: str
+    start_edges: List[Tuple[int, float]]
+    goal_area: int
+    goal_xy: Tuple[float, float]
+    goal_edges: Dict[int, float]
+    goal_z: Tuple[float, ...]
+    direct: float                           # start to goal inside one area, else inf
+
+
+class PassagePlanner:
+    """Plans on one map; build once, query many times."""
+
+    def __init__(self, osm_map: OsmAgMap, table: Optional[DistanceTable] = None,
+                 graph_config: GraphConfig = GraphConfig(),
+                 dij_config: DijConfig = DijConfig()) -> None:
+        self.map = osm_map
+        self.dij_config = table.config if table is not None else dij_config
+        self.table = table if table is not None else load_or_compute(osm_map, dij_config)
+        self.graph = PassageGraph(osm_map, self.table, graph_config)
+        self._point_cache: Dict[Tuple[str, float, float], List[float]] = {}
+        g = self.graph
+        self._vertex_pid = [v[0] for v in g.vertices]
+        self._edge_u = [e.u for e in g.edges]
+        self._edge_areas = [e.areas for e in g.edges]
+        self._edge_base = [e.length + e.penalty for e in g.edges]
+        self._edge_len = [e.length for e in g.edges]
+        stairs_areas = {g.area_index[a] for a in g.area_ids
+                        if osm_map.areas[a].vertical is VerticalKind.STAIRS}
+        self._edge_stairs = [e.stairs or any(a in stairs_areas for a in e.areas)
+                             for e in g.edges]
+
+    # --- public -----------------------------------------------------------------------
+    def plan(self, request: PlanRequest) -> PlanResult:
+        """Plan a route; a result without a path carries the reason, never an exception."""
+        query, why = self._prepare(request)
+        if query is None:
+            return PlanResult(False, why)
+        if request.goal_area in request.avoid:
+            return PlanResult(False, f"the goal area {self.map.display(request.goal_area)} "
+                                     "is in the areas to avoid")
+        scopes = self._scopes(request) if request.hierarchical else [None]
+        expanded = 0
+        for scope in scopes:
+            allowed = None if scope is None else set(self.map.leaves_under(scope))
+            found = self._astar(query, request, allowed)
+            expanded += found[2]
+            if found[0] is not None and found[1] <= found[3] + 1e-9:
+                res = self._result(query, request, found[0], found[1], scope)
+                return replace(res, expanded=expanded)
+        reason = self._no_path_reason(query, request)
+        return PlanResult(False, reason, expanded=expanded)
+
+    # --- query set-up -----------------------------------------------------------------
+    def _prepare(self, r: PlanRequest) -> Tuple[Optional[_Query], str]:
+        m, g = self.map, self.graph
+        if r.goal_area not in g.area_index:
+            return None, f"goal {r.goal_area!r} is not a leaf area of the map"
+        start_area = r.start_area
+        level = r.start_level
+        if r.start_xy is not None:
+            if level is None:
+                level = m.areas[start_area].level if start_area else m.levels[0]
+            if start_area is None:
+                start_area = m.area_at(r.start_xy[0], r.start_xy[1], level)
+                if start_area is None:
+                    return None, (f"the start position ({r.start_xy[0]:.2f}, "
+                                  f"{r.start_xy[1]:.2f}) is inside no area on level {level}")
+        if start_area is None or start_area not in g.area_index:
+            return None, f"start {start_area!r} is not a leaf area of the map"
+        sa, ga = g.area_index[start_area], g.area_index[r.goal_area]
+        dist = self.table.areas[start_area]
+        sverts = g.area_vertices[sa]
+        if r.start_xy is None:
+            start_xy = m.areas[start_area].anchor()
+            lengths = [dist.length(g.vertices[v][0], ANCHOR) for v in sverts]
+        else:
+            start_xy = (float(r.start_xy[0]), float(r.start_xy[1]))
+            key = (start_area, round(start_xy[0], 2), round(start_xy[1], 2))
+            lengths = self._point_cache.get(key)
+            if lengths is None:          # replanning rounds start from the same pose
+                pts = [g.xy[v] for v in sverts]
+                lengths = list(point_distances(m.areas[start_area].polygon, start_xy, pts,
+                                               self.dij_config))
+                if len(self._point_cache) > 256:
+                    self._point_cache.clear()
+                self._point_cache[key] = lengths
+        start_level = level or m.areas[start_area].level
+        gdist = self.table.areas[r.goal_area]
+        goal_edges = {v: gdist.length(g.vertices[v][0], ANCHOR) for v in g.area_vertices[ga]}
+        goal_xy = m.areas[r.goal_area].anchor()
+        goal_z = tuple(elevation(lv, g.config.floor_height)
+                       for lv in m.levels_of(r.goal_area))
+        direct = math.inf
+        if sa == ga:
+            if r.start_xy is None:
+                direct = 0.0
+            else:
+                direct = float(point_distances(m.areas[start_area].polygon, start_xy,
+                                               [goal_xy], self.dij_config)[0])
+        start_edges = [(v, d) for v, d in zip(sverts, lengths) if math.isfinite(d)]
+        return _Query(sa, start_xy, start_level, start_edges, ga, goal_xy, goal_edges, goal_z,
+                      direct), ""
+
+    def _scopes(self, r: PlanRequest) -> List[Optional[str]]:
+        """LCA of start and goal, then its ancestors, then the whole map (None)."""
+        m = self.map
+        start = r.start_area or (m.area_at(r.start_xy[0], r.start_xy[1], r.start_level or
+                                           m.levels[0]) if r.start_xy else None)
+        if start is None:
+            return [None]
+        lca = m.lowest_common_ancestor(start, r.goal_area)
+        if lca is None or m.is_leaf(lca):
+            return [None]
+        return [lca, *m.ancestors(lca), None]
+
+    # --- search -----------------------------------------------------------------------
+    def _astar(self, q: _Query, r: PlanRequest, allowed: Optional[set]):
+        g = self.graph
+        area_ids = g.area_ids
+        ok = bytearray(b"\x01") * len(area_ids)
+        inscope = ok
+        if allowed is not None:
+            inscope = bytearray(len(area_ids))
+            for a in allowed:
+                i = g.area_index.get(a)
+                if i is not None:
+                    inscope[i] = 1
+        exit_bound = math.inf                    # cheapest conceivable path leaving scope
+        for a in r.avoid:
+            i = g.area_index.get(a)
+            if i is not None and i != q.start_area:
+                ok[i] = 0
+        soft = bytearray(len(area_ids))
+        for a in r.soft_avoid:
+            i = g.area_index.get(a)
+            if i is not None:
+                soft[i] = 1
+        vpid = self._vertex_pid
+        infeasible = r.infeasible
+        pc = r.passage_costs
+        d_soft = r.d_soft
+        no_stairs = r.no_stairs
+        xy, z = g.xy, g.z
+        gx, gy = q.goal_xy
+        gz = q.goal_z
+        adj = g.adj
+        e_areas, e_base, e_stairs = self._edge_areas, self._edge_base, self._edge_stairs
+        goal_edges = q.goal_edges
+        hypot = math.hypot
+
+        def h(v: int) -> float:
+            zv = z[v]
+            return hypot(xy[v][0] - gx, xy[v][1] - gy) + min(abs(zv - x) for x in gz)
+
+        best: Dict[int, float] = {}
+        parent: Dict[int, Tuple[int, int]] = {}
+        heap: List[Tuple[float, float, int]] = []
+        soft_start = d_soft if soft[q.start_area] else 0.0
+        if math.isfinite(q.direct):
+            best[_G] = q.direct + soft_start
+            parent[_G] = (_S, -3)
+            heap.append((best[_G], best[_G], _G))
+        for v, d in q.start_edges:
+            if vpid[v] in infeasible:
+                continue
+            c = d + soft_start + (pc.get(vpid[v], 0.0) if pc else 0.0)
+            if c < best.get(v, math.inf):
+                best[v] = c
+                parent[v] = (_S, -1)
+                heapq.heappush(heap, (c + h(v), c, v))
+        expanded = 0
+        while heap:
+            f, cost, u = heapq.heappop(heap)
+            if cost > best.get(u, math.inf):
+                continue
+            if u == _G:
+                return parent, cost, expanded, exit_bound
+            expanded += 1
+            pcu = pc.get(vpid[u], 0.0) if pc else 0.0
+            gd = goal_edges.get(u)
+            if gd is not None:
+                c = cost + gd + pcu + (d_soft if soft[q.goal_area] else 0.0)
+                if c < best.get(_G, math.inf):
+                    best[_G] = c
+                    parent[_G] = (u, -2)
+                    heapq.heappush(heap, (c, c, _G))
+            for v, e in adj[u]:
+                areas = e_areas[e]
+                if len(areas) == 1:
+                    if not ok[areas[0]]:
+                        continue
+                    extra = d_soft if soft[areas[0]] else 0.0
+                else:
+                    if not all(ok[a] for a in areas):
+                        continue
+                    extra = d_soft if any(soft[a] for a in areas) else 0.0
+                if no_stairs and e_stairs[e]:
+                    continue
+                pv = vpid[v]
+                if pv in infeasible:
+                    continue
+                c = cost + e_base[e] + extra + pcu + (pc.get(pv, 0.0) if pc else 0.0)
+                if not all(inscope[a] for a in areas):
+                    exit_bound = min(exit_bound, c + h(v))
+                    continue
+                if c < best.get(v, math.inf):
+                    best[v] = c
+                    parent[v] = (u, e)
+                    heapq.heappush(heap, (c + h(v), c, v))
+        return None, math.inf, expanded, exit_bound
+
+    # --- results ----------------------------------------------------------------------
+    def _result(self, q: _Query, r: PlanRequest, parent: Dict[int, Tuple[int, int]],
+                cost: float, scope: Optional[str]) -> PlanResult:
+        g, m = self.graph, self.map
+        chain: List[Tuple[int, int]] = []           # (vertex, edge into it)
+        v = _G
+        while v != _S:
+            u, e = parent[v]
+            chain.append((v, e))
+            v = u
+        chain.reverse()
+        verts = [v for v, _ in chain if v >= 0]
+        areas: List[str] = [m.areas[g.area_ids[q.start_area]].id]
+        length = 0.0
+        for v, e in chain:
+            if e >= 0:
+                length += self._edge_len[e]
+                for a in self._edge_areas[e]:
+                    if areas[-1] != g.area_ids[a]:
+                        areas.append(g.area_ids[a])
+            elif e == -1:
+                length += dict(q.start_edges)[v]
+            elif e == -2:
+                length += q.goal_edges[chain[-2][0]]
+            elif e == -3:
+                length += q.direct
+        goal_id = g.area_ids[q.goal_area]
+        if areas[-1] != goal_id:
+            areas.append(goal_id)
+        passages: List[str] = []
+        for v in verts:
+            pid = g.vertices[v][0]
+            if not passages or passages[-1] != pid:
+                passages.append(pid)
+        waypoints = self._waypoints(q, verts)
+        scope_txt = "" if scope is None else f" within {m.display(scope)}"
+        return PlanResult(True, f"path found{scope_txt}", tuple(passages), tuple(areas),
+                          length, cost, waypoints, scope)
+
+    def _waypoints(self, q: _Query, verts: Sequence[int]) -> Tuple[Waypoint, ...]:
+        g, m = self.graph, self.map
+        pts = [q.start_xy] + [g.xy[v] for v in verts] + [q.goal_xy]
+        out: List[Waypoint] = []
+        for i, v in enumerate(verts):
+            pid, level = g.vertices[v]
+            p = m.passages[pid]
+            prev, nxt = pts[i], pts[i + 2]
+            tx, ty = nxt[0] - prev[0], nxt[1] - prev[1]
+            nx, ny = -(p.b[1] - p.a[1]), p.b[0] - p.a[0]
+            if math.hypot(nx, ny) < 1e-6:
+                nx, ny = tx, ty
+            elif nx * tx + ny * ty < 0:
+                nx, ny = -nx, -ny
+            out.append(Waypoint(p.midpoint[0], p.midpoint[1], math.atan2(ny, nx), level, pid))
+        last = pts[-2]
+        yaw = math.atan2(q.goal_xy[1] - last[1], q.goal_xy[0] - last[0]) if verts else 0.0
+        goal_level = m.areas[g.area_ids[q.goal_area]].level
+        if verts:
+            goal_level = g.vertices[verts[-1]][1]
+        out.append(Waypoint(q.goal_xy[0], q.goal_xy[1], yaw, goal_level, None))
+        return tuple(out)
+
+    def _no_path_reason(self, q: _Query, r: PlanRequest) -> str:
+        """Which constraint cut the graph: relax each in turn and see if a path appears."""
+        m = self.map
+        relax = [
+            ("infeasible", replace(r, infeasible=frozenset())),
+            ("avoid", replace(r, avoid=frozenset())),
+            ("stairs", replace(r, no_stairs=False)),
+        ]
+        cut = [name for name, rr in relax
+               if self._astar(q, rr, None)[0] is not None]
+        names = {
+            "infeasible": "the closed or infeasible passages "
+                          f"{sorted(m.display_passage(p) for p in r.infeasible if p in m.passages)}",
+            "avoid": f"the areas to avoid {sorted(m.display(a) for a in r.avoid if a in m.areas)}",
+            "stairs": "the exclusion of stairs (the goal is reachable only by stairs)",
+        }
+        goal = m.display(r.goal_area)
+        if cut:
+            return f"no path to {goal}: cut off by " + " or by ".join(names[c] for c in cut)
+        if self._astar(q, replace(r, infeasible=frozenset(), avoid=frozenset(),
+                                  no_stairs=False), None)[0] is not None:
+            return (f"no path to {goal}: cut off by the closed passages, areas to avoid and "
+                    "stairs exclusion together")
+        if not q.goal_edges:
+            return f"no path to {goal}: the goal area has no passage"
+        return f"no path to {goal}: it is not connected to the start area in the map"
