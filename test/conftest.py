@@ -98,9 +98,9 @@ def build_xml(areas, passages, close=True):
         if close:
             refs.append(refs[0])
         ways.append((next(ids), refs, {"osmAG:type": "area", "name": name, "level": "1",
-                                        "osmAG:areaType": "room", **tags}))
+                                       "osmAG:areaType": "room", **tags}))
     for name, a, b, frm, to, tags in passages:
         refs = [node(p) for p in (a, b) if p is not None]
         ways.append((next(ids), refs, {"osmAG:type": "passage", "name": name, "level": "1",
-                                        "osmAG:from": frm, "osmAG:to": to, **tags}))
+                                       "osmAG:from": frm, "osmAG:to": to, **tags}))
     return metric_osm(points, ways)

@@ -144,7 +144,6 @@ class SimNavigation(unittest.TestCase):
         self.clear()
         self.assertAlmostEqual(self.plan_length(START, ROOM_08), direct, delta=0.3)
 
-
     def test_4_teleport_refuses_walls_and_simple_goals_drive(self) -> None:
         resp = self.teleport(Pose2D(0.0, 0.0, 0.0), "2", False)
         self.assertFalse(resp.success)

@@ -12,7 +12,7 @@ from osmag_copilot.copilot.mentions import PlaceLexicon, find_mentions
 from osmag_copilot.copilot.messages import load_messages, parse_message, parse_messages
 from osmag_copilot.copilot.navigation_event_monitor import NavigationEventMonitor
 from osmag_copilot.copilot.passage_cost import (CostParams, GroundingError, ground_goal,
-                                        passage_costs)
+                                                passage_costs)
 
 CASES = SHARED / "shanghaitech" / "cases"
 NOTES = SHARED / "shanghaitech" / "notifications.md"

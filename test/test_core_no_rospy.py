@@ -10,7 +10,8 @@ def test_core_imports_with_rospy_blocked():
     code = ("import sys; sys.modules['rospy'] = None; sys.modules['actionlib'] = None\n"
             "import pkgutil, importlib, osmag_copilot\n"
             "for m in pkgutil.walk_packages(osmag_copilot.__path__, 'osmag_copilot.'):\n"
-            "    if not m.name.endswith('__main__') and not m.name.startswith('osmag_copilot.ros'):\n"
+            "    if not m.name.endswith('__main__') and \\\n"
+            "            not m.name.startswith('osmag_copilot.ros'):\n"
             "        importlib.import_module(m.name)\n"
             "print('ok')")
     out = subprocess.run([sys.executable, "-c", code], cwd=SRC, capture_output=True,

@@ -9,7 +9,7 @@ from shapely.geometry import Polygon
 
 from osmag_copilot.planning.d_ij import DijConfig, in_area_distances, point_distances
 from osmag_copilot.planning.distance_table import (cache_path, compute_table, load_or_compute,
-                                          read_table)
+                                                   read_table)
 from osmag_copilot.errors import CacheError
 
 L_ROOM = Polygon([(0, 0), (10, 0), (10, 2), (2, 2), (2, 10), (0, 10)])

@@ -34,7 +34,7 @@ def make(spec) -> bytes:
                 "osmAG:room_number": f"1X-{100 + i}"})
         d0 = x + 0.3 + spec["door"] * (width - 1.5)
         w.passage((d0, c), (d0 + 0.9, c), {"name": f"{name}_to_COR", "osmAG:from": name,
-                                            "osmAG:to": "COR", "level": "1"})
+                                           "osmAG:to": "COR", "level": "1"})
         if spec["two_doors"][i] and width > 2.6:
             w.passage((x + width - 1.1, c), (x + width - 0.2, c),
                       {"name": f"{name}_to_COR", "osmAG:from": name, "osmAG:to": "COR",

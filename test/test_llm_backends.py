@@ -10,7 +10,7 @@ import pytest
 from osmag_copilot.copilot.llm_copilot import LLMCopilot
 from osmag_copilot.copilot.experience import Experience
 from osmag_copilot.copilot.llm_backend import (ChatCompletionsBackend, LLMConfig, LLMError,
-                                       ReplayBackend, make_backend)
+                                               ReplayBackend, make_backend)
 from osmag_copilot.copilot.messages import parse_message
 from osmag_copilot.copilot.builder import build_evaluator, build_monitor
 from osmag_copilot.copilot.settings import Settings

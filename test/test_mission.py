@@ -41,7 +41,7 @@ def visited(demo_map, sim, name="robot0"):
 
 
 def test_closed_door_on_the_first_route_is_recorded_and_replanned(demo_map, planner,
-                                                                 tmp_path):
+                                                                  tmp_path):
     sim, _, cp = mission(demo_map, planner, tmp_path,
                          load_world(CLOSED_DOOR_WORLD, demo_map))
     res = cp.run("bring this to room 2A-208", SimExecutor(sim))

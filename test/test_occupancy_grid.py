@@ -2,7 +2,8 @@
 import numpy as np
 import yaml
 
-from osmag_copilot.planning.occupancy_grid import FREE, OCCUPIED, read_pgm, render_level, write_map_server
+from osmag_copilot.planning.occupancy_grid import (FREE, OCCUPIED, read_pgm,
+                                                   render_level, write_map_server)
 
 
 def _door_probe(m, pid):

@@ -24,7 +24,7 @@ def hall_map():
 
 def test_costmap_marks_clears_and_inflates(hall_map):
     cm = Costmap(render_level(hall_map, "1"), CostmapParams(robot_radius=0.25,
-                                                          inflation_radius=0.55))
+                                                            inflation_radius=0.55))
     angles = np.array([0.0, math.pi / 2])
     assert not cm.update(5.0, 4.0, 0.0, angles, np.array([np.inf, 3.9]))  # north wall: known
     assert cm.obstacle_count == 0

@@ -78,16 +78,17 @@ def cmd_validate(args: argparse.Namespace) -> int:
     try:
         m = load(args.map)
     except MapLoadError as err:
-        doc = {"ok": False, "areas": 0, "leaf_areas": 0, "passages": 0, "levels": [],
-               "errors": [_defect(d) for d in err.defects if d.severity is Severity.ERROR]
-               + [{"code": "not-navigable", "element": "file", "name": "",
-                   "message": str(err)}],
-               "warnings": [_defect(d) for d in err.defects if d.severity is Severity.WARNING]}
-        _emit(args, doc, f"NOT NAVIGABLE: {err}")
+        failed: Dict[str, Any] = {
+            "ok": False, "areas": 0, "leaf_areas": 0, "passages": 0, "levels": [],
+            "errors": [_defect(d) for d in err.defects if d.severity is Severity.ERROR]
+            + [{"code": "not-navigable", "element": "file", "name": "", "message": str(err)}],
+            "warnings": [_defect(d) for d in err.defects if d.severity is Severity.WARNING]}
+        _emit(args, failed, f"NOT NAVIGABLE: {err}")
         return EXIT_FAILED
-    doc = {"ok": True, **m.summary(), "errors": [_defect(d) for d in m.errors],
-           "warnings": [_defect(d) for d in m.warnings],
-           "duplicates": m.duplicate_names()}
+    doc: Dict[str, Any] = {"ok": True, **m.summary(),
+                           "errors": [_defect(d) for d in m.errors],
+                           "warnings": [_defect(d) for d in m.warnings],
+                           "duplicates": m.duplicate_names()}
     lines = [f"ok: {doc['areas']} areas ({doc['leaf_areas']} leaf), {doc['passages']} "
              f"passages, levels {', '.join(doc['levels'])}"]
     lines += [f"error   {d.code:20s} {d.element} {d.name}: {d.message}" for d in m.errors]
@@ -172,16 +173,17 @@ def cmd_plan(args: argparse.Namespace) -> int:
     t = time.perf_counter()
     res = planner.plan(req)
     plan_ms = (time.perf_counter() - t) * 1000
-    doc = {"found": res.found, "reason": res.reason,
-           "passages": [m.display_passage(p) for p in res.passages],
-           "areas": [m.display(a) for a in res.areas],
-           "length_m": round(res.length_m, 3) if res.found else None,
-           "cost": round(res.cost, 3) if res.found else None, "plan_ms": round(plan_ms, 3),
-           "waypoints": [{"x": round(w.x, 3), "y": round(w.y, 3), "yaw": round(w.yaw, 4),
-                          "level": w.level,
-                          "passage": m.display_passage(w.passage) if w.passage else None}
-                         for w in res.waypoints],
-           "scope": m.display(res.scope) if res.scope else None}
+    doc: Dict[str, Any] = {
+        "found": res.found, "reason": res.reason,
+        "passages": [m.display_passage(p) for p in res.passages],
+        "areas": [m.display(a) for a in res.areas],
+        "length_m": round(res.length_m, 3) if res.found else None,
+        "cost": round(res.cost, 3) if res.found else None, "plan_ms": round(plan_ms, 3),
+        "waypoints": [{"x": round(w.x, 3), "y": round(w.y, 3), "yaw": round(w.yaw, 4),
+                       "level": w.level,
+                       "passage": m.display_passage(w.passage) if w.passage else None}
+                      for w in res.waypoints],
+        "scope": m.display(res.scope) if res.scope else None}
     if res.found:
         text = (f"{res.reason}: {res.length_m:.1f} m, cost {res.cost:.1f}, {plan_ms:.2f} ms\n"
                 "areas:    " + " -> ".join(doc["areas"]) + "\n"

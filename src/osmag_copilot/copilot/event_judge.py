@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import re
 from datetime import datetime
-from typing import List, Optional, Sequence, Set
+from typing import List, Optional, Sequence, Set, Tuple
 
 from ..map.area import AreaType
 from .events import Event, time_window
@@ -133,7 +133,7 @@ class EventJudge:
             for p in places:
                 target.update(p.areas)
                 named.append(p.phrase)
-            cues.append(cue_hard or cue_soft)
+            cues.append(cue_hard or cue_soft or "")
         soft -= hard
         if not hard and not soft:
             return Judgement(False, "names no place of this map together with a "
@@ -141,8 +141,8 @@ class EventJudge:
         body = re.sub(r"^\s*send time\s*:.*$", " ", msg.subject + "\n" + msg.text,
                       flags=re.IGNORECASE | re.MULTILINE)
         start, end, how = time_window(body, msg.send_time, now)
-        places = ", ".join(dict.fromkeys(named))
-        reason = f"'{', '.join(dict.fromkeys(cues))}' at {places}; window {how}"
+        where = ", ".join(dict.fromkeys(named))
+        reason = f"'{', '.join(dict.fromkeys(cues))}' at {where}; window {how}"
         summary = msg.subject or (_sentences(msg.text)[0][:160] if msg.text.strip() else msg.id)
         event = Event(msg.id, summary, start, end, tuple(sorted(hard)), tuple(sorted(soft)),
                       msg.id, reason)
@@ -150,6 +150,8 @@ class EventJudge:
 
     def _time_update(self, msg: Message) -> Judgement:
         weather = msg.weather.lower()
+        areas: Tuple[str, ...]
+        soft: Tuple[str, ...]
         if self.outdoor and re.search(BAD_WEATHER_HARD, weather):
             areas, soft = tuple(sorted(self.outdoor)), ()
         elif self.outdoor and re.search(BAD_WEATHER_SOFT, weather):

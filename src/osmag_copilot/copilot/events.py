@@ -93,7 +93,7 @@ def _duration(text: str) -> Optional[timedelta]:
     best = None
     for m in _DURATION_RE.finditer(text):
         n = m.group("n").lower()
-        value = _WORDS.get(n) if n in _WORDS else float(n)
+        value = _WORDS[n] if n in _WORDS else float(n)
         unit = m.group("u").lower().rstrip("s")
         d = timedelta(seconds=float(value) * _UNITS[unit])
         best = d if best is None or d > best else best

@@ -15,7 +15,7 @@ import tempfile
 from contextlib import contextmanager
 from datetime import datetime
 from pathlib import Path
-from typing import Dict, Iterator, List, Optional
+from typing import Any, Dict, Iterator, List, Optional
 
 from .experience import Experience, ExperienceError
 from ..map.osmag_map import OsmAgMap
@@ -94,7 +94,7 @@ class ExperienceStore:
             self._write(doc)
         return removed
 
-    def summary(self) -> Dict[str, Dict[str, object]]:
+    def summary(self) -> Dict[str, Dict[str, Any]]:
         """Per passage: successes, failures, last record (for the service and the CLI)."""
         out: Dict[str, Dict[str, object]] = {}
         for pid, entries in self._read_locked().items():

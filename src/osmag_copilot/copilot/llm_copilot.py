@@ -20,6 +20,7 @@ from typing import Any, Callable, Dict, List, Optional, Sequence, Set, Tuple
 import jsonschema
 from dateutil import parser as dateparser
 
+from .. import resources
 from ..errors import UnknownNameError
 from ..map.osmag_map import OsmAgMap
 from .compact_map import compact_map
@@ -58,31 +59,16 @@ PATH_SCHEMA = {"type": "object", "required": ["is_valid", "areas_to_avoid", "rea
 
 def prompts_dir(override: str = "") -> Path:
     """Where the prompts are: ``override`` (the ``prompts_dir`` setting), then
-    $OSMAG_COPILOT_PROMPTS, then the source checkout's ``prompts/``, then an install
-    space's ``share/osmag_copilot/prompts`` (found above this file or on
-    $CMAKE_PREFIX_PATH)."""
+    $OSMAG_COPILOT_PROMPTS, then ``prompts/`` of the source checkout or the install
+    space (:func:`osmag_copilot.resources.find`)."""
     for given in (override, os.environ.get(PROMPTS_ENV, "")):
         if given:
             return Path(given).expanduser()
-    cands = _prompt_candidates()
-    for cand in cands:
-        if (cand / "path_check.txt").is_file():
-            return cand
-    raise FileNotFoundError("no prompts directory found (looked in "
-                            f"{', '.join(str(c) for c in cands)}); set the prompts_dir "
-                            f"setting or ${PROMPTS_ENV}")
-
-
-def _prompt_candidates() -> List[Path]:
-    here = Path(__file__).resolve()
-    out: List[Path] = []
-    for parent in here.parents:
-        out.append(parent / "prompts")                               # source checkout
-        out.append(parent / "share" / "osmag_copilot" / "prompts")   # install space
-    for prefix in os.environ.get("CMAKE_PREFIX_PATH", "").split(os.pathsep):
-        if prefix:
-            out.append(Path(prefix) / "share" / "osmag_copilot" / "prompts")
-    return out
+    try:
+        return resources.find("prompts", "path_check.txt")
+    except FileNotFoundError as err:
+        raise FileNotFoundError(f"{err}; set the prompts_dir setting or "
+                                f"${PROMPTS_ENV}") from err
 
 
 def load_prompt(name: str, directory: Optional[Path] = None) -> Template:
@@ -224,9 +210,10 @@ class LLMGoalGrounder:
             doc = self.llm.ask("passage_cost_evaluator", fields, GOAL_SCHEMA, check)
         except LLMError as err:
             self.llm.fell_back()
-            g, costs = self.fallback.ground(instruction, current_area, experience, now)
+            g, offline_costs = self.fallback.ground(instruction, current_area, experience,
+                                                    now)
             return GoalGrounding(g.goal_area, f"{g.explanation} [offline: {err}]",
-                                 g.alternatives, degraded=True), costs
+                                 g.alternatives, degraded=True), offline_costs
         ids = self.llm.grounder.ground(doc["goal_area"])
         g = choose_goal(m, Mention(doc["goal_area"], "name", frozenset(ids)), current_area,
                         None)

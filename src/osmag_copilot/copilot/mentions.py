@@ -80,7 +80,7 @@ class PlaceLexicon:
         levels = self.map.levels
         exact = [lv for lv in levels if level_value(lv) == number]
         level = exact[0] if exact else (levels[number - 1] if 0 < number <= len(levels)
-                                         else "")
+                                        else "")
         return level, (set(self.map.leaves_on_level(level)) if level else set())
 
 
@@ -120,9 +120,10 @@ def find_mentions(lexicon: PlaceLexicon, text: str) -> List[Mention]:
         for n in (3, 2, 1):
             if i + n > len(words) or any(taken[i:i + n]):
                 continue
-            key = "".join(words[i:i + n])
-            if key in lexicon.rooms and re.search(r"\d", key) and re.search(r"[a-z]", key):
-                claim(i, i + n, "room_number", lexicon.rooms[key])
+            joined = "".join(words[i:i + n])
+            if joined in lexicon.rooms and re.search(r"\d", joined) and \
+                    re.search(r"[a-z]", joined):
+                claim(i, i + n, "room_number", lexicon.rooms[joined])
                 break
     for m in _SECTOR_RE.finditer(" ".join(w if not t else "_" for w, t in zip(words, taken))):
         letter = m.group("a") or m.group("b")

@@ -11,7 +11,6 @@ from __future__ import annotations
 import math
 import threading
 from dataclasses import dataclass, field
-from datetime import datetime
 from enum import IntEnum
 from typing import Callable, Dict, List, Optional, Protocol, Sequence, Set, Tuple
 

@@ -14,7 +14,7 @@ from __future__ import annotations
 import threading
 from dataclasses import dataclass
 from datetime import datetime
-from typing import Dict, FrozenSet, List, Optional, Sequence
+from typing import Any, Dict, FrozenSet, List, Optional, Sequence
 
 from ..map.area import VerticalKind
 from ..map.osmag_map import OsmAgMap
@@ -143,7 +143,7 @@ class NavigationEventMonitor:
             active, now = self.active(), self.clock()
         return self.path_judge.check(list(areas), active, now, goal, start)
 
-    def events_json(self) -> List[Dict[str, object]]:
+    def events_json(self) -> List[Dict[str, Any]]:
         with self._lock:
             events = sorted(self._events.values(), key=lambda e: e.start)
         return [{**e.to_json(), "areas": [self.map.display(a) for a in e.areas],

@@ -82,7 +82,7 @@ def ground_goal(osm_map: OsmAgMap, instruction: str, current_area: Optional[str]
 
 
 def choose_goal(osm_map: OsmAgMap, m: Mention, current: Optional[str],
-            level: Optional[str]) -> GoalGrounding:
+                level: Optional[str]) -> GoalGrounding:
     cands = sorted(m.areas)
     if level:
         on = [a for a in cands if level in osm_map.levels_of(a)]

@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import asdict, dataclass, fields
-from typing import Any, Callable, Dict, Mapping
+from typing import Any, Callable, Dict, Mapping, Type, TypeVar
 
 from ..errors import OsmAgError
 from ..map.elevation import DEFAULT_FLOOR_HEIGHT
@@ -83,22 +83,14 @@ class Settings:
     def from_mapping(cls, values: Mapping[str, Any]) -> "Settings":
         """Settings from names and values (YAML, ROS parameters); unknown names and
         values of the wrong type are errors."""
-        known = {f.name: f for f in fields(cls)}
-        unknown = sorted(set(values) - set(known))
-        if unknown:
-            raise SettingsError(f"unknown settings {unknown}; known: {sorted(known)}")
-        return cls(**{k: _coerce(k, v, getattr(cls, k)) for k, v in values.items()})
+        return settings_from(cls, values)
 
     @classmethod
     def from_params(cls, get: Callable[[str, Any], Any]) -> "Settings":
         """Settings read one by one through ``get(name, default)`` (``rospy.get_param``
         with a ``~`` prefix); the defaults are this class's."""
-        return cls.from_mapping({name: get(name, value)
-                                 for name, value in cls.defaults().items()})
-
-    @classmethod
-    def defaults(cls) -> Dict[str, Any]:
-        return asdict(cls())
+        return settings_from(cls, {name: get(name, value)
+                                   for name, value in defaults_of(cls).items()})
 
     # --- what the modules take ------------------------------------------------------
     def llm_config(self) -> LLMConfig:
@@ -115,6 +107,25 @@ class Settings:
                              max_replans=self.max_replans, use_monitor=self.use_monitor,
                              use_cost_evaluator=self.use_cost_evaluator,
                              no_stairs=not self.stairs_ok, d_soft=self.d_soft)
+
+
+T = TypeVar("T")
+
+
+def settings_from(cls: Type[T], values: Mapping[str, Any]) -> T:
+    """An instance of the frozen dataclass ``cls`` from names and values, each coerced
+    to its default's type; unknown names are an error."""
+    known = {f.name for f in fields(cls)}
+    unknown = sorted(set(values) - known)
+    if unknown:
+        raise SettingsError(f"unknown settings {unknown}; known: {sorted(known)}")
+    defaults = defaults_of(cls)
+    return cls(**{k: _coerce(k, v, defaults[k]) for k, v in values.items()})
+
+
+def defaults_of(cls: Type[Any]) -> Dict[str, Any]:
+    """Every field of a settings dataclass with its default."""
+    return asdict(cls())
 
 
 def _coerce(name: str, value: Any, default: Any) -> Any:

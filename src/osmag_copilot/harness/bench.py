@@ -127,15 +127,16 @@ def bench_plan(osm_map: OsmAgMap, routes: int = 50, seed: int = 0, grid: bool = 
     bound: List[float] = []
     for i, (s, g, lv) in enumerate(pairs):
         gp = grids.get(lv) or grids.setdefault(lv, GridPlanner(osm_map, lv,
-                                                                clearance=settings.clearance))
+                                                               clearance=settings.clearance))
         t = time.perf_counter()
         length = gp.plan(osm_map.areas[s].anchor(), osm_map.areas[g].anchor())
         grid_ms.append((time.perf_counter() - t) * 1000)
         if i in graph_len and math.isfinite(length) and length > 0:
             overhead.append(graph_len[i] / length - 1.0)
             bound.append(graph_len[i] * OCTILE_MAX / length - 1.0)
-    out["grid_plan_ms_p50"] = percentile(grid_ms, 0.5)
-    out["speedup_p50"] = out["grid_plan_ms_p50"] / out["graph_plan_ms_p50"]
+    grid_p50, graph_p50 = percentile(grid_ms, 0.5), percentile(graph_ms, 0.5)
+    out["grid_plan_ms_p50"] = grid_p50
+    out["speedup_p50"] = grid_p50 / graph_p50
     out["length_overhead_p50"] = percentile(overhead, 0.5)
     out["length_overhead_max"] = max(overhead) if overhead else None
     out["length_overhead_bound_p50"] = percentile(bound, 0.5)

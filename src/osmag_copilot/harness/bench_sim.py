@@ -63,17 +63,17 @@ def bench_sim(osm_map: OsmAgMap, seconds: float = 300.0, seed: int = 0,
         except SimError:
             continue
         bx, by = osm_map.areas[g].anchor()
-        out = sim.drive("robot0", Goal(bx, by, None, level), timeout_s=seconds - sim_s)
-        if out.reason.startswith("timeout"):
-            sim_s += out.sim_s                   # the budget ran out mid-route
-            wall_s += out.wall_s
+        drive = sim.drive("robot0", Goal(bx, by, None, level), timeout_s=seconds - sim_s)
+        if drive.reason.startswith("timeout"):
+            sim_s += drive.sim_s                   # the budget ran out mid-route
+            wall_s += drive.wall_s
             break
         goals += 1
-        reached += out.reached
-        if not out.reached:
-            aborted.append(out.reason)
-        sim_s += out.sim_s
-        wall_s += out.wall_s
+        reached += drive.reached
+        if not drive.reached:
+            aborted.append(drive.reason)
+        sim_s += drive.sim_s
+        wall_s += drive.wall_s
         st = robot.state
         poses.append((st.x, st.y, st.yaw))
     peak_rss = _peak_rss_mb()        # before the baselines, which are not the simulator

@@ -180,8 +180,8 @@ def add_building(w: OsmAgWriter, floors: Tuple[int, ...] = FLOORS,
             if room.alias:
                 tags["alias"] = room.alias
             w.area(room.ring, tags)
-            for a, b, to, kind in room.doors:
-                _door(w, a, b, room.name, to, lv, kind)
+            for da, db, to, kind in room.doors:
+                _door(w, da, db, room.name, to, lv, kind)
         if f == 1:
             w.area(_rect(SECTOR_W, Y_SOUTH, 2 * SECTOR_W, Y_COR_S),
                    {**base, "name": "SB-F1-LOBBY", "osmAG:areaType": "room",

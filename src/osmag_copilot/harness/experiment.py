@@ -71,7 +71,7 @@ def _paper_case(p: Path, d: Dict[str, Any], messages_file: Optional[str]) -> Cas
     by_id = {m.id: m for m in load_messages(str(notes))}
     name = str(d.get("case_num", p.stem))
     msgs = [by_id[e] for e in d.get("events", []) if e in by_id]
-    trials = [tuple(v) for v in d["free_passes"].values()]
+    trials = [(str(v[0]), str(v[1])) for v in d["free_passes"].values()]
     return Case(name, d["human_natural_language_command"], msgs, list(d["closed_area"]),
                 list(d.get("closed_passage", [])),
                 trials[:PAPER_TRIALS.get(name, len(trials))], str(p))
@@ -84,7 +84,8 @@ def _yaml_case(p: Path, d: Dict[str, Any]) -> Case:
                 for i, m in enumerate(d.get("messages", []))]
         return Case(str(d["name"]), str(d["instruction"]), msgs,
                     list(d.get("closed_areas", [])), list(d.get("closed_passages", [])),
-                    [tuple(t) for t in d["trials"]], str(p), str(d.get("floor", "1")),
+                    [(str(t[0]), str(t[1])) for t in d["trials"]], str(p),
+                    str(d.get("floor", "1")),
                     float(d.get("timeout_s", 1500.0)),
                     {"map": d.get("map"), "stairs_ok": bool(d.get("stairs_ok", False)),
                      "configs": list(d.get("configs", CONFIGS))})
@@ -140,7 +141,7 @@ def run_unit(args: Tuple[str, Case, str, int, Settings]) -> Dict[str, Any]:
     sim.record_trace = True
     robot = sim.robots["robot0"]
     llm = build_llm(m, settings) if config in COPILOT_CONFIGS else None
-    trials = []
+    trials: List[Dict[str, Any]] = []
     with tempfile.TemporaryDirectory() as tmp:
         copilot = None
         if config in COPILOT_CONFIGS:
@@ -233,5 +234,3 @@ def _progress(it, total: int, enabled: bool):
     except ImportError:
         return it
     return tqdm(it, total=total, desc="experiment units", unit="unit")
-
-

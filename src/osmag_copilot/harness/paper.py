@@ -12,4 +12,3 @@ PAPER_TABLE: Dict[str, Dict[str, float]] = {   # Table II, mean path length (m)
     "move_base_cleared": {"case1": 347.3, "case2": 202.2, "case3": 398.5, "case4": 267.5},
     "move_base_kept": {"case1": 220.1, "case2": 158.7, "case3": 248.1, "case4": 183.1},
 }
-

@@ -10,6 +10,10 @@ from .paper import PAPER_TABLE
 from ..map.osmag_map import OsmAgMap
 
 
+TRIAL_FIELDS = ("start", "goal", "length_m", "restricted_entries", "failed", "replans",
+                "llm_calls", "llm_latency_s", "sim_s", "wall_s")
+
+
 def summary_json(results: Dict[str, Any]) -> Dict[str, Any]:
     """The CLI's --json document (no driven paths)."""
     out: Dict[str, Any] = {"cases": {}, "wall_s": results["wall_s"], "seed": results["seed"]}
@@ -20,10 +24,7 @@ def summary_json(results: Dict[str, Any]) -> Dict[str, Any]:
                          "restricted_entries": r["restricted_entries"],
                          "failures": r["failures"], "replans": r["replans"],
                          "wall_s": r["wall_s"],
-                         "trials": [{k: t[k] for k in ("start", "goal", "length_m",
-                                                        "restricted_entries", "failed",
-                                                        "replans", "llm_calls", "llm_latency_s", "sim_s",
-                                                        "wall_s")} for t in r["trials"]]}
+                         "trials": [{k: t[k] for k in TRIAL_FIELDS} for t in r["trials"]]}
         out["cases"][case] = {"configs": cfgs}
     return out
 

@@ -10,7 +10,7 @@ import math
 from collections import Counter, defaultdict
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Dict, List, Optional, Tuple, Union
+from typing import Any, Callable, Dict, List, Mapping, Optional, Tuple, Union
 
 from lxml import etree
 from shapely.geometry import MultiPolygon, Point, Polygon
@@ -91,10 +91,10 @@ def parse(data: Union[bytes, str], source: str = "<string>") -> OsmAgMap:
     kinds = {w.id: _kind(w, log) for w in ways}
     drafts = _build_area_drafts([w for w in ways if kinds[w.id] == "area"], frame_xy, log)
     _resolve_parents(drafts, log)
-    passages = _build_passages([w for w in ways if kinds[w.id] == "passage"], frame_xy,
-                               drafts, log)
-    _assign_levels(drafts, passages, log)
-    passages = _finish_passages(passages, drafts, log)
+    passage_drafts = _build_passages([w for w in ways if kinds[w.id] == "passage"],
+                                     frame_xy, drafts, log)
+    _assign_levels(drafts, passage_drafts, log)
+    passages = _finish_passages(passage_drafts, drafts, log)
     areas = _finish_areas(drafts, passages, log)
     _report_duplicates(areas, passages, log)
     digest = hashlib.sha256(data + LOADER_VERSION.encode()).hexdigest()
@@ -169,6 +169,7 @@ def _read_nodes(root: etree._Element, log: DefectLog) -> Dict[str, Tuple[float, 
         if a[0] is None or a[1] is None:
             anchor_id = next(k for k, c in raw.items() if c[0] is not None and c[1] is not None)
             a = raw[anchor_id]
+        assert a[0] is not None and a[1] is not None
         frame = LocalFrame(a[0], a[1])
         for nid, c in raw.items():
             if c[0] is None or c[1] is None or not (-90 <= c[0] <= 90):
@@ -181,12 +182,14 @@ def _read_nodes(root: etree._Element, log: DefectLog) -> Dict[str, Tuple[float, 
         if a[2] is None or a[3] is None:
             anchor_id = next(k for k, c in raw.items() if c[2] is not None and c[3] is not None)
             a = raw[anchor_id]
+        ax, ay = a[2], a[3]
+        assert ax is not None and ay is not None
         for nid, c in raw.items():
             if c[2] is None or c[3] is None:
                 log.error("node-no-coordinates", f"node {nid}", "",
                           "node has no usable x/y and is skipped")
                 continue
-            out[nid] = (c[2] - a[2], c[3] - a[3])
+            out[nid] = (c[2] - ax, c[3] - ay)
     return out
 
 
@@ -481,7 +484,8 @@ def _infer_missing_ends(way: _Way, ends: List[Optional[str]], mid: Point,
     known = [e for e in ends if e is not None]
     near = [k for k in _nearest_leaves(mid, leaves, drafts, level) if k not in known]
     fill = iter(near)
-    out = [e if e is not None else next(fill, None) for e in ends]
+    out: List[Optional[str]] = [e if e is not None else next(fill, "") or None
+                                for e in ends]
     for side, before, after in zip(("osmAG:from", "osmAG:to"), ends, out):
         if before is None and after is not None:
             log.warn("inferred-ref", way.element, way.name,
@@ -559,17 +563,22 @@ def _finish_areas(drafts: Dict[str, _AreaDraft], passages: Dict[str, Passage],
         if len(served) > 1 and vertical is VerticalKind.NONE:
             vertical = VerticalKind.OTHER
             log.warn("multi-level-area", d.way.element, d.way.name,
-                     f"area has passages on levels {sorted(served, key=level_value)} but is "
+                     f"area has passages on levels {sorted(served, key=_level_key)} but is "
                      "tagged neither elevator nor stairs; it is treated as a floor link")
         out[aid] = Area(aid, d.way.name, d.area_type, d.level or "0", d.polygon, d.parent,
                         dict(d.way.tags), vertical)
     return out
 
 
+def _level_key(level: Optional[str]) -> float:
+    return level_value(level or "0")
+
+
 def _report_duplicates(areas: Dict[str, Area], passages: Dict[str, Passage],
                        log: DefectLog) -> None:
-    for what, items, level_of in (("area", areas, lambda a: a.level),
-                                  ("passage", passages, lambda p: p.from_level)):
+    kinds: Tuple[Tuple[str, Mapping[str, Any], Callable[[Any], str]], ...] = (
+        ("area", areas, lambda a: a.level), ("passage", passages, lambda p: p.from_level))
+    for what, items, level_of in kinds:
         groups: Dict[Tuple[str, str], List[str]] = defaultdict(list)
         for k, v in items.items():
             if v.name:

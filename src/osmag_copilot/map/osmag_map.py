@@ -3,7 +3,7 @@ from __future__ import annotations
 
 import re
 from collections import Counter, defaultdict
-from typing import Dict, List, Mapping, Optional, Sequence, Set
+from typing import Any, Dict, List, Mapping, Optional, Sequence, Set
 
 from shapely.geometry import Point
 
@@ -202,7 +202,7 @@ class OsmAgMap:
     def warnings(self) -> List[Defect]:
         return [d for d in self.defects if d.severity is Severity.WARNING]
 
-    def summary(self) -> Dict[str, object]:
+    def summary(self) -> Dict[str, Any]:
         return {"areas": len(self.areas), "leaf_areas": len(self.leaf_ids),
                 "passages": len(self.passages), "levels": self.levels}
 

@@ -102,7 +102,7 @@ def compute_area(osm_map: OsmAgMap, area_id: str, config: DijConfig) -> AreaDist
         # the carved outdoor polygon has hundreds of building vertices: a visibility graph
         # over it is slow, a coarse grid is fast and its few-percent excess is harmless
         config = DijConfig(config.clearance, "grid", max(config.resolution,
-                                                        OUTSIDE_RESOLUTION))
+                                                         OUTSIDE_RESOLUTION))
     res = in_area_distances(polygon, pts, config)
     return AreaDistances(area_id, keys, res.lengths, res.clearance)
 

@@ -11,7 +11,7 @@ from enum import Enum
 from typing import Dict, Iterable, List, Optional, Sequence, Tuple
 
 from .occupancy_grid import LevelRaster, OccupancyGrid
-from ..map.elevation import DEFAULT_FLOOR_HEIGHT, elevation, level_at_elevation
+from ..map.elevation import DEFAULT_FLOOR_HEIGHT, elevation
 from ..map.osmag_map import OsmAgMap
 
 
@@ -152,7 +152,7 @@ class MapServerCore:
                 continue
             state = self.passage_state(p.id)
             out.append(MarkerSpec(f"passages/{state.value}", i, "line_list",
-                                  (tuple(p.a), tuple(p.b)), COLOURS[state.value], z + 0.05,
+                                  (p.a, p.b), COLOURS[state.value], z + 0.05,
                                   width=0.15))
         return out
 
@@ -177,6 +177,6 @@ def route_markers(osm_map: OsmAgMap, level: str, route_areas: Iterable[str],
     for i, pid in enumerate(sorted(set(infeasible))):
         p = osm_map.passages.get(pid)
         if p is not None and level in (p.from_level, p.to_level):
-            out.append(MarkerSpec("infeasible", i, "line_list", (tuple(p.a), tuple(p.b)),
+            out.append(MarkerSpec("infeasible", i, "line_list", (p.a, p.b),
                                   COLOURS[PassageState.CLOSED.value], z, width=0.3))
     return out

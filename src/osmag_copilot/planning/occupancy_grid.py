@@ -2,7 +2,8 @@
 
 Free space inside areas, walls on their boundaries, door gaps where passages are open.
 The restricted variant (the map the paper gives move_base) frees only the chosen areas
-and opens only the chosen passages. Rasterised with PIL (area fills) and skimage.draw (walls, doors).
+and opens only the chosen passages. Rasterised with PIL (area fills) and skimage.draw
+(walls, doors).
 """
 from __future__ import annotations
 
@@ -10,7 +11,7 @@ import math
 import os
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Dict, Iterable, Optional, Tuple
+from typing import Dict, Iterable, List, Optional, Tuple
 
 import numpy as np
 from PIL import Image, ImageDraw
@@ -236,7 +237,7 @@ def write_map_server(grid: OccupancyGrid, prefix: str) -> Tuple[Path, Path]:
 def read_pgm(path: str) -> np.ndarray:
     """Read a binary PGM (P5) written by :func:`write_map_server` (top row first)."""
     raw = Path(path).read_bytes()
-    parts = []
+    parts: List[bytes] = []
     pos = 0
     while len(parts) < 4:
         end = raw.index(b"\n", pos)

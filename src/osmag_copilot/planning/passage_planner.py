@@ -155,8 +155,10 @@ class PassagePlanner:
         else:
             start_xy = (float(r.start_xy[0]), float(r.start_xy[1]))
             key = (start_area, round(start_xy[0], 2), round(start_xy[1], 2))
-            lengths = self._point_cache.get(key)
-            if lengths is None:          # replanning rounds start from the same pose
+            cached = self._point_cache.get(key)
+            if cached is not None:
+                lengths = cached
+            else:                        # replanning rounds start from the same pose
                 pts = [g.xy[v] for v in sverts]
                 lengths = list(point_distances(m.areas[start_area].polygon, start_xy, pts,
                                                self.dij_config))
@@ -360,9 +362,9 @@ class PassagePlanner:
         ]
         cut = [name for name, rr in relax
                if self._astar(q, rr, None)[0] is not None]
+        closed = sorted(m.display_passage(p) for p in r.infeasible if p in m.passages)
         names = {
-            "infeasible": "the closed or infeasible passages "
-                          f"{sorted(m.display_passage(p) for p in r.infeasible if p in m.passages)}",
+            "infeasible": f"the closed or infeasible passages {closed}",
             "avoid": f"the areas to avoid {sorted(m.display(a) for a in r.avoid if a in m.areas)}",
             "stairs": "the exclusion of stairs (the goal is reachable only by stairs)",
         }

@@ -56,7 +56,7 @@ def path_to_msg(points: np.ndarray, frame_id: str, stamp: rospy.Time) -> Path:
     msg = Path()
     msg.header.frame_id, msg.header.stamp = frame_id, stamp
     yaws = np.arctan2(np.diff(points[:, 1], append=points[-1:, 1]),
-                      np.diff(points[:, 0], append=points[-1:, 0])) if len(points) else []
+                      np.diff(points[:, 0], append=points[-1:, 0])) if len(points) else np.zeros(0)
     for (x, y), yaw in zip(points, yaws):
         ps = PoseStamped()
         ps.header = msg.header

@@ -21,6 +21,7 @@ FREE_SPACE, INSCRIBED, LETHAL, NO_INFORMATION = 0, 253, 254, 255
 
 INFLATION_MARGIN = 0.30     # m of decaying cost beyond the robot's radius
 
+
 @dataclass(frozen=True)
 class CostmapParams:
     """Parameters under their costmap_2d names."""

@@ -71,7 +71,7 @@ def _search(cost: np.ndarray, start: Cell, goal: Cell) -> Optional[List[Cell]]:
     acc, _ = mcp.find_costs([start], [goal])
     if not np.isfinite(acc[goal]):
         return None
-    return [tuple(x) for x in mcp.traceback(goal)]
+    return [(int(x[0]), int(x[1])) for x in mcp.traceback(goal)]
 
 
 def _coarse(cost: np.ndarray, k: int) -> np.ndarray:

@@ -6,6 +6,7 @@ fast as the computation allows unless a caller paces it.
 """
 from __future__ import annotations
 
+import functools
 import math
 import time
 from dataclasses import dataclass, field, replace
@@ -102,7 +103,7 @@ class Simulator:
                                                               spec.acc_lim_theta)))
         robot = SimRobot(spec, RobotState(s.x, s.y, s.yaw, s.level), None,  # type: ignore
                          np.random.default_rng(seed))
-        robot.move_base = MoveBase(params, lambda lv, r=robot: self._believed_map(r, lv))
+        robot.move_base = MoveBase(params, functools.partial(self._believed_map, robot))
         self.robots[spec.name] = robot
         self._check_pose(robot, s.x, s.y, s.level)
         robot.area = self._area_of(robot)

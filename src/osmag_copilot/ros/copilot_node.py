@@ -1,0 +1,195 @@
+"""copilot_node: the LLM copilot over ROS (run as /copilot by the launch files).
+
+Notifications in, a `navigate` action out: a thin shell over osmag_copilot.copilot.mission.Copilot
+that drives the map server (restrict_map) and move_base. Interfaces in docs/ROS.md.
+"""
+import json
+from typing import Any, List
+
+import actionlib
+import rospy
+import tf2_ros
+from geometry_msgs.msg import PoseStamped
+from nav_msgs.msg import Path as PathMsg
+from visualization_msgs.msg import MarkerArray
+
+from .. import load
+from ..copilot.builder import build_copilot, floor_height
+from ..copilot.messages import parse_message
+from ..copilot.mission import Progress, RouteUpdate
+from ..copilot.settings import Settings, SettingsError, settings_from
+from ..errors import OsmAgError
+from ..msg import NavigateAction, NavigateFeedback, NavigateResult, Notification
+from ..planning.map_server import route_markers
+from ..srv import (GetExperience, GetExperienceResponse, ListEvents, ListEventsResponse,
+                   PlanRoute, PlanRouteResponse, ResetExperience, ResetExperienceResponse)
+from .convert import markers_to_msg, pose
+from .executor import NodeSettings, RosExecutor
+
+
+def read_params() -> "tuple[Settings, NodeSettings]":
+    """The copilot's settings and the node's own, every default from the dataclasses."""
+    def get(name: str, default: Any) -> Any:
+        return rospy.get_param("~" + name, default)
+    node = settings_from(NodeSettings, {k: get(k, v) for k, v in
+                                        NodeSettings().__dict__.items()})
+    return Settings.from_params(get), node
+
+
+class CopilotNode:
+    def __init__(self) -> None:
+        self.map = load(rospy.get_param("~map"))
+        self.settings, self.node_settings = read_params()
+        self.copilot = build_copilot(self.map, self.settings)
+        self.monitor = self.copilot.monitor
+        self.store = self.copilot.store
+        self.floor_height = floor_height(self.map, self.settings)
+        self.counter = 0
+        self.executor = RosExecutor(self.map, self.node_settings, self.cancel_requested)
+        self.path_pub = rospy.Publisher("~planned_path", PathMsg, queue_size=1, latch=True)
+        self.marker_pub = rospy.Publisher("~markers", MarkerArray, queue_size=1, latch=True)
+        rospy.Subscriber("notifications", Notification, self.on_notification,
+                         queue_size=None)
+        rospy.Service("~plan", PlanRoute, self.on_plan)
+        rospy.Service("~list_events", ListEvents, self.on_list_events)
+        rospy.Service("~reset_experience", ResetExperience, self.on_reset_experience)
+        rospy.Service("~get_experience", GetExperience, self.on_get_experience)
+        self.server = actionlib.SimpleActionServer("~navigate", NavigateAction,
+                                                   execute_cb=self.on_navigate,
+                                                   auto_start=False)
+        self.server.start()
+        where = self.store.path if self.store else "memory only"
+        rospy.loginfo(f"copilot: {len(self.map.areas)} areas, llm {self.settings.llm}, "
+                      f"floor height {self.floor_height:g} m, clearance "
+                      f"{self.settings.clearance:g} m, experience {where}")
+
+    # --- notifications ------------------------------------------------------------------
+    def on_notification(self, msg: Notification) -> None:
+        self.counter += 1                  # rospy runs one subscriber callback at a time
+        mid = f"n{self.counter}:{(msg.source or 'notice')[:30]}"
+        m = parse_message(mid, msg.body, msg.send_time or None, msg.subject)
+        d = self.monitor.receive(m)
+        rospy.loginfo(f"copilot: notification {mid}: "
+                      f"{'relevant' if d.relevant else 'irrelevant'}: {d.reason}")
+
+    # --- services -----------------------------------------------------------------------
+    def on_plan(self, req) -> PlanRouteResponse:
+        try:
+            pose_now = self.executor.pose()
+            approval, goal, degraded, why = self.copilot.plan(req.instruction, pose_now,
+                                                              req.goal_area)
+        except (OsmAgError, ValueError, tf2_ros.TransformException) as err:
+            return PlanRouteResponse(success=False, error_code=NavigateResult.
+                                     GOAL_NOT_UNDERSTOOD, message=str(err))
+        m, plan = self.map, approval.plan
+        return PlanRouteResponse(
+            success=approval.found, error_code=int(approval.code), degraded=degraded,
+            goal_area=m.display(goal),
+            passages=[m.display_passage(p) for p in plan.passages] if plan else [],
+            areas=[m.display(a) for a in plan.areas] if plan else [],
+            areas_to_avoid=[m.display(a) for a in approval.avoid],
+            areas_try_to_avoid=[m.display(a) for a in approval.soft],
+            length=plan.length_m if plan and approval.found else 0.0,
+            message=f"{approval.message}; {why}")
+
+    def on_list_events(self, _req) -> ListEventsResponse:
+        events = self.monitor.events_json()
+        now = self.monitor.clock().isoformat()
+        return ListEventsResponse(now=now, names=[e["name"] for e in events],
+                                  summaries=[e["summary"] for e in events],
+                                  starts=[e["start"] for e in events],
+                                  ends=[e["end"] for e in events],
+                                  areas=[",".join(map(str, e["areas"])) for e in events],
+                                  soft_areas=[",".join(map(str, e["soft_areas"]))
+                                              for e in events],
+                                  json=json.dumps({"now": now, "events": events}),
+                                  messages=self.counter)
+
+    def on_reset_experience(self, req) -> ResetExperienceResponse:
+        try:
+            pid = self.map.resolve_passage(req.passage) if req.passage else None
+            if self.store is None:
+                return ResetExperienceResponse(False, 0, "no experience store (the "
+                                               "experience_file parameter is empty)")
+            n = self.store.reset(pid)
+        except OsmAgError as err:
+            return ResetExperienceResponse(False, 0, str(err))
+        return ResetExperienceResponse(True, n, f"removed {n} records")
+
+    def on_get_experience(self, _req) -> GetExperienceResponse:
+        summary = self.store.summary() if self.store else {}
+        return GetExperienceResponse(json.dumps(summary, default=str))
+
+    # --- the action ---------------------------------------------------------------------
+    def cancel_requested(self) -> bool:
+        return self.server.is_preempt_requested() or rospy.is_shutdown()
+
+    def on_navigate(self, goal) -> None:
+        events: List[str] = []
+
+        def feedback(progress: Progress) -> None:
+            fb = NavigateFeedback()
+            fb.state = progress.state
+            fb.current_passage = self.map.display_passage(progress.passage) \
+                if progress.passage else ("" if progress.route else "goal")
+            fb.remaining_distance = float(progress.remaining_m)
+            speed = self.node_settings.nominal_speed
+            fb.eta = fb.remaining_distance / speed if speed > 0 else 0.0
+            fb.replans = progress.replans
+            if progress.route is not None:
+                events[:] = progress.route.events
+                self._publish_route(progress.route)
+            fb.events = list(events)
+            self.server.publish_feedback(fb)
+
+        if not self.executor.wait_ready(30.0):
+            self.server.set_aborted(NavigateResult(success=False, error_code=NavigateResult.
+                                                   MOVE_BASE_FAILURE,
+                                                   message="no move_base action server"))
+            return
+        try:
+            res = self.copilot.run(goal.instruction, self.executor, goal.goal_area,
+                                   feedback, self.cancel_requested)
+        except (OsmAgError, tf2_ros.TransformException, rospy.ServiceException) as err:
+            self.server.set_aborted(NavigateResult(success=False, error_code=NavigateResult.
+                                                   MOVE_BASE_FAILURE, message=str(err)))
+            return
+        result = NavigateResult(success=res.success, error_code=int(res.error_code),
+                                degraded=res.degraded,
+                                goal_area=self.map.display(res.goal_area)
+                                if res.goal_area else "",
+                                passages=[self.map.display_passage(p) for p in res.passages],
+                                path_length=res.path_length, message=res.message)
+        rospy.loginfo(f"copilot: mission {'succeeded' if res.success else 'failed'} "
+                      f"({res.error_code.name}): {res.message}")
+        if res.success:
+            self.server.set_succeeded(result, res.message)
+        elif res.error_code == NavigateResult.PREEMPTED:
+            self.server.set_preempted(result, res.message)
+        else:
+            self.server.set_aborted(result, res.message)
+
+    def _publish_route(self, route: RouteUpdate) -> None:
+        plan, frame = route.plan, self.node_settings.map_frame
+        path = PathMsg()
+        path.header.frame_id, path.header.stamp = frame, rospy.Time.now()
+        for w in plan.waypoints:
+            ps = PoseStamped()
+            ps.header = path.header
+            ps.pose = pose(w.x, w.y, w.yaw)
+            path.poses.append(ps)
+        self.path_pub.publish(path)
+        specs = route_markers(self.map, self.executor.level, plan.areas, route.avoid,
+                              route.soft, route.infeasible, self.floor_height)
+        self.marker_pub.publish(markers_to_msg(specs, frame, rospy.Time.now()))
+
+
+def main() -> int:
+    rospy.init_node("copilot")
+    try:
+        CopilotNode()
+    except (OsmAgError, SettingsError, KeyError, ValueError) as err:
+        rospy.logfatal(f"copilot: {err}")
+        return 1
+    rospy.spin()
+    return 0

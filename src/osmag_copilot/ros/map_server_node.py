@@ -1,0 +1,96 @@
+"""osmag_map_server: publish one floor of an osmAG map as a latched nav_msgs/OccupancyGrid.
+
+A thin shell over osmag_copilot.planning.map_server.MapServerCore; interfaces in docs/ROS.md.
+"""
+
+import rospy
+from nav_msgs.msg import MapMetaData, OccupancyGrid
+from std_msgs.msg import String
+from visualization_msgs.msg import MarkerArray
+
+from osmag_copilot.map.elevation import DEFAULT_FLOOR_HEIGHT, floor_height_of
+from osmag_copilot import load
+from osmag_copilot.errors import OsmAgError
+from osmag_copilot.planning.map_server import MapServerCore
+from osmag_copilot.ros.convert import grid_to_msg, markers_to_msg, metadata, strings
+from osmag_copilot.srv import (ResetMap, ResetMapResponse, RestrictMap,
+                               RestrictMapResponse)
+
+
+class MapServerNode:
+    def __init__(self) -> None:
+        path = rospy.get_param("~map")
+        level = rospy.get_param("~level", None)
+        self.frame_id = rospy.get_param("~frame_id", "map")
+        osm_map = load(path)
+        self.core = MapServerCore(osm_map, None if level in (None, "") else str(level),
+                                  float(rospy.get_param("~resolution", 0.05)),
+                                  floor_height_of(osm_map, float(rospy.get_param(
+                                      "~floor_height", DEFAULT_FLOOR_HEIGHT))),
+                                  closed=rospy.get_param("~closed_passages", []))
+        for d in osm_map.warnings:
+            rospy.logdebug("map defect %s %s: %s", d.code, d.name, d.message)
+        rospy.loginfo("osmag_map_server: %s, %d areas, %d passages, %d defects, level %s",
+                      path, len(osm_map.areas), len(osm_map.passages), len(osm_map.defects),
+                      self.core.level)
+        self.map_pub = rospy.Publisher("map", OccupancyGrid, queue_size=1, latch=True)
+        self.meta_pub = rospy.Publisher("map_metadata", MapMetaData, queue_size=1, latch=True)
+        self.level_pub = rospy.Publisher("map_level", String, queue_size=1, latch=True)
+        self.marker_pub = rospy.Publisher("osmag_markers", MarkerArray, queue_size=1,
+                                          latch=True)
+        rospy.Service("restrict_map", RestrictMap, self.on_restrict)
+        rospy.Service("reset_map", ResetMap, self.on_reset)
+        if rospy.get_param("~follow_level", True):
+            rospy.Subscriber("level", String, self.on_level, queue_size=1)
+        self.publish()
+
+    def publish(self) -> MapMetaData:
+        stamp = rospy.Time.now()
+        grid = self.core.grid()
+        msg = grid_to_msg(grid, self.frame_id, stamp, self.core.elevation())
+        self.level_pub.publish(String(self.core.level))
+        self.map_pub.publish(msg)
+        self.meta_pub.publish(msg.info)
+        self.marker_pub.publish(markers_to_msg(self.core.markers(), self.frame_id, stamp))
+        return msg.info
+
+    def _response(self, cls, ok: bool, message: str, info=None):
+        if info is None:
+            info = metadata(self.core.grid(), self.core.elevation(), rospy.Time.now())
+        return cls(success=ok, message=message, level=self.core.level,
+                   resolution=info.resolution, width=info.width, height=info.height,
+                   origin=info.origin)
+
+    def on_restrict(self, req):
+        try:
+            r = self.core.restrict(strings(req.areas), strings(req.passages),
+                                   strings(req.infeasible_passages))
+        except (OsmAgError, ValueError) as err:
+            rospy.logwarn("restrict_map refused: %s", err)
+            return self._response(RestrictMapResponse, False, str(err))
+        info = self.publish()
+        return self._response(RestrictMapResponse, True,
+                              f"{len(r.areas)} areas free, {len(r.passages)} passages open",
+                              info)
+
+    def on_reset(self, _req):
+        self.core.reset()
+        return self._response(ResetMapResponse, True, "full map", self.publish())
+
+    def on_level(self, msg: String) -> None:
+        try:
+            if self.core.set_level(msg.data):
+                self.publish()
+        except ValueError as err:
+            rospy.logwarn_throttle(10.0, f"osmag_map_server: {err}")
+
+
+def main() -> int:
+    rospy.init_node("osmag_map_server")
+    try:
+        MapServerNode()
+    except (OsmAgError, ValueError, KeyError) as err:
+        rospy.logfatal("osmag_map_server: %s", err)
+        return 1
+    rospy.spin()
+    return 0

@@ -1,0 +1,351 @@
+"""stage_sim: the stage-style simulator with a move_base-compatible action per robot.
+
+A thin shell over osmag_copilot.sim.Simulator: it steps the simulator, publishes /clock,
+odometry, scans and tf, and serves move_base's action and services. Interfaces in
+docs/ROS.md.
+"""
+import collections
+import math
+import threading
+import time
+import warnings
+from typing import Dict, Optional
+
+import actionlib
+import numpy as np
+import rospy
+from geometry_msgs.msg import PoseStamped, TransformStamped, Twist
+from move_base_msgs.msg import MoveBaseAction, MoveBaseFeedback, MoveBaseResult
+from nav_msgs.msg import OccupancyGrid, Odometry, Path as PathMsg
+from nav_msgs.srv import GetPlan, GetPlanResponse
+from rosgraph_msgs.msg import Clock
+from sensor_msgs.msg import LaserScan
+from std_msgs.msg import String
+from std_srvs.srv import Empty, EmptyResponse
+from tf2_msgs.msg import TFMessage
+
+from osmag_copilot import load
+from osmag_copilot.errors import OsmAgError
+from osmag_copilot.map.elevation import (DEFAULT_FLOOR_HEIGHT, floor_height_of,
+                                         level_at_elevation)
+from osmag_copilot.planning.d_ij import ROBOT_CLEARANCE
+from osmag_copilot.ros.convert import (grid_from_msg, path_to_msg, pose,
+                                       quaternion_to_yaw, yaw_to_quaternion)
+from osmag_copilot.sim import Goal, GoalStatus, SimError, Simulator, load_world
+from osmag_copilot.sim.global_planner import PlanOutcome
+from osmag_copilot.sim.move_base import params_from
+from osmag_copilot.srv import Teleport, TeleportResponse
+
+
+def fast_publisher(name: str, data_class) -> rospy.Publisher:
+    """A synchronous publisher (queue_size None). rospy's queued publisher yields the
+    thread on every message, which cost a third of the node's time at max speed-up."""
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        return rospy.Publisher(name, data_class, queue_size=None)
+
+
+def goal_level(frame_id: str) -> Optional[str]:
+    """'map@2' (or 'robot0/map@2') names level 2; plain 'map' means the current level."""
+    return frame_id.rsplit("@", 1)[1].strip() if "@" in frame_id else None
+
+
+class RobotIO:
+    """The ROS face of one simulated robot, under ``prefix`` ('' or 'name/')."""
+
+    def __init__(self, node: "StageSimNode", name: str, prefix: str) -> None:
+        self.node, self.name, self.prefix = node, name, prefix
+        self.frame = lambda f: (prefix + f) if prefix and f != "map" else f   # map: shared
+        self.robot = node.sim.robot(name)
+        self.odom_pub = fast_publisher(prefix + "odom", Odometry)
+        self.truth_pub = fast_publisher(prefix + "base_pose_ground_truth", Odometry)
+        self.scan_pub = fast_publisher(prefix + "base_scan", LaserScan)
+        self.level_pub = rospy.Publisher(prefix + "level", String, queue_size=1, latch=True)
+        self.area_pub = rospy.Publisher(prefix + "area", String, queue_size=1, latch=True)
+        self.cmd_pub = fast_publisher(prefix + "cmd_vel", Twist)
+        self.plan_pub = rospy.Publisher(prefix + "move_base/GlobalPlanner/plan",
+                                        PathMsg, queue_size=1,
+                                        latch=True)
+        self.server = actionlib.SimpleActionServer(prefix + "move_base", MoveBaseAction,
+                                                   auto_start=False)
+        self.server.register_goal_callback(self.on_goal)
+        self.server.register_preempt_callback(self.on_preempt)
+        rospy.Service(prefix + "move_base/clear_costmaps", Empty, self.on_clear)
+        rospy.Service(prefix + "move_base/make_plan", GetPlan, self.on_make_plan)
+        rospy.Service(prefix + "teleport", Teleport, self.on_teleport)
+        rospy.Subscriber(prefix + "map", OccupancyGrid, self.on_map, queue_size=1)
+        rospy.Subscriber(prefix + "move_base_simple/goal", PoseStamped, self.on_simple_goal,
+                         queue_size=1)
+        rospy.Subscriber(prefix + "cmd_vel", Twist, self.on_cmd_vel, queue_size=1)
+        self.action_goal = False
+        self.goal_handle = None
+        self.requests: collections.deque = collections.deque()
+        self.replies: list = []
+        self.last_plan: Optional[PlanOutcome] = None
+        self.last_level: Optional[str] = None
+        self.last_area: Optional[str] = None
+        self.next_feedback = 0.0
+        self.server.start()
+
+    # --- callbacks (rospy threads) ----------------------------------------------------
+    def _goal_from(self, ps: PoseStamped) -> Goal:
+        return Goal(ps.pose.position.x, ps.pose.position.y,
+                    quaternion_to_yaw(ps.pose.orientation), goal_level(ps.header.frame_id))
+
+    # Lock order: actionlib's callbacks hold the server's lock, the main loop holds the
+    # simulator's. Callbacks therefore only queue requests, and the loop only queues
+    # server calls, which run after it released the simulator lock.
+    def on_goal(self) -> None:
+        goal = self.server.accept_new_goal()
+        self.requests.append(("goal", goal, self.server.current_goal))
+
+    def on_preempt(self) -> None:
+        if not self.server.is_new_goal_available():      # a new goal replaces it anyway
+            self.requests.append(("cancel", None, self.server.current_goal))
+
+    def on_simple_goal(self, msg: PoseStamped) -> None:
+        self.requests.append(("simple", msg, None))
+
+    def handle_requests(self) -> None:
+        """Apply queued action requests (under the simulator lock)."""
+        while self.requests:
+            kind, payload, handle = self.requests.popleft()
+            if kind == "goal":
+                self.node.sim.send_goal(self.name, self._goal_from(payload.target_pose))
+                self.action_goal, self.goal_handle = True, handle
+            elif kind == "cancel":
+                self.robot.move_base.cancel()
+                if self.action_goal and handle == self.goal_handle:
+                    self.action_goal = False
+                    self._reply(handle, "preempted", "goal cancelled")
+            else:
+                if self.action_goal:
+                    self.action_goal = False
+                    self._reply(self.goal_handle, "preempted",
+                                "preempted by move_base_simple/goal")
+                self.node.sim.send_goal(self.name, self._goal_from(payload))
+
+    def _reply(self, handle, how: str, text: str) -> None:
+        def call() -> None:
+            if handle is None or self.server.current_goal != handle or \
+                    not self.server.is_active():
+                return
+            getattr(self.server, f"set_{how}")(MoveBaseResult(), text)
+        self.replies.append(call)
+
+    def flush_replies(self) -> None:
+        """Run queued server calls (outside the simulator lock)."""
+        while self.replies:
+            self.replies.pop(0)()
+
+    def on_cmd_vel(self, msg: Twist) -> None:
+        header = getattr(msg, "_connection_header", None) or {}
+        if header.get("callerid") == rospy.get_name():
+            return                 # our own move_base command, echoed back late
+        with self.node.lock:
+            self.node.sim.set_cmd_vel(self.name, msg.linear.x, msg.angular.z)
+
+    def on_map(self, msg: OccupancyGrid) -> None:
+        level = level_at_elevation(self.node.sim.map.levels, msg.info.origin.position.z,
+                                   self.node.floor_height)
+        if level is None:
+            rospy.logwarn(f"stage_sim {self.name}: map origin z "
+                          f"{msg.info.origin.position.z} matches no level; ignored")
+            return
+        grid = grid_from_msg(msg, level)
+        with self.node.lock:
+            self.node.sim.set_static_map(self.name, grid)
+        rospy.loginfo(f"stage_sim {self.name}: static map of level {level} "
+                      f"({grid.width}x{grid.height})")
+
+    def on_clear(self, _req) -> EmptyResponse:
+        with self.node.lock:
+            self.robot.move_base.clear_costmaps()
+        return EmptyResponse()
+
+    def on_make_plan(self, req) -> GetPlanResponse:
+        level = goal_level(req.goal.header.frame_id) or self.robot.state.level
+        start = (req.start.pose.position.x, req.start.pose.position.y)
+        goal = (req.goal.pose.position.x, req.goal.pose.position.y)
+        with self.node.lock:
+            out = self.robot.move_base.make_plan(start, goal, level, self.robot.spec.radius)
+        resp = GetPlanResponse()
+        resp.plan.header.frame_id = self.frame("map")
+        if out.ok:
+            resp.plan = path_to_msg(out.path, self.frame("map"), self.node.stamp())
+        else:
+            rospy.logwarn(f"stage_sim {self.name}: make_plan: {out.reason}")
+        return resp
+
+    def on_teleport(self, req) -> TeleportResponse:
+        try:
+            with self.node.lock:
+                self.node.sim.teleport(self.name, req.pose.x, req.pose.y, req.pose.theta,
+                                       req.level or None, req.clear_costmaps)
+                if self.action_goal:
+                    self.action_goal = False
+                    self._reply(self.goal_handle, "aborted", "robot teleported")
+        except SimError as err:
+            return TeleportResponse(False, str(err))
+        return TeleportResponse(True, "")
+
+    # --- publishing (main loop) -------------------------------------------------------
+    def publish(self, now: float, stamp: rospy.Time, odom_due: bool) -> list:
+        r, s = self.robot, self.robot.state
+        transforms = []
+        if odom_due:
+            for pub, frame in ((self.odom_pub, "odom"), (self.truth_pub, "map")):
+                msg = Odometry()
+                msg.header.stamp, msg.header.frame_id = stamp, self.frame(frame)
+                msg.child_frame_id = self.frame("base_link")
+                msg.pose.pose = pose(s.x, s.y, s.yaw)
+                msg.twist.twist.linear.x, msg.twist.twist.angular.z = s.v, s.w
+                pub.publish(msg)
+            transforms = [self._tf(stamp, "map", "odom", 0.0, 0.0, 0.0),
+                          self._tf(stamp, "odom", "base_link", s.x, s.y, s.yaw)]
+        if r.scan is not None and r.scan_time == now:
+            self.scan_pub.publish(self._scan(stamp))
+        if s.level != self.last_level:
+            self.last_level = s.level
+            self.level_pub.publish(String(s.level))
+        area = self.node.sim.map.display(r.area) if r.area else ""
+        if area != self.last_area:
+            self.last_area = area
+            self.area_pub.publish(String(area))
+        mb = r.move_base
+        if mb.plan is not None and mb.plan is not self.last_plan and mb.plan.ok:
+            self.last_plan = mb.plan
+            self.plan_pub.publish(path_to_msg(mb.plan.path, self.frame("map"), stamp))
+        if mb.status is GoalStatus.ACTIVE:
+            cmd = Twist()
+            cmd.linear.x, cmd.angular.z = r.cmd
+            if r.cmd_time == now:
+                self.cmd_pub.publish(cmd)
+        self._report(now, stamp)
+        return transforms
+
+    def _report(self, now: float, stamp: rospy.Time) -> None:
+        if not self.action_goal:
+            return
+        mb, s = self.robot.move_base, self.robot.state
+        handle = self.goal_handle
+        if mb.status is GoalStatus.ACTIVE:
+            if now >= self.next_feedback:
+                self.next_feedback = now + 0.2
+                fb = MoveBaseFeedback()
+                fb.base_position.header.stamp = stamp
+                fb.base_position.header.frame_id = self.frame("map")
+                fb.base_position.pose = pose(s.x, s.y, s.yaw)
+
+                def send() -> None:
+                    if self.server.current_goal == handle and self.server.is_active():
+                        self.server.publish_feedback(fb)
+                self.replies.append(send)
+            return
+        self.action_goal = False
+        if mb.status is GoalStatus.SUCCEEDED:
+            self._reply(handle, "succeeded", mb.text)
+        elif mb.status is GoalStatus.PREEMPTED:
+            self._reply(handle, "preempted", mb.text)
+        else:
+            rospy.logwarn(f"stage_sim {self.name}: goal aborted: {mb.text}")
+            self._reply(handle, "aborted", mb.text)
+
+    def _tf(self, stamp, parent: str, child: str, x: float, y: float, yaw: float):
+        t = TransformStamped()
+        t.header.stamp, t.header.frame_id = stamp, self.frame(parent)
+        t.child_frame_id = self.frame(child)
+        t.transform.translation.x, t.transform.translation.y = x, y
+        t.transform.rotation = yaw_to_quaternion(yaw)
+        return t
+
+    def laser_tf(self, stamp):
+        return self._tf(stamp, "base_link", "base_laser", 0.0, 0.0, 0.0)
+
+    def _scan(self, stamp) -> LaserScan:
+        spec = self.robot.spec.lidar
+        angles = spec.angles
+        msg = LaserScan()
+        msg.header.stamp, msg.header.frame_id = stamp, self.frame("base_laser")
+        msg.angle_min, msg.angle_max = float(angles[0]), float(angles[-1])
+        msg.angle_increment = float(angles[1] - angles[0]) if len(angles) > 1 else 0.0
+        msg.scan_time = 1.0 / spec.rate
+        msg.range_min, msg.range_max = spec.range_min, spec.range_max
+        scan = self.robot.scan
+        msg.ranges = scan.astype(np.float32).tolist() if scan is not None else []
+        return msg
+
+
+class StageSimNode:
+    def __init__(self) -> None:
+        osm_map = load(rospy.get_param("~map"))
+        world = load_world(rospy.get_param("~world", None) or None, osm_map,
+                           float(rospy.get_param("~clearance", ROBOT_CLEARANCE)))
+        self.floor_height = floor_height_of(
+            osm_map, float(rospy.get_param("~floor_height", DEFAULT_FLOOR_HEIGHT)))
+        speedup = str(rospy.get_param("~speedup", "1.0")).strip().lower()
+        self.speedup = math.inf if speedup == "max" else float(speedup)
+        self.odom_period = 1.0 / float(rospy.get_param("~odom_rate", 20.0))
+        self.clock_period = 1.0 / float(rospy.get_param("~clock_rate", 20.0))
+        many = len(world.robots) > 1
+        self.namespaced = bool(rospy.get_param("~namespaced", many))
+        if many and not self.namespaced:
+            raise OsmAgError("several robots need ~namespaced true")
+        prefixes = {r.name: (r.name + "/") if self.namespaced else "" for r in world.robots}
+        params = {name: params_from(rospy.get_param, rospy.resolve_name(p + "move_base") + "/")
+                  for name, p in prefixes.items()}
+        self.sim = Simulator(osm_map, world, external_maps=True, robot_params=params)
+        self.lock = threading.RLock()
+        self.clock_pub = fast_publisher("/clock", Clock)
+        self.tf_pub = fast_publisher("/tf", TFMessage)
+        self.tf_static_pub = rospy.Publisher("/tf_static", TFMessage, queue_size=1, latch=True)
+        self.io: Dict[str, RobotIO] = {n: RobotIO(self, n, p) for n, p in prefixes.items()}
+        self.tf_static_pub.publish(TFMessage([io.laser_tf(self.stamp())
+                                              for io in self.io.values()]))
+        rospy.loginfo(f"stage_sim: {len(self.io)} robot(s) {sorted(self.io)}, speedup "
+                      f"{speedup}, closed passages {len(world.closed_passages)}")
+
+    def stamp(self) -> rospy.Time:
+        return rospy.Time.from_sec(self.sim.time)
+
+    def spin(self) -> None:
+        wall0, sim0 = time.monotonic(), self.sim.time
+        next_odom = next_clock = 0.0
+        steps = 0
+        while not rospy.is_shutdown():
+            with self.lock:
+                self.sim.step()
+                now = self.sim.time
+                stamp = self.stamp()
+                odom_due = now >= next_odom - 1e-9
+                if odom_due:
+                    next_odom = max(next_odom + self.odom_period, now)
+                transforms = []
+                for io in self.io.values():
+                    io.handle_requests()
+                    transforms += io.publish(now, stamp, odom_due)
+            for io in self.io.values():
+                io.flush_replies()
+            if now >= next_clock - 1e-9:
+                next_clock = max(next_clock + self.clock_period, now)
+                self.clock_pub.publish(Clock(stamp))
+            if transforms:
+                self.tf_pub.publish(TFMessage(transforms))
+            if math.isfinite(self.speedup):
+                delay = wall0 + (now - sim0) / self.speedup - time.monotonic()
+                if delay > 0:
+                    time.sleep(delay)
+            elif steps % 20 == 0:
+                time.sleep(0)      # let callback threads in now and then
+            steps += 1
+
+
+def main() -> int:
+    rospy.init_node("stage_sim")
+    try:
+        node = StageSimNode()
+    except (OsmAgError, ValueError, KeyError, OSError) as err:
+        rospy.logfatal(f"stage_sim: {err}")
+        return 1
+    node.spin()
+    return 0
