@@ -1,4 +1,9 @@
-# Parameters of copilot_node (loaded into /copilot by the launch files).
+# Parameters of copilot_node (loaded into /copilot by the launch files). Every value here
+# is the default of osmag_copilot.copilot.settings.Settings (the copilot) or of
+# osmag_copilot.ros.executor.NodeSettings (the node's ROS side); a test keeps them equal.
+# The launch files override map, llm and experience_file.
+
+# --- the LLM backend (Settings) ---
 llm: offline                  # offline | openai:MODEL | deepseek:MODEL |
                               # openai-compatible:URL:MODEL | replay:FILE
 record: ""                    # a cassette file to record every LLM exchange to
@@ -6,21 +11,34 @@ temperature: 0.0
 max_tokens: 1024
 llm_timeout: 30.0             # s per LLM request
 llm_retries: 3                # retries on 429, 5xx and network errors
-experience_file: ~/.ros/osmag_copilot/experience.json   # shared by every robot using it
-robot_name: ""                # written into each experience record
+prompts_dir: ""               # "": the package's prompts/ (source checkout or install space)
+# --- the robot and the building (Settings) ---
+clearance: 0.25               # m kept from walls: d_ij, rendered grids, simulated robot
+floor_height: 3.0             # m per floor where the map has no height tags
+elevator_penalty: 0.0         # cost added per elevator ride
+stairs_ok: false              # a wheeled robot: never stairs
+# --- passage costs pc_i and d_soft (Settings) ---
+d_soft: 10.0                  # m added to edges in areas to try to avoid
+cost_base: 10.0               # pc_i of a door with no experience
+cost_likely_open: 0.0         # pc_i of automatic doors, openings, doors last passed
+cost_failure: 40.0            # pc_i added by one fresh failure (several add up)
+cost_max: 100.0               # pc_i never exceeds this
 failure_half_life_h: 24.0     # old door failures weigh half as much after this long
+# --- the mission loop (Settings) ---
 approval_rounds: 6            # plans offered to the NavigationEventMonitor per route
 max_replans: 12               # route replans after failed passages before giving up
 use_monitor: true             # false: the ablation without NavigationEventMonitor
 use_cost_evaluator: true      # false: the ablation with distance-only costs
-stairs_ok: false              # a wheeled robot: never stairs
-d_soft: 10.0                  # m added to edges in areas to try to avoid
-move_base: move_base          # the move_base action to drive
-restrict_service: restrict_map  # the map server's restriction service
+# --- experience (Settings) ---
+experience_file: ~/.ros/osmag_copilot/experience.json   # "" keeps it in memory only
+robot_name: ""                # written into each experience record
+# --- the node's ROS side (NodeSettings) ---
 map_frame: map
 base_frame: base_link
+move_base: move_base          # the move_base action to drive
+restrict_service: restrict_map  # the map server's restriction service
+map_topic: map                # where the restricted map is seen published
 waypoint_timeout: 300.0       # s (ROS time) per passage before giving it up
 map_settle: 0.2               # s (wall) after the restricted map is published
-map_topic: map                # where the restricted map is seen published
 nominal_speed: 0.6            # m/s for the ETA in the feedback
-floor_height: 3.0
+level: ""                     # the robot's floor until /level says ("": the first)

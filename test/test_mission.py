@@ -153,3 +153,39 @@ def test_kill_9_during_writes_never_corrupts(tmp_path):
     doc = run(10, str(tmp_path))
     assert doc == {"kills": 10, "corrupt": 0, "lost": 0, "records": doc["records"]}
     assert doc["records"] >= 10
+
+
+def test_notifications_plans_and_a_mission_run_concurrently(demo_map, planner, tmp_path):
+    """The monitor and the copilot guard themselves: three threads, no lost decision."""
+    import threading
+    sim, mon, cp = mission(demo_map, planner, tmp_path)
+    errors, plans, sent = [], [], 40
+    pose = SimExecutor(sim).pose()
+
+    def notify():
+        try:
+            for i in range(sent):
+                mon.receive(parse_message(f"n{i}", "The kitchen is being cleaned today."
+                                          if i % 2 else "Fire drill in the printer room.",
+                                          "2025-03-03 08:00"))
+        except Exception as err:                  # noqa: BLE001 - reported below
+            errors.append(err)
+
+    def plan():
+        try:
+            for _ in range(20):
+                plans.append(cp.plan("bring this to Lena Hoffmann", pose)[0].found)
+        except Exception as err:                  # noqa: BLE001
+            errors.append(err)
+    threads = [threading.Thread(target=notify), threading.Thread(target=plan)]
+    for t in threads:
+        t.start()
+    progress = []
+    res = cp.run("bring this to Lena Hoffmann", SimExecutor(sim), feedback=progress.append)
+    for t in threads:
+        t.join(60)
+    assert not errors and all(plans) and len(plans) == 20
+    assert res.success and mon.decision_count() == sent
+    assert all(p.passage is None or p.passage in demo_map.passages for p in progress)
+    routes = [p.route for p in progress if p.route is not None]
+    assert routes and all(a in demo_map.areas for r in routes for a in r.plan.areas)

@@ -12,7 +12,8 @@ from pathlib import Path
 
 from ..copilot.builder import build_planner
 from ..copilot.settings import Settings
-from .. import load, resources
+from .. import resources
+from ..map.loader import load
 from ..planning.occupancy_grid import render_level, write_map_server
 from ..planning.passage_planner import PlanRequest
 from ..sim import Goal, Simulator, parse_world

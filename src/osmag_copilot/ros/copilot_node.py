@@ -13,7 +13,7 @@ from geometry_msgs.msg import PoseStamped
 from nav_msgs.msg import Path as PathMsg
 from visualization_msgs.msg import MarkerArray
 
-from .. import load
+from ..map.loader import load
 from ..copilot.builder import build_copilot, floor_height
 from ..copilot.messages import parse_message
 from ..copilot.mission import Progress, RouteUpdate

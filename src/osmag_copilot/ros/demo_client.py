@@ -14,7 +14,7 @@ import actionlib
 import rospy
 from nav_msgs.msg import Odometry
 
-from osmag_copilot import load
+from osmag_copilot.map.loader import load
 from osmag_copilot.msg import NavigateAction, NavigateGoal, Notification
 from osmag_copilot.planning.occupancy_grid import FREE, render_level
 

@@ -9,7 +9,7 @@ from std_msgs.msg import String
 from visualization_msgs.msg import MarkerArray
 
 from osmag_copilot.map.elevation import DEFAULT_FLOOR_HEIGHT, floor_height_of
-from osmag_copilot import load
+from osmag_copilot.map.loader import load
 from osmag_copilot.errors import OsmAgError
 from osmag_copilot.planning.map_server import MapServerCore
 from osmag_copilot.ros.convert import grid_to_msg, markers_to_msg, metadata, strings

@@ -24,7 +24,7 @@ from std_msgs.msg import String
 from std_srvs.srv import Empty, EmptyResponse
 from tf2_msgs.msg import TFMessage
 
-from osmag_copilot import load
+from osmag_copilot.map.loader import load
 from osmag_copilot.errors import OsmAgError
 from osmag_copilot.map.elevation import (DEFAULT_FLOOR_HEIGHT, floor_height_of,
                                          level_at_elevation)
