@@ -11,11 +11,12 @@ APT_PACKAGES := catkin ros-message-generation ros-message-runtime ros-std-msgs \
   python3-nav-msgs python3-sensor-msgs python3-std-srvs python3-visualization-msgs \
   python3-move-base-msgs python3-actionlib-msgs python3-shapely python3-numpy python3-lxml \
   python3-skimage python3-scipy python3-matplotlib python3-jsonschema python3-dateutil \
-  python3-yaml python3-pil python3-tf2-msgs ros-tf2-msgs python3-tf2-ros python3-rosgraph-msgs python3-requests python3-pytest python3-hypothesis python3-tqdm
+  python3-yaml python3-pil python3-tf2-msgs ros-tf2-msgs python3-tf2-ros python3-rosgraph-msgs python3-requests python3-pytest python3-hypothesis python3-tqdm \
+  mypy flake8
 DEMO_OUT ?= $(CURDIR)/demo_out
 DEMO_PORT ?= 11321
 
-.PHONY: deps build demo demo-core test bench clean
+.PHONY: deps build check demo demo-core test bench clean
 
 deps:
 	@dpkg -s $(APT_PACKAGES) >/dev/null 2>&1 || { \
@@ -41,7 +42,12 @@ demo: build
 demo-core: build
 	source $(WS)/devel/setup.bash && $(PY) scripts/osmag_demo --out $(DEMO_OUT)
 
-test: build
+# Static checks: types (mypy.ini) and style (.flake8), both must be clean.
+check: deps
+	mypy
+	flake8 src scripts test tools
+
+test: build check
 	source $(WS)/devel/setup.bash && $(PY) -m pytest -q test
 	@shopt -s nullglob; for t in test/*.test; do \
 	  source $(WS)/devel/setup.bash && ROS_HOSTNAME=localhost \

@@ -3,14 +3,12 @@
 One line per leaf area, grouped under its parent: name, room number, usage, occupant,
 alias, level and the areas its passages lead to (door types in brackets when not plain).
 Every semantic tag of the osmAG is kept; geometry and ids are left out (the planner has
-them). :func:`areas_xml_size` measures the paper's baseline, the areas-only XML.
+them).
 """
 from __future__ import annotations
 
 from collections import defaultdict
 from typing import Dict, List
-
-from lxml import etree
 
 from ..map.osmag_map import OsmAgMap, level_value
 from ..map.passage import PassageType
@@ -56,15 +54,3 @@ def _line(osm_map: OsmAgMap, aid: str) -> str:
             f"({p.passage_type.value})"
         nbs.append(other + kind)
     return "|".join(fields) + " -> " + ",".join(sorted(set(nbs)))
-
-
-def areas_xml_size(path: str) -> int:
-    """Bytes of the map's area ways (with their tags and node refs) as XML: the paper's
-    'areas-only XML' baseline for the map text."""
-    tree = etree.parse(path)
-    root = etree.Element("osm")
-    for way in tree.getroot().iter("way"):
-        tags = {t.get("k"): t.get("v") for t in way.iter("tag")}
-        if tags.get("osmAG:type") == "area":
-            root.append(way)
-    return len(etree.tostring(root, encoding="utf-8"))

@@ -1,9 +1,9 @@
 """Defects found while loading a map: every one names its element and says what happened."""
 from __future__ import annotations
 
-from dataclasses import asdict, dataclass
+from dataclasses import dataclass
 from enum import Enum
-from typing import Dict, List
+from typing import List
 
 
 class Severity(str, Enum):
@@ -18,11 +18,6 @@ class Defect:
     name: str              # the element's name tag, "" if none
     message: str           # one sentence
     severity: Severity = Severity.WARNING
-
-    def as_dict(self) -> Dict[str, str]:
-        d = asdict(self)
-        d["severity"] = self.severity.value
-        return d
 
 
 class DefectLog:

@@ -29,6 +29,7 @@ from shapely.prepared import prep
 Point2 = Tuple[float, float]
 _TOL = 1e-4           # metres: segments may graze the eroded boundary by this much
 MIN_CLEARANCE = 0.01
+QUAD_SEGMENTS = 2     # segments per quarter circle of a buffer (positional: 1.8 and 2.x)
 # The robot's clearance: the distance d_ij keeps from walls, the radius of the simulated
 # robot and of its costmap's inscribed circle, the clearance of the grid baseline. The
 # one default; Settings.clearance overrides it for a robot.
@@ -96,7 +97,7 @@ def point_distances(polygon: Polygon, source: Point2, targets: Sequence[Point2],
 
 # --- geometry helpers -------------------------------------------------------------------
 def _eroded(polygon: Polygon, clearance: float):
-    free = polygon.buffer(-clearance, resolution=2, join_style=1)
+    free = polygon.buffer(-clearance, QUAD_SEGMENTS, join_style=1)   # quad_segs in 2.x
     if free.is_empty:
         return None
     return free
@@ -152,7 +153,7 @@ def _visibility_lengths(free, pts: Sequence[Point2], _resolution: float,
         np.fill_diagonal(out, 0.0)
         return out
     nodes = snapped + _reflex_vertices(free)
-    inside = prep(free.buffer(_TOL, resolution=2))
+    inside = prep(free.buffer(_TOL, QUAD_SEGMENTS))
     rows, cols, vals = [], [], []
     n = len(nodes)
     for i in range(n):

@@ -99,7 +99,6 @@ class PassagePlanner:
         self._point_cache: Dict[Tuple[str, float, float], List[float]] = {}
         g = self.graph
         self._vertex_pid = [v[0] for v in g.vertices]
-        self._edge_u = [e.u for e in g.edges]
         self._edge_areas = [e.areas for e in g.edges]
         self._edge_base = [e.length + e.penalty for e in g.edges]
         self._edge_len = [e.length for e in g.edges]
