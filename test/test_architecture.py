@@ -81,6 +81,16 @@ def test_no_private_name_is_imported_across_modules():
     assert not bad, "\n".join(bad)
 
 
+def test_no_private_attribute_of_another_object_is_used():
+    """``other._x`` (not ``self._x``) reaches into another module's privates."""
+    import re
+    pattern = re.compile(r"\b(?!self\b|cls\b)[A-Za-z_]\w*\._[a-z]\w*")
+    bad = [f"{p.relative_to(ROOT)}:{i}: {m.group(0)}" for p in _modules()
+           for i, line in enumerate(p.read_text(encoding="utf-8").splitlines(), 1)
+           for m in pattern.finditer(line.split("#")[0])]
+    assert not bad, "\n".join(bad)
+
+
 def test_the_rule_checker_sees_an_upward_import(tmp_path):
     """The check above can fail: an upward import in a planning module is reported."""
     fake = PKG / "planning" / "_probe_upward.py"
@@ -110,3 +120,12 @@ def test_public_api_names_what_a_user_needs():
                  "parse_message"):
         assert name in oc.__all__ and hasattr(oc, name), name
     assert sorted(oc.__all__) == oc.__all__
+
+
+def test_the_readme_example_runs(monkeypatch, capsys):
+    """The README's Python API example, as written there."""
+    text = (ROOT / "README.md").read_text(encoding="utf-8")
+    code = text.split("```python\n", 1)[1].split("```", 1)[0]
+    monkeypatch.chdir(ROOT)
+    exec(compile(code, "README.md", "exec"), {})
+    assert capsys.readouterr().out.strip().splitlines()[-1].startswith("True SBa-F1-01")

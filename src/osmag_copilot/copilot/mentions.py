@@ -73,7 +73,7 @@ class PlaceLexicon:
             letter = match.split()[-1]
             ids = {m.area_id for m in osm_map.index.exact(match, ("sector",))}
             self.sectors[letter] = {leaf for s in ids for leaf in osm_map.leaves_under(s)}
-        self._max_len = max((len(k) for k in self.phrases), default=1)
+        self.max_len = max((len(k) for k in self.phrases), default=1)
 
     def floor_leaves(self, number: int) -> Tuple[str, Set[str]]:
         """Leaves of the level whose value is ``number`` (or the number-th level)."""
@@ -104,7 +104,7 @@ def find_mentions(lexicon: PlaceLexicon, text: str) -> List[Mention]:
             taken[k] = True
         out.append(Mention(" ".join(words[i:j]), kind, frozenset(areas), vague, i, j))
 
-    for n in range(min(lexicon._max_len, len(words)), 0, -1):
+    for n in range(min(lexicon.max_len, len(words)), 0, -1):
         for i in range(len(words) - n + 1):
             if any(taken[i:i + n]):
                 continue

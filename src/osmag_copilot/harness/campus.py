@@ -41,7 +41,8 @@ class _Placed:
     def area(self, ring: Sequence[Tuple[float, float]], tags: Mapping[str, str]) -> int:
         return self.w.area([self._xy(p) for p in ring], self._tags(tags))
 
-    def passage(self, a, b, tags: Mapping[str, str]) -> int:
+    def passage(self, a: Tuple[float, float], b: Tuple[float, float],
+                tags: Mapping[str, str]) -> int:
         return self.w.passage(self._xy(a), self._xy(b), self._tags(tags))
 
 
@@ -58,8 +59,8 @@ def build(columns: int = 8, rows: int = 8, floors: int = 5) -> bytes:
             placed.area([(0, db.Y_SOUTH), (75, db.Y_SOUTH), (75, db.Y_NORTH), (0, db.Y_NORTH)],
                         {"name": code, "level": "1", "osmAG:areaType": "structure",
                          "osmAG:parent": "CAMPUS"})
-            db.add_building(placed, tuple(range(1, floors + 1)), parent=code)  # type: ignore
-            db._outside(placed, 75.0, parent="CAMPUS")                        # type: ignore
+            db.add_building(placed, tuple(range(1, floors + 1)), parent=code)
+            db.add_outside(placed, 75.0, parent="CAMPUS")
             ox, oy = c * PITCH_X, r * PITCH_Y
             if c > 0:
                 w.passage((ox - 8.0, oy - 6.0), (ox - 8.0, oy - 2.0),

@@ -15,7 +15,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Dict, List, Optional, Tuple
 
-from ..map.writer import OsmAgWriter
+from ..map.writer import OsmAgWriter, WaySink
 from ..map.projection import LocalFrame
 
 ANCHOR_LAT, ANCHOR_LON = 48.26245, 11.66812      # an arbitrary campus origin
@@ -137,11 +137,11 @@ def build(frame: Optional[LocalFrame] = None) -> bytes:
     """The demo building as osmAG XML bytes."""
     w = OsmAgWriter(frame or LocalFrame(ANCHOR_LAT, ANCHOR_LON))
     add_building(w)
-    _outside(w, SECTOR_W * len(SECTORS))
+    add_outside(w, SECTOR_W * len(SECTORS))
     return w.to_bytes()
 
 
-def add_building(w: OsmAgWriter, floors: Tuple[int, ...] = FLOORS,
+def add_building(w: WaySink, floors: Tuple[int, ...] = FLOORS,
                  parent: Optional[str] = None) -> None:
     """Add the building's floors (areas, doors, elevators, stairs) to a writer."""
     plan = _Plan()
@@ -191,12 +191,12 @@ def add_building(w: OsmAgWriter, floors: Tuple[int, ...] = FLOORS,
                   "automatic")
 
 
-def _door(w: OsmAgWriter, a, b, frm: str, to: str, level: str, kind: str) -> None:
+def _door(w: WaySink, a, b, frm: str, to: str, level: str, kind: str) -> None:
     w.passage(a, b, {"name": f"{frm}_to_{to}", "osmAG:from": frm, "osmAG:to": to,
                      "level": level, "osmAG:passage_type": kind})
 
 
-def _vertical(w: OsmAgWriter, f: int, base: Dict[str, str], top: bool) -> None:
+def _vertical(w: WaySink, f: int, base: Dict[str, str], top: bool) -> None:
     """Elevators E1, E2 (sector B) and stairwells ST-A, ST-C: one area per floor."""
     lv = str(f)
     shafts = [("SB-E1", 25.0, 27.5, "SBb"), ("SB-E2", 27.5, 30.0, "SBb")]
@@ -223,7 +223,7 @@ def _vertical(w: OsmAgWriter, f: int, base: Dict[str, str], top: bool) -> None:
             _floor_link(w, (x0 + 1.0, 17.0), (x0 + 4.0, 17.0), name, f, "opening")
 
 
-def _floor_link(w: OsmAgWriter, a, b, name: str, f: int, kind: str) -> None:
+def _floor_link(w: WaySink, a, b, name: str, f: int, kind: str) -> None:
     lower, upper = f"{name}-F{f}", f"{name}-F{f + 1}"
     w.passage(a, b, {"name": f"{lower}_to_{upper}", "osmAG:from": lower, "osmAG:to": upper,
                      "level": f"{f};{f + 1}", "osmAG:passage_type": kind})
@@ -233,8 +233,8 @@ OUTSIDE_RING = [(-8.0, -8.0), (83.0, -8.0), (83.0, Y_NORTH), (75.0, Y_NORTH), (7
                 (0.0, Y_SOUTH), (0.0, Y_NORTH), (-8.0, Y_NORTH)]
 
 
-def _outside(w: OsmAgWriter, length: float, name: str = "outside",
-             parent: Optional[str] = None) -> None:
+def add_outside(w: WaySink, length: float, name: str = "outside",
+                parent: Optional[str] = None) -> None:
     tags = {"name": name, "level": "1", "osmAG:areaType": "outside",
             "osmAG:area_usage": "campus grounds"}
     if parent:

@@ -1,13 +1,21 @@
 """Write osmAG XML from metric geometry (used by the building and campus generators)."""
 from __future__ import annotations
 
-from typing import Dict, List, Mapping, Optional, Sequence, Tuple
+from typing import Dict, List, Mapping, Optional, Protocol, Sequence, Tuple
 
 from lxml import etree
 
 from .projection import LocalFrame
 
 Point2 = Tuple[float, float]
+
+
+class WaySink(Protocol):
+    """What writes areas and passages: an :class:`OsmAgWriter` or a wrapper of one."""
+
+    def area(self, ring: Sequence[Point2], tags: Mapping[str, str]) -> int: ...
+
+    def passage(self, a: Point2, b: Point2, tags: Mapping[str, str]) -> int: ...
 
 
 class OsmAgWriter:
