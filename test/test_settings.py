@@ -97,3 +97,14 @@ def test_prompts_found_in_checkout_override_and_install_layout(tmp_path, monkeyp
     assert prompts_dir(str(tmp_path)) == tmp_path
     monkeypatch.setenv("OSMAG_COPILOT_PROMPTS", str(tmp_path / "env"))
     assert prompts_dir() == tmp_path / "env"
+
+
+@pytest.mark.parametrize("option", [["--floor-height", "-5"], ["--elevator-penalty", "-100"],
+                                    ["--d-soft", "-50"], ["--clearance", "nan"]])
+def test_cli_settings_options_are_checked(option, capsys):
+    from osmag_copilot.cli import main
+    code = main(["plan", str(ROOT / "maps" / "demo_building.osm"), "--from", "SB-F1-LOBBY",
+                 "--to", "2C-206", "--json", *option])
+    out = capsys.readouterr()
+    assert code == 2 and '"exit_code": 2' in out.out
+    assert len(out.err.strip().splitlines()) == 1

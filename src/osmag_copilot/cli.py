@@ -210,7 +210,8 @@ def cmd_render(args: argparse.Namespace) -> int:
 
 def cmd_bench_plan(args: argparse.Namespace) -> int:
     m = load(args.map)
-    doc = bench.bench_plan(m, args.routes, args.seed, grid=not args.no_grid)
+    doc = bench.bench_plan(m, args.routes, args.seed, grid=not args.no_grid,
+                           settings=_settings(args))
     _emit(args, doc, "\n".join(f"{k}: {v}" for k, v in doc.items()))
     return EXIT_OK
 
@@ -490,6 +491,8 @@ def build_parser() -> argparse.ArgumentParser:
     sp.add_argument("--routes", type=int, default=50)
     sp.add_argument("--seed", type=int, default=0)
     sp.add_argument("--no-grid", action="store_true", help="skip the grid baseline")
+    sp.add_argument("--clearance", type=float, default=ROBOT_CLEARANCE,
+                    help="robot clearance for d_ij and the grid baseline, m")
     sp = add("bench-distances", "d_ij: visibility vs grid, cache vs recompute",
              cmd_bench_distances)
     sp.add_argument("map")
