@@ -1,1 +1,2 @@
-"""ROS adapters: message conversions shared by the nodes in scripts/ (imports rospy)."""
+"""ROS adapters, the only code that imports rospy: message conversions, the ROS executor
+and the node classes that ``scripts/`` start (copilot, stage_sim, map server, demo)."""
