@@ -108,3 +108,21 @@ def test_cli_settings_options_are_checked(option, capsys):
     out = capsys.readouterr()
     assert code == 2 and '"exit_code": 2' in out.out
     assert len(out.err.strip().splitlines()) == 1
+
+
+def test_a_prompts_dir_without_the_prompts_is_refused_or_falls_back(demo_map, tmp_path):
+    from datetime import datetime
+
+    from osmag_copilot.copilot.builder import build_llm, build_monitor
+    from osmag_copilot.copilot.llm_backend import ChatCompletionsBackend
+    from osmag_copilot.copilot.llm_copilot import LLMCopilot
+    from osmag_copilot.copilot.messages import parse_message
+    s = Settings(llm="openai-compatible:http://127.0.0.1:9/v1:m", prompts_dir=str(tmp_path),
+                 experience_file="")
+    with pytest.raises(SettingsError, match="lacks passage_cost_evaluator"):
+        build_llm(demo_map, s)
+    llm = LLMCopilot(ChatCompletionsBackend("http://127.0.0.1:9/v1", "m", None), demo_map,
+                     prompts=tmp_path)                   # emptied after the build
+    mon = build_monitor(demo_map, s, llm, datetime(2025, 3, 3, 8))
+    d = mon.receive(parse_message("n1", "The kitchen is closed today.", "2025-03-03 08:00"))
+    assert d.degraded and d.relevant and "cannot read prompt" in d.reason

@@ -20,7 +20,7 @@ from .experience import Experience
 from .experience_store import ExperienceStore
 from .llm_backend import LLMError, make_backend
 from .llm_copilot import (LLMCopilot, LLMGoalGrounder, LLMMessageJudge, LLMPathJudge,
-                          prompts_dir)
+                          missing_prompts, prompts_dir)
 from .mentions import PlaceLexicon
 from .mission import Copilot
 from .navigation_event_monitor import NavigationEventMonitor, RulePathJudge
@@ -49,7 +49,13 @@ def build_llm(osm_map: OsmAgMap, settings: Settings) -> Optional[LLMCopilot]:
         raise SettingsError(str(err)) from err
     if backend is None:
         return None
-    prompts = prompts_dir(settings.prompts_dir)
+    try:
+        prompts = prompts_dir(settings.prompts_dir)
+    except FileNotFoundError as err:
+        raise SettingsError(str(err)) from err
+    missing = missing_prompts(prompts)
+    if missing:
+        raise SettingsError(f"prompts_dir {prompts} lacks {', '.join(missing)} (.txt)")
     return LLMCopilot(backend, osm_map, settings.llm_config(), prompts)
 
 

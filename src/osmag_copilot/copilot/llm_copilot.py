@@ -71,9 +71,22 @@ def prompts_dir(override: str = "") -> Path:
                                 f"${PROMPTS_ENV}") from err
 
 
+PROMPTS = ("passage_cost_evaluator", "event_tracking", "path_check", "repair")
+
+
 def load_prompt(name: str, directory: Optional[Path] = None) -> Template:
+    """One prompt template; a missing or unreadable one is an :class:`LLMError` (the
+    callers fall back to the offline rules)."""
     path = (directory or prompts_dir()) / f"{name}.txt"
-    return Template(path.read_text(encoding="utf-8"))
+    try:
+        return Template(path.read_text(encoding="utf-8"))
+    except (OSError, UnicodeDecodeError) as err:
+        raise LLMError(f"cannot read prompt {path}: {err}") from err
+
+
+def missing_prompts(directory: Path) -> List[str]:
+    """The prompt files a directory lacks (empty: it has them all)."""
+    return [n for n in PROMPTS if not (directory / f"{n}.txt").is_file()]
 
 
 def untrusted(text: str) -> str:
