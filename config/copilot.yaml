@@ -31,6 +31,7 @@ use_monitor: true             # false: the ablation without NavigationEventMonit
 use_cost_evaluator: true      # false: the ablation with distance-only costs
 # --- experience (Settings) ---
 experience_file: ~/.ros/osmag_copilot/experience.json   # "" keeps it in memory only
+events_file: ~/.ros/osmag_copilot/events.json   # tracked events, reloaded on restart; "": memory
 robot_name: ""                # written into each experience record
 # --- the node's ROS side (NodeSettings) ---
 map_frame: map

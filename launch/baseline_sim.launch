@@ -6,6 +6,7 @@
   <arg name="speedup" default="1.0"/>
   <arg name="llm" default="offline"/>
   <arg name="experience_file" default="$(env HOME)/.ros/osmag_copilot/experience.json"/>
+  <arg name="events_file" default="$(env HOME)/.ros/osmag_copilot/events.json"/>
   <include file="$(find osmag_copilot)/launch/sim_two_robots.launch">
     <arg name="map" value="$(arg map)"/>
     <arg name="world" value="$(arg world)"/>
@@ -17,6 +18,7 @@
     <param name="map" value="$(arg map)"/>
     <param name="llm" value="$(arg llm)"/>
     <param name="experience_file" value="$(arg experience_file)"/>
+    <param name="events_file" value="$(arg events_file)"/>
     <param name="move_base" value="/copilot/move_base"/>
     <param name="restrict_service" value="/copilot/restrict_map"/>
     <param name="map_topic" value="/copilot/map"/>

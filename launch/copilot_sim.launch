@@ -6,6 +6,7 @@
   <arg name="speedup" default="1.0"/>
   <arg name="llm" default="offline"/>
   <arg name="experience_file" default="$(env HOME)/.ros/osmag_copilot/experience.json"/>
+  <arg name="events_file" default="$(env HOME)/.ros/osmag_copilot/events.json"/>
   <arg name="rviz" default="false"/>
   <include file="$(find osmag_copilot)/launch/sim.launch">
     <arg name="map" value="$(arg map)"/>
@@ -17,6 +18,7 @@
     <param name="map" value="$(arg map)"/>
     <param name="llm" value="$(arg llm)"/>
     <param name="experience_file" value="$(arg experience_file)"/>
+    <param name="events_file" value="$(arg events_file)"/>
   </node>
   <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz"
         args="-d $(find osmag_copilot)/config/copilot.rviz"/>

@@ -6,6 +6,7 @@
     <arg name="speedup" value="max"/>
     <arg name="llm" value="$(arg llm)"/>
     <arg name="experience_file" value="$(arg out)/experience.json"/>
+    <arg name="events_file" value="$(arg out)/events.json"/>
   </include>
   <node pkg="osmag_copilot" type="copilot_demo" name="copilot_demo" output="screen"
         required="true">

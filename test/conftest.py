@@ -15,8 +15,10 @@ DEMO_MAP = ROOT / "maps" / "demo_building.osm"
 
 @pytest.fixture(autouse=True)
 def _cache_dir(tmp_path, monkeypatch):
-    """Every test gets its own d_ij cache directory."""
+    """Every test gets its own d_ij cache directory and its own HOME, so default
+    experience and events files (~/.ros/osmag_copilot/...) never touch the user's."""
     monkeypatch.setenv("OSMAG_COPILOT_CACHE", str(tmp_path / "cache"))
+    monkeypatch.setenv("HOME", str(tmp_path / "home"))
 
 
 def shared(path: Path) -> Path:
@@ -104,3 +106,10 @@ def build_xml(areas, passages, close=True):
         ways.append((next(ids), refs, {"osmAG:type": "passage", "name": name, "level": "1",
                                        "osmAG:from": frm, "osmAG:to": to, **tags}))
     return metric_osm(points, ways)
+
+
+def replay(monitor, msg):
+    """Receive a scripted message as the harness does: its time moves the scripted clock."""
+    from osmag_copilot.copilot.clock import replay_time
+    replay_time(monitor.time, msg)
+    return monitor.receive(msg)

@@ -4,7 +4,7 @@ from datetime import datetime, timedelta
 
 import pytest
 
-from conftest import SHARED, shared
+from conftest import SHARED, replay, shared
 from osmag_copilot.copilot.compact_map import compact_map
 from osmag_copilot.copilot.events import time_window
 from osmag_copilot.copilot.experience import Experience, ExperienceError
@@ -83,7 +83,7 @@ def test_offline_monitor_finds_each_case_s_restricted_areas(paper_map):
         mon = NavigationEventMonitor(paper_map)
         for eid in case["events"]:
             if eid in notes:
-                mon.receive(notes[eid])
+                replay(mon, notes[eid])
         assert mon.clock() == JUL7
         active = set().union(*(e.areas for e in mon.active()))
         closed = paper_map.leaves_named(case["closed_area"])
@@ -95,16 +95,16 @@ def test_offline_monitor_finds_each_case_s_restricted_areas(paper_map):
 def test_irrelevant_notices_are_rejected_and_relevant_ones_explained(paper_map):
     mon = NavigationEventMonitor(paper_map, now=JUL7)
     for msg in load_messages(str(shared(IRRELEVANT))):
-        d = mon.receive(msg)
+        d = replay(mon, msg)
         assert not d.relevant, (msg.id, d.reason)
     assert mon.events == {}
-    d = mon.receive(next(m for m in load_messages(str(NOTES)) if m.id == "fire_drill_7"))
+    d = replay(mon, next(m for m in load_messages(str(NOTES)) if m.id == "fire_drill_7"))
     assert d.relevant and "b sector" in d.reason and "drill" in d.reason
 
 
 def test_renovation_keeps_the_alternative_corridor_and_ignores_vague_classrooms(paper_map):
     mon = NavigationEventMonitor(paper_map, now=JUL7)
-    mon.receive(next(m for m in load_messages(str(shared(NOTES)))
+    replay(mon, next(m for m in load_messages(str(shared(NOTES)))
                      if m.id == "class_room_renovation"))
     (event,) = mon.events.values()
     areas = names(paper_map, event.areas)
@@ -146,8 +146,8 @@ def test_events_expire_when_their_window_has_passed(demo_map):
     mon.receive(parse_message("k", "The kitchen is closed today for cleaning works.",
                               "2025-03-03 08:00"))
     assert "k" in mon.events and mon.active()
-    mon.receive(parse_message("t", "Date: [Mar 4, 2025]\nTime: [9:00 AM]\nWeather: [Sunny]"))
-    assert mon.now == datetime(2025, 3, 4, 9) and "k" not in mon.events
+    replay(mon, parse_message("t", "Date: [Mar 4, 2025]\nTime: [9:00 AM]\nWeather: [Sunny]"))
+    assert mon.clock() == datetime(2025, 3, 4, 9) and "k" not in mon.events
 
 
 def test_time_windows():

@@ -7,7 +7,7 @@ Load a map, plan a passage route, build and run a copilot::
     planner = oc.build_planner(m, oc.Settings())
     route = planner.plan(oc.PlanRequest(goal_area=m.resolve_area("SBc-F2-06"),
                                         start_area=m.resolve_area("SB-F1-LOBBY")))
-    copilot = oc.build_copilot(m, oc.Settings(experience_file=""))
+    copilot = oc.build_copilot(m, oc.Settings(experience_file="", events_file=""))
     copilot.monitor.receive(oc.parse_message("n1", "Corridor B is closed today."))
     result = copilot.run("bring this to SBc-F2-06", executor)   # an oc.Executor
 

@@ -17,6 +17,7 @@ from typing import Any, Dict, List, Optional, Sequence
 
 from .copilot.builder import (build_evaluator, build_llm, build_monitor, build_planner,
                               dij_config)
+from .copilot.clock import ScriptedClock, replay_time
 from .copilot.settings import Settings, SettingsError
 from .errors import MapError, OsmAgError, UnknownNameError
 from .harness import bench, campus, demo_building
@@ -104,8 +105,9 @@ def _settings(args: argparse.Namespace) -> Settings:
              "stairs_ok": "stairs_ok", "clearance": "clearance",
              "floor_height": "floor_height", "elevator_penalty": "elevator_penalty",
              "d_soft": "d_soft"}
-    values = {key: getattr(args, opt) for opt, key in names.items()
-              if getattr(args, opt, None) is not None}
+    values: Dict[str, Any] = {key: getattr(args, opt) for opt, key in names.items()
+                              if getattr(args, opt, None) is not None}
+    values.update(experience_file="", events_file="")   # the CLI keeps nothing it is not told to
     try:
         return Settings.from_mapping(values)
     except SettingsError as err:
@@ -326,8 +328,10 @@ def cmd_monitor(args: argparse.Namespace) -> int:
         messages = load_messages(args.messages)
     except MessageError as err:
         return _fail(args, str(err), EXIT_FAILED)
-    mon = build_monitor(m, _settings(args), _llm(args, m), _now(args.now))
+    clock = ScriptedClock(_now(args.now))     # a replay: the file's time messages move it
+    mon = build_monitor(m, _settings(args), _llm(args, m), clock=clock)
     for msg in messages:
+        replay_time(clock, msg)
         mon.receive(msg)
     doc = {"events": mon.events_json(),
            "decisions": [{"id": d.id, "relevant": d.relevant, "reason": d.reason,

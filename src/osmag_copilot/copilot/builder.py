@@ -15,12 +15,15 @@ from ..planning.d_ij import DijConfig
 from ..planning.distance_table import DistanceTable
 from ..planning.passage_graph import GraphConfig
 from ..planning.passage_planner import PassagePlanner
+from .clock import Clock
+from .event_book import EventBook
 from .event_judge import EventJudge
 from .experience import Experience
 from .experience_store import ExperienceStore
 from .llm_backend import LLMError, make_backend
 from .llm_copilot import (LLMCopilot, LLMGoalGrounder, LLMMessageJudge, LLMPathJudge,
                           missing_prompts, prompts_dir)
+from .judges import MessageJudge, PathJudge
 from .mentions import PlaceLexicon
 from .mission import Copilot
 from .navigation_event_monitor import NavigationEventMonitor, RulePathJudge
@@ -67,17 +70,20 @@ def build_planner(osm_map: OsmAgMap, settings: Settings,
 
 
 def build_monitor(osm_map: OsmAgMap, settings: Settings,
-                  llm: Optional[LLMCopilot] = None,
-                  now: Optional[datetime] = None) -> NavigationEventMonitor:
-    """The NavigationEventMonitor: offline rules, wrapped by the LLM when there is one."""
+                  llm: Optional[LLMCopilot] = None, now: Optional[datetime] = None,
+                  clock: Optional[Clock] = None) -> NavigationEventMonitor:
+    """The NavigationEventMonitor: offline rules, wrapped by the LLM when there is one;
+    its clock is ``clock`` (else a scripted clock at ``now``); its events are kept in
+    ``events_file`` (reloaded here)."""
     offline_judge = EventJudge(PlaceLexicon(osm_map))
     offline_path = RulePathJudge(osm_map, settings.stairs_ok)
-    if llm is None:
-        return NavigationEventMonitor(osm_map, offline_judge, offline_path,
-                                      stairs_ok=settings.stairs_ok, now=now)
-    return NavigationEventMonitor(osm_map, LLMMessageJudge(llm, offline_judge),
-                                  LLMPathJudge(llm, offline_path),
-                                  stairs_ok=settings.stairs_ok, now=now)
+    judge: MessageJudge = offline_judge
+    path_judge: PathJudge = offline_path
+    if llm is not None:
+        judge, path_judge = LLMMessageJudge(llm, offline_judge), LLMPathJudge(llm, offline_path)
+    return NavigationEventMonitor(osm_map, judge, path_judge, stairs_ok=settings.stairs_ok,
+                                  now=now, clock=clock,
+                                  book=EventBook(settings.events_file))
 
 
 def build_evaluator(osm_map: OsmAgMap, settings: Settings,
@@ -102,14 +108,14 @@ def build_copilot(osm_map: OsmAgMap, settings: Settings = Settings(), *,
                   planner: Optional[PassagePlanner] = None,
                   monitor: Optional[NavigationEventMonitor] = None,
                   store: Optional[ExperienceStore] = None,
-                  now: Optional[datetime] = None) -> Copilot:
+                  now: Optional[datetime] = None, clock: Optional[Clock] = None) -> Copilot:
     """A wired copilot. ``llm`` defaults to what the settings name; ``planner``,
     ``monitor`` and ``store`` may be shared or prebuilt (they must match ``settings``)."""
     if llm is None:
         llm = build_llm(osm_map, settings)
     return Copilot(osm_map,
                    planner or build_planner(osm_map, settings),
-                   monitor or build_monitor(osm_map, settings, llm, now),
+                   monitor or build_monitor(osm_map, settings, llm, now, clock),
                    build_evaluator(osm_map, settings, llm),
                    store if store is not None else build_store(osm_map, settings),
                    settings.mission_config(), settings.robot_name)

@@ -10,7 +10,7 @@ from __future__ import annotations
 import re
 from dataclasses import asdict, dataclass
 from datetime import datetime, time, timedelta
-from typing import Any, Dict, Iterable, List, Optional, Tuple
+from typing import Any, Dict, List, Optional, Tuple
 
 from dateutil import parser as dateparser
 
@@ -47,6 +47,8 @@ class Event:
     soft_areas: Tuple[str, ...] = ()
     source: str = ""
     reason: str = ""
+    count: int = 1                        # notices merged into this event
+    flags: Tuple[str, ...] = ()           # e.g. "future-send-time", "merged-at-bound"
 
     def active(self, now: datetime) -> bool:
         return self.start <= now <= self.end
@@ -58,6 +60,7 @@ class Event:
         d = asdict(self)
         d["start"], d["end"] = self.start.isoformat(), self.end.isoformat()
         d["areas"], d["soft_areas"] = list(self.areas), list(self.soft_areas)
+        d["flags"] = list(self.flags)
         return d
 
     @staticmethod
@@ -65,7 +68,8 @@ class Event:
         return Event(str(d["name"]), str(d.get("summary", "")),
                      dateparser.isoparse(d["start"]), dateparser.isoparse(d["end"]),
                      tuple(d.get("areas", ())), tuple(d.get("soft_areas", ())),
-                     str(d.get("source", "")), str(d.get("reason", "")))
+                     str(d.get("source", "")), str(d.get("reason", "")),
+                     int(d.get("count", 1)), tuple(str(f) for f in d.get("flags", ())))
 
 
 def _dates(text: str, base: datetime) -> List[datetime]:
@@ -139,12 +143,4 @@ def time_window(text: str, sent: Optional[datetime], now: datetime
     return start, end, how
 
 
-def merge(events: Iterable[Event]) -> Dict[str, Event]:
-    """Events by name (a later one with the same name replaces the earlier)."""
-    out: Dict[str, Event] = {}
-    for e in events:
-        out[e.name] = e
-    return out
-
-
-__all__ = ["DEFAULT_DURATION", "Event", "merge", "time_window"]
+__all__ = ["DEFAULT_DURATION", "Event", "time_window"]

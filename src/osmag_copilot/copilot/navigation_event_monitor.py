@@ -7,22 +7,34 @@ approved, and an event that would forbid the robot's own area or the goal is rep
 a conflict, not obeyed silently.
 
 The monitor guards its own state with a lock: notifications, plan requests and missions
-may call it from different threads.
+may call it from different threads. Its clock is given (:mod:`.clock`) and no message
+moves it: a message's send time only places the event's window, and a send time further
+ahead than :data:`MAX_SKEW` is flagged and read as "received now". Events are merged,
+bounded and optionally persisted (:mod:`.event_book`); decisions are kept up to
+:data:`MAX_DECISIONS` (a counter counts them all).
 """
 from __future__ import annotations
 
 import threading
-from dataclasses import dataclass
-from datetime import datetime
-from typing import Any, Dict, FrozenSet, List, Optional, Sequence
+from collections import deque
+from dataclasses import dataclass, replace
+from datetime import datetime, timedelta
+from typing import Any, Deque, Dict, FrozenSet, List, Optional, Sequence
 
 from ..map.area import VerticalKind
 from ..map.osmag_map import OsmAgMap
+from .clock import Clock, ScriptedClock
+from .event_book import EventBook
 from .event_judge import EventJudge
 from .events import Event
-from .judges import Judgement, MessageJudge, PathCheck, PathJudge
+from .judges import MessageJudge, PathCheck, PathJudge
 from .mentions import PlaceLexicon
 from .messages import Message
+
+
+MAX_SKEW = timedelta(minutes=10)     # a send time this far ahead of the clock is suspect
+MAX_DECISIONS = 1000                 # decisions kept (the count goes on)
+FUTURE_FLAG = "future-send-time"
 
 
 @dataclass(frozen=True)
@@ -58,82 +70,79 @@ class NavigationEventMonitor:
 
     def __init__(self, osm_map: OsmAgMap, judge: Optional[MessageJudge] = None,
                  path_judge: Optional[PathJudge] = None, *, stairs_ok: bool = False,
-                 now: Optional[datetime] = None) -> None:
-        """``judge``/``path_judge`` default to the offline rules."""
+                 now: Optional[datetime] = None, clock: Optional[Clock] = None,
+                 book: Optional[EventBook] = None) -> None:
+        """``judge``/``path_judge`` default to the offline rules; ``clock`` to a scripted
+        clock at ``now`` (the wall clock until set); ``book`` to events in memory."""
         self.map = osm_map
         self.judge: MessageJudge = judge or EventJudge(PlaceLexicon(osm_map))
         self.path_judge: PathJudge = path_judge or RulePathJudge(osm_map, stairs_ok)
-        self.now = now
-        self._events: Dict[str, Event] = {}
-        self._decisions: List[Decision] = []
+        self.time: Clock = clock or ScriptedClock(now)
+        self.book = book or EventBook()
+        self._decisions: Deque[Decision] = deque(maxlen=MAX_DECISIONS)
+        self._count = 0
         self._lock = threading.RLock()
 
     # --- state, read under the lock --------------------------------------------------
     def clock(self) -> datetime:
-        with self._lock:
-            return self.now or datetime.now()
+        return self.time.now()
 
     @property
     def events(self) -> Dict[str, Event]:
         """A copy of the tracked events, by name."""
         with self._lock:
-            return dict(self._events)
+            return dict(self.book.events)
 
     def set_events(self, events: Sequence[Event]) -> None:
         """Replace the tracked events (the check-path CLI loads them from a file)."""
         with self._lock:
-            self._events = {e.name: e for e in events}
+            self.book.replace_all(list(events))
 
     @property
     def decisions(self) -> List[Decision]:
-        """A copy of every decision so far, in arrival order."""
+        """A copy of the last :data:`MAX_DECISIONS` decisions, in arrival order."""
         with self._lock:
             return list(self._decisions)
 
     def decision_count(self) -> int:
+        """Every message received so far."""
         with self._lock:
-            return len(self._decisions)
+            return self._count
 
     # --- messages -----------------------------------------------------------------------
     def receive(self, msg: Message) -> Decision:
-        """Judge one message, update the events, expire the past ones.
-
-        The clock: the last time update, moved on by any later send time (a message
-        cannot arrive before it was sent); the system clock only if neither is known.
-        """
+        """Judge one message, track its event (merged), prune the expired ones."""
         with self._lock:
-            if msg.send_time is not None and (self.now is None or msg.send_time > self.now):
-                self.now = msg.send_time
-            judgement = self._judge(msg)
-            if judgement.clock is not None:
-                self.now = judgement.clock
+            now = self.clock()
+            msg, flags = _received_now(msg, now)
+            judgement = self.judge.judge(msg, now, list(self.book.events.values()))
+            reason = judgement.reason
             if judgement.event is not None:
-                self._events[judgement.event.name] = judgement.event
-            self._expire()
-            decision = Decision(msg.id, judgement.relevant, judgement.reason,
-                                judgement.degraded)
+                event = judgement.event
+                if flags:
+                    event = replace(event, flags=tuple(dict.fromkeys(event.flags + flags)))
+                kept = self.book.add(event, now)
+                if kept.name != event.name:
+                    reason += f" (the same closure as {kept.name}: merged, {kept.count} " \
+                              f"notices)"
+            else:
+                self.book.prune(now)
+            if flags:
+                reason += f" [{', '.join(flags)}: read as received now]"
+            decision = Decision(msg.id, judgement.relevant, reason, judgement.degraded)
             self._decisions.append(decision)
+            self._count += 1
             return decision
-
-    def _judge(self, msg: Message) -> Judgement:
-        return self.judge.judge(msg, self.clock(), list(self._events.values()))
 
     def expire(self) -> List[str]:
         """Drop events whose window has passed; returns their names."""
         with self._lock:
-            return self._expire()
-
-    def _expire(self) -> List[str]:
-        now = self.clock()
-        gone = [n for n, e in self._events.items() if e.expired(now)]
-        for n in gone:
-            del self._events[n]
-        return gone
+            return self.book.prune(self.clock())
 
     def active(self) -> List[Event]:
         with self._lock:
             now = self.clock()
-            return [e for e in self._events.values() if e.active(now)]
+            return [e for e in self.book.events.values() if e.active(now)]
 
     # --- paths --------------------------------------------------------------------------
     def check_path(self, areas: Sequence[str], goal: Optional[str] = None,
@@ -143,12 +152,25 @@ class NavigationEventMonitor:
             active, now = self.active(), self.clock()
         return self.path_judge.check(list(areas), active, now, goal, start)
 
-    def events_json(self) -> List[Dict[str, Any]]:
+    def events_json(self, limit: Optional[int] = None) -> List[Dict[str, Any]]:
+        """The tracked events by start time (the first ``limit`` of them)."""
         with self._lock:
-            events = sorted(self._events.values(), key=lambda e: e.start)
+            events = sorted(self.book.events.values(), key=lambda e: e.start)[:limit]
         return [{**e.to_json(), "areas": [self.map.display(a) for a in e.areas],
                  "soft_areas": [self.map.display(a) for a in e.soft_areas]}
                 for e in events]
+
+
+def _received_now(msg: Message, now: datetime) -> "tuple[Message, tuple[str, ...]]":
+    """A message whose send time (or announced time) lies ahead of the clock by more than
+    :data:`MAX_SKEW` is read as sent now, and flagged."""
+    flags: "tuple[str, ...]" = ()
+    limit = now + MAX_SKEW
+    if msg.send_time is not None and msg.send_time > limit:
+        msg, flags = replace(msg, send_time=now), (FUTURE_FLAG,)
+    if msg.clock is not None and msg.clock > limit:
+        msg, flags = replace(msg, clock=now), (FUTURE_FLAG,)
+    return msg, flags
 
 
 def check_path(osm_map: OsmAgMap, areas: Sequence[str], active: Sequence[Event],

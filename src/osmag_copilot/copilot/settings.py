@@ -22,6 +22,7 @@ from .mission import MissionConfig
 from .passage_cost import CostParams
 
 DEFAULT_EXPERIENCE_FILE = "~/.ros/osmag_copilot/experience.json"
+DEFAULT_EVENTS_FILE = "~/.ros/osmag_copilot/events.json"
 
 
 class SettingsError(OsmAgError):
@@ -59,6 +60,7 @@ class Settings:
     use_cost_evaluator: bool = MissionConfig.use_cost_evaluator
     # experience
     experience_file: str = DEFAULT_EXPERIENCE_FILE   # "" : kept in memory only
+    events_file: str = DEFAULT_EVENTS_FILE           # tracked events; "" : in memory only
     robot_name: str = ""
 
     def __post_init__(self) -> None:

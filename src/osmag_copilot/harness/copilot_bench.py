@@ -12,6 +12,7 @@ from pathlib import Path
 from typing import Any, Dict, List, Optional, Set
 
 from ..copilot.builder import build_copilot
+from ..copilot.clock import ScriptedClock, replay_time
 from ..copilot.compact_map import compact_map
 from ..copilot.judges import PathCheck
 from ..copilot.llm_copilot import LLMCopilot
@@ -25,15 +26,17 @@ def bench_copilot(m: OsmAgMap, cases_dir: str, messages_file: str,
                   settings: Settings = Settings(), llm: Optional[LLMCopilot] = None
                   ) -> Dict[str, Any]:
     """Scores of every path check over the paper's case files in ``cases_dir``."""
-    settings = replace(settings, experience_file="")       # a bench learns nothing
+    settings = replace(settings, experience_file="", events_file="")   # a bench keeps nothing
     planner: Optional[PassagePlanner] = None
     rows: List[Dict[str, Any]] = []
     per_case: Dict[str, Dict[str, Any]] = {}
     for path in sorted(Path(cases_dir).glob("case*.json")):
         case = load_case(str(path), messages_file)
-        copilot = build_copilot(m, settings, llm=llm, planner=planner)
+        clock = ScriptedClock()
+        copilot = build_copilot(m, settings, llm=llm, planner=planner, clock=clock)
         planner = copilot.planner
         for msg in case.messages:
+            replay_time(clock, msg)
             copilot.monitor.receive(msg)
         active = copilot.monitor.active()
         found: Set[str] = set().union(*(e.areas for e in active)) if active else set()

@@ -19,6 +19,7 @@ from typing import Any, Dict, List, Optional, Sequence, Tuple
 import yaml
 
 from ..copilot.builder import build_copilot, build_llm
+from ..copilot.clock import ScriptedClock, replay_time
 from ..copilot.messages import Message, load_messages, parse_message
 from ..copilot.settings import Settings
 from ..errors import OsmAgError, UnknownNameError
@@ -148,9 +149,12 @@ def run_unit(args: Tuple[str, Case, str, int, Settings]) -> Dict[str, Any]:
             run_settings = replace(settings, use_monitor=config != "no_monitor",
                                    use_cost_evaluator=config != "no_cost_evaluator",
                                    stairs_ok=bool(case.extra.get("stairs_ok", False)),
-                                   experience_file=str(Path(tmp) / "experience.json"))
-            copilot = build_copilot(m, run_settings, llm=llm)
+                                   experience_file=str(Path(tmp) / "experience.json"),
+                                   events_file="")
+            clock = ScriptedClock()          # the case's scripted time messages move it
+            copilot = build_copilot(m, run_settings, llm=llm, clock=clock)
             for msg in case.messages:
+                replay_time(clock, msg)
                 copilot.monitor.receive(msg)
         for start, goal in case.trials:
             sa = m.areas[m.resolve_area(start)]

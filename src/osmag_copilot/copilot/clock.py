@@ -1,0 +1,89 @@
+"""Clocks: where the copilot reads the time. No message moves a live clock.
+
+The node reads ROS time (simulated time under ``/use_sim_time``) through a
+:class:`FunctionClock`; a replay of scripted messages (the paper's cases, the ``monitor``
+CLI) owns a :class:`ScriptedClock` and moves it itself with :func:`replay_time`, as the
+paper's time-update messages ask.
+"""
+from __future__ import annotations
+
+from datetime import datetime, timedelta
+from typing import Callable, Optional, Protocol
+
+from .messages import Message
+
+
+class Clock(Protocol):
+    """The time now, as a naive local datetime."""
+
+    def now(self) -> datetime: ...
+
+
+class SystemClock:
+    """The wall clock."""
+
+    def now(self) -> datetime:
+        return datetime.now()
+
+
+class FunctionClock:
+    """Time from a function (the node: ROS time as a datetime)."""
+
+    def __init__(self, fn: Callable[[], datetime]) -> None:
+        self.fn = fn
+
+    def now(self) -> datetime:
+        return self.fn()
+
+
+class AnchoredClock:
+    """A calendar clock driven by a seconds counter (ROS time): ``anchor`` at the first
+    reading, then moving as the counter moves, never backwards (a restarted simulator
+    resets simulated time to 0; the copilot's time stands still until it catches up).
+    With real ROS time the counter is the epoch time and the clock is the wall clock."""
+
+    def __init__(self, seconds: Callable[[], float], anchor: Optional[datetime] = None
+                 ) -> None:
+        self.seconds = seconds
+        self._s0: Optional[float] = None
+        self._anchor = anchor
+        self._last: Optional[datetime] = None
+
+    def now(self) -> datetime:
+        s = float(self.seconds())
+        if self._s0 is None:
+            self._s0 = s
+            if self._anchor is None:
+                self._anchor = datetime.now() if s < 1e9 else datetime.fromtimestamp(s)
+        assert self._anchor is not None
+        t = self._anchor + timedelta(seconds=max(s - self._s0, 0.0))
+        if self._last is not None and t < self._last:
+            return self._last
+        self._last = t
+        return t
+
+
+class ScriptedClock:
+    """The time of a scripted sequence; the wall clock until it is first set."""
+
+    def __init__(self, start: Optional[datetime] = None) -> None:
+        self._now = start
+
+    def now(self) -> datetime:
+        return self._now or datetime.now()
+
+    def set(self, when: datetime) -> None:
+        self._now = when
+
+    @property
+    def is_set(self) -> bool:
+        return self._now is not None
+
+
+def replay_time(clock: ScriptedClock, msg: Message) -> None:
+    """Move a scripted clock for a replayed message before it is received: a time update
+    sets it; a later send time moves it on (a message cannot arrive before it was sent)."""
+    if msg.clock is not None:
+        clock.set(msg.clock)
+    elif msg.send_time is not None and (not clock.is_set or msg.send_time > clock.now()):
+        clock.set(msg.send_time)
