@@ -43,3 +43,5 @@ waypoint_timeout: 300.0       # s (ROS time) per passage before giving it up
 map_settle: 0.2               # s (wall) after the restricted map is published
 nominal_speed: 0.6            # m/s for the ETA in the feedback
 level: ""                     # the robot's floor until /level says ("": the first)
+move_base_silence: 10.0       # s (wall) without move_base status: the mission fails, no door blamed
+clock_anchor: ""              # under simulated time: the calendar at sim time 0 ("": wall now)

@@ -7,18 +7,26 @@
   <arg name="llm" default="offline"/>
   <arg name="experience_file" default="$(env HOME)/.ros/osmag_copilot/experience.json"/>
   <arg name="events_file" default="$(env HOME)/.ros/osmag_copilot/events.json"/>
+  <arg name="clock_anchor" default=""/>
+  <arg name="copilot_respawn" default="false"/>
+  <arg name="stage_sim_required" default="true"/>
+  <arg name="stage_sim_respawn" default="false"/>
   <arg name="rviz" default="false"/>
   <include file="$(find osmag_copilot)/launch/sim.launch">
     <arg name="map" value="$(arg map)"/>
     <arg name="world" value="$(arg world)"/>
     <arg name="speedup" value="$(arg speedup)"/>
+    <arg name="stage_sim_required" value="$(arg stage_sim_required)"/>
+    <arg name="stage_sim_respawn" value="$(arg stage_sim_respawn)"/>
   </include>
-  <node pkg="osmag_copilot" type="copilot_node" name="copilot" output="screen">
+  <node pkg="osmag_copilot" type="copilot_node" name="copilot" output="screen"
+        respawn="$(arg copilot_respawn)">
     <rosparam command="load" file="$(find osmag_copilot)/config/copilot.yaml"/>
     <param name="map" value="$(arg map)"/>
     <param name="llm" value="$(arg llm)"/>
     <param name="experience_file" value="$(arg experience_file)"/>
     <param name="events_file" value="$(arg events_file)"/>
+    <param name="clock_anchor" value="$(arg clock_anchor)"/>
   </node>
   <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz"
         args="-d $(find osmag_copilot)/config/copilot.rviz"/>

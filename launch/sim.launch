@@ -6,6 +6,9 @@
   <arg name="speedup" default="1.0"/>
   <arg name="level" default=""/>
   <arg name="resolution" default="0.05"/>
+  <!-- stage_sim takes the launch down when it dies, unless respawned (fault tests) -->
+  <arg name="stage_sim_required" default="true"/>
+  <arg name="stage_sim_respawn" default="false"/>
   <param name="/use_sim_time" value="true"/>
 
   <node pkg="osmag_copilot" type="osmag_map_server" name="osmag_map_server" output="screen">
@@ -13,7 +16,8 @@
     <param name="level" value="$(arg level)"/>
     <param name="resolution" value="$(arg resolution)"/>
   </node>
-  <node pkg="osmag_copilot" type="stage_sim" name="stage_sim" output="screen" required="true">
+  <node pkg="osmag_copilot" type="stage_sim" name="stage_sim" output="screen"
+        required="$(arg stage_sim_required)" respawn="$(arg stage_sim_respawn)">
     <param name="map" value="$(arg map)"/>
     <param name="world" value="$(arg world)"/>
     <param name="speedup" value="$(arg speedup)"/>

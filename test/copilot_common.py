@@ -3,7 +3,6 @@ import json
 import math
 import threading
 import time
-from datetime import datetime
 
 import actionlib
 import rospy
@@ -65,9 +64,10 @@ class CopilotClient:
         time.sleep(1.0)                      # the map server follows the level
         self.reset_trace()
 
-    def notify(self, body, subject="", source="test"):
+    def notify(self, body, subject="", source="test", send_time=""):
+        """A notice; without a send time it is received now, on the copilot's clock."""
         self.pub.publish(Notification(source=source, subject=subject, body=body,
-                                      send_time=datetime.now().strftime("%Y-%m-%d %H:%M")))
+                                      send_time=send_time))
 
     def navigate(self, instruction, timeout=240.0, cancel_after=None):
         self.feedback = []

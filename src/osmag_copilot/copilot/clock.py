@@ -36,11 +36,15 @@ class FunctionClock:
         return self.fn()
 
 
+SIM_EPOCH_LIMIT = 1e9      # ROS seconds below this (2001) are simulated time
+
+
 class AnchoredClock:
-    """A calendar clock driven by a seconds counter (ROS time): ``anchor`` at the first
-    reading, then moving as the counter moves, never backwards (a restarted simulator
-    resets simulated time to 0; the copilot's time stands still until it catches up).
-    With real ROS time the counter is the epoch time and the clock is the wall clock."""
+    """A calendar clock driven by a seconds counter (ROS time), never moving backwards (a
+    restarted simulator resets simulated time to 0; the copilot's time stands still until
+    it catches up). With real ROS time the counter is the epoch time and the clock is the
+    wall clock; with simulated time (a counter near 0) the calendar starts at ``anchor``
+    (default: the wall clock at the first reading) and runs at the simulator's speed."""
 
     def __init__(self, seconds: Callable[[], float], anchor: Optional[datetime] = None
                  ) -> None:
@@ -53,8 +57,10 @@ class AnchoredClock:
         s = float(self.seconds())
         if self._s0 is None:
             self._s0 = s
-            if self._anchor is None:
-                self._anchor = datetime.now() if s < 1e9 else datetime.fromtimestamp(s)
+            if s >= SIM_EPOCH_LIMIT:
+                self._anchor = datetime.fromtimestamp(s)     # real time: the wall clock
+            elif self._anchor is None:
+                self._anchor = datetime.now()
         assert self._anchor is not None
         t = self._anchor + timedelta(seconds=max(s - self._s0, 0.0))
         if self._last is not None and t < self._last:

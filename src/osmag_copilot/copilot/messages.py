@@ -10,13 +10,14 @@ import re
 from dataclasses import dataclass
 from datetime import datetime
 from pathlib import Path
-from typing import List, Optional
+from typing import List, Optional, Tuple
 
 from dateutil import parser as dateparser
 
 from ..errors import OsmAgError
 
 MAX_MESSAGE_CHARS = 20000
+LOG_CHARS = 200          # characters of outside text in one log line
 
 
 class MessageError(OsmAgError):
@@ -33,6 +34,7 @@ class Message:
     subject: str = ""
     clock: Optional[datetime] = None      # a time update: the current time it announces
     weather: str = ""
+    flags: Tuple[str, ...] = ()           # what was wrong with it ("bad-send-time", ...)
 
     @property
     def is_time_update(self) -> bool:
@@ -48,20 +50,29 @@ def _date(text: str) -> Optional[datetime]:
     if not text:
         return None
     try:
-        return dateparser.parse(text, fuzzy=True)
+        d = dateparser.parse(text, fuzzy=True)
     except (ValueError, OverflowError):
         return None
+    return d.replace(tzinfo=None) if d.tzinfo else d
+
+
+def log_safe(text: str, limit: int = LOG_CHARS) -> str:
+    """Text from outside as one printable log line: control characters escaped, cut."""
+    out = "".join(c if c.isprintable() else repr(c)[1:-1] for c in str(text)[:limit])
+    return out + ("..." if len(text) > limit else "")
 
 
 def parse_message(msg_id: str, text: str, send_time: Optional[str] = None,
                   subject: str = "") -> Message:
     """A message from its text; fields found in the text fill what the caller left out."""
     text = text[:MAX_MESSAGE_CHARS]
-    sent = _date(send_time or _field(text, "send time"))
+    given = (send_time or "").strip()
+    sent = _date(given or _field(text, "send time"))
+    flags: Tuple[str, ...] = ("bad-send-time",) if given and sent is None else ()
     subject = subject or _field(text, "subject")
     date, clock_time = _field(text, "date"), _field(text, "time")
     clock = _date(f"{date} {clock_time}") if date else None
-    return Message(msg_id, text, sent, subject, clock, _field(text, "weather"))
+    return Message(msg_id, text, sent, subject, clock, _field(text, "weather"), flags)
 
 
 def parse_messages(text: str) -> List[Message]:

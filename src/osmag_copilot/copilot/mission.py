@@ -49,11 +49,13 @@ class MissionConfig:
 
 @dataclass(frozen=True)
 class Drive:
-    """What the executor reports for one waypoint."""
+    """What the executor reports for one waypoint. ``fault``: the robot's navigation
+    failed (move_base lost, a timeout), not the passage; no door failure is recorded."""
 
     reached: bool
     reason: str = ""
     length_m: float = 0.0
+    fault: bool = False
 
 
 class Executor(Protocol):
@@ -269,6 +271,10 @@ class Copilot:
                 result.path_length += drive.length_m
                 if cancelled():
                     return self._end(result, ErrorCode.PREEMPTED, "cancelled")
+                if drive.fault:
+                    return self._end(result, ErrorCode.MOVE_BASE_FAILURE,
+                                     f"navigation failed on the way to "
+                                     f"{self._where(wp.passage)}: {drive.reason}")
                 if wp.passage is None:
                     if not drive.reached:
                         failed = ("goal", drive.reason)
@@ -292,6 +298,9 @@ class Copilot:
             if result.replans > self.config.max_replans:
                 return self._end(result, ErrorCode.ALL_ROUTES_BLOCKED,
                                  f"gave up after {self.config.max_replans} replans")
+
+    def _where(self, passage: Optional[str]) -> str:
+        return self.map.display_passage(passage) if passage else "the goal pose"
 
     def _events_touching(self, areas: Set[str]) -> List[str]:
         return sorted(e.name for e in self.monitor.active()

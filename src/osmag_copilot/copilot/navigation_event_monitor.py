@@ -164,12 +164,12 @@ class NavigationEventMonitor:
 def _received_now(msg: Message, now: datetime) -> "tuple[Message, tuple[str, ...]]":
     """A message whose send time (or announced time) lies ahead of the clock by more than
     :data:`MAX_SKEW` is read as sent now, and flagged."""
-    flags: "tuple[str, ...]" = ()
+    flags: "tuple[str, ...]" = msg.flags
     limit = now + MAX_SKEW
     if msg.send_time is not None and msg.send_time > limit:
-        msg, flags = replace(msg, send_time=now), (FUTURE_FLAG,)
+        msg, flags = replace(msg, send_time=now), flags + (FUTURE_FLAG,)
     if msg.clock is not None and msg.clock > limit:
-        msg, flags = replace(msg, clock=now), (FUTURE_FLAG,)
+        msg, flags = replace(msg, clock=now), flags + (FUTURE_FLAG,)
     return msg, flags
 
 

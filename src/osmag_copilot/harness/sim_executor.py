@@ -29,4 +29,5 @@ class SimExecutor:
             return Drive(True, "already there")
         out = self.sim.drive(self.name, Goal(waypoint.x, waypoint.y, None, waypoint.level),
                              self.timeout_s)
-        return Drive(out.reached, out.reason, out.length_m)
+        return Drive(out.reached, out.reason, out.length_m,
+                     fault=not out.reached and out.reason.startswith("timeout"))

@@ -7,6 +7,7 @@ import json
 from typing import Any, List
 
 import actionlib
+from dateutil import parser as dateparser
 import rospy
 import tf2_ros
 from geometry_msgs.msg import PoseStamped
@@ -15,7 +16,8 @@ from visualization_msgs.msg import MarkerArray
 
 from ..map.loader import load
 from ..copilot.builder import build_copilot, floor_height
-from ..copilot.messages import parse_message
+from ..copilot.clock import AnchoredClock
+from ..copilot.messages import MAX_MESSAGE_CHARS, log_safe, parse_message
 from ..copilot.mission import Progress, RouteUpdate
 from ..copilot.settings import Settings, SettingsError, settings_from
 from ..errors import OsmAgError
@@ -23,8 +25,14 @@ from ..msg import NavigateAction, NavigateFeedback, NavigateResult, Notification
 from ..planning.map_server import route_markers
 from ..srv import (GetExperience, GetExperienceResponse, ListEvents, ListEventsResponse,
                    PlanRoute, PlanRouteResponse, ResetExperience, ResetExperienceResponse)
+from . import checks
+from .checks import guarded
 from .convert import markers_to_msg, pose
 from .executor import NodeSettings, RosExecutor
+
+
+MAX_LISTED = 100            # events in one list_events reply (the JSON says how many more)
+MAX_FEEDBACK_EVENTS = 20    # event names in one feedback
 
 
 def read_params() -> "tuple[Settings, NodeSettings]":
@@ -40,7 +48,12 @@ class CopilotNode:
     def __init__(self) -> None:
         self.map = load(rospy.get_param("~map"))
         self.settings, self.node_settings = read_params()
-        self.copilot = build_copilot(self.map, self.settings)
+        # ROS time (simulated time under /use_sim_time) on a calendar; no message moves it
+        anchor = None
+        if self.node_settings.clock_anchor:
+            anchor = dateparser.parse(self.node_settings.clock_anchor)
+        self.copilot = build_copilot(self.map, self.settings, clock=AnchoredClock(
+            lambda: rospy.Time.now().to_sec(), anchor))
         self.monitor = self.copilot.monitor
         self.store = self.copilot.store
         self.floor_height = floor_height(self.map, self.settings)
@@ -64,20 +77,27 @@ class CopilotNode:
                       f"{self.settings.clearance:g} m, experience {where}")
 
     # --- notifications ------------------------------------------------------------------
+    @guarded()
     def on_notification(self, msg: Notification) -> None:
         self.counter += 1                  # rospy runs one subscriber callback at a time
-        mid = f"n{self.counter}:{(msg.source or 'notice')[:30]}"
-        m = parse_message(mid, msg.body, msg.send_time or None, msg.subject)
+        source = checks.text("source", msg.source, 30) or "notice"
+        mid = f"n{self.counter}:{source}"
+        m = parse_message(mid, checks.text("body", msg.body, MAX_MESSAGE_CHARS),
+                          checks.text("send_time", msg.send_time, 100) or None,
+                          checks.text("subject", msg.subject, 300))
         d = self.monitor.receive(m)
-        rospy.loginfo(f"copilot: notification {mid}: "
-                      f"{'relevant' if d.relevant else 'irrelevant'}: {d.reason}")
+        rospy.loginfo(f"copilot: notification {log_safe(mid, 60)}: "
+                      f"{'relevant' if d.relevant else 'irrelevant'}: {log_safe(d.reason)}")
 
     # --- services -----------------------------------------------------------------------
+    @guarded(lambda why: PlanRouteResponse(success=False, error_code=NavigateResult.
+                                           GOAL_NOT_UNDERSTOOD, message=why))
     def on_plan(self, req) -> PlanRouteResponse:
         try:
             pose_now = self.executor.pose()
-            approval, goal, degraded, why = self.copilot.plan(req.instruction, pose_now,
-                                                              req.goal_area)
+            approval, goal, degraded, why = self.copilot.plan(
+                checks.text("instruction", req.instruction),
+                pose_now, checks.text("goal_area", req.goal_area, 200))
         except (OsmAgError, ValueError, tf2_ros.TransformException) as err:
             return PlanRouteResponse(success=False, error_code=NavigateResult.
                                      GOAL_NOT_UNDERSTOOD, message=str(err))
@@ -92,8 +112,10 @@ class CopilotNode:
             length=plan.length_m if plan and approval.found else 0.0,
             message=f"{approval.message}; {why}")
 
+    @guarded(lambda why: ListEventsResponse(now="", json=json.dumps({"error": why})))
     def on_list_events(self, _req) -> ListEventsResponse:
-        events = self.monitor.events_json()
+        total = len(self.monitor.events)
+        events = self.monitor.events_json(MAX_LISTED)
         now = self.monitor.clock().isoformat()
         return ListEventsResponse(now=now, names=[e["name"] for e in events],
                                   summaries=[e["summary"] for e in events],
@@ -102,12 +124,16 @@ class CopilotNode:
                                   areas=[",".join(map(str, e["areas"])) for e in events],
                                   soft_areas=[",".join(map(str, e["soft_areas"]))
                                               for e in events],
-                                  json=json.dumps({"now": now, "events": events}),
+                                  json=json.dumps({"now": now, "events": events,
+                                                   "total": total,
+                                                   "omitted": total - len(events)}),
                                   messages=self.counter)
 
+    @guarded(lambda why: ResetExperienceResponse(False, 0, why))
     def on_reset_experience(self, req) -> ResetExperienceResponse:
         try:
-            pid = self.map.resolve_passage(req.passage) if req.passage else None
+            passage = checks.text("passage", req.passage, 200)
+            pid = self.map.resolve_passage(passage) if passage else None
             if self.store is None:
                 return ResetExperienceResponse(False, 0, "no experience store (the "
                                                "experience_file parameter is empty)")
@@ -116,6 +142,7 @@ class CopilotNode:
             return ResetExperienceResponse(False, 0, str(err))
         return ResetExperienceResponse(True, n, f"removed {n} records")
 
+    @guarded(lambda why: GetExperienceResponse(json.dumps({"error": why})))
     def on_get_experience(self, _req) -> GetExperienceResponse:
         summary = self.store.summary() if self.store else {}
         return GetExperienceResponse(json.dumps(summary, default=str))
@@ -124,7 +151,23 @@ class CopilotNode:
     def cancel_requested(self) -> bool:
         return self.server.is_preempt_requested() or rospy.is_shutdown()
 
+    def preempt_reason(self) -> str:
+        if rospy.is_shutdown():
+            return "cancelled: the copilot node is shutting down"
+        if self.server.is_new_goal_available():
+            return "preempted by a new navigate goal"
+        return "cancelled by the navigate action client"
+
     def on_navigate(self, goal) -> None:
+        try:
+            self._navigate(goal)
+        except Exception as err:           # noqa: BLE001 - the action must end, not hang
+            rospy.logerr(f"copilot: mission error: {log_safe(repr(err), 400)}")
+            self.server.set_aborted(NavigateResult(
+                success=False, error_code=NavigateResult.MOVE_BASE_FAILURE,
+                message=f"internal error: {type(err).__name__}: {err}"))
+
+    def _navigate(self, goal) -> None:
         events: List[str] = []
 
         def feedback(progress: Progress) -> None:
@@ -137,7 +180,10 @@ class CopilotNode:
             fb.eta = fb.remaining_distance / speed if speed > 0 else 0.0
             fb.replans = progress.replans
             if progress.route is not None:
-                events[:] = progress.route.events
+                names = list(progress.route.events)
+                events[:] = names[:MAX_FEEDBACK_EVENTS] + (
+                    [f"... and {len(names) - MAX_FEEDBACK_EVENTS} more"]
+                    if len(names) > MAX_FEEDBACK_EVENTS else [])
                 self._publish_route(progress.route)
             fb.events = list(events)
             self.server.publish_feedback(fb)
@@ -148,12 +194,21 @@ class CopilotNode:
                                                    message="no move_base action server"))
             return
         try:
-            res = self.copilot.run(goal.instruction, self.executor, goal.goal_area,
-                                   feedback, self.cancel_requested)
+            instruction = checks.text("instruction", goal.instruction)
+            goal_area = checks.text("goal_area", goal.goal_area, 200)
+        except checks.InputError as err:
+            self.server.set_aborted(NavigateResult(success=False, error_code=NavigateResult.
+                                                   GOAL_NOT_UNDERSTOOD, message=str(err)))
+            return
+        try:
+            res = self.copilot.run(instruction, self.executor, goal_area, feedback,
+                                   self.cancel_requested)
         except (OsmAgError, tf2_ros.TransformException, rospy.ServiceException) as err:
             self.server.set_aborted(NavigateResult(success=False, error_code=NavigateResult.
                                                    MOVE_BASE_FAILURE, message=str(err)))
             return
+        if res.error_code == NavigateResult.PREEMPTED:
+            res.message = self.preempt_reason()
         result = NavigateResult(success=res.success, error_code=int(res.error_code),
                                 degraded=res.degraded,
                                 goal_area=self.map.display(res.goal_area)
@@ -161,7 +216,7 @@ class CopilotNode:
                                 passages=[self.map.display_passage(p) for p in res.passages],
                                 path_length=res.path_length, message=res.message)
         rospy.loginfo(f"copilot: mission {'succeeded' if res.success else 'failed'} "
-                      f"({res.error_code.name}): {res.message}")
+                      f"({res.error_code.name}): {log_safe(res.message, 400)}")
         if res.success:
             self.server.set_succeeded(result, res.message)
         elif res.error_code == NavigateResult.PREEMPTED:

@@ -7,7 +7,6 @@ ground-truth poses, prints the result and writes the driven path over the map to
 """
 import sys
 import time
-from datetime import datetime
 from pathlib import Path
 
 import actionlib
@@ -65,7 +64,7 @@ def main() -> int:
         time.sleep(0.1)
     pub = rospy.Publisher("notifications", Notification, queue_size=1, latch=True)
     note = Notification(source="Public Service Office", subject="Corridor closed",
-                        body=NOTICE, send_time=datetime.now().strftime("%Y-%m-%d %H:%M"))
+                        body=NOTICE, send_time="")     # "": received now, on the copilot's clock
     pub.publish(note)
     print(f"demo: published notification: {NOTICE}")
     time.sleep(1.0)

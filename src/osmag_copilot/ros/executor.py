@@ -6,9 +6,11 @@ from dataclasses import dataclass
 from typing import Callable, Optional, Tuple
 
 import actionlib
+from actionlib.action_client import CommState
 import rospy
 import tf2_ros
 from move_base_msgs.msg import MoveBaseAction, MoveBaseGoal
+from actionlib_msgs.msg import GoalStatusArray
 from nav_msgs.msg import OccupancyGrid, Odometry
 from std_msgs.msg import String
 
@@ -33,6 +35,15 @@ class NodeSettings:
     map_settle: float = 0.2                 # s (wall) after the restricted map is published
     nominal_speed: float = 0.6              # m/s for the ETA in the feedback
     level: str = ""                         # the robot's floor until /level says ("": first)
+    move_base_silence: float = 10.0         # s (wall) without move_base status: it is lost
+    clock_anchor: str = ""                  # simulated time's calendar start ("": wall now)
+
+
+TERMINAL = {actionlib.GoalStatus.SUCCEEDED, actionlib.GoalStatus.ABORTED,
+            actionlib.GoalStatus.REJECTED, actionlib.GoalStatus.PREEMPTED,
+            actionlib.GoalStatus.RECALLED, actionlib.GoalStatus.LOST}
+STATE_NAMES = {v: k for k, v in vars(actionlib.GoalStatus).items()
+               if k.isupper() and isinstance(v, int)}
 
 
 class RosExecutor:
@@ -53,6 +64,19 @@ class RosExecutor:
         rospy.Subscriber("level", String, self._on_level, queue_size=1)
         rospy.Subscriber("odom", Odometry, self._on_odom, queue_size=50)
         rospy.Subscriber(settings.map_topic, OccupancyGrid, self._on_map, queue_size=1)
+        self.last_status = -math.inf              # wall time of move_base's last status
+        rospy.Subscriber(settings.move_base.rstrip("/") + "/status", GoalStatusArray,
+                         self._on_status, queue_size=1)
+
+    def _on_status(self, _msg: GoalStatusArray) -> None:
+        self.last_status = time.monotonic()
+
+    def server_alive(self) -> bool:
+        """move_base is there: it hears our goals and spoke within ``move_base_silence``
+        seconds of wall time (ROS time stops with a dead simulator's /clock)."""
+        ac = self.client.action_client
+        return ac.pub_goal.get_num_connections() > 0 and \
+            time.monotonic() - self.last_status < self.settings.move_base_silence
 
     def _on_map(self, _msg: OccupancyGrid) -> None:
         self.maps_seen += 1
@@ -70,10 +94,11 @@ class RosExecutor:
             self._last = p
 
     def wait_ready(self, timeout: float) -> bool:
-        """Wait for move_base on the wall clock (simulated time may run far faster)."""
+        """Wait for move_base on the wall clock (simulated time may run far faster, or
+        stop)."""
         deadline = time.monotonic() + timeout
         while not rospy.is_shutdown() and time.monotonic() < deadline:
-            if self.client.wait_for_server(rospy.Duration(0.1)):
+            if self.server_alive():
                 return True
             time.sleep(0.05)
         return False
@@ -99,6 +124,8 @@ class RosExecutor:
         time.sleep(self.settings.map_settle)
 
     def go(self, wp: Waypoint) -> Drive:
+        """One MoveBase goal; watched on the wall clock. Only a move_base abort is a
+        traversal failure; a lost server, a timeout or any other end is a fault."""
         x, y, level = self.pose()
         if level == wp.level and math.dist((x, y), (wp.x, wp.y)) < 0.2:
             return Drive(True, "already there")
@@ -112,19 +139,51 @@ class RosExecutor:
             start = self.driven
         self.client.send_goal(goal)
         deadline = rospy.Time.now() + rospy.Duration(self.settings.waypoint_timeout)
+        why = ""
         while not rospy.is_shutdown():
-            if self.client.wait_for_result(rospy.Duration(0.2)):
+            state = self.client.get_state()
+            if state in TERMINAL:
                 break
-            if self.cancel_requested() or rospy.Time.now() > deadline:
-                self.client.cancel_goal()
-                self.client.wait_for_result(rospy.Duration(5.0))
-                with self.odom_lock:
-                    driven = self.driven - start
-                why = "cancelled" if self.cancel_requested() else "waypoint timeout"
-                return Drive(False, why, driven)
-        with self.odom_lock:
-            driven = self.driven - start
+            if self.cancel_requested():
+                why = "cancelled"
+            elif not self.server_alive():
+                why = (f"move_base lost: no status for {self.settings.move_base_silence:g} s "
+                       "of wall time or nobody serves the action")
+            elif rospy.Time.now() > deadline:
+                why = f"waypoint timeout ({self.settings.waypoint_timeout:g} s)"
+            if why:
+                self._cancel()
+                return Drive(False, why, self._driven_since(start), fault=True)
+            time.sleep(0.02)
+        self._settle()
         state = self.client.get_state()
         text = self.client.get_goal_status_text()
-        return Drive(state == actionlib.GoalStatus.SUCCEEDED, text or f"state {state}",
-                     driven)
+        name = STATE_NAMES.get(state, str(state))
+        if state == actionlib.GoalStatus.SUCCEEDED:
+            return Drive(True, text or "reached", self._driven_since(start))
+        if state == actionlib.GoalStatus.ABORTED:
+            return Drive(False, text or "aborted", self._driven_since(start))
+        return Drive(False, f"move_base ended the goal {name}"
+                     + (f": {text}" if text else ""), self._driven_since(start), fault=True)
+
+    def _driven_since(self, start: float) -> float:
+        with self.odom_lock:
+            return self.driven - start
+
+    def _cancel(self) -> None:
+        """Cancel the goal and wait (wall clock, bounded) for move_base to say so."""
+        self.client.cancel_goal()
+        deadline = time.monotonic() + 3.0
+        while time.monotonic() < deadline and self.client.get_state() not in TERMINAL and \
+                self.server_alive():
+            time.sleep(0.02)
+        self._settle()
+
+    def _settle(self, timeout: float = 2.0) -> None:
+        """Wait (wall clock) until the goal's result has arrived, so that no transition of
+        this goal reaches the client after the next goal is sent."""
+        gh = self.client.gh
+        deadline = time.monotonic() + timeout
+        while gh is not None and gh.get_comm_state() != CommState.DONE and \
+                time.monotonic() < deadline and self.server_alive():
+            time.sleep(0.01)

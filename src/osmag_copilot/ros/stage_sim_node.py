@@ -14,6 +14,7 @@ from typing import Dict, Optional
 import actionlib
 import numpy as np
 import rospy
+import tf2_ros
 from geometry_msgs.msg import PoseStamped, TransformStamped, Twist
 from move_base_msgs.msg import MoveBaseAction, MoveBaseFeedback, MoveBaseResult
 from nav_msgs.msg import OccupancyGrid, Odometry, Path as PathMsg
@@ -29,6 +30,9 @@ from osmag_copilot.errors import OsmAgError
 from osmag_copilot.map.elevation import (DEFAULT_FLOOR_HEIGHT, floor_height_of,
                                          level_at_elevation)
 from osmag_copilot.planning.d_ij import ROBOT_CLEARANCE
+from osmag_copilot.copilot.messages import log_safe
+from osmag_copilot.ros import checks
+from osmag_copilot.ros.checks import guarded
 from osmag_copilot.ros.convert import (grid_from_msg, path_to_msg, pose,
                                        quaternion_to_yaw, yaw_to_quaternion)
 from osmag_copilot.sim import Goal, GoalStatus, SimError, Simulator, load_world
@@ -89,8 +93,35 @@ class RobotIO:
 
     # --- callbacks (rospy threads) ----------------------------------------------------
     def _goal_from(self, ps: PoseStamped) -> Goal:
-        return Goal(ps.pose.position.x, ps.pose.position.y,
-                    quaternion_to_yaw(ps.pose.orientation), goal_level(ps.header.frame_id))
+        """The goal in the map frame. Finite numbers and a unit quaternion only; a goal in
+        this robot's ``odom`` or ``base_link`` is transformed with tf2 (the transforms
+        this node publishes); any other frame is refused (checks.InputError)."""
+        q = ps.pose.orientation
+        frame, x, y, yaw = checks.pose2d(ps.header.frame_id, ps.pose.position.x,
+                                         ps.pose.position.y, (q.x, q.y, q.z, q.w))
+        base = frame.lstrip("/").rsplit("@", 1)[0].strip()
+        level = goal_level(frame)
+        if base == self.frame("map") or base == "map":
+            return Goal(x, y, yaw, level)
+        if level is not None:
+            raise checks.InputError(f"frame {frame!r}: only the map frame takes @LEVEL")
+        s = self.robot.state
+        buf = tf2_ros.Buffer()
+        stamp = rospy.Time(0)
+        buf.set_transform(self._tf(stamp, "map", "odom", 0.0, 0.0, 0.0), "stage_sim")
+        buf.set_transform(self._tf(stamp, "odom", "base_link", s.x, s.y, s.yaw), "stage_sim")
+        try:
+            tf = buf.lookup_transform(self.frame("map"), base, rospy.Time(0))
+        except tf2_ros.TransformException as err:
+            raise checks.InputError(f"unknown frame {frame!r} (this robot's frames: "
+                                    f"{self.frame('map')}, {self.frame('odom')}, "
+                                    f"{self.frame('base_link')}): "
+                                    f"{str(err).splitlines()[0]}") from err
+        tr, rot = tf.transform.translation, tf.transform.rotation
+        theta = quaternion_to_yaw(rot)
+        gx = tr.x + math.cos(theta) * x - math.sin(theta) * y
+        gy = tr.y + math.sin(theta) * x + math.cos(theta) * y
+        return Goal(gx, gy, theta + yaw, None)
 
     # Lock order: actionlib's callbacks hold the server's lock, the main loop holds the
     # simulator's. Callbacks therefore only queue requests, and the loop only queues
@@ -103,6 +134,7 @@ class RobotIO:
         if not self.server.is_new_goal_available():      # a new goal replaces it anyway
             self.requests.append(("cancel", None, self.server.current_goal))
 
+    @guarded()
     def on_simple_goal(self, msg: PoseStamped) -> None:
         self.requests.append(("simple", msg, None))
 
@@ -111,7 +143,18 @@ class RobotIO:
         while self.requests:
             kind, payload, handle = self.requests.popleft()
             if kind == "goal":
-                self.node.sim.send_goal(self.name, self._goal_from(payload.target_pose))
+                try:
+                    goal = self._goal_from(payload.target_pose)
+                except checks.InputError as err:
+                    if self.action_goal:
+                        self.robot.move_base.cancel()
+                    self.action_goal, self.goal_handle = True, handle
+                    self.action_goal = False
+                    rospy.logwarn(f"stage_sim {self.name}: goal rejected: "
+                                  f"{log_safe(str(err))}")
+                    self._reply_now(handle, "aborted", f"goal rejected: {err}")
+                    continue
+                self.node.sim.send_goal(self.name, goal)
                 self.action_goal, self.goal_handle = True, handle
             elif kind == "cancel":
                 self.robot.move_base.cancel()
@@ -119,11 +162,17 @@ class RobotIO:
                     self.action_goal = False
                     self._reply(handle, "preempted", "goal cancelled")
             else:
+                try:
+                    goal = self._goal_from(payload)
+                except checks.InputError as err:
+                    rospy.logwarn(f"stage_sim {self.name}: move_base_simple/goal ignored: "
+                                  f"{log_safe(str(err))}")
+                    continue
                 if self.action_goal:
                     self.action_goal = False
                     self._reply(self.goal_handle, "preempted",
                                 "preempted by move_base_simple/goal")
-                self.node.sim.send_goal(self.name, self._goal_from(payload))
+                self.node.sim.send_goal(self.name, goal)
 
     def _reply(self, handle, how: str, text: str) -> None:
         def call() -> None:
@@ -133,11 +182,20 @@ class RobotIO:
             getattr(self.server, f"set_{how}")(MoveBaseResult(), text)
         self.replies.append(call)
 
+    def _reply_now(self, handle, how: str, text: str) -> None:
+        """Queue a reply to ``handle`` even though it is not the simulator's goal."""
+        def call() -> None:
+            if handle is not None and self.server.current_goal == handle and \
+                    self.server.is_active():
+                getattr(self.server, f"set_{how}")(MoveBaseResult(), text)
+        self.replies.append(call)
+
     def flush_replies(self) -> None:
         """Run queued server calls (outside the simulator lock)."""
         while self.replies:
             self.replies.pop(0)()
 
+    @guarded()
     def on_cmd_vel(self, msg: Twist) -> None:
         header = getattr(msg, "_connection_header", None) or {}
         if header.get("callerid") == rospy.get_name():
@@ -145,6 +203,7 @@ class RobotIO:
         with self.node.lock:
             self.node.sim.set_cmd_vel(self.name, msg.linear.x, msg.angular.z)
 
+    @guarded()
     def on_map(self, msg: OccupancyGrid) -> None:
         level = level_at_elevation(self.node.sim.map.levels, msg.info.origin.position.z,
                                    self.node.floor_height)
@@ -158,15 +217,20 @@ class RobotIO:
         rospy.loginfo(f"stage_sim {self.name}: static map of level {level} "
                       f"({grid.width}x{grid.height})")
 
+    @guarded(lambda why: EmptyResponse())
     def on_clear(self, _req) -> EmptyResponse:
         with self.node.lock:
             self.robot.move_base.clear_costmaps()
         return EmptyResponse()
 
+    @guarded(lambda why: GetPlanResponse())
     def on_make_plan(self, req) -> GetPlanResponse:
         level = goal_level(req.goal.header.frame_id) or self.robot.state.level
         start = (req.start.pose.position.x, req.start.pose.position.y)
         goal = (req.goal.pose.position.x, req.goal.pose.position.y)
+        checks.finite("make_plan start and goal", *start, *goal)
+        if level not in self.node.sim.map.levels:
+            raise checks.InputError(f"no level {level!r} in the map")
         with self.node.lock:
             out = self.robot.move_base.make_plan(start, goal, level, self.robot.spec.radius)
         resp = GetPlanResponse()
@@ -177,7 +241,9 @@ class RobotIO:
             rospy.logwarn(f"stage_sim {self.name}: make_plan: {out.reason}")
         return resp
 
+    @guarded(lambda why: TeleportResponse(False, why))
     def on_teleport(self, req) -> TeleportResponse:
+        checks.finite("teleport pose", req.pose.x, req.pose.y, req.pose.theta)
         try:
             with self.node.lock:
                 self.node.sim.teleport(self.name, req.pose.x, req.pose.y, req.pose.theta,

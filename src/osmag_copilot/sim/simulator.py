@@ -126,6 +126,8 @@ class Simulator:
                  level: Optional[str] = None, clear_costmaps: bool = False) -> None:
         """Put a robot somewhere free, stopped, with no goal (for trials)."""
         robot = self.robot(name)
+        if not all(math.isfinite(v) for v in (x, y, yaw)):
+            raise SimError(f"teleport pose ({x}, {y}, {yaw}) is not finite")
         level = robot.state.level if level is None else level
         self._check_pose(robot, x, y, level)
         robot.move_base.cancel()
@@ -167,6 +169,7 @@ class Simulator:
 
     # --- commands ---------------------------------------------------------------------
     def send_goal(self, name: str, goal: Goal) -> None:
+        """A move_base goal (move_base aborts a non-finite one at once)."""
         robot = self.robot(name)
         robot.move_base.set_goal(goal, self.time)
         robot.next_control = self.time
@@ -177,6 +180,8 @@ class Simulator:
     def set_cmd_vel(self, name: str, v: float, w: float) -> None:
         """An external velocity command (teleoperation); ignored while a goal is active."""
         robot = self.robot(name)
+        if not (math.isfinite(v) and math.isfinite(w)):
+            return                                   # a NaN command is no command
         if robot.move_base.status is not GoalStatus.ACTIVE:
             robot.cmd, robot.cmd_time = (v, w), self.time
 

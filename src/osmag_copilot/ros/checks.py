@@ -1,0 +1,77 @@
+"""Checks at the node boundary: what a message or a service request may carry.
+
+Every number must be finite, an orientation a unit quaternion (a near-unit one is
+normalised, a zero or far-off one rejected), a frame one the node can resolve. Every
+handler runs under :func:`guarded`, so nothing a request carries can crash a node: an
+unexpected error becomes a failure response with a reason, and a log line.
+"""
+from __future__ import annotations
+
+import functools
+import math
+import traceback
+from typing import Any, Callable, Optional, Tuple, TypeVar
+
+import rospy
+
+from ..copilot.messages import log_safe
+
+QUATERNION_TOLERANCE = 0.1      # |q| within 1 ± this is normalised; beyond, rejected
+MAX_TEXT_CHARS = 2000           # instruction, goal area, frame names
+
+F = TypeVar("F", bound=Callable[..., Any])
+
+
+class InputError(ValueError):
+    """A request the node refuses; the message is the reason given back."""
+
+
+def finite(name: str, *values: float) -> None:
+    for v in values:
+        if not isinstance(v, (int, float)) or not math.isfinite(v):
+            raise InputError(f"{name} must be finite numbers, got {values}")
+
+
+def unit_yaw(x: float, y: float, z: float, w: float) -> float:
+    """The yaw of an orientation quaternion, normalised when near unit length."""
+    finite("orientation", x, y, z, w)
+    norm = math.sqrt(x * x + y * y + z * z + w * w)
+    if abs(norm - 1.0) > QUATERNION_TOLERANCE:
+        raise InputError(f"orientation ({x}, {y}, {z}, {w}) is not a unit quaternion "
+                         f"(length {norm:.3g})")
+    x, y, z, w = x / norm, y / norm, z / norm, w / norm
+    return math.atan2(2.0 * (w * z + x * y), 1.0 - 2.0 * (y * y + z * z))
+
+
+def text(name: str, value: Any, limit: int = MAX_TEXT_CHARS) -> str:
+    """A string field, cut to ``limit`` characters."""
+    if not isinstance(value, str):
+        raise InputError(f"{name} must be text")
+    return value[:limit]
+
+
+def pose2d(frame: str, x: float, y: float, q: Tuple[float, float, float, float]
+           ) -> Tuple[str, float, float, float]:
+    """(frame, x, y, yaw) of a checked pose."""
+    finite("position", x, y)
+    return text("frame_id", frame, 200), float(x), float(y), unit_yaw(*q)
+
+
+def guarded(fail: Optional[Callable[[str], Any]] = None) -> Callable[[F], F]:
+    """Run a ROS callback so that no exception leaves it: ``fail(reason)`` builds the
+    failure response (services); without it the error is only logged (subscribers)."""
+    def wrap(fn: F) -> F:
+        @functools.wraps(fn)
+        def inner(*args: Any, **kwargs: Any) -> Any:
+            try:
+                return fn(*args, **kwargs)
+            except InputError as err:
+                reason = f"refused: {err}"
+                rospy.logwarn(f"{fn.__name__}: {log_safe(reason)}")
+            except Exception as err:       # noqa: BLE001 - a node must not die of a request
+                reason = f"internal error: {type(err).__name__}: {err}"
+                rospy.logerr(f"{fn.__name__}: {log_safe(reason, 400)}\n"
+                             f"{log_safe(traceback.format_exc(), 2000)}")
+            return fail(reason) if fail is not None else None
+        return inner  # type: ignore[return-value]
+    return wrap
