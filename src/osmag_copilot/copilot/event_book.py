@@ -14,11 +14,11 @@ from __future__ import annotations
 
 from dataclasses import replace
 from datetime import datetime
-from typing import Dict, List, Optional
+from typing import Dict, List, Tuple
 
+from ..errors import OsmAgError
 from .events import Event
 from .json_file import Doc, LockedJsonFile
-from ..errors import OsmAgError
 
 MAX_EVENTS = 256          # live events tracked at once (beyond: merged, never dropped)
 MAX_SOURCES_SHOWN = 5     # message ids kept in an event's ``source``
@@ -26,6 +26,11 @@ MAX_SOURCES_SHOWN = 5     # message ids kept in an event's ``source``
 
 class EventStoreError(OsmAgError):
     """The events file cannot be read or written."""
+
+
+def _effect(e: Event) -> Tuple[object, ...]:
+    """What an event restricts, where and when (not how often it was announced)."""
+    return (e.areas, e.soft_areas, e.start, e.end, e.flags)
 
 
 def _same_effect(a: Event, b: Event) -> bool:
@@ -80,7 +85,8 @@ class EventBook:
         else:
             kept = event
         self.events[kept.name] = kept
-        self.save()
+        if twin is None or _effect(twin) != _effect(kept):
+            self.save()            # a new or widened restriction; a repeat only counts
         return kept
 
     def replace_all(self, events: List[Event]) -> None:
@@ -114,9 +120,3 @@ def _from_doc(doc: Doc) -> Dict[str, Event]:
             raise EventStoreError(f"events file: a bad event ({err})") from err
         out[e.name] = e
     return out
-
-
-def load_events(path: str) -> Optional[List[Event]]:
-    """The events kept at ``path`` (None when there is no file)."""
-    book = EventBook(path)
-    return list(book.events.values()) if book.file and book.file.path.exists() else None

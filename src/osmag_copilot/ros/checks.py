@@ -9,6 +9,8 @@ from __future__ import annotations
 
 import functools
 import math
+import threading
+import time
 import traceback
 from typing import Any, Callable, Optional, Tuple, TypeVar
 
@@ -75,3 +77,46 @@ def guarded(fail: Optional[Callable[[str], Any]] = None) -> Callable[[F], F]:
             return fail(reason) if fail is not None else None
         return inner  # type: ignore[return-value]
     return wrap
+
+
+def wall_status_timer(action_server: Any, hz: float = 5.0,
+                      simple_server: Any = None) -> threading.Thread:
+    """Publish an actionlib server's status on the wall clock. actionlib's own status
+    timer is a rospy.Timer, which dies when ROS time moves backwards (a restarted
+    simulator); then clients think the server is gone. This thread replaces it, and when
+    ROS time jumps back it forgets the last cancel's stamp and (``simple_server`` idle)
+    the finished goal's, either of which would otherwise cancel every new goal: their
+    stamps now lie before them."""
+    timer = getattr(action_server, "status_timer", None)
+    if timer is not None:
+        timer.shutdown()
+
+    def loop() -> None:
+        last = rospy.Time.now()
+        while not rospy.is_shutdown():
+            time.sleep(1.0 / hz)
+            try:
+                now = rospy.Time.now()
+                if now < last:
+                    with action_server.lock:
+                        action_server.last_cancel = rospy.Time()
+                    if simple_server is not None:
+                        _forget_old_goals(simple_server)
+                    rospy.logwarn("ROS time moved back: the action server goes on")
+                last = now
+                action_server.publish_status_async(None)
+            except Exception as err:       # noqa: BLE001 - keep publishing
+                rospy.logwarn_throttle(10.0, f"status timer: {log_safe(repr(err))}")
+    thread = threading.Thread(target=loop, name="wall_status_timer", daemon=True)
+    thread.start()
+    return thread
+
+
+def _forget_old_goals(simple_server: Any) -> None:
+    """An idle SimpleActionServer refuses goals stamped before its last one; after time
+    went back every new goal is, so the finished handles are dropped."""
+    from actionlib.server_goal_handle import ServerGoalHandle
+    with simple_server.execute_condition:
+        if not simple_server.is_active():
+            simple_server.current_goal = ServerGoalHandle()
+            simple_server.next_goal = ServerGoalHandle()

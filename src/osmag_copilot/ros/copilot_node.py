@@ -71,6 +71,8 @@ class CopilotNode:
                                                    execute_cb=self.on_navigate,
                                                    auto_start=False)
         self.server.start()
+        checks.wall_status_timer(self.server.action_server,     # survives time going back
+                                 simple_server=self.server)
         where = self.store.path if self.store else "memory only"
         rospy.loginfo(f"copilot: {len(self.map.areas)} areas, llm {self.settings.llm}, "
                       f"floor height {self.floor_height:g} m, clearance "

@@ -104,8 +104,18 @@ class RosExecutor:
         return False
 
     def pose(self) -> Tuple[float, float, str]:
-        t = self.tf.lookup_transform(self.settings.map_frame, self.settings.base_frame,
-                                     rospy.Time(0), rospy.Duration(5.0))
+        """The robot in the map frame from tf, waiting at most 5 s of wall time (a wait
+        on ROS time would never end once a dead simulator's /clock stops)."""
+        frame, base = self.settings.map_frame, self.settings.base_frame
+        deadline = time.monotonic() + 5.0
+        while True:
+            try:
+                t = self.tf.lookup_transform(frame, base, rospy.Time(0))
+                break
+            except tf2_ros.TransformException:
+                if time.monotonic() > deadline or rospy.is_shutdown():
+                    raise
+                time.sleep(0.02)
         tr = t.transform.translation
         return tr.x, tr.y, self.level
 

@@ -106,7 +106,7 @@ class RobotIO:
         if level is not None:
             raise checks.InputError(f"frame {frame!r}: only the map frame takes @LEVEL")
         s = self.robot.state
-        buf = tf2_ros.Buffer()
+        buf = tf2_ros.Buffer(debug=False)        # no tf2_frames service per goal
         stamp = rospy.Time(0)
         buf.set_transform(self._tf(stamp, "map", "odom", 0.0, 0.0, 0.0), "stage_sim")
         buf.set_transform(self._tf(stamp, "odom", "base_link", s.x, s.y, s.yaw), "stage_sim")
