@@ -6,7 +6,10 @@ from pathlib import Path
 import pytest
 
 ROOT = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(ROOT / "src"))
+try:                                   # a built, sourced workspace: its package (with msgs)
+    import osmag_copilot  # noqa: F401
+except ImportError:                    # a plain checkout: the core from src/
+    sys.path.insert(0, str(ROOT / "src"))
 
 SHARED = Path(os.environ.get("OSMAG_SHARED_DATA", ROOT.parent / "shared" / "data"))
 PAPER_MAP = SHARED / "shanghaitech" / "2F_ShanghaiTech_merge.osm"

@@ -20,6 +20,7 @@ from ..copilot.messages import log_safe
 
 QUATERNION_TOLERANCE = 0.1      # |q| within 1 ± this is normalised; beyond, rejected
 MAX_TEXT_CHARS = 2000           # instruction, goal area, frame names
+MAX_COORDINATE = 1e6            # m: no building is larger; beyond is a broken request
 
 F = TypeVar("F", bound=Callable[..., Any])
 
@@ -32,6 +33,13 @@ def finite(name: str, *values: float) -> None:
     for v in values:
         if not isinstance(v, (int, float)) or not math.isfinite(v):
             raise InputError(f"{name} must be finite numbers, got {values}")
+
+
+def coordinates(name: str, *values: float) -> None:
+    """Finite positions within :data:`MAX_COORDINATE` metres of the origin."""
+    finite(name, *values)
+    if any(abs(v) > MAX_COORDINATE for v in values):
+        raise InputError(f"{name} {values} lies beyond {MAX_COORDINATE:g} m")
 
 
 def unit_yaw(x: float, y: float, z: float, w: float) -> float:
@@ -55,7 +63,7 @@ def text(name: str, value: Any, limit: int = MAX_TEXT_CHARS) -> str:
 def pose2d(frame: str, x: float, y: float, q: Tuple[float, float, float, float]
            ) -> Tuple[str, float, float, float]:
     """(frame, x, y, yaw) of a checked pose."""
-    finite("position", x, y)
+    coordinates("position", x, y)
     return text("frame_id", frame, 200), float(x), float(y), unit_yaw(*q)
 
 

@@ -228,7 +228,7 @@ class RobotIO:
         level = goal_level(req.goal.header.frame_id) or self.robot.state.level
         start = (req.start.pose.position.x, req.start.pose.position.y)
         goal = (req.goal.pose.position.x, req.goal.pose.position.y)
-        checks.finite("make_plan start and goal", *start, *goal)
+        checks.coordinates("make_plan start and goal", *start, *goal)
         if level not in self.node.sim.map.levels:
             raise checks.InputError(f"no level {level!r} in the map")
         with self.node.lock:
@@ -244,6 +244,7 @@ class RobotIO:
     @guarded(lambda why: TeleportResponse(False, why))
     def on_teleport(self, req) -> TeleportResponse:
         checks.finite("teleport pose", req.pose.x, req.pose.y, req.pose.theta)
+        checks.coordinates("teleport position", req.pose.x, req.pose.y)
         try:
             with self.node.lock:
                 self.node.sim.teleport(self.name, req.pose.x, req.pose.y, req.pose.theta,

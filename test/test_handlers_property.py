@@ -1,0 +1,139 @@
+"""Property tests: nothing a message or service request can carry crashes a node's
+handler. The handlers run in-process on their node objects (no ROS master): every request
+ends in a response of its type or a refusal, never an exception."""
+import collections
+import math
+import threading
+from types import SimpleNamespace
+
+import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+
+rospy = pytest.importorskip("rospy")
+pytest.importorskip("osmag_copilot.srv")            # the built messages (make build)
+
+from geometry_msgs.msg import Pose2D, PoseStamped  # noqa: E402
+from nav_msgs.srv import GetPlanRequest, GetPlanResponse  # noqa: E402
+
+from osmag_copilot.copilot.builder import build_copilot  # noqa: E402
+from osmag_copilot.copilot.clock import ScriptedClock  # noqa: E402
+from osmag_copilot.copilot.settings import Settings  # noqa: E402
+from osmag_copilot.msg import Notification  # noqa: E402
+from osmag_copilot.ros import checks  # noqa: E402
+from osmag_copilot.ros.copilot_node import CopilotNode  # noqa: E402
+from osmag_copilot.ros.executor import NodeSettings  # noqa: E402
+from osmag_copilot.ros.stage_sim_node import RobotIO  # noqa: E402
+from osmag_copilot.sim import Simulator, parse_world  # noqa: E402
+from osmag_copilot.srv import (GetExperienceRequest, ListEventsRequest,  # noqa: E402
+                               ListEventsResponse, PlanRouteRequest, PlanRouteResponse,
+                               ResetExperienceRequest, ResetExperienceResponse,
+                               TeleportRequest, TeleportResponse)
+
+ANY_FLOAT = st.floats(allow_nan=True, allow_infinity=True, width=64)
+TEXT = st.text(max_size=300) | st.sampled_from(["", "\x00\x1b[31m", "2099-01-01 00:00",
+                                                "SBb-F1-COR", "bring this to 2C-206"])
+FRAMES = st.sampled_from(["map", "", "odom", "base_link", "nosuch_frame", "map@2",
+                          "map@B7", "/map", "odom@1", "robot0/base_link"]) | TEXT
+FAST = settings(max_examples=60, deadline=None,
+                suppress_health_check=[HealthCheck.function_scoped_fixture])
+
+
+@pytest.fixture(scope="module")
+def node(demo_map):
+    n = CopilotNode.__new__(CopilotNode)
+    n.map, n.settings, n.node_settings = demo_map, Settings(), NodeSettings()
+    n.copilot = build_copilot(demo_map, Settings(experience_file="", events_file=""),
+                              clock=ScriptedClock())
+    n.monitor, n.store, n.counter = n.copilot.monitor, None, 0
+    n.executor = SimpleNamespace(pose=lambda: (37.5, 6.0, "1"), level="1")
+    return n
+
+
+@pytest.fixture(scope="module")
+def robot_io(demo_map):
+    sim = Simulator(demo_map, parse_world({"robot": {"start": {"area": "SB-F1-LOBBY"}}},
+                                          demo_map))
+    io = RobotIO.__new__(RobotIO)
+    io.node = SimpleNamespace(sim=sim, lock=threading.RLock(), stamp=lambda: rospy.Time(0))
+    io.name, io.prefix, io.frame = "robot0", "", lambda f: f
+    io.robot = sim.robot("robot0")
+    io.action_goal, io.goal_handle = False, None
+    io.requests, io.replies = collections.deque(), []
+    return io
+
+
+@FAST
+@given(source=TEXT, subject=TEXT, body=TEXT, send_time=TEXT)
+def test_any_notification_is_judged_or_refused(node, source, subject, body, send_time):
+    before = node.monitor.decision_count()
+    node.on_notification(Notification(source=source, subject=subject, body=body,
+                                      send_time=send_time))
+    assert node.monitor.decision_count() == before + 1
+
+
+@FAST
+@given(instruction=TEXT, goal_area=TEXT)
+def test_any_plan_request_gets_a_response(node, instruction, goal_area):
+    resp = node.on_plan(PlanRouteRequest(instruction=instruction, goal_area=goal_area))
+    assert isinstance(resp, PlanRouteResponse)
+    assert resp.success or resp.message
+
+
+@FAST
+@given(passage=TEXT)
+def test_the_other_copilot_services_always_answer(node, passage):
+    assert isinstance(node.on_list_events(ListEventsRequest()), ListEventsResponse)
+    assert isinstance(node.on_reset_experience(ResetExperienceRequest(passage=passage)),
+                      ResetExperienceResponse)
+    assert node.on_get_experience(GetExperienceRequest()).json
+
+
+@FAST
+@given(frame=FRAMES, x=ANY_FLOAT, y=ANY_FLOAT, q=st.tuples(ANY_FLOAT, ANY_FLOAT, ANY_FLOAT,
+                                                           ANY_FLOAT))
+def test_any_goal_pose_is_a_finite_map_goal_or_refused(robot_io, frame, x, y, q):
+    ps = PoseStamped()
+    ps.header.frame_id = frame
+    ps.pose.position.x, ps.pose.position.y = x, y
+    o = ps.pose.orientation
+    o.x, o.y, o.z, o.w = q
+    try:
+        goal = robot_io._goal_from(ps)
+    except checks.InputError:
+        return
+    assert math.isfinite(goal.x) and math.isfinite(goal.y) and math.isfinite(goal.yaw)
+    assert goal.level is None or isinstance(goal.level, str)
+
+
+@FAST
+@given(x=ANY_FLOAT, y=ANY_FLOAT, theta=ANY_FLOAT, level=TEXT)
+def test_teleport_refuses_what_it_cannot_do(robot_io, x, y, theta, level):
+    resp = robot_io.on_teleport(TeleportRequest(pose=Pose2D(x, y, theta), level=level,
+                                                clear_costmaps=False))
+    assert isinstance(resp, TeleportResponse)
+    s = robot_io.robot.state
+    assert math.isfinite(s.x) and math.isfinite(s.y) and math.isfinite(s.yaw)
+    if not all(map(math.isfinite, (x, y, theta))):
+        assert not resp.success and "finite" in resp.message
+
+
+@FAST
+@given(sx=ANY_FLOAT, sy=ANY_FLOAT, gx=ANY_FLOAT, gy=ANY_FLOAT, frame=FRAMES)
+def test_make_plan_always_answers(robot_io, sx, sy, gx, gy, frame):
+    req = GetPlanRequest()
+    req.start.pose.position.x, req.start.pose.position.y = sx, sy
+    req.goal.pose.position.x, req.goal.pose.position.y = gx, gy
+    req.goal.header.frame_id = frame
+    assert isinstance(robot_io.on_make_plan(req), GetPlanResponse)
+
+
+@given(q=st.tuples(ANY_FLOAT, ANY_FLOAT, ANY_FLOAT, ANY_FLOAT))
+def test_orientations_are_unit_quaternions_or_refused(q):
+    try:
+        yaw = checks.unit_yaw(*q)
+    except checks.InputError:
+        norm = math.sqrt(sum(v * v for v in q)) if all(map(math.isfinite, q)) else math.nan
+        assert not math.isfinite(norm) or abs(norm - 1.0) > checks.QUATERNION_TOLERANCE
+        return
+    assert -math.pi <= yaw <= math.pi
