@@ -180,8 +180,8 @@ def test_cli_simulate_contract(tmp_path, capsys):
                "--restricted-passages", "SBa-F2-08_to_SBa-F2-COR", "--json"])
     doc = json.loads(capsys.readouterr().out)
     assert rc == 1 and doc["reached"] is False and "not connected" in doc["reason"]
-    with pytest.raises(SystemExit):                       # argparse: bad X,Y,LEVEL
-        main(["simulate", str(DEMO_MAP), "--goal", "1,2", "--json"])
+    assert main(["simulate", str(DEMO_MAP), "--goal", "1,2", "--json"]) == 2   # X,Y,LEVEL
+    assert json.loads(capsys.readouterr().out)["exit_code"] == 2
 
 
 def test_cli_simulate_usage_errors(capsys):

@@ -35,6 +35,45 @@ class UsageError(OsmAgError):
     """Arguments that parse but make no sense (exit 2)."""
 
 
+def _number(kind: type, low: float, high: float = math.inf, low_open: bool = False
+            ) -> Any:
+    """An argparse type: a finite number of ``kind`` in [low, high] ((low, high] when
+    ``low_open``)."""
+    def check(text: str) -> Any:
+        try:
+            value = kind(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"{text!r} is not a {kind.__name__}") from None
+        if not math.isfinite(value) or value < low or (low_open and value == low) or \
+                value > high:
+            bound = f"> {low:g}" if low_open else f">= {low:g}"
+            if math.isfinite(high):
+                bound += f" and <= {high:g}"
+            raise argparse.ArgumentTypeError(f"{text!r} must be a finite number {bound}")
+        return value
+    check.__name__ = kind.__name__
+    return check
+
+
+POSITIVE = _number(float, 0.0, low_open=True)
+NON_NEGATIVE = _number(float, 0.0)
+COUNT = _number(int, 1)
+SEED = _number(int, 0)
+
+
+class Parser(argparse.ArgumentParser):
+    """argparse, but a usage error is one line (and the JSON error object under --json)
+    with exit code 2."""
+
+    json_errors = False                       # set by main() when --json is given
+
+    def error(self, message: str) -> Any:
+        if Parser.json_errors:
+            print(json.dumps({"error": message, "exit_code": EXIT_USAGE}))
+        print(f"{self.prog}: error: {message}", file=sys.stderr)
+        raise SystemExit(EXIT_USAGE)
+
+
 def _clean(value: Any) -> Any:
     """JSON-safe: inf/nan become null."""
     if isinstance(value, float) and not math.isfinite(value):
@@ -62,9 +101,12 @@ def _start(text: str):
     if len(parts) != 3:
         raise argparse.ArgumentTypeError("expected X,Y,LEVEL (metres in the map frame)")
     try:
-        return float(parts[0]), float(parts[1]), parts[2].strip()
+        x, y = float(parts[0]), float(parts[1])
     except ValueError as err:
         raise argparse.ArgumentTypeError(f"bad X,Y,LEVEL {text!r}: {err}") from err
+    if not (math.isfinite(x) and math.isfinite(y)):
+        raise argparse.ArgumentTypeError(f"bad X,Y,LEVEL {text!r}: not finite")
+    return x, y, parts[2].strip()
 
 
 def _names(values: Optional[Sequence[str]]) -> List[str]:
@@ -242,9 +284,12 @@ def _goal(text: str):
         raise argparse.ArgumentTypeError("expected X,Y,LEVEL[,YAW] (metres, radians)")
     try:
         yaw = float(parts[3]) if len(parts) == 4 else None
-        return float(parts[0]), float(parts[1]), parts[2].strip(), yaw
+        x, y = float(parts[0]), float(parts[1])
     except ValueError as err:
         raise argparse.ArgumentTypeError(f"bad X,Y,LEVEL[,YAW] {text!r}: {err}") from err
+    if not all(math.isfinite(v) for v in (x, y, 0.0 if yaw is None else yaw)):
+        raise argparse.ArgumentTypeError(f"bad X,Y,LEVEL[,YAW] {text!r}: not finite")
+    return x, y, parts[2].strip(), yaw
 
 
 def cmd_simulate(args: argparse.Namespace) -> int:
@@ -431,16 +476,16 @@ def llm_opts(sp: argparse.ArgumentParser) -> None:
                     help="offline (default, or $OSMAG_COPILOT_LLM) | openai:MODEL | "
                          "deepseek:MODEL | openai-compatible:URL:MODEL | replay:FILE")
     sp.add_argument("--record", metavar="CASSETTE", help="append every exchange to FILE")
-    sp.add_argument("--temperature", type=float, default=Settings.temperature)
-    sp.add_argument("--max-tokens", type=int, default=Settings.max_tokens)
-    sp.add_argument("--llm-timeout", type=float, default=Settings.llm_timeout,
+    sp.add_argument("--temperature", type=NON_NEGATIVE, default=Settings.temperature)
+    sp.add_argument("--max-tokens", type=COUNT, default=Settings.max_tokens)
+    sp.add_argument("--llm-timeout", type=POSITIVE, default=Settings.llm_timeout,
                     help="s per request")
 
 
 # --- parser ---------------------------------------------------------------------------
 def build_parser() -> argparse.ArgumentParser:
-    p = argparse.ArgumentParser(prog="python3 -m osmag_copilot",
-                                description="osmAG maps: validate, d_ij, plan, render, bench")
+    p = Parser(prog="python3 -m osmag_copilot",
+               description="osmAG maps: validate, d_ij, plan, render, bench")
     sub = p.add_subparsers(dest="command", required=True)
 
     def add(name: str, help_: str, func) -> argparse.ArgumentParser:
@@ -450,11 +495,11 @@ def build_parser() -> argparse.ArgumentParser:
         return sp
 
     def dij_opts(sp: argparse.ArgumentParser) -> None:
-        sp.add_argument("--clearance", type=float, default=ROBOT_CLEARANCE,
+        sp.add_argument("--clearance", type=POSITIVE, default=ROBOT_CLEARANCE,
                         help="distance kept from walls, m (robot radius; default "
                              f"{ROBOT_CLEARANCE})")
         sp.add_argument("--method", choices=("visibility", "grid"), default="visibility")
-        sp.add_argument("--resolution", type=float, default=0.05,
+        sp.add_argument("--resolution", type=POSITIVE, default=0.05,
                         help="grid method cell size, m (default 0.05)")
         sp.add_argument("--no-cache", action="store_true", help="recompute d_ij")
 
@@ -475,10 +520,10 @@ def build_parser() -> argparse.ArgumentParser:
                     help="area to try to avoid (adds --d-soft)")
     sp.add_argument("--closed", action="append", metavar="PASSAGE", help="infeasible passage")
     sp.add_argument("--no-stairs", action="store_true", help="wheeled robot: no stairs")
-    sp.add_argument("--d-soft", type=float, default=D_SOFT)
-    sp.add_argument("--floor-height", type=float, default=Settings.floor_height,
+    sp.add_argument("--d-soft", type=NON_NEGATIVE, default=D_SOFT)
+    sp.add_argument("--floor-height", type=POSITIVE, default=Settings.floor_height,
                     help="m per floor where the map has no height tags")
-    sp.add_argument("--elevator-penalty", type=float, default=Settings.elevator_penalty)
+    sp.add_argument("--elevator-penalty", type=NON_NEGATIVE, default=Settings.elevator_penalty)
     sp.add_argument("--flat", action="store_true", help="no hierarchical (LCA) scoping")
     dij_opts(sp)
     sp = add("render", "occupancy grid of a level as PGM + YAML", cmd_render)
@@ -488,19 +533,19 @@ def build_parser() -> argparse.ArgumentParser:
                     help="only these areas free (default all)")
     sp.add_argument("--passages", action="append", metavar="PASSAGE[,PASSAGE...]",
                     help="only these passages open (default all)")
-    sp.add_argument("--resolution", type=float, default=0.05)
+    sp.add_argument("--resolution", type=POSITIVE, default=0.05)
     sp.add_argument("--out", required=True, metavar="PREFIX")
     sp = add("bench-plan", "passage planner vs grid planner", cmd_bench_plan)
     sp.add_argument("map")
-    sp.add_argument("--routes", type=int, default=50)
-    sp.add_argument("--seed", type=int, default=0)
+    sp.add_argument("--routes", type=COUNT, default=50)
+    sp.add_argument("--seed", type=SEED, default=0)
     sp.add_argument("--no-grid", action="store_true", help="skip the grid baseline")
-    sp.add_argument("--clearance", type=float, default=ROBOT_CLEARANCE,
+    sp.add_argument("--clearance", type=POSITIVE, default=ROBOT_CLEARANCE,
                     help="robot clearance for d_ij and the grid baseline, m")
     sp = add("bench-distances", "d_ij: visibility vs grid, cache vs recompute",
              cmd_bench_distances)
     sp.add_argument("map")
-    sp.add_argument("--clearance", type=float, default=ROBOT_CLEARANCE)
+    sp.add_argument("--clearance", type=POSITIVE, default=ROBOT_CLEARANCE)
     sp.add_argument("--no-grid", action="store_true")
     sp = add("simulate", "drive one move_base goal in the in-process simulator",
              cmd_simulate)
@@ -513,14 +558,14 @@ def build_parser() -> argparse.ArgumentParser:
     sp.add_argument("--restricted-passages", action="append",
                     metavar="PASSAGE[,PASSAGE...]",
                     help="only these passages open (default: those between the areas)")
-    sp.add_argument("--timeout", type=float, default=600.0, help="simulated seconds")
+    sp.add_argument("--timeout", type=POSITIVE, default=600.0, help="simulated seconds")
     sp = add("bench-sim", "simulator speed, LiDAR and global planner vs baselines",
              cmd_bench_sim)
     sp.add_argument("map")
-    sp.add_argument("--seconds", type=float, default=300.0, help="simulated seconds to drive")
-    sp.add_argument("--seed", type=int, default=0)
+    sp.add_argument("--seconds", type=POSITIVE, default=300.0, help="simulated seconds to drive")
+    sp.add_argument("--seed", type=SEED, default=0)
     sp.add_argument("--no-baseline", action="store_true", help="skip the baselines")
-    sp.add_argument("--controller-frequency", type=float, default=10.0, help="Hz")
+    sp.add_argument("--controller-frequency", type=POSITIVE, default=10.0, help="Hz")
     sp = add("goal", "ground an instruction to its goal area (PassageCostEvaluator)",
              cmd_goal)
     sp.add_argument("map")
@@ -564,24 +609,28 @@ def build_parser() -> argparse.ArgumentParser:
     sp.add_argument("--configs", action="append", metavar="CFG[,CFG...]",
                     help="ours, no_monitor, no_cost_evaluator, move_base_cleared, "
                          "move_base_kept (default all)")
-    sp.add_argument("--trials", type=int, help="only the first N trials of each case")
-    sp.add_argument("--seed", type=int, default=0)
-    sp.add_argument("--processes", type=int, default=2)
+    sp.add_argument("--trials", type=COUNT, help="only the first N trials of each case")
+    sp.add_argument("--seed", type=SEED, default=0)
+    sp.add_argument("--processes", type=_number(int, 1, 64), default=2)
     sp.add_argument("--no-figures", action="store_true")
     sp.add_argument("--out", required=True, metavar="DIR")
     llm_opts(sp)
     sp = add("generate", "write the demo building or a synthetic campus", cmd_generate)
     sp.add_argument("what", choices=("building", "campus"))
     sp.add_argument("--out", required=True)
-    sp.add_argument("--columns", type=int, default=8)
-    sp.add_argument("--rows", type=int, default=8)
-    sp.add_argument("--floors", type=int, default=5)
+    sp.add_argument("--columns", type=_number(int, 1, 50), default=8)
+    sp.add_argument("--rows", type=_number(int, 1, 50), default=8)
+    sp.add_argument("--floors", type=_number(int, 1, 50), default=5)
     return p
 
 
 def main(argv: Optional[Sequence[str]] = None) -> int:
     parser = build_parser()
-    args = parser.parse_args(argv)
+    Parser.json_errors = "--json" in (sys.argv[1:] if argv is None else list(argv))
+    try:
+        args = parser.parse_args(argv)
+    except SystemExit as done:                # --help, or a usage error already printed
+        return int(done.code or 0)
     if hasattr(args, "llm") and args.llm is None:
         args.llm = os.environ.get("OSMAG_COPILOT_LLM", "offline")
     try:
@@ -592,6 +641,9 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
         return _fail(args, str(err), EXIT_FAILED)
     except OsmAgError as err:
         return _fail(args, str(err), EXIT_FAILED)
+    except (OSError, UnicodeDecodeError) as err:       # a file we could not read or write
+        return _fail(args, f"{getattr(err, 'filename', '') or 'file'}: "
+                           f"{str(err).splitlines()[0]}", EXIT_FAILED)
 
 
 def _fail(args: argparse.Namespace, message: str, code: int) -> int:

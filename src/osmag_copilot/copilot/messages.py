@@ -87,7 +87,13 @@ def parse_messages(text: str) -> List[Message]:
 
 
 def load_messages(path: str) -> List[Message]:
+    """Every message of a file; an empty, binary or unreadable file is a MessageError."""
     try:
-        return parse_messages(Path(path).read_text(encoding="utf-8"))
-    except OSError as err:
+        text = Path(path).read_text(encoding="utf-8")
+    except (OSError, UnicodeDecodeError) as err:
         raise MessageError(f"cannot read messages {path}: {err}") from err
+    if not text.strip():
+        raise MessageError(f"messages file {path} is empty")
+    if "\x00" in text:
+        raise MessageError(f"messages file {path} is binary, not text")
+    return parse_messages(text)

@@ -107,6 +107,8 @@ def parse(data: Union[bytes, str], source: str = "<string>") -> OsmAgMap:
 
 # --- XML and nodes ---------------------------------------------------------------------
 def _parse_xml(data: bytes, source: str, log: DefectLog) -> etree._Element:
+    if not data.strip():
+        raise MapLoadError(f"{source}: the file is empty", log.items)
     try:
         return etree.fromstring(data, etree.XMLParser(huge_tree=True, resolve_entities=False,
                                                       no_network=True))
@@ -116,7 +118,10 @@ def _parse_xml(data: bytes, source: str, log: DefectLog) -> etree._Element:
                   "damage are used")
         parser = etree.XMLParser(recover=True, huge_tree=True, resolve_entities=False,
                                  no_network=True)
-        root = etree.fromstring(data, parser)
+        try:
+            root = etree.fromstring(data, parser)
+        except etree.XMLSyntaxError:
+            root = None
         if root is None:
             raise MapLoadError(f"{source}: no XML content could be recovered", log.items)
         return root

@@ -211,9 +211,13 @@ def load_world(path: Optional[str], osm_map: OsmAgMap,
     if path is None:
         return parse_world({}, osm_map, clearance)
     try:
-        data = yaml.safe_load(Path(path).read_text(encoding="utf-8"))
-    except (OSError, yaml.YAMLError) as err:
-        raise WorldError(f"cannot read world file {path}: {err}") from err
+        text = Path(path).read_text(encoding="utf-8")
+        if not text.strip():
+            raise WorldError(f"world file {path} is empty")
+        data = yaml.safe_load(text)
+    except (OSError, UnicodeDecodeError, yaml.YAMLError) as err:
+        raise WorldError(f"cannot read world file {path}: {str(err).splitlines()[0]}") \
+            from err
     if data is not None and not isinstance(data, dict):
         raise WorldError(f"world file {path}: expected a mapping at the top")
     return parse_world(data, osm_map, clearance)
