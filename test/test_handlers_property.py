@@ -22,13 +22,17 @@ from osmag_copilot.copilot.settings import Settings  # noqa: E402
 from osmag_copilot.msg import Notification  # noqa: E402
 from osmag_copilot.ros import checks  # noqa: E402
 from osmag_copilot.ros.copilot_node import CopilotNode  # noqa: E402
+from osmag_copilot.planning.map_server import MapServerCore  # noqa: E402
 from osmag_copilot.ros.executor import NodeSettings  # noqa: E402
+from osmag_copilot.ros.map_server_node import MapServerNode  # noqa: E402
 from osmag_copilot.ros.stage_sim_node import RobotIO  # noqa: E402
 from osmag_copilot.sim import Simulator, parse_world  # noqa: E402
 from osmag_copilot.srv import (GetExperienceRequest, ListEventsRequest,  # noqa: E402
                                ListEventsResponse, PlanRouteRequest, PlanRouteResponse,
                                ResetExperienceRequest, ResetExperienceResponse,
-                               TeleportRequest, TeleportResponse)
+                               ResetMapRequest, ResetMapResponse, RestrictMapRequest,
+                               RestrictMapResponse, TeleportRequest, TeleportResponse)
+from std_msgs.msg import String  # noqa: E402
 
 ANY_FLOAT = st.floats(allow_nan=True, allow_infinity=True, width=64)
 TEXT = st.text(max_size=300) | st.sampled_from(["", "\x00\x1b[31m", "2099-01-01 00:00",
@@ -137,3 +141,41 @@ def test_orientations_are_unit_quaternions_or_refused(q):
         assert not math.isfinite(norm) or abs(norm - 1.0) > checks.QUATERNION_TOLERANCE
         return
     assert -math.pi <= yaw <= math.pi
+
+
+class _Sink:
+    def publish(self, _msg):
+        pass
+
+
+@pytest.fixture(scope="module")
+def map_server(demo_map):
+    n = MapServerNode.__new__(MapServerNode)
+    n.frame_id, n.core = "map", MapServerCore(demo_map, "1", 0.1)
+    n.map_pub = n.meta_pub = n.level_pub = n.marker_pub = _Sink()
+    return n
+
+
+@FAST
+@given(areas=st.lists(TEXT, max_size=5), passages=st.lists(TEXT, max_size=5),
+       infeasible=st.lists(TEXT, max_size=3), level=TEXT)
+def test_the_map_server_handlers_always_answer(map_server, areas, passages, infeasible,
+                                               level):
+    resp = map_server.on_restrict(RestrictMapRequest(areas=areas, passages=passages,
+                                                     infeasible_passages=infeasible))
+    assert isinstance(resp, RestrictMapResponse) and (resp.success or resp.message)
+    map_server.on_level(String(level))
+    assert map_server.core.level in map_server.core.map.levels
+    assert isinstance(map_server.on_reset(ResetMapRequest()), ResetMapResponse)
+
+
+@FAST
+@given(v=ANY_FLOAT, w=ANY_FLOAT)
+def test_any_velocity_command_leaves_the_robot_finite(robot_io, v, w):
+    from geometry_msgs.msg import Twist
+    cmd = Twist()
+    cmd.linear.x, cmd.angular.z = v, w
+    robot_io.on_cmd_vel(cmd)
+    robot_io.node.sim.run(lambda: False, 0.2)
+    s = robot_io.robot.state
+    assert all(map(math.isfinite, (s.x, s.y, s.yaw, s.v, s.w)))

@@ -11,7 +11,9 @@ from visualization_msgs.msg import MarkerArray
 from osmag_copilot.map.elevation import DEFAULT_FLOOR_HEIGHT, floor_height_of
 from osmag_copilot.map.loader import load
 from osmag_copilot.errors import OsmAgError
+from osmag_copilot.copilot.messages import log_safe
 from osmag_copilot.planning.map_server import MapServerCore
+from osmag_copilot.ros.checks import guarded
 from osmag_copilot.ros.convert import grid_to_msg, markers_to_msg, metadata, strings
 from osmag_copilot.srv import (ResetMap, ResetMapResponse, RestrictMap,
                                RestrictMapResponse)
@@ -61,28 +63,31 @@ class MapServerNode:
                    resolution=info.resolution, width=info.width, height=info.height,
                    origin=info.origin)
 
+    @guarded(lambda why: RestrictMapResponse(success=False, message=why))
     def on_restrict(self, req):
         try:
             r = self.core.restrict(strings(req.areas), strings(req.passages),
                                    strings(req.infeasible_passages))
         except (OsmAgError, ValueError) as err:
-            rospy.logwarn("restrict_map refused: %s", err)
+            rospy.logwarn("restrict_map refused: %s", log_safe(str(err)))
             return self._response(RestrictMapResponse, False, str(err))
         info = self.publish()
         return self._response(RestrictMapResponse, True,
                               f"{len(r.areas)} areas free, {len(r.passages)} passages open",
                               info)
 
+    @guarded(lambda why: ResetMapResponse(success=False, message=why))
     def on_reset(self, _req):
         self.core.reset()
         return self._response(ResetMapResponse, True, "full map", self.publish())
 
+    @guarded()
     def on_level(self, msg: String) -> None:
         try:
             if self.core.set_level(msg.data):
                 self.publish()
         except ValueError as err:
-            rospy.logwarn_throttle(10.0, f"osmag_map_server: {err}")
+            rospy.logwarn_throttle(10.0, f"osmag_map_server: {log_safe(str(err))}")
 
 
 def main() -> int:
