@@ -14,6 +14,7 @@ from actionlib_msgs.msg import GoalStatusArray
 from nav_msgs.msg import OccupancyGrid, Odometry
 from std_msgs.msg import String
 
+from ..copilot.messages import log_safe
 from ..copilot.mission import Drive
 from ..errors import OsmAgError
 from ..map.osmag_map import OsmAgMap
@@ -82,7 +83,11 @@ class RosExecutor:
         self.maps_seen += 1
 
     def _on_level(self, msg: String) -> None:
-        self.level = msg.data
+        if msg.data in self.map.levels:
+            self.level = msg.data
+        else:
+            rospy.logwarn_throttle(10.0, f"copilot: level {log_safe(msg.data, 40)!r} is not "
+                                   f"in the map (levels {self.map.levels}); ignored")
 
     def _on_odom(self, msg: Odometry) -> None:
         p = (msg.pose.pose.position.x, msg.pose.pose.position.y)
