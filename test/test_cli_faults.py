@@ -75,3 +75,19 @@ def test_numeric_options_out_of_range_exit_2_in_one_line(capsys, argv):
     code, out, err = _run(capsys, *argv)
     assert code == 2 and json.loads(out)["exit_code"] == 2
     assert len(err) == 1
+
+
+@pytest.mark.parametrize("to, goal", [("Lena Hoffmann", "SBa-F1-01"),
+                                      ("Lena Hofman", "SBa-F1-01"),
+                                      ("2c206", "SBc-F2-06"), ("kitchen", "SBc-F1-08"),
+                                      ("the human-robot interaction lab", "SBc-F2-06")])
+def test_plan_to_takes_what_goal_grounding_takes(capsys, to, goal):
+    code, out, _ = _run(capsys, "plan", MAP, "--from", "SB-F1-LOBBY", "--to", to,
+                        "--no-stairs")
+    doc = json.loads(out)
+    assert code == 0 and doc["found"] and doc["goal_area"] == goal
+
+
+def test_plan_to_a_miss_suggests_close_names(capsys):
+    code, out, err = _run(capsys, "plan", MAP, "--from", "SB-F1-LOBBY", "--to", "Kitchenette")
+    assert code == 2 and "did you mean" in json.loads(out)["error"] and len(err) == 1

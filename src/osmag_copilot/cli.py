@@ -204,7 +204,9 @@ def cmd_plan(args: argparse.Namespace) -> int:
     settings = _settings(args)
     planner = build_planner(m, settings,
                             load_or_compute(m, _dij(args), use_cache=not args.no_cache))
-    goal = m.resolve_area(args.to)
+    start_area = m.resolve_area(args.from_area) if args.from_area else \
+        m.area_at(args.start[0], args.start[1], args.start[2])
+    goal, why = _goal_area(m, args.to, start_area)
     req = PlanRequest(
         goal_area=goal,
         start_area=m.resolve_area(args.from_area) if args.from_area else None,
@@ -218,7 +220,8 @@ def cmd_plan(args: argparse.Namespace) -> int:
     res = planner.plan(req)
     plan_ms = (time.perf_counter() - t) * 1000
     doc: Dict[str, Any] = {
-        "found": res.found, "reason": res.reason,
+        "found": res.found, "reason": res.reason, "goal_area": m.display(goal),
+        "goal_explanation": why,
         "passages": [m.display_passage(p) for p in res.passages],
         "areas": [m.display(a) for a in res.areas],
         "length_m": round(res.length_m, 3) if res.found else None,
@@ -236,6 +239,26 @@ def cmd_plan(args: argparse.Namespace) -> int:
         text = f"no path: {res.reason}"
     _emit(args, doc, text)
     return EXIT_OK if res.found else EXIT_FAILED
+
+
+def _goal_area(m: Any, text: str, start_area: Optional[str]) -> Any:
+    """(way id, explanation) of what ``--to`` names: an area's name, way id or room number,
+    else what ``goal`` grounds (occupants, usages, spellings); on a miss, close names."""
+    from .copilot.passage_cost import GroundingError, ground_goal
+    try:
+        return m.resolve_area(text), "named"
+    except UnknownNameError as err:
+        if err.candidates:
+            raise                                   # ambiguous: the choices are listed
+    try:
+        g = ground_goal(m, text, start_area)
+        return g.goal_area, g.explanation
+    except GroundingError:
+        close = list(dict.fromkeys(m.display(x.area_id)
+                                   for _, x in m.index.fuzzy(text, cutoff=0.6)))[:5]
+        hint = f"; did you mean {', '.join(close)}?" if close else ""
+        raise UnknownNameError(f"no area is named or described by {text!r}{hint}",
+                               close) from None
 
 
 def cmd_render(args: argparse.Namespace) -> int:
