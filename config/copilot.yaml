@@ -38,6 +38,8 @@ map_frame: map
 base_frame: base_link
 move_base: move_base          # the move_base action to drive
 restrict_service: restrict_map  # the map server's restriction service
+reset_service: reset_map      # the map server's service that gives the full map back
+keep_restricted: false        # true: leave the route's restricted map after a mission
 map_topic: map                # where the restricted map is seen published
 waypoint_timeout: 300.0       # s (ROS time) per passage before giving it up
 map_settle: 0.2               # s (wall) after the restricted map is published

@@ -21,6 +21,7 @@
     <param name="events_file" value="$(arg events_file)"/>
     <param name="move_base" value="/copilot/move_base"/>
     <param name="restrict_service" value="/copilot/restrict_map"/>
+    <param name="reset_service" value="/copilot/reset_map"/>
     <param name="map_topic" value="/copilot/map"/>
     <param name="base_frame" value="copilot/base_link"/>
     <param name="robot_name" value="copilot"/>

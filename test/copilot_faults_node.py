@@ -188,6 +188,9 @@ class CopilotFaults(unittest.TestCase):
         self.assertEqual(state, GoalStatus.SUCCEEDED, res.message)
         time.sleep(1.0)
         self.assertEqual(self.errors, [])                                   # no ERROR line
+        # the map is given back: a plain move_base goal outside the route works
+        state, text = self.move_base("map", 37.5, 11.5)
+        self.assertEqual(state, GoalStatus.SUCCEEDED, text)
         exp0 = self.c.experience_summary()
         self.c.teleport(*LOBBY)
         self.c.feedback = []

@@ -91,3 +91,35 @@ def test_plan_to_takes_what_goal_grounding_takes(capsys, to, goal):
 def test_plan_to_a_miss_suggests_close_names(capsys):
     code, out, err = _run(capsys, "plan", MAP, "--from", "SB-F1-LOBBY", "--to", "Kitchenette")
     assert code == 2 and "did you mean" in json.loads(out)["error"] and len(err) == 1
+
+
+def _without_floor_links(tmp_path):
+    import re
+
+    from lxml import etree
+    root = etree.parse(MAP).getroot()
+    for way in list(root.iter("way")):
+        tags = {t.get("k"): t.get("v") for t in way.iter("tag")}
+        if tags.get("osmAG:type") == "passage" and re.search(r"F1_to_.*F2", tags.get("name", "")):
+            root.remove(way)
+    path = tmp_path / "islands.osm"
+    path.write_bytes(etree.tostring(root))
+    return str(path)
+
+
+def test_validate_reports_parts_floor_links_and_unreachable_areas(tmp_path, capsys):
+    code, out, _ = _run(capsys, "validate", MAP)
+    conn = json.loads(out)["connectivity"]
+    assert code == 0 and conn["parts_per_floor"] == {"1": [30], "2": [33]}
+    assert conn["floor_links"] and conn["unreachable"] == []
+    code, out, _ = _run(capsys, "validate", _without_floor_links(tmp_path))
+    conn = json.loads(out)["connectivity"]
+    assert conn["floor_links"] == [] and len(conn["unreachable"]) == 30   # floor 1
+
+
+def test_a_failed_plan_says_why_in_the_maps_terms(tmp_path, capsys):
+    code, out, _ = _run(capsys, "plan", _without_floor_links(tmp_path), "--from",
+                        "SB-F1-LOBBY", "--to", "SBc-F2-06")
+    doc = json.loads(out)
+    assert code == 1 and not doc["found"]
+    assert "no passage joins floor 2 to any other floor" in doc["reason"]

@@ -131,11 +131,17 @@ def cmd_validate(args: argparse.Namespace) -> int:
     doc: Dict[str, Any] = {"ok": True, **m.summary(),
                            "errors": [_defect(d) for d in m.errors],
                            "warnings": [_defect(d) for d in m.warnings],
-                           "duplicates": m.duplicate_names()}
+                           "duplicates": m.duplicate_names(),
+                           "connectivity": _connectivity_json(m)}
     lines = [f"ok: {doc['areas']} areas ({doc['leaf_areas']} leaf), {doc['passages']} "
              f"passages, levels {', '.join(doc['levels'])}"]
     lines += [f"error   {d.code:20s} {d.element} {d.name}: {d.message}" for d in m.errors]
     lines += [f"warning {d.code:20s} {d.element} {d.name}: {d.message}" for d in m.warnings]
+    conn = doc["connectivity"]
+    for lv, sizes in conn["parts_per_floor"].items():
+        lines.append(f"floor {lv}: {len(sizes)} part(s) of {sizes} leaf areas")
+    lines.append(f"floor links: {len(conn['floor_links'])}; unreachable from the largest "
+                 f"part: {len(conn['unreachable'])} {conn['unreachable'][:10]}")
     _emit(args, doc, "\n".join(lines))
     return EXIT_OK
 
@@ -154,6 +160,22 @@ def _settings(args: argparse.Namespace) -> Settings:
         return Settings.from_mapping(values)
     except SettingsError as err:
         raise UsageError(str(err)) from err
+
+
+def _connectivity_json(m: Any) -> Dict[str, Any]:
+    """Parts per floor, the passages (or areas) joining floors, leaves no route reaches."""
+    from .map.connectivity import connectivity
+    c = connectivity(m)
+
+    def via(x: str) -> str:
+        return m.display_passage(x) if x in m.passages else m.display(x)
+    return {"parts_per_floor": {lv: [len(g) for g in parts]
+                                for lv, parts in c.floor_parts.items()},
+            "parts": {lv: [[m.display(a) for a in g] for g in parts]
+                      for lv, parts in c.floor_parts.items()},
+            "floor_links": [{"via": via(x), "levels": [la, lb]}
+                            for x, la, lb in c.floor_links],
+            "unreachable": [m.display(a) for a in c.unreachable]}
 
 
 def _dij(args: argparse.Namespace) -> DijConfig:

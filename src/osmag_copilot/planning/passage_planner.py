@@ -24,6 +24,7 @@ from typing import Dict, FrozenSet, List, Mapping, Optional, Sequence, Tuple
 from ..map.area import VerticalKind
 from .d_ij import DijConfig, point_distances
 from .distance_table import ANCHOR, DistanceTable, load_or_compute
+from ..map.connectivity import Connectivity, connectivity, why_unreachable
 from ..map.elevation import elevation
 from ..map.osmag_map import OsmAgMap
 from .passage_graph import GraphConfig, PassageGraph
@@ -97,6 +98,7 @@ class PassagePlanner:
         self.table = table if table is not None else load_or_compute(osm_map, dij_config)
         self.graph = PassageGraph(osm_map, self.table, graph_config)
         self._point_cache: Dict[Tuple[str, float, float], List[float]] = {}
+        self._connectivity: Optional[Connectivity] = None
         g = self.graph
         self._vertex_pid = [v[0] for v in g.vertices]
         self._edge_areas = [e.areas for e in g.edges]
@@ -376,4 +378,14 @@ class PassagePlanner:
                     "stairs exclusion together")
         if not q.goal_edges:
             return f"no path to {goal}: the goal area has no passage"
-        return f"no path to {goal}: it is not connected to the start area in the map"
+        start = (self.graph.area_ids[q.start_area], q.start_level)
+        why = why_unreachable(m, self.connectivity(), start,
+                              (r.goal_area, m.areas[r.goal_area].level))
+        return f"no path to {goal}: " + (why or "it is not connected to the start area "
+                                         "in the map")
+
+    def connectivity(self) -> Connectivity:
+        """How the map hangs together (computed once)."""
+        if self._connectivity is None:
+            self._connectivity = connectivity(self.map)
+        return self._connectivity

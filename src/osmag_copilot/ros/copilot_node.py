@@ -168,6 +168,10 @@ class CopilotNode:
             self.server.set_aborted(NavigateResult(
                 success=False, error_code=NavigateResult.MOVE_BASE_FAILURE,
                 message=f"internal error: {type(err).__name__}: {err}"))
+        finally:
+            problem = self.executor.release()          # the full map back for move_base
+            if problem:
+                rospy.logwarn(f"copilot: {log_safe(problem)}")
 
     def _navigate(self, goal) -> None:
         events: List[str] = []

@@ -19,7 +19,7 @@ from ..copilot.mission import Drive
 from ..errors import OsmAgError
 from ..map.osmag_map import OsmAgMap
 from ..planning.passage_planner import Waypoint
-from ..srv import RestrictMap
+from ..srv import ResetMap, RestrictMap
 from .convert import pose
 
 
@@ -31,6 +31,8 @@ class NodeSettings:
     base_frame: str = "base_link"
     move_base: str = "move_base"            # the move_base action to drive
     restrict_service: str = "restrict_map"  # the map server's restriction service
+    reset_service: str = "reset_map"        # the map server's service giving the map back
+    keep_restricted: bool = False           # true: leave the route's map after a mission
     map_topic: str = "map"                  # where the restricted map is seen published
     waypoint_timeout: float = 300.0         # s (ROS time) per passage before giving it up
     map_settle: float = 0.2                 # s (wall) after the restricted map is published
@@ -55,6 +57,8 @@ class RosExecutor:
         self.map, self.settings, self.cancel_requested = osm_map, settings, cancel_requested
         self.client = actionlib.SimpleActionClient(settings.move_base, MoveBaseAction)
         self.restrict_srv = rospy.ServiceProxy(settings.restrict_service, RestrictMap)
+        self.reset_srv = rospy.ServiceProxy(settings.reset_service, ResetMap)
+        self.restricted = False
         self.tf = tf2_ros.Buffer()
         self.listener = tf2_ros.TransformListener(self.tf)
         self.level = settings.level or osm_map.levels[0]
@@ -131,12 +135,26 @@ class RosExecutor:
                                  [m.display_passage(p) for p in passages], [])
         if not resp.success:
             raise OsmAgError(f"restrict_map refused: {resp.message}")
+        self.restricted = True
         # The restricted map must reach move_base before the first goal of the route:
         # wait (wall clock) until it has been published, then a little for move_base.
         deadline = time.monotonic() + 5.0
         while self.maps_seen == seen and time.monotonic() < deadline:
             time.sleep(0.01)
         time.sleep(self.settings.map_settle)
+
+    def release(self) -> str:
+        """Give the full map back after a mission (unless ``keep_restricted``), so that a
+        plain move_base goal works again; returns what happened, for the log."""
+        if not self.restricted or self.settings.keep_restricted:
+            return ""
+        try:
+            self.reset_srv.wait_for_service(2.0)
+            resp = self.reset_srv()
+        except (rospy.ServiceException, rospy.ROSException) as err:
+            return f"the map could not be given back: {err}"
+        self.restricted = not resp.success
+        return "" if resp.success else f"reset_map refused: {resp.message}"
 
     def go(self, wp: Waypoint) -> Drive:
         """One MoveBase goal; watched on the wall clock. Only a move_base abort is a
