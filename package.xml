@@ -28,6 +28,9 @@
   <depend>tf2_msgs</depend>
   <depend>rosgraph_msgs</depend>
   <exec_depend>tf2_ros</exec_depend>
+  <exec_depend>diagnostic_updater</exec_depend>
+  <exec_depend>diagnostic_msgs</exec_depend>
+  <exec_depend>rosbag</exec_depend>
 
   <exec_depend>python3-shapely</exec_depend>
   <exec_depend>python3-lxml</exec_depend>

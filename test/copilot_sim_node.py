@@ -99,6 +99,18 @@ class CopilotSim(unittest.TestCase):
             time.sleep(0.2)
         self.assertEqual(self.c.events().messages, n0 + 1000)
 
+    def test_6_health_on_diagnostics(self):
+        from copilot_llm_down_node import wait_for_diagnostics
+        diag = wait_for_diagnostics()
+        values = {kv.key: kv.value for kv in diag.values}
+        self.assertEqual(values["llm backend"], "offline")
+        self.assertEqual(values["llm degraded"], "false")
+        self.assertEqual(values["move_base connected"], "true")
+        self.assertGreater(int(values["events tracked"]), 0)
+        self.assertGreater(int(values["experience records"]), 0)
+        self.assertIn("experience.json", values["experience store"])
+        self.assertEqual(diag.level, 0, diag.message)
+
 
 if __name__ == "__main__":
     rostest.rosrun("osmag_copilot", "copilot_sim", CopilotSim)

@@ -15,7 +15,7 @@ from nav_msgs.msg import Path as PathMsg
 from visualization_msgs.msg import MarkerArray
 
 from ..map.loader import load
-from ..copilot.builder import build_copilot, floor_height
+from ..copilot.builder import build_copilot, build_llm, floor_height
 from ..copilot.clock import AnchoredClock
 from ..copilot.messages import MAX_MESSAGE_CHARS, log_safe, parse_message
 from ..copilot.mission import Progress, RouteUpdate
@@ -28,6 +28,7 @@ from ..srv import (GetExperience, GetExperienceResponse, ListEvents, ListEventsR
 from . import checks
 from .checks import guarded
 from .convert import markers_to_msg, pose
+from .diagnostics import CopilotDiagnostics
 from .executor import NodeSettings, RosExecutor
 
 
@@ -52,8 +53,10 @@ class CopilotNode:
         anchor = None
         if self.node_settings.clock_anchor:
             anchor = dateparser.parse(self.node_settings.clock_anchor)
-        self.copilot = build_copilot(self.map, self.settings, clock=AnchoredClock(
-            lambda: rospy.Time.now().to_sec(), anchor))
+        self.llm = build_llm(self.map, self.settings)
+        self.copilot = build_copilot(self.map, self.settings, llm=self.llm,
+                                     clock=AnchoredClock(lambda: rospy.Time.now().to_sec(),
+                                                         anchor))
         self.monitor = self.copilot.monitor
         self.store = self.copilot.store
         self.floor_height = floor_height(self.map, self.settings)
@@ -73,10 +76,15 @@ class CopilotNode:
         self.server.start()
         checks.wall_status_timer(self.server.action_server,     # survives time going back
                                  simple_server=self.server)
+        self.diagnostics = CopilotDiagnostics(self, self.executor.server_alive,
+                                              self._fallbacks if self.llm else None)
         where = self.store.path if self.store else "memory only"
         rospy.loginfo(f"copilot: {len(self.map.areas)} areas, llm {self.settings.llm}, "
                       f"floor height {self.floor_height:g} m, clearance "
                       f"{self.settings.clearance:g} m, experience {where}")
+
+    def _fallbacks(self) -> float:
+        return self.llm.stats["fallbacks"] if self.llm is not None else 0.0
 
     # --- notifications ------------------------------------------------------------------
     @guarded()
