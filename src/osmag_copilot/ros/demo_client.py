@@ -5,6 +5,7 @@ publishes a notification closing the B sector main corridor on floor 1, sends
 "bring this document to Lena Hoffmann" to /copilot/navigate, records the robot's
 ground-truth poses, prints the result and writes the driven path over the map to a PNG.
 """
+import json
 import sys
 import time
 from pathlib import Path
@@ -14,33 +15,12 @@ import rospy
 from nav_msgs.msg import Odometry
 
 from osmag_copilot.map.loader import load
+from osmag_copilot.harness.figures import areas_named, draw_driven_path, event_areas
 from osmag_copilot.msg import NavigateAction, NavigateGoal, Notification
-from osmag_copilot.planning.occupancy_grid import FREE, render_level
+from osmag_copilot.srv import ListEvents
 
 NOTICE = ("Dear all, the B sector main corridor on the first floor is closed today for "
           "floor painting. Please use the other entrances.")
-
-
-def plot(osm_map, trace, path: Path) -> None:
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-    levels = sorted({lv for _, _, lv in trace}) or [osm_map.levels[0]]
-    fig, axes = plt.subplots(len(levels), 1, figsize=(12, 4 * len(levels)), squeeze=False)
-    for ax, level in zip(axes[:, 0], levels):
-        grid = render_level(osm_map, level, resolution=0.1)
-        ext = (grid.origin[0], grid.origin[0] + grid.width * grid.resolution,
-               grid.origin[1], grid.origin[1] + grid.height * grid.resolution)
-        ax.imshow(grid.data == FREE, origin="lower", extent=ext, cmap="gray")
-        pts = [(x, y) for x, y, lv in trace if lv == level]
-        if pts:
-            ax.plot([p[0] for p in pts], [p[1] for p in pts], "r-", lw=2)
-            ax.plot(*pts[0], "go") if level == trace[0][2] else None
-        ax.set_title(f"level {level}")
-        ax.set_aspect("equal")
-    fig.tight_layout()
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(path, dpi=80)
 
 
 def main() -> int:
@@ -79,7 +59,12 @@ def main() -> int:
         print("demo: no result", file=sys.stderr)
         return 1
     png = out / "driven_path.png"
-    plot(osm_map, trace, png)
+    try:
+        listed = rospy.ServiceProxy("/copilot/list_events", ListEvents)()
+        hard, soft = event_areas(json.loads(listed.json).get("events", []))
+    except (rospy.ServiceException, ValueError):
+        hard, soft = [], []
+    goal = areas_named(osm_map, [res.goal_area])
     print(f"demo: {'SUCCESS' if res.success else 'FAILED'} (code {res.error_code}) "
           f"goal {res.goal_area}, {res.path_length:.1f} m driven in "
           f"{time.time() - t0:.1f} s wall{', degraded' if res.degraded else ''}")
@@ -87,6 +72,12 @@ def main() -> int:
     print(f"demo: {res.message}")
     inside = sum(1 for x, y, lv in trace if osm_map.area_at(x, y, lv) ==
                  osm_map.resolve_area("SBb-F1-COR"))
+    outcome = f"{'arrived' if res.success else 'FAILED'}" + \
+        (f" in {res.goal_area}" if res.goal_area else "") + \
+        f", {res.path_length:.0f} m driven, {inside} samples in the closed corridor"
+    draw_driven_path(osm_map, trace, png, f"asked: '{instruction}' after the notice "
+                     f"'{note.subject}'\n{outcome}", areas_named(osm_map, hard),
+                     areas_named(osm_map, soft), goal[0] if goal else None)
     print(f"demo: odometry samples inside the closed corridor: {inside}")
     print(f"demo: driven path: {png}")
     return 0 if res.success and inside == 0 else 1

@@ -1,0 +1,98 @@
+"""Figures a person reads without the code: a driven path over the map, per floor, with
+metres on the axes, the start and the goal marked, closed and avoided areas shaded and
+named in a legend outside the map, and a title saying what was asked and what happened."""
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any, Dict, Iterable, List, Optional, Sequence, Tuple
+
+from ..map.osmag_map import OsmAgMap
+from ..planning.occupancy_grid import FREE, render_level
+
+TracePoint = Tuple[float, float, str]          # x, y, level
+CLOSED_COLOUR, SOFT_COLOUR, ROUTE_COLOUR = "#d62728", "#ff7f0e", "#1f77b4"
+
+
+def draw_driven_path(osm_map: OsmAgMap, trace: Sequence[TracePoint], out: Path,
+                     title: str, closed: Iterable[str] = (), soft: Iterable[str] = (),
+                     goal_area: Optional[str] = None,
+                     route: Optional[Sequence[TracePoint]] = None) -> Path:
+    """One panel per floor the robot drove on (or the goal's floor); returns ``out``."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    from matplotlib.patches import Patch
+    from matplotlib.patches import Polygon as MplPolygon
+
+    closed, soft = sorted(set(closed)), sorted(set(soft) - set(closed))
+    levels = sorted({lv for _, _, lv in trace} |
+                    ({osm_map.areas[goal_area].level} if goal_area else set()),
+                    key=osm_map.levels.index) or [osm_map.levels[0]]
+    fig, axes = plt.subplots(len(levels), 1, figsize=(13, 4.2 * len(levels) + 0.8),
+                             squeeze=False)
+    for ax, level in zip(axes[:, 0], levels):
+        grid = render_level(osm_map, level, resolution=0.1)
+        ext = (grid.origin[0], grid.origin[0] + grid.width * grid.resolution,
+               grid.origin[1], grid.origin[1] + grid.height * grid.resolution)
+        ax.imshow(grid.data == FREE, origin="lower", extent=ext, cmap="gray", vmin=0,
+                  vmax=1.6)
+        handles: List[object] = []
+        for ids, colour, what in ((closed, CLOSED_COLOUR, "closed"),
+                                  (soft, SOFT_COLOUR, "try to avoid")):
+            on = [a for a in ids if level in osm_map.levels_of(a)]
+            for a in on:
+                ax.add_patch(MplPolygon(list(osm_map.areas[a].polygon.exterior.coords),
+                                        closed=True, fc=colour, ec=colour, alpha=0.35))
+            if on:
+                names = ", ".join(osm_map.display(a) for a in on[:4]) + \
+                    (f" +{len(on) - 4}" if len(on) > 4 else "")
+                handles.append(Patch(fc=colour, alpha=0.35, label=f"{what}: {names}"))
+        if route:
+            pts = [(x, y) for x, y, lv in route if lv == level]
+            if pts:
+                handles += ax.plot(*zip(*pts), "--", color=ROUTE_COLOUR, lw=1.2,
+                                   label="planned route (doors)")
+        pts = [(x, y) for x, y, lv in trace if lv == level]
+        if pts:
+            handles += ax.plot(*zip(*pts), "-", color="black", lw=2, label="driven path")
+            if trace and trace[0][2] == level:
+                handles += ax.plot(*pts[0], "o", ms=10, color="#2ca02c", label="start")
+            if trace and trace[-1][2] == level:
+                handles += ax.plot(*pts[-1], "s", ms=9, color="black", label="end")
+        if goal_area and osm_map.areas[goal_area].level == level:
+            gx, gy = osm_map.areas[goal_area].anchor()
+            handles += ax.plot(gx, gy, "*", ms=18, color="gold", mec="black",
+                               label=f"goal: {osm_map.display(goal_area)}")
+        ax.set_title(f"floor {level}", loc="left")
+        ax.set_xlabel("x (m)")
+        ax.set_ylabel("y (m)")
+        ax.set_aspect("equal")
+        ax.legend(handles=handles, loc="upper left", bbox_to_anchor=(1.01, 1.0),
+                  fontsize=8, frameon=False)
+    fig.suptitle(title, fontsize=11)
+    fig.tight_layout(rect=(0, 0, 1, 0.97))
+    out.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(out, dpi=90, bbox_inches="tight")
+    plt.close(fig)
+    return out
+
+
+def areas_named(osm_map: OsmAgMap, names: Iterable[str]) -> List[str]:
+    """Way ids of display names (names that resolve to nothing are left out)."""
+    out: List[str] = []
+    for n in names:
+        try:
+            out.append(osm_map.resolve_area(n))
+        except Exception:                          # noqa: BLE001 - a name from a message
+            continue
+    return out
+
+
+def event_areas(events: Iterable[Dict[str, Any]]) -> Tuple[List[str], List[str]]:
+    """(areas to avoid, areas to try to avoid) of list_events' JSON events."""
+    hard: List[str] = []
+    soft: List[str] = []
+    for e in events:
+        hard += [str(a) for a in e.get("areas") or []]
+        soft += [str(a) for a in e.get("soft_areas") or []]
+    return hard, soft
