@@ -7,6 +7,7 @@ from typing import Any, Dict, List
 
 from .experiment import CONFIGS
 from .paper import PAPER_TABLE
+from ..errors import UnknownNameError
 from ..map.osmag_map import OsmAgMap
 
 
@@ -103,49 +104,87 @@ def write_report(results: Dict[str, Any], osm_map: OsmAgMap, out: Path,
     return paths
 
 
+MARKERS = {"ours": "o", "no_monitor": "s", "no_cost_evaluator": "^",
+           "move_base_cleared": "D", "move_base_kept": "v"}
+
+
 def _figures(doc: Dict[str, Any], osm_map: OsmAgMap, paths_png: Path, lengths_png: Path,
              title: str) -> None:
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
+    from matplotlib.patches import Patch
     from matplotlib.patches import Polygon as MplPolygon
+    from matplotlib.ticker import MaxNLocator
 
     from ..planning.occupancy_grid import FREE, render_level
     cfg = doc["configs"]
     any_cfg = next(iter(cfg.values()))
     closed = any_cfg.get("closed_areas", [])
-    level = (any_cfg["trials"][0]["path"] or [[0, 0, osm_map.levels[0]]])[0][2]
+    first = any_cfg["trials"][0] if any_cfg["trials"] else {}
+    level = (first.get("path") or [[0, 0, osm_map.levels[0]]])[0][2]
     grid = render_level(osm_map, level, resolution=0.2)
     ext = (grid.origin[0], grid.origin[0] + grid.width * grid.resolution,
            grid.origin[1], grid.origin[1] + grid.height * grid.resolution)
-    fig, ax = plt.subplots(figsize=(12, 6))
-    ax.imshow(grid.data == FREE, origin="lower", extent=ext, cmap="gray")
-    for name in closed:
-        for a in osm_map.leaves_under(osm_map.resolve_area(name)) or \
-                [osm_map.resolve_area(name)]:
-            poly = osm_map.areas[a].polygon
-            ax.add_patch(MplPolygon(list(poly.exterior.coords), color="red", alpha=0.3))
+    fig, ax = plt.subplots(figsize=(13, 6))
+    ax.imshow(grid.data == FREE, origin="lower", extent=ext, cmap="gray", vmin=0, vmax=1.6)
+    handles: List[Any] = []
+    shaded = [a for name in closed for a in (osm_map.leaves_under(osm_map.resolve_area(name))
+                                             or [osm_map.resolve_area(name)])]
+    for a in shaded:
+        ax.add_patch(MplPolygon(list(osm_map.areas[a].polygon.exterior.coords),
+                                fc="red", ec="red", alpha=0.3))
+    if shaded:
+        names = ", ".join(closed[:4]) + (f" +{len(closed) - 4}" if len(closed) > 4 else "")
+        handles.append(Patch(fc="red", alpha=0.3, label=f"restricted: {names}"))
     for key, colour in (("ours", "tab:blue"), ("move_base_cleared", "tab:orange")):
         for t in cfg.get(key, {}).get("trials", []):
             pts = [(x, y) for x, y, lv in t["path"] if lv == level]
             if pts:
                 ax.plot([p[0] for p in pts], [p[1] for p in pts], color=colour, lw=1,
                         alpha=0.7)
-        ax.plot([], [], color=colour, label=key)
-    ax.legend(loc="upper right")
-    ax.set_title(f"{title}: driven paths, restricted areas shaded")
+        handles += ax.plot([], [], color=colour, label=f"{key} (driven)")
+    starts = {t["start"] for c in cfg.values() for t in c["trials"]}
+    goals = {t["goal"] for c in cfg.values() for t in c["trials"]}
+    for places, marker, colour, what in ((starts, "o", "#2ca02c", "starts"),
+                                         (goals, "*", "gold", "goal")):
+        xy = [osm_map.areas[a].anchor() for a in areas_of(osm_map, places)
+              if osm_map.areas[a].level == level]
+        if xy:
+            handles += ax.plot(*zip(*xy), marker, ms=12 if marker == "*" else 7,
+                               color=colour, mec="black", ls="none", label=what)
+    ax.legend(handles=handles, loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=8,
+              frameon=False)
+    ax.set_xlabel("x (m)")
+    ax.set_ylabel("y (m)")
+    ax.set_title(f"{title}: driven paths of ours and move_base (cleared), floor {level}")
     ax.set_aspect("equal")
     fig.tight_layout()
-    fig.savefig(paths_png, dpi=80)
+    fig.savefig(paths_png, dpi=80, bbox_inches="tight")
     plt.close(fig)
-    fig, ax = plt.subplots(figsize=(8, 4))
-    for key in CONFIGS:
-        if key in cfg:
-            ax.plot([t["length_m"] for t in cfg[key]["trials"]], marker="o", label=key)
+    fig, ax = plt.subplots(figsize=(10, 4.5))
+    present = [k for k in CONFIGS if k in cfg]
+    for i, key in enumerate(present):
+        lengths = [t["length_m"] for t in cfg[key]["trials"]]
+        offset = (i - (len(present) - 1) / 2) * 0.08        # identical series stay visible
+        ax.plot([n + 1 + offset for n in range(len(lengths))], lengths,
+                marker=MARKERS.get(key, "o"), ms=6, lw=1, label=key, alpha=0.85)
+    ax.xaxis.set_major_locator(MaxNLocator(integer=True))
     ax.set_xlabel("trial")
-    ax.set_ylabel("path length (m)")
-    ax.set_title(f"{title}: path length per trial")
-    ax.legend(fontsize=8)
+    ax.set_ylabel("driven path length (m)")
+    ax.set_title(f"{title}: driven path length per trial")
+    ax.legend(fontsize=8, loc="upper left", bbox_to_anchor=(1.01, 1.0), frameon=False)
     fig.tight_layout()
-    fig.savefig(lengths_png, dpi=80)
+    fig.savefig(lengths_png, dpi=80, bbox_inches="tight")
     plt.close(fig)
+
+
+def areas_of(osm_map: OsmAgMap, names: Any) -> List[str]:
+    """Way ids of area names (unknown ones left out)."""
+    out = []
+    for n in names:
+        try:
+            out.append(osm_map.resolve_area(n))
+        except UnknownNameError:
+            continue
+    return out
