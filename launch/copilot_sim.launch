@@ -12,6 +12,10 @@
   <arg name="stage_sim_required" default="true"/>
   <arg name="stage_sim_respawn" default="false"/>
   <arg name="rviz" default="false"/>
+  <!-- record:=true writes the mission's topics to a bag (python3-rosbag); the bag-plot
+       command of the CLI draws it (README) -->
+  <arg name="record" default="false"/>
+  <arg name="bag" default="$(env HOME)/.ros/osmag_copilot/mission.bag"/>
   <include file="$(find osmag_copilot)/launch/sim.launch">
     <arg name="map" value="$(arg map)"/>
     <arg name="world" value="$(arg world)"/>
@@ -28,6 +32,10 @@
     <param name="events_file" value="$(arg events_file)"/>
     <param name="clock_anchor" value="$(arg clock_anchor)"/>
   </node>
+  <node if="$(arg record)" pkg="rosbag" type="record" name="recorder"
+        args="-O $(arg bag) /base_pose_ground_truth /level /copilot/planned_path
+              /copilot/markers /notifications /copilot/navigate/goal
+              /copilot/navigate/feedback /copilot/navigate/result /diagnostics"/>
   <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz"
         args="-d $(find osmag_copilot)/config/copilot.rviz"/>
 </launch>

@@ -489,6 +489,36 @@ def cmd_experience(args: argparse.Namespace) -> int:
     return EXIT_OK
 
 
+def cmd_bag_plot(args: argparse.Namespace) -> int:
+    """The driven path, routes and restricted areas of a recorded mission as a PNG."""
+    try:
+        from .ros.bag import read_mission
+    except ImportError as err:
+        raise UsageError(f"reading bags needs ROS's rosbag (python3-rosbag): {err}") from err
+    from .harness.figures import draw_driven_path
+    from .map.elevation import floor_height_of
+    m = load(args.map)
+    if not Path(args.bag).is_file():
+        return _fail(args, f"cannot read bag {args.bag}: no such file", EXIT_FAILED)
+    try:
+        rec = read_mission(args.bag, m, floor_height_of(m, args.floor_height))
+    except Exception as err:                 # noqa: BLE001 - rosbag raises many kinds
+        return _fail(args, f"cannot read bag {args.bag}: {str(err).splitlines()[0]}",
+                     EXIT_FAILED)
+    title = f"asked: '{rec.instruction}'" if rec.instruction else "recorded mission"
+    if rec.notices:
+        title += f" after {len(rec.notices)} notice(s): '{rec.notices[0]}'"
+    title += "\n" + (rec.outcome or "no result recorded")
+    out = draw_driven_path(m, rec.trace, Path(args.out), title, rec.avoid, rec.soft,
+                           rec.goal_area, rec.route, closed_label="avoided")
+    doc = {"png": str(out), "samples": len(rec.trace), "route_waypoints": len(rec.route),
+           "avoid": sorted(m.display(a) for a in rec.avoid),
+           "soft": sorted(m.display(a) for a in rec.soft),
+           "instruction": rec.instruction, "outcome": rec.outcome}
+    _emit(args, doc, f"wrote {out}: {len(rec.trace)} poses, avoided {doc['avoid']}")
+    return EXIT_OK
+
+
 def cmd_experiment(args: argparse.Namespace) -> int:
     from .harness.experiment import CONFIGS, CaseError, load_case, run_experiment
     from .harness.report import summary_json, write_report
@@ -644,6 +674,12 @@ def build_parser() -> argparse.ArgumentParser:
     sp.add_argument("--map", help="show passage names of this map")
     sp.add_argument("--reset", nargs="?", const="", default=None, metavar="PASSAGE",
                     help="forget one passage's records, or all without PASSAGE")
+    sp = add("bag-plot", "draw a recorded mission (record:=true) as a PNG", cmd_bag_plot)
+    sp.add_argument("bag")
+    sp.add_argument("--map", required=True)
+    sp.add_argument("--out", required=True, metavar="PNG")
+    sp.add_argument("--floor-height", type=POSITIVE, default=Settings.floor_height,
+                    help="m per floor where the map has no height tags")
     sp = add("experiment", "reproduce the paper's experiments in the simulator",
              cmd_experiment)
     sp.add_argument("--map", required=True)

@@ -16,7 +16,8 @@ CLOSED_COLOUR, SOFT_COLOUR, ROUTE_COLOUR = "#d62728", "#ff7f0e", "#1f77b4"
 def draw_driven_path(osm_map: OsmAgMap, trace: Sequence[TracePoint], out: Path,
                      title: str, closed: Iterable[str] = (), soft: Iterable[str] = (),
                      goal_area: Optional[str] = None,
-                     route: Optional[Sequence[TracePoint]] = None) -> Path:
+                     route: Optional[Sequence[TracePoint]] = None,
+                     closed_label: str = "closed") -> Path:
     """One panel per floor the robot drove on (or the goal's floor); returns ``out``."""
     import matplotlib
     matplotlib.use("Agg")
@@ -37,7 +38,7 @@ def draw_driven_path(osm_map: OsmAgMap, trace: Sequence[TracePoint], out: Path,
         ax.imshow(grid.data == FREE, origin="lower", extent=ext, cmap="gray", vmin=0,
                   vmax=1.6)
         handles: List[object] = []
-        for ids, colour, what in ((closed, CLOSED_COLOUR, "closed"),
+        for ids, colour, what in ((closed, CLOSED_COLOUR, closed_label),
                                   (soft, SOFT_COLOUR, "try to avoid")):
             on = [a for a in ids if level in osm_map.levels_of(a)]
             for a in on:
