@@ -11,6 +11,7 @@
     <arg name="map" value="$(arg map)"/>
     <arg name="world" value="$(arg world)"/>
     <arg name="speedup" value="$(arg speedup)"/>
+    <arg name="strict" value="true"/>
   </include>
   <!-- /copilot drives the copilot/ robot; the baseline/ robot gets plain move_base goals -->
   <node pkg="osmag_copilot" type="copilot_node" name="copilot" output="screen">
@@ -22,6 +23,9 @@
     <param name="move_base" value="/copilot/move_base"/>
     <param name="restrict_service" value="/copilot/restrict_map"/>
     <param name="reset_service" value="/copilot/reset_map"/>
+    <param name="set_level_service" value="/copilot/set_level"/>
+    <param name="ride_elevator" value="/copilot/ride_elevator"/>
+    <param name="initialpose_topic" value="/copilot/initialpose"/>
     <param name="map_topic" value="/copilot/map"/>
     <param name="base_frame" value="copilot/base_link"/>
     <param name="robot_name" value="copilot"/>

@@ -11,6 +11,7 @@
   <arg name="copilot_respawn" default="false"/>
   <arg name="stage_sim_required" default="true"/>
   <arg name="stage_sim_respawn" default="false"/>
+  <arg name="strict" default="true"/>
   <arg name="rviz" default="false"/>
   <!-- record:=true writes the mission's topics to a bag (python3-rosbag); the bag-plot
        command of the CLI draws it (README) -->
@@ -22,6 +23,7 @@
     <arg name="speedup" value="$(arg speedup)"/>
     <arg name="stage_sim_required" value="$(arg stage_sim_required)"/>
     <arg name="stage_sim_respawn" value="$(arg stage_sim_respawn)"/>
+    <arg name="strict" value="$(arg strict)"/>
   </include>
   <node pkg="osmag_copilot" type="copilot_node" name="copilot" output="screen"
         respawn="$(arg copilot_respawn)">

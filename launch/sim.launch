@@ -9,6 +9,9 @@
   <!-- stage_sim takes the launch down when it dies, unless respawned (fault tests) -->
   <arg name="stage_sim_required" default="true"/>
   <arg name="stage_sim_respawn" default="false"/>
+  <!-- strict: stage_sim's move_base takes goals in the global frame only, as move_base does
+       (floors change through the ride_elevator action) -->
+  <arg name="strict" default="false"/>
   <param name="/use_sim_time" value="true"/>
 
   <node pkg="osmag_copilot" type="osmag_map_server" name="osmag_map_server" output="screen">
@@ -21,6 +24,7 @@
     <param name="map" value="$(arg map)"/>
     <param name="world" value="$(arg world)"/>
     <param name="speedup" value="$(arg speedup)"/>
+    <param name="strict" value="$(arg strict)"/>
   </node>
   <rosparam ns="move_base" command="load" file="$(find osmag_copilot)/config/move_base.yaml"/>
 </launch>

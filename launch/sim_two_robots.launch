@@ -5,6 +5,7 @@
   <arg name="world" default="$(find osmag_copilot)/config/two_robots_world.yaml"/>
   <arg name="speedup" default="1.0"/>
   <arg name="resolution" default="0.05"/>
+  <arg name="strict" default="false"/>
   <param name="/use_sim_time" value="true"/>
   <group ns="copilot">
     <node pkg="osmag_copilot" type="osmag_map_server" name="osmag_map_server" output="screen">
@@ -24,5 +25,6 @@
     <param name="map" value="$(arg map)"/>
     <param name="world" value="$(arg world)"/>
     <param name="speedup" value="$(arg speedup)"/>
+    <param name="strict" value="$(arg strict)"/>
   </node>
 </launch>

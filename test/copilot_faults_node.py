@@ -23,7 +23,8 @@ from rosgraph_msgs.msg import Clock, Log
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from copilot_common import CopilotClient  # noqa: E402
-from osmag_copilot.msg import NavigateGoal, NavigateResult, Notification  # noqa: E402
+from osmag_copilot.msg import (NavigateGoal, NavigateResult, Notification,  # noqa: E402
+                               RideElevatorAction, RideElevatorGoal)
 
 MAP = str(Path(__file__).resolve().parents[1] / "maps" / "demo_building.osm")
 LOBBY = (37.5, 6.0, "1")
@@ -103,7 +104,8 @@ class CopilotFaults(unittest.TestCase):
         for frame, q, why in [("nosuch_frame", (0, 0, 0, 1), "unknown frame"),
                               ("", (0, 0, 0, 1), "unknown frame"),
                               ("map", (0, 0, 0, 0), "not a unit quaternion"),
-                              ("map", (0, 0, 5, 5), "not a unit quaternion")]:
+                              ("map", (0, 0, 5, 5), "not a unit quaternion"),
+                              ("map@2", (0, 0, 0, 1), "strict mode")]:
             state, text = self.move_base(frame, 38.5, 6.0, q)
             self.assertEqual(state, GoalStatus.ABORTED, (frame, q, text))
             self.assertIn(why, text)
@@ -116,6 +118,13 @@ class CopilotFaults(unittest.TestCase):
         self.assertGreater(math.dist(start[:2], end[:2]), 0.5)
         state, _ = self.move_base("map", 38.0, 6.0, (0, 0, 0.0, 1.02))   # near-unit: ok
         self.assertEqual(state, GoalStatus.SUCCEEDED)
+        ride = actionlib.SimpleActionClient("/ride_elevator", RideElevatorAction)
+        self.assertTrue(ride.wait_for_server(rospy.Duration(10.0)))
+        ride.send_goal(RideElevatorGoal(lift_name="", destination_floor="2"))
+        self.assertTrue(wall_wait(lambda: ride.get_state() not in
+                                  (GoalStatus.PENDING, GoalStatus.ACTIVE), 20.0))
+        self.assertEqual(ride.get_state(), GoalStatus.ABORTED)         # not in a lift
+        self.assertIn("not inside", ride.get_result().message)
         odd = "\x1b[31m\x00" + "x" * 100000
         resp = self.c.plan(odd, odd)
         self.assertFalse(resp.success)

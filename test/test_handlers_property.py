@@ -59,7 +59,8 @@ def robot_io(demo_map):
     sim = Simulator(demo_map, parse_world({"robot": {"start": {"area": "SB-F1-LOBBY"}}},
                                           demo_map))
     io = RobotIO.__new__(RobotIO)
-    io.node = SimpleNamespace(sim=sim, lock=threading.RLock(), stamp=lambda: rospy.Time(0))
+    io.node = SimpleNamespace(sim=sim, lock=threading.RLock(), stamp=lambda: rospy.Time(0),
+                              strict=False)
     io.name, io.prefix, io.frame = "robot0", "", lambda f: f
     io.robot = sim.robot("robot0")
     io.action_goal, io.goal_handle = False, None

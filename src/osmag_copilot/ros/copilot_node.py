@@ -61,7 +61,8 @@ class CopilotNode:
         self.store = self.copilot.store
         self.floor_height = floor_height(self.map, self.settings)
         self.counter = 0
-        self.executor = RosExecutor(self.map, self.node_settings, self.cancel_requested)
+        self.executor = RosExecutor(self.map, self.node_settings, self.cancel_requested,
+                                    self.floor_height)
         self.path_pub = rospy.Publisher("~planned_path", PathMsg, queue_size=1, latch=True)
         self.marker_pub = rospy.Publisher("~markers", MarkerArray, queue_size=1, latch=True)
         rospy.Subscriber("notifications", Notification, self.on_notification,

@@ -9,6 +9,7 @@ import actionlib
 from actionlib.action_client import CommState
 import rospy
 import tf2_ros
+from geometry_msgs.msg import PoseWithCovarianceStamped
 from move_base_msgs.msg import MoveBaseAction, MoveBaseGoal
 from actionlib_msgs.msg import GoalStatusArray
 from nav_msgs.msg import OccupancyGrid, Odometry
@@ -19,7 +20,9 @@ from ..copilot.mission import Drive
 from ..errors import OsmAgError
 from ..map.osmag_map import OsmAgMap
 from ..planning.passage_planner import Waypoint
-from ..srv import ResetMap, RestrictMap
+from ..map.elevation import elevation
+from ..msg import RideElevatorAction, RideElevatorGoal
+from ..srv import ResetMap, RestrictMap, SetLevel
 from .convert import pose
 
 
@@ -39,6 +42,10 @@ class NodeSettings:
     nominal_speed: float = 0.6              # m/s for the ETA in the feedback
     level: str = ""                         # the robot's floor until /level says ("": first)
     move_base_silence: float = 10.0         # s (wall) without move_base status: it is lost
+    ride_elevator: str = "ride_elevator"    # the RideElevator action (stage_sim, a bridge)
+    set_level_service: str = "set_level"    # the map server's floor switch
+    initialpose_topic: str = "initialpose"  # re-localisation after a ride (AMCL)
+    ride_timeout: float = 120.0             # s (wall) for one elevator ride
     clock_anchor: str = ""                  # simulated time's calendar start ("": wall now)
 
 
@@ -53,11 +60,17 @@ class RosExecutor:
     """The robot as the mission sees it: tf pose, the map server and move_base."""
 
     def __init__(self, osm_map: OsmAgMap, settings: NodeSettings,
-                 cancel_requested: Callable[[], bool]) -> None:
+                 cancel_requested: Callable[[], bool], floor_height: float = 3.0) -> None:
         self.map, self.settings, self.cancel_requested = osm_map, settings, cancel_requested
+        self.floor_height = floor_height
         self.client = actionlib.SimpleActionClient(settings.move_base, MoveBaseAction)
         self.restrict_srv = rospy.ServiceProxy(settings.restrict_service, RestrictMap)
         self.reset_srv = rospy.ServiceProxy(settings.reset_service, ResetMap)
+        self.level_srv = rospy.ServiceProxy(settings.set_level_service, SetLevel)
+        self.ride = actionlib.SimpleActionClient(settings.ride_elevator, RideElevatorAction)
+        self.initialpose = rospy.Publisher(settings.initialpose_topic,
+                                           PoseWithCovarianceStamped, queue_size=1,
+                                           latch=True)
         self.restricted = False
         self.tf = tf2_ros.Buffer()
         self.listener = tf2_ros.TransformListener(self.tf)
@@ -157,17 +170,87 @@ class RosExecutor:
         return "" if resp.success else f"reset_map refused: {resp.message}"
 
     def go(self, wp: Waypoint) -> Drive:
-        """One MoveBase goal; watched on the wall clock. Only a move_base abort is a
-        traversal failure; a lost server, a timeout or any other end is a fault."""
+        """One waypoint: a floor change first where it is on another floor, then one
+        MoveBase goal in the global frame."""
+        if wp.level != self.level:
+            changed = self.change_floor(wp)
+            if not changed.reached:
+                return changed
+        return self._drive_to(wp.x, wp.y, wp.yaw)
+
+    def change_floor(self, wp: Waypoint) -> Drive:
+        """As a real robot changes floors: into the elevator on this floor, ride it
+        (RideElevator), switch the map server's floor (set_level), re-localise
+        (initialpose), then go on in the global frame."""
+        m, here = self.map, self.level
+        p = m.passages.get(wp.passage) if wp.passage else None
+        lifts = [a for a in ((p.from_area, p.to_area) if p else ())
+                 if m.areas[a].vertical.value != "none" and here in m.levels_of(a)]
+        if not lifts:
+            return Drive(False, f"no elevator on level {here} leads to level {wp.level} "
+                         f"at {m.display_passage(wp.passage) if wp.passage else 'the goal'}",
+                         fault=True)
+        lift = lifts[0]
+        x, y, _ = self.pose()
+        if not m.areas[lift].contains_xy(x, y):
+            ax, ay = m.areas[lift].anchor()
+            into = self._drive_to(ax, ay, 0.0)
+            if not into.reached:
+                return into
+        if not self.ride.wait_for_server(rospy.Duration(0)) and not self._wait(
+                lambda: self.ride.wait_for_server(rospy.Duration(0)), 10.0):
+            return Drive(False, f"no {self.settings.ride_elevator} action server", fault=True)
+        self.ride.send_goal(RideElevatorGoal(lift_name=m.display(lift),
+                                             destination_floor=wp.level,
+                                             door_state=RideElevatorGoal.DOOR_OPEN))
+        done = self._wait(lambda: self.ride.get_state() in TERMINAL, self.settings.ride_timeout)
+        state, res = self.ride.get_state(), self.ride.get_result()
+        if not done or state != actionlib.GoalStatus.SUCCEEDED or res is None:
+            if not done:
+                self.ride.cancel_goal()
+            why = res.message if res is not None and res.message else \
+                f"the ride ended {STATE_NAMES.get(state, state)}"
+            return Drive(False, f"elevator {m.display(lift)}: {why}")
+        self.level = res.current_floor or wp.level
+        try:
+            self.level_srv.wait_for_service(5.0)
+            self.level_srv(self.level)
+        except (rospy.ServiceException, rospy.ROSException) as err:
+            rospy.logwarn(f"copilot: set_level: {err}")   # a map server that follows /level
+        x, y, _ = self.pose()
+        self._relocalise(x, y)
+        return Drive(True, f"rode {m.display(lift)} to level {self.level}")
+
+    def _relocalise(self, x: float, y: float) -> None:
+        msg = PoseWithCovarianceStamped()
+        msg.header.frame_id, msg.header.stamp = self.settings.map_frame, rospy.Time.now()
+        msg.pose.pose = pose(x, y, 0.0, elevation(self.level, self.floor_height))
+        msg.pose.covariance = [0.05 if i in (0, 7) else 0.02 if i == 35 else 0.0
+                               for i in range(36)]
+        self.initialpose.publish(msg)
+        time.sleep(self.settings.map_settle)
+
+    @staticmethod
+    def _wait(cond: "Callable[[], bool]", timeout: float) -> bool:
+        deadline = time.monotonic() + timeout
+        while not rospy.is_shutdown() and time.monotonic() < deadline:
+            if cond():
+                return True
+            time.sleep(0.02)
+        return False
+
+    def _drive_to(self, x_goal: float, y_goal: float, yaw: float) -> Drive:
+        """One MoveBase goal in the global frame; watched on the wall clock. Only a
+        move_base abort is a traversal failure; a lost server, a timeout or any other end
+        is a fault."""
         x, y, level = self.pose()
-        if level == wp.level and math.dist((x, y), (wp.x, wp.y)) < 0.2:
+        if math.dist((x, y), (x_goal, y_goal)) < 0.2:
             return Drive(True, "already there")
         goal = MoveBaseGoal()
         ps = goal.target_pose
-        ps.header.frame_id = self.settings.map_frame if wp.level == level else \
-            f"{self.settings.map_frame}@{wp.level}"
+        ps.header.frame_id = self.settings.map_frame
         ps.header.stamp = rospy.Time.now()
-        ps.pose = pose(wp.x, wp.y, wp.yaw)
+        ps.pose = pose(x_goal, y_goal, yaw)
         with self.odom_lock:
             start = self.driven
         self.client.send_goal(goal)

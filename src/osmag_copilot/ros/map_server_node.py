@@ -16,7 +16,7 @@ from osmag_copilot.planning.map_server import MapServerCore
 from osmag_copilot.ros.checks import guarded
 from osmag_copilot.ros.convert import grid_to_msg, markers_to_msg, metadata, strings
 from osmag_copilot.srv import (ResetMap, ResetMapResponse, RestrictMap,
-                               RestrictMapResponse)
+                               RestrictMapResponse, SetLevel, SetLevelResponse)
 
 
 class MapServerNode:
@@ -42,6 +42,7 @@ class MapServerNode:
                                           latch=True)
         rospy.Service("restrict_map", RestrictMap, self.on_restrict)
         rospy.Service("reset_map", ResetMap, self.on_reset)
+        rospy.Service("set_level", SetLevel, self.on_set_level)
         if rospy.get_param("~follow_level", True):
             rospy.Subscriber("level", String, self.on_level, queue_size=1)
         self.publish()
@@ -80,6 +81,17 @@ class MapServerNode:
     def on_reset(self, _req):
         self.core.reset()
         return self._response(ResetMapResponse, True, "full map", self.publish())
+
+    @guarded(lambda why: SetLevelResponse(False, why, ""))
+    def on_set_level(self, req) -> SetLevelResponse:
+        """Serve another floor (a real robot after an elevator ride): publish its map."""
+        level = str(req.level)[:40]
+        if level not in self.core.map.levels:
+            return SetLevelResponse(False, f"no level {level!r} in the map (levels "
+                                    f"{self.core.map.levels})", self.core.level)
+        self.core.set_level(level)
+        self.publish()                     # published even when unchanged: a fresh map
+        return SetLevelResponse(True, f"serving level {level}", self.core.level)
 
     @guarded()
     def on_level(self, msg: String) -> None:

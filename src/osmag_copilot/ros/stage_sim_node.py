@@ -15,7 +15,7 @@ import actionlib
 import numpy as np
 import rospy
 import tf2_ros
-from geometry_msgs.msg import PoseStamped, TransformStamped, Twist
+from geometry_msgs.msg import PoseStamped, PoseWithCovarianceStamped, TransformStamped, Twist
 from move_base_msgs.msg import MoveBaseAction, MoveBaseFeedback, MoveBaseResult
 from nav_msgs.msg import OccupancyGrid, Odometry, Path as PathMsg
 from nav_msgs.srv import GetPlan, GetPlanResponse
@@ -38,6 +38,9 @@ from osmag_copilot.ros.convert import (grid_from_msg, path_to_msg, pose,
 from osmag_copilot.sim import Goal, GoalStatus, SimError, Simulator, load_world
 from osmag_copilot.sim.global_planner import PlanOutcome
 from osmag_copilot.sim.move_base import params_from
+from osmag_copilot.map.osmag_map import level_value
+from osmag_copilot.msg import (RideElevatorAction, RideElevatorFeedback, RideElevatorGoal,
+                               RideElevatorResult)
 from osmag_copilot.srv import Teleport, TeleportResponse
 
 
@@ -81,6 +84,14 @@ class RobotIO:
         rospy.Subscriber(prefix + "move_base_simple/goal", PoseStamped, self.on_simple_goal,
                          queue_size=1)
         rospy.Subscriber(prefix + "cmd_vel", Twist, self.on_cmd_vel, queue_size=1)
+        rospy.Subscriber(prefix + "initialpose", PoseWithCovarianceStamped,
+                         self.on_initial_pose, queue_size=1)
+        self.ride_server = actionlib.SimpleActionServer(prefix + "ride_elevator",
+                                                        RideElevatorAction, auto_start=False)
+        self.ride_server.register_goal_callback(self.on_ride_goal)
+        self.ride_target: Optional[str] = None
+        self.ride_lift = ""
+        self.next_ride_feedback = 0.0
         self.action_goal = False
         self.goal_handle = None
         self.requests: collections.deque = collections.deque()
@@ -90,6 +101,7 @@ class RobotIO:
         self.last_area: Optional[str] = None
         self.next_feedback = 0.0
         self.server.start()
+        self.ride_server.start()
 
     # --- callbacks (rospy threads) ----------------------------------------------------
     def _goal_from(self, ps: PoseStamped) -> Goal:
@@ -101,6 +113,9 @@ class RobotIO:
                                          ps.pose.position.y, (q.x, q.y, q.z, q.w))
         base = frame.lstrip("/").rsplit("@", 1)[0].strip()
         level = goal_level(frame)
+        if level is not None and self.node.strict:
+            raise checks.InputError(f"frame {frame!r}: strict mode takes goals in the global "
+                                    f"frame only (ride with RideElevator to change floors)")
         if base == self.frame("map") or base == "map":
             return Goal(x, y, yaw, level)
         if level is not None:
@@ -130,6 +145,29 @@ class RobotIO:
         goal = self.server.accept_new_goal()
         self.requests.append(("goal", goal, self.server.current_goal))
 
+    def on_ride_goal(self) -> None:
+        goal = self.ride_server.accept_new_goal()
+        self.requests.append(("ride", goal, self.ride_server.current_goal))
+
+    @guarded()
+    def on_initial_pose(self, msg: PoseWithCovarianceStamped) -> None:
+        """AMCL's re-localisation topic. This simulator localises perfectly, so a pose is
+        checked against the truth: agreeing, it is acknowledged; else warned about."""
+        q = msg.pose.pose.orientation
+        frame, x, y, _yaw = checks.pose2d(msg.header.frame_id, msg.pose.pose.position.x,
+                                          msg.pose.pose.position.y, (q.x, q.y, q.z, q.w))
+        level = level_at_elevation(self.node.sim.map.levels, msg.pose.pose.position.z,
+                                   self.node.floor_height)
+        s = self.robot.state
+        off = math.hypot(x - s.x, y - s.y)
+        if level == s.level and off < 1.0:
+            rospy.loginfo(f"stage_sim {self.name}: re-localised on level {level} "
+                          f"({off:.2f} m from the true pose)")
+        else:
+            rospy.logwarn(f"stage_sim {self.name}: initialpose ({x:.2f}, {y:.2f}, level "
+                          f"{level}) disagrees with the true pose ({s.x:.2f}, {s.y:.2f}, "
+                          f"level {s.level}); localisation here is perfect, so it is ignored")
+
     def on_preempt(self) -> None:
         if not self.server.is_new_goal_available():      # a new goal replaces it anyway
             self.requests.append(("cancel", None, self.server.current_goal))
@@ -142,6 +180,9 @@ class RobotIO:
         """Apply queued action requests (under the simulator lock)."""
         while self.requests:
             kind, payload, handle = self.requests.popleft()
+            if kind == "ride":
+                self._start_ride(payload, handle)
+                continue
             if kind == "goal":
                 try:
                     goal = self._goal_from(payload.target_pose)
@@ -181,6 +222,60 @@ class RobotIO:
                 return
             getattr(self.server, f"set_{how}")(MoveBaseResult(), text)
         self.replies.append(call)
+
+    def _start_ride(self, goal, handle) -> None:
+        """A RideElevator goal (under the simulator lock)."""
+        try:
+            floor = checks.text("destination_floor", goal.destination_floor, 40)
+            lift = checks.text("lift_name", goal.lift_name, 200)
+            elevator = self.node.sim.ride(self.name, floor, lift or None)
+        except (checks.InputError, SimError) as err:
+            self._ride_reply(handle, "aborted", str(err))
+            return
+        self.ride_target, self.ride_lift = floor, self.node.sim.map.display(elevator)
+        if self.action_goal:                       # a ride ends any move_base goal
+            self.action_goal = False
+            self._reply(self.goal_handle, "aborted", "the robot boarded an elevator")
+
+    def _ride_reply(self, handle, how: str, text: str) -> None:
+        level = self.robot.state.level
+
+        def call() -> None:
+            if handle is not None and self.ride_server.current_goal == handle and \
+                    self.ride_server.is_active():
+                getattr(self.ride_server, f"set_{how}")(
+                    RideElevatorResult(success=how == "succeeded", message=text,
+                                       current_floor=level), text)
+        self.replies.append(call)
+
+    def ride_progress(self) -> None:
+        """Feedback while riding; the result on arrival (under the simulator lock)."""
+        if self.ride_target is None:
+            return
+        m, s = self.node.sim.map, self.robot.state
+        handle = self.ride_server.current_goal
+        if self.node.sim.riding(self.name):
+            if self.node.sim.time < self.next_ride_feedback:
+                return
+            self.next_ride_feedback = self.node.sim.time + 0.5
+            up = level_value(self.ride_target) > level_value(s.level)
+            fb = RideElevatorFeedback(
+                lift_name=self.ride_lift, available_floors=m.levels, current_floor=s.level,
+                destination_floor=self.ride_target, door_state=RideElevatorGoal.DOOR_CLOSED,
+                motion_state=RideElevatorFeedback.MOTION_UP if up else
+                RideElevatorFeedback.MOTION_DOWN)
+
+            def call() -> None:
+                if self.ride_server.is_active():
+                    self.ride_server.publish_feedback(fb)
+            self.replies.append(call)
+            return
+        target, self.ride_target = self.ride_target, None
+        if s.level == target:
+            self._ride_reply(handle, "succeeded", f"arrived on level {target} by "
+                             f"{self.ride_lift}, doors open")
+        else:
+            self._ride_reply(handle, "aborted", f"the ride ended on level {s.level}")
 
     def _reply_now(self, handle, how: str, text: str) -> None:
         """Queue a reply to ``handle`` even though it is not the simulator's goal."""
@@ -350,6 +445,7 @@ class StageSimNode:
                            float(rospy.get_param("~clearance", ROBOT_CLEARANCE)))
         self.floor_height = floor_height_of(
             osm_map, float(rospy.get_param("~floor_height", DEFAULT_FLOOR_HEIGHT)))
+        self.strict = bool(rospy.get_param("~strict", False))
         speedup = str(rospy.get_param("~speedup", "1.0")).strip().lower()
         self.speedup = math.inf if speedup == "max" else float(speedup)
         self.odom_period = 1.0 / float(rospy.get_param("~odom_rate", 20.0))
@@ -390,6 +486,11 @@ class StageSimNode:
                 transforms = []
                 for io in self.io.values():
                     io.handle_requests()
+                    try:
+                        io.ride_progress()
+                    except Exception as err:   # noqa: BLE001 - the simulator goes on
+                        io.ride_target = None
+                        rospy.logerr(f"stage_sim {io.name}: ride: {log_safe(repr(err))}")
                     transforms += io.publish(now, stamp, odom_due)
             for io in self.io.values():
                 io.flush_replies()

@@ -245,6 +245,33 @@ class Simulator:
             return robot.area
         return self.map.area_at(s.x, s.y, s.level)
 
+    def ride(self, name: str, level: str, lift: Optional[str] = None) -> str:
+        """Start an elevator ride to ``level`` (the RideElevator action); returns the
+        elevator's area id. SimError when the robot is in no elevator reaching ``level``
+        (or not in ``lift``), or the car opens onto no free space there."""
+        robot = self.robot(name)
+        s = robot.state
+        if level not in self.map.levels:
+            raise SimError(f"no level {level!r} in the map (levels {self.map.levels})")
+        if robot.riding is not None:
+            raise SimError("the robot is already riding")
+        if level == s.level:
+            raise SimError(f"the robot is already on level {level}")
+        elevator = self._elevator_at(s.x, s.y, s.level, level)
+        if elevator is None or (lift and lift not in (elevator, self.map.display(elevator),
+                                                      self.map.areas[elevator].name)):
+            raise SimError(f"the robot on level {s.level} is not inside "
+                           f"{'elevator ' + lift if lift else 'an elevator'} reaching "
+                           f"level {level}")
+        robot.move_base.cancel()
+        why = self._board(robot, elevator, level)
+        if why:
+            raise SimError(why)
+        return elevator
+
+    def riding(self, name: str) -> bool:
+        return self.robot(name).riding is not None
+
     def _start_ride(self, robot: SimRobot, level: str) -> None:
         """Ride the elevator the robot is in (or stands at the door of, within
         ``ELEVATOR_REACH``) to ``level``; it goes on from the same x, y there."""
@@ -254,6 +281,13 @@ class Simulator:
             robot.move_base.abort(f"the goal is on level {level}, the robot is on level "
                                   f"{s.level} and not inside an elevator that reaches it")
             return
+        why = self._board(robot, elevator, level)
+        if why:
+            robot.move_base.abort(why)
+
+    def _board(self, robot: SimRobot, elevator: str, level: str) -> str:
+        """Step into the car and start riding; the reason when it cannot."""
+        s = robot.state
         ax, ay = self.map.areas[elevator].anchor()      # it steps into the car
         if footprint_free(self.truth.level(s.level), ax, ay, robot.spec.radius) and \
                 footprint_free(self.truth.level(level), ax, ay, robot.spec.radius):
@@ -262,12 +296,11 @@ class Simulator:
             if self.record_trace:
                 robot.trace.append((s.x, s.y, s.level))
         if not footprint_free(self.truth.level(level), s.x, s.y, robot.spec.radius):
-            robot.move_base.abort(f"elevator {self.map.display(elevator)} does not open "
-                                  f"onto free space at ({s.x:.2f}, {s.y:.2f}) on level "
-                                  f"{level}")
-            return
+            return (f"elevator {self.map.display(elevator)} does not open onto free space "
+                    f"at ({s.x:.2f}, {s.y:.2f}) on level {level}")
         robot.cmd, s.v, s.w = (0.0, 0.0), 0.0, 0.0
         robot.riding = (self.time + self.config.elevator_ride_time, level)
+        return ""
 
     def _elevator_at(self, x: float, y: float, level: str, target: str) -> Optional[str]:
         point = Point(x, y)
