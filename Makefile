@@ -17,7 +17,7 @@ APT_PACKAGES := catkin ros-message-generation ros-message-runtime ros-std-msgs \
 DEMO_OUT ?= $(CURDIR)/demo_out
 DEMO_PORT ?= 11321
 
-.PHONY: deps build check demo demo-core test bench clean
+.PHONY: deps build check demo demo-core test bench screenshot clean
 
 deps:
 	@dpkg -s $(APT_PACKAGES) >/dev/null 2>&1 || { \
@@ -54,6 +54,15 @@ test: build check
 	  source $(WS)/devel/setup.bash && ROS_HOSTNAME=localhost \
 	    ROS_MASTER_URI=http://127.0.0.1:11411 rostest $$t || exit 1; \
 	done
+
+# Optional (not in make test: rviz and its Qt/OGRE stack take minutes to install): the demo
+# with rviz under Xvfb, a screenshot to docs/images/rviz_demo.png.
+SCREENSHOT_PACKAGES := rviz xvfb imagemagick x11-apps xauth
+screenshot: build
+	@dpkg -s $(SCREENSHOT_PACKAGES) >/dev/null 2>&1 || { $(SUDO) apt-get update && \
+	  DEBIAN_FRONTEND=noninteractive $(SUDO) apt-get install -y --no-install-recommends \
+	    $(SCREENSHOT_PACKAGES); }
+	tools/rviz_screenshot.sh
 
 bench: build
 	source $(WS)/devel/setup.bash && $(PY) -m osmag_copilot bench-plan \
