@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The demo with rviz under Xvfb; saves a screenshot of rviz to docs/images/ (make screenshot).
 # Needs rviz, xvfb and imagemagick (make screenshot installs them with apt-get).
-set -euo pipefail
+set -eo pipefail
 cd "$(dirname "$0")/.."
 OUT=${OUT:-docs/images/rviz_demo.png}
 PORT=${PORT:-11341}
