@@ -47,7 +47,11 @@ def test_a_small_experiment_and_its_report(tmp_path, capsys):
         assert t["length_m"] > 10
     assert cfgs["move_base_cleared"]["restricted_entries"] >= 1   # it drives through
     report = (tmp_path / "out" / "report.md").read_text()
-    assert "| ours |" in report and "shorter than move_base_cleared" in report
+    assert "| ours |" in report
+    assert ours["mean_length_m"] < cfgs["move_base_cleared"]["mean_length_m"]
+    assert "NOT shorter" not in report                              # and the text agrees
+    mb = cfgs["move_base_cleared"]["trials"]
+    assert all(0 <= t["replans"] < 1000 for t in mb)                # per trial, not summed
     assert (tmp_path / "out" / "demo_painting_paths.png").stat().st_size > 1000
     full = json.loads((tmp_path / "out" / "results.json").read_text())
     assert full["cases"]["demo_painting"]["configs"]["ours"]["trials"][0]["path"]

@@ -177,9 +177,10 @@ def run_unit(args: Tuple[str, Case, str, int, Settings]) -> Dict[str, Any]:
                 sim.reset_map("robot0")
                 ga = m.areas[m.resolve_area(goal)]
                 gx, gy = ga.anchor()
+                plans0 = robot.move_base.plans_made          # counted over every trial
                 out = sim.drive("robot0", Goal(gx, gy, None, ga.level), case.timeout_s)
                 failed, message, reached_goal = not out.reached, out.reason, goal
-                replans = max(robot.move_base.plans_made - 1, 0)
+                replans = max(robot.move_base.plans_made - plans0 - 1, 0)
             entries, samples = _entries(m, robot.trace, closed)
             trials.append({"start": start, "goal": goal, "goal_grounded": reached_goal,
                            "length_m": round(robot.distance - d0, 2),
