@@ -12,6 +12,7 @@ max_tokens: 1024
 llm_timeout: 30.0             # s per LLM request
 llm_retries: 3                # retries on 429, 5xx and network errors
 prompts_dir: ""               # "": the package's prompts/ (source checkout or install space)
+trust_llm_alone: false        # false: the LLM may add restrictions, never drop the rules' ones
 # --- the robot and the building (Settings) ---
 clearance: 0.25               # m kept from walls: d_ij, rendered grids, simulated robot
 floor_height: 3.0             # m per floor where the map has no height tags

@@ -218,3 +218,24 @@ def test_an_llm_event_cannot_replace_another_message_s_event(server, demo_map):
                               "2025-03-03 08:10"))
     assert {demo_map.display(a) for a in mon.events["n1"].areas} == {"SBc-F1-08"}
     assert set(mon.events) == {"n1", "n3"}
+
+
+@pytest.mark.parametrize("trust", [False, True])
+def test_an_llm_can_add_restrictions_but_never_drop_the_rules_ones(server, demo_map, trust):
+    mon = build_monitor(demo_map, Settings(trust_llm_alone=trust),
+                        copilot(server, demo_map), datetime(2025, 3, 3, 8))
+    lobby, kitchen = demo_map.resolve_area("SB-F1-LOBBY"), demo_map.resolve_area("SBc-F1-08")
+    server.answer({"relevant": False, "reason": "nothing to see"})
+    d = mon.receive(parse_message("n1", "The main hall is closed today.", "2025-03-03 08:00"))
+    assert not d.degraded and "nothing to see" in d.reason
+    if trust:                                        # the parameter: the model alone
+        assert not d.relevant and mon.events == {}
+        return
+    assert d.relevant and "rules:" in d.reason       # both verdicts recorded
+    assert lobby in mon.events["n1"].areas
+    server.answer({"relevant": True, "reason": "also the kitchen", "event": {
+        "areas": ["kitchen"], "soft_areas": ["main hall"]}})
+    mon.receive(parse_message("n2", "The main hall is closed today.", "2025-03-03 08:05"))
+    merged = mon.events["n2"] if "n2" in mon.events else mon.events["n1"]
+    assert {lobby, kitchen} <= set(merged.areas)     # added, and hard wins over soft
+    assert lobby not in merged.soft_areas

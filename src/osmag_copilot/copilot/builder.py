@@ -80,7 +80,8 @@ def build_monitor(osm_map: OsmAgMap, settings: Settings,
     judge: MessageJudge = offline_judge
     path_judge: PathJudge = offline_path
     if llm is not None:
-        judge, path_judge = LLMMessageJudge(llm, offline_judge), LLMPathJudge(llm, offline_path)
+        judge = LLMMessageJudge(llm, offline_judge, settings.trust_llm_alone)
+        path_judge = LLMPathJudge(llm, offline_path)
     return NavigationEventMonitor(osm_map, judge, path_judge, stairs_ok=settings.stairs_ok,
                                   now=now, clock=clock,
                                   book=EventBook(settings.events_file))

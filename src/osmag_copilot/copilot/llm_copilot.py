@@ -9,6 +9,7 @@ is delimited in the prompt and can only add events and areas to avoid.
 from __future__ import annotations
 
 import json
+from dataclasses import replace
 import os
 import re
 import time
@@ -242,15 +243,27 @@ class LLMGoalGrounder:
 
 class LLMMessageJudge:
     """The NavigationEventMonitor's reading of a message asked of the model; time
-    updates and unusable answers go to ``fallback`` (the latter flagged degraded)."""
+    updates and unusable answers go to ``fallback`` (the latter flagged degraded).
 
-    def __init__(self, llm: LLMCopilot, fallback: MessageJudge) -> None:
-        self.llm, self.fallback = llm, fallback
+    The model can add restrictions, never drop them: what ``fallback`` (the offline
+    rules) closes stays closed. The verdicts are merged restrictively (relevant if either
+    says so; the union of areas, hard winning over soft; the wider window) and both are
+    recorded in the reason, unless ``trust_llm_alone``."""
+
+    def __init__(self, llm: LLMCopilot, fallback: MessageJudge,
+                 trust_llm_alone: bool = False) -> None:
+        self.llm, self.fallback, self.trust_llm_alone = llm, fallback, trust_llm_alone
 
     def judge(self, msg: Message, now: datetime, events: Sequence[Event] = ()
               ) -> Judgement:
         if msg.is_time_update:
             return self.fallback.judge(msg, now, events)
+        model = self._ask(msg, now, events)
+        if model.degraded or self.trust_llm_alone:
+            return model
+        return merge_restrictively(model, self.fallback.judge(msg, now, events), msg)
+
+    def _ask(self, msg: Message, now: datetime, events: Sequence[Event]) -> Judgement:
         fields = {"now": now.isoformat(), "message_id": untrusted(msg.id)[:80],
                   "message": untrusted(msg.text),
                   "events": "\n".join(f"- {e.name}: {e.summary} ({e.start:%Y-%m-%d %H:%M}"
@@ -282,6 +295,27 @@ class LLMMessageJudge:
                       max(end, start), tuple(sorted(hard)), tuple(sorted(soft - hard)),
                       msg.id, str(doc["reason"])[:500])
         return Judgement(True, event.reason, event)
+
+
+def merge_restrictively(model: Judgement, rules: Judgement, msg: Message) -> Judgement:
+    """The model's and the rules' verdicts on one message, merged so that neither can
+    lift what the other restricts."""
+    reason = f"llm: {model.reason}; rules: {rules.reason}"
+    a, b = model.event, rules.event
+    if a is None and b is None:
+        return Judgement(model.relevant or rules.relevant, reason, clock=rules.clock,
+                         named=rules.named)
+    if a is None or b is None:
+        kept = a if a is not None else b
+        assert kept is not None
+        return Judgement(True, reason, replace(kept, reason=reason[:500]), rules.clock,
+                         rules.named)
+    hard = set(a.areas) | set(b.areas)
+    soft = (set(a.soft_areas) | set(b.soft_areas)) - hard
+    event = replace(b, start=min(a.start, b.start), end=max(a.end, b.end),
+                    areas=tuple(sorted(hard)), soft_areas=tuple(sorted(soft)),
+                    summary=b.summary or a.summary, reason=reason[:500], source=msg.id)
+    return Judgement(True, reason, event, rules.clock, rules.named)
 
 
 class LLMPathJudge:

@@ -41,6 +41,7 @@ class Settings:
     llm_timeout: float = LLMConfig.timeout_s
     llm_retries: int = LLMConfig.retries
     prompts_dir: str = ""                 # "" : found beside the package
+    trust_llm_alone: bool = False         # false: what the offline rules close stays closed
     # the robot and the building
     clearance: float = ROBOT_CLEARANCE    # m kept from walls: d_ij, grids, simulated robot
     floor_height: float = DEFAULT_FLOOR_HEIGHT   # m per floor unless the map's tags say
