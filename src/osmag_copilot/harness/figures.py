@@ -6,6 +6,7 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Any, Dict, Iterable, List, Optional, Sequence, Tuple
 
+from ..errors import UnknownNameError
 from ..map.osmag_map import OsmAgMap
 from ..planning.occupancy_grid import FREE, render_level
 
@@ -23,7 +24,6 @@ def draw_driven_path(osm_map: OsmAgMap, trace: Sequence[TracePoint], out: Path,
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     from matplotlib.patches import Patch
-    from matplotlib.patches import Polygon as MplPolygon
 
     closed, soft = sorted(set(closed)), sorted(set(soft) - set(closed))
     levels = sorted({lv for _, _, lv in trace} |
@@ -32,18 +32,12 @@ def draw_driven_path(osm_map: OsmAgMap, trace: Sequence[TracePoint], out: Path,
     fig, axes = plt.subplots(len(levels), 1, figsize=(13, 4.2 * len(levels) + 0.8),
                              squeeze=False)
     for ax, level in zip(axes[:, 0], levels):
-        grid = render_level(osm_map, level, resolution=0.1)
-        ext = (grid.origin[0], grid.origin[0] + grid.width * grid.resolution,
-               grid.origin[1], grid.origin[1] + grid.height * grid.resolution)
-        ax.imshow(grid.data == FREE, origin="lower", extent=ext, cmap="gray", vmin=0,
-                  vmax=1.6)
+        draw_floor(ax, osm_map, level, 0.1)
         handles: List[object] = []
         for ids, colour, what in ((closed, CLOSED_COLOUR, closed_label),
                                   (soft, SOFT_COLOUR, "try to avoid")):
             on = [a for a in ids if level in osm_map.levels_of(a)]
-            for a in on:
-                ax.add_patch(MplPolygon(list(osm_map.areas[a].polygon.exterior.coords),
-                                        closed=True, fc=colour, ec=colour, alpha=0.35))
+            shade(ax, osm_map, on, colour)
             if on:
                 names = ", ".join(osm_map.display(a) for a in on[:4]) + \
                     (f" +{len(on) - 4}" if len(on) > 4 else "")
@@ -78,13 +72,30 @@ def draw_driven_path(osm_map: OsmAgMap, trace: Sequence[TracePoint], out: Path,
     return out
 
 
+def draw_floor(ax: Any, osm_map: OsmAgMap, level: str, resolution: float) -> None:
+    """One floor as free (light) and occupied (dark) cells, in metres."""
+    grid = render_level(osm_map, level, resolution=resolution)
+    ext = (grid.origin[0], grid.origin[0] + grid.width * grid.resolution,
+           grid.origin[1], grid.origin[1] + grid.height * grid.resolution)
+    ax.imshow(grid.data == FREE, origin="lower", extent=ext, cmap="gray", vmin=0, vmax=1.6)
+
+
+def shade(ax: Any, osm_map: OsmAgMap, areas: Iterable[str], colour: str,
+          alpha: float = 0.35) -> None:
+    """Fill the areas' polygons."""
+    from matplotlib.patches import Polygon as MplPolygon
+    for a in areas:
+        ax.add_patch(MplPolygon(list(osm_map.areas[a].polygon.exterior.coords),
+                                closed=True, fc=colour, ec=colour, alpha=alpha))
+
+
 def areas_named(osm_map: OsmAgMap, names: Iterable[str]) -> List[str]:
-    """Way ids of display names (names that resolve to nothing are left out)."""
+    """Way ids of area names (names that resolve to nothing are left out)."""
     out: List[str] = []
     for n in names:
         try:
             out.append(osm_map.resolve_area(n))
-        except Exception:                          # noqa: BLE001 - a name from a message
+        except UnknownNameError:                   # a name from a message or a bag
             continue
     return out
 

@@ -6,8 +6,8 @@ from pathlib import Path
 from typing import Any, Dict, List
 
 from .experiment import CONFIGS
+from .figures import areas_named, draw_floor, shade
 from .paper import PAPER_TABLE
-from ..errors import UnknownNameError
 from ..map.osmag_map import OsmAgMap
 
 
@@ -114,26 +114,19 @@ def _figures(doc: Dict[str, Any], osm_map: OsmAgMap, paths_png: Path, lengths_pn
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     from matplotlib.patches import Patch
-    from matplotlib.patches import Polygon as MplPolygon
     from matplotlib.ticker import MaxNLocator
 
-    from ..planning.occupancy_grid import FREE, render_level
     cfg = doc["configs"]
     any_cfg = next(iter(cfg.values()))
     closed = any_cfg.get("closed_areas", [])
     first = any_cfg["trials"][0] if any_cfg["trials"] else {}
     level = (first.get("path") or [[0, 0, osm_map.levels[0]]])[0][2]
-    grid = render_level(osm_map, level, resolution=0.2)
-    ext = (grid.origin[0], grid.origin[0] + grid.width * grid.resolution,
-           grid.origin[1], grid.origin[1] + grid.height * grid.resolution)
     fig, ax = plt.subplots(figsize=(13, 6))
-    ax.imshow(grid.data == FREE, origin="lower", extent=ext, cmap="gray", vmin=0, vmax=1.6)
+    draw_floor(ax, osm_map, level, 0.2)
     handles: List[Any] = []
     shaded = [a for name in closed for a in (osm_map.leaves_under(osm_map.resolve_area(name))
                                              or [osm_map.resolve_area(name)])]
-    for a in shaded:
-        ax.add_patch(MplPolygon(list(osm_map.areas[a].polygon.exterior.coords),
-                                fc="red", ec="red", alpha=0.3))
+    shade(ax, osm_map, shaded, "red", 0.3)
     if shaded:
         names = ", ".join(closed[:4]) + (f" +{len(closed) - 4}" if len(closed) > 4 else "")
         handles.append(Patch(fc="red", alpha=0.3, label=f"restricted: {names}"))
@@ -148,7 +141,7 @@ def _figures(doc: Dict[str, Any], osm_map: OsmAgMap, paths_png: Path, lengths_pn
     goals = {t["goal"] for c in cfg.values() for t in c["trials"]}
     for places, marker, colour, what in ((starts, "o", "#2ca02c", "starts"),
                                          (goals, "*", "gold", "goal")):
-        xy = [osm_map.areas[a].anchor() for a in areas_of(osm_map, places)
+        xy = [osm_map.areas[a].anchor() for a in areas_named(osm_map, places)
               if osm_map.areas[a].level == level]
         if xy:
             handles += ax.plot(*zip(*xy), marker, ms=12 if marker == "*" else 7,
@@ -177,14 +170,3 @@ def _figures(doc: Dict[str, Any], osm_map: OsmAgMap, paths_png: Path, lengths_pn
     fig.tight_layout()
     fig.savefig(lengths_png, dpi=80, bbox_inches="tight")
     plt.close(fig)
-
-
-def areas_of(osm_map: OsmAgMap, names: Any) -> List[str]:
-    """Way ids of area names (unknown ones left out)."""
-    out = []
-    for n in names:
-        try:
-            out.append(osm_map.resolve_area(n))
-        except UnknownNameError:
-            continue
-    return out
