@@ -113,6 +113,5 @@ def build_xml(areas, passages, close=True):
 
 def replay(monitor, msg):
     """Receive a scripted message as the harness does: its time moves the scripted clock."""
-    from osmag_copilot.copilot.clock import replay_time
-    replay_time(monitor.time, msg)
-    return monitor.receive(msg)
+    from osmag_copilot.copilot.clock import replay as replay_all
+    return replay_all(monitor.time, monitor.receive, [msg])[0]

@@ -17,7 +17,7 @@ from typing import Any, Dict, List, Optional, Sequence
 
 from .copilot.builder import (build_evaluator, build_llm, build_monitor, build_planner,
                               dij_config)
-from .copilot.clock import ScriptedClock, replay_time
+from .copilot.clock import ScriptedClock, replay
 from .copilot.settings import Settings, SettingsError
 from .errors import MapError, OsmAgError, UnknownNameError
 from .harness import bench, campus, demo_building
@@ -420,9 +420,7 @@ def cmd_monitor(args: argparse.Namespace) -> int:
         return _fail(args, str(err), EXIT_FAILED)
     clock = ScriptedClock(_now(args.now))     # a replay: the file's time messages move it
     mon = build_monitor(m, _settings(args), _llm(args, m), clock=clock)
-    for msg in messages:
-        replay_time(clock, msg)
-        mon.receive(msg)
+    replay(clock, mon.receive, messages)
     doc = {"events": mon.events_json(),
            "decisions": [{"id": d.id, "relevant": d.relevant, "reason": d.reason,
                           "degraded": d.degraded} for d in mon.decisions],

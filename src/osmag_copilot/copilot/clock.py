@@ -2,13 +2,13 @@
 
 The node reads ROS time (simulated time under ``/use_sim_time``) through a
 :class:`FunctionClock`; a replay of scripted messages (the paper's cases, the ``monitor``
-CLI) owns a :class:`ScriptedClock` and moves it itself with :func:`replay_time`, as the
+CLI) owns a :class:`ScriptedClock` and moves it itself (:func:`replay`), as the
 paper's time-update messages ask.
 """
 from __future__ import annotations
 
 from datetime import datetime, timedelta
-from typing import Callable, Optional, Protocol
+from typing import Callable, Iterable, List, Optional, Protocol, TypeVar
 
 from .messages import Message
 
@@ -93,3 +93,17 @@ def replay_time(clock: ScriptedClock, msg: Message) -> None:
         clock.set(msg.clock)
     elif msg.send_time is not None and (not clock.is_set or msg.send_time > clock.now()):
         clock.set(msg.send_time)
+
+
+T = TypeVar("T")
+
+
+def replay(clock: ScriptedClock, receive: Callable[[Message], T],
+           messages: Iterable[Message]) -> List[T]:
+    """Receive scripted messages in order, each after :func:`replay_time` moved the
+    caller's clock; returns what ``receive`` returned (the monitor's decisions)."""
+    out: List[T] = []
+    for msg in messages:
+        replay_time(clock, msg)
+        out.append(receive(msg))
+    return out

@@ -12,7 +12,7 @@ from pathlib import Path
 from typing import Any, Dict, List, Optional, Set
 
 from ..copilot.builder import build_copilot
-from ..copilot.clock import ScriptedClock, replay_time
+from ..copilot.clock import ScriptedClock, replay
 from ..copilot.compact_map import compact_map
 from ..copilot.judges import PathCheck
 from ..copilot.llm_copilot import LLMCopilot
@@ -35,9 +35,7 @@ def bench_copilot(m: OsmAgMap, cases_dir: str, messages_file: str,
         clock = ScriptedClock()
         copilot = build_copilot(m, settings, llm=llm, planner=planner, clock=clock)
         planner = copilot.planner
-        for msg in case.messages:
-            replay_time(clock, msg)
-            copilot.monitor.receive(msg)
+        replay(clock, copilot.monitor.receive, case.messages)
         active = copilot.monitor.active()
         found: Set[str] = set().union(*(e.areas for e in active)) if active else set()
         closed = m.leaves_named(case.closed_areas)

@@ -19,7 +19,7 @@ from typing import Any, Dict, List, Optional, Sequence, Tuple
 import yaml
 
 from ..copilot.builder import build_copilot, build_llm
-from ..copilot.clock import ScriptedClock, replay_time
+from ..copilot.clock import ScriptedClock, replay
 from ..copilot.messages import Message, load_messages, parse_message
 from ..copilot.settings import Settings
 from ..errors import OsmAgError, UnknownNameError
@@ -153,9 +153,7 @@ def run_unit(args: Tuple[str, Case, str, int, Settings]) -> Dict[str, Any]:
                                    events_file="")
             clock = ScriptedClock()          # the case's scripted time messages move it
             copilot = build_copilot(m, run_settings, llm=llm, clock=clock)
-            for msg in case.messages:
-                replay_time(clock, msg)
-                copilot.monitor.receive(msg)
+            replay(clock, copilot.monitor.receive, case.messages)
         for start, goal in case.trials:
             sa = m.areas[m.resolve_area(start)]
             sx, sy = sa.anchor()
