@@ -13,7 +13,7 @@ import os
 import sys
 import time
 from pathlib import Path
-from typing import Any, Dict, List, Optional, Sequence
+from typing import Any, Dict, List, Optional, Sequence, Tuple
 
 from .copilot.builder import (build_evaluator, build_llm, build_monitor, build_planner,
                               dij_config)
@@ -456,11 +456,74 @@ def cmd_check_path(args: argparse.Namespace) -> int:
 
 
 def cmd_bench_copilot(args: argparse.Namespace) -> int:
-    from .harness.copilot_bench import bench_copilot
-    m = load(args.map)
-    doc = bench_copilot(m, args.cases, args.messages, _settings(args), _llm(args, m))
-    _emit(args, doc, "\n".join(f"{k}: {v}" for k, v in doc.items()))
-    return EXIT_OK
+    if not (args.notices or args.instructions):
+        if not (args.map and args.cases and args.messages):
+            raise UsageError("bench-copilot needs MAP --cases DIR --messages FILE, or "
+                             "--notices FILE / --instructions FILE")
+        from .harness.copilot_bench import bench_copilot
+        m = load(args.map)
+        doc = bench_copilot(m, args.cases, args.messages, _settings(args), _llm(args, m))
+        _emit(args, doc, "\n".join(f"{k}: {v}" for k, v in doc.items()))
+        return EXIT_OK
+    doc = _bench_judgment(args)
+    _emit(args, doc, _judgment_text(doc))
+    return EXIT_OK if all(doc["targets_met"].values()) or args.llm != "offline" \
+        else EXIT_FAILED
+
+
+def _bench_judgment(args: argparse.Namespace) -> Dict[str, Any]:
+    from .harness import judgment_bench as jb
+    overrides = dict(_key_path(t) for t in args.eval_map or ())
+    doc: Dict[str, Any] = {}
+    try:
+        for key, path in (("notices", args.notices), ("instructions", args.instructions)):
+            if not path:
+                continue
+            maps = jb.load_maps(path, overrides)
+            llms = {k: _llm(args, m) for k, m in maps.items()}
+            doc[key] = jb.judge_notices(maps, jb.load_notices(path), _settings(args), llms) \
+                if key == "notices" else \
+                jb.judge_instructions(maps, path, _settings(args), llms)
+    except jb.EvalSetError as err:
+        raise UsageError(str(err)) from err
+    doc["targets"] = jb.TARGETS
+    doc["targets_met"] = jb.targets_met(doc.get("notices"), doc.get("instructions"))
+    return doc
+
+
+def _key_path(text: str) -> Tuple[str, str]:
+    key, sep, path = text.partition("=")
+    if not sep or not key or not path:
+        raise UsageError(f"--eval-map wants KEY=PATH, not {text!r}")
+    return key, path
+
+
+def _pct(v: Optional[float]) -> str:
+    return "-" if v is None else f"{100 * v:.1f}%"
+
+
+def _judgment_text(doc: Dict[str, Any]) -> str:
+    lines = []
+    cols = ("relevance_precision", "relevance_recall", "hard_precision", "hard_recall",
+            "soft_precision", "soft_recall", "lifted_recall", "window_accuracy")
+    n = doc.get("notices")
+    if n:
+        lines.append(f"{'category':<12} {'n':>3} " + " ".join(f"{c[:14]:>14}" for c in cols))
+        for cat, f in list(n["per_category"].items()) + [("ALL", n)]:
+            lines.append(f"{cat:<12} {f['notices']:>3} " +
+                         " ".join(f"{_pct(f[c]):>14}" for c in cols))
+        lines.append(f"relevance accuracy {_pct(n['relevance_accuracy'])}, area recall "
+                     f"{_pct(n['area_recall'])}, false hard closures "
+                     f"{_pct(n['false_hard_rate'])}")
+        lines += [f"  miss: {x}" for x in n["misses"]]
+    i = doc.get("instructions")
+    if i:
+        lines.append(f"instructions {i['instructions']}: accuracy "
+                     f"{_pct(i['instruction_accuracy'])}")
+        lines += [f"  miss: {x}" for x in i["misses"]]
+    lines.append("targets: " + ", ".join(f"{k} {'met' if v else 'MISSED'}"
+                                         for k, v in doc["targets_met"].items()))
+    return "\n".join(lines)
 
 
 def cmd_experience(args: argparse.Namespace) -> int:
@@ -663,9 +726,15 @@ def build_parser() -> argparse.ArgumentParser:
     llm_opts(sp)
     sp = add("bench-copilot", "path checks on the paper's 37 trials, compact map size",
              cmd_bench_copilot)
-    sp.add_argument("map")
-    sp.add_argument("--cases", required=True, metavar="DIR", help="case*.json directory")
-    sp.add_argument("--messages", required=True, metavar="FILE", help="notifications.md")
+    sp.add_argument("map", nargs="?", help="the paper's map (with --cases/--messages)")
+    sp.add_argument("--cases", metavar="DIR", help="case*.json directory")
+    sp.add_argument("--messages", metavar="FILE", help="notifications.md")
+    sp.add_argument("--notices", metavar="FILE",
+                    help="labelled notices (config/eval/notices.yaml)")
+    sp.add_argument("--instructions", metavar="FILE",
+                    help="labelled instructions (config/eval/instructions.yaml)")
+    sp.add_argument("--eval-map", action="append", metavar="KEY=PATH",
+                    help="override a map the evaluation file names")
     llm_opts(sp)
     sp = add("experience", "inspect or reset an experience store", cmd_experience)
     sp.add_argument("file", help="experience JSON (copilot's ~experience_file)")
