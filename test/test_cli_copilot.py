@@ -30,8 +30,9 @@ def test_goal(capsys):
 def test_monitor_then_check_path(capsys, tmp_path):
     rc, doc = run(capsys, "monitor", PAPER_MAP, "--messages", shared(NOTES))
     assert rc == 0
-    assert {d["id"] for d in doc["decisions"] if d["relevant"]} >= {
-        "lobby6_7", "class_room_renovation", "fire_drill_7", "wireless_access_upgrade"}
+    relevant = {d["id"] for d in doc["decisions"] if d["relevant"]}
+    assert relevant >= {"lobby6_7", "class_room_renovation", "fire_drill_7"}
+    assert "wireless_access_upgrade" not in relevant     # a network upgrade blocks no one
     for e in doc["events"]:
         assert {"name", "start", "end", "areas", "soft_areas", "source"} <= set(e)
     events = tmp_path / "events.json"
@@ -61,10 +62,15 @@ def test_monitor_rejects_a_file_without_messages(capsys, tmp_path):
 def test_bench_copilot_reports_the_path_checks(capsys):
     rc, doc = run(capsys, "bench-copilot", PAPER_MAP, "--cases", shared(CASES),
                   "--messages", NOTES)
-    assert rc == 0 and doc["first_plans"] == 37
-    assert doc["first_recall"] == 1.0 and doc["approved_paths_entering_restricted"] == 0
+    assert rc == 0 and doc["first_plans"] == 37 and doc["false_positives"] == 0
+    cases = doc["cases"]
+    # the fire drill closes what the world closes: no approved path enters it
+    assert cases["case2"]["closed_recall"] == 1.0 and cases["case2"]["approved_entering"] == 0
+    # a party makes the lobby soft and a network upgrade restricts nothing: paths through
+    # the world's closures there are approved (the robot meets them by driving)
+    assert cases["case1"]["closed_recall"] == 0.0 and cases["case1"]["approved_entering"] > 0
+    assert cases["case4"]["closed_recall"] == 0.0 and cases["case4"]["approved_entering"] > 0
     assert doc["compact_map_bytes"] <= 32 * 1024 / 3
-    assert doc["cases"]["case2"]["closed_recall"] == 1.0
 
 
 def test_experience_inspect_and_reset(capsys, tmp_path):

@@ -14,7 +14,7 @@ from __future__ import annotations
 
 from dataclasses import replace
 from datetime import datetime
-from typing import Dict, List, Tuple
+from typing import Dict, FrozenSet, List, Tuple
 
 from ..errors import OsmAgError
 from .events import Event
@@ -88,6 +88,25 @@ class EventBook:
         if twin is None or _effect(twin) != _effect(kept):
             self.save()            # a new or widened restriction; a repeat only counts
         return kept
+
+    def lift(self, areas: FrozenSet[str], now: datetime) -> List[str]:
+        """An end notice: ``areas`` leave every tracked event; an event left restricting
+        nothing ends. Returns the names of the events it changed."""
+        changed = []
+        for name, e in list(self.events.items()):
+            hard = tuple(a for a in e.areas if a not in areas)
+            soft = tuple(a for a in e.soft_areas if a not in areas)
+            if (hard, soft) == (e.areas, e.soft_areas):
+                continue
+            changed.append(name)
+            if hard or soft:
+                self.events[name] = replace(e, areas=hard, soft_areas=soft)
+            else:
+                del self.events[name]
+        self.prune(now, save=False)
+        if changed:
+            self.save()
+        return changed
 
     def replace_all(self, events: List[Event]) -> None:
         self.events = {e.name: e for e in events}

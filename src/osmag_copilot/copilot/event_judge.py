@@ -1,58 +1,42 @@
 """The offline judge of notifications: relevant or not, which areas, hard or soft, when.
 
-A notification is relevant when a sentence names a place of this map together with a
-disruption (closure, renovation, drill, party or crowding, maintenance, upgrade,
-construction ...), or restricts an elevator, stairs or the outdoors for this robot. Clauses
-that say a place stays available ("can be accessed", "remains open") restrict nothing;
-categories named vaguely ("some classrooms") are not places. Weather in a time update
-limits the outdoor areas.
+Sentence by sentence (:mod:`.notice_semantics` says what each category of sentence
+means): a sentence restricts the places of this map it names, hard or soft by its
+category; weather restricts the outdoor areas; the end of an event (a reopening, a
+cancellation, completed works) lifts the places it names from the tracked events. A
+category word ("the elevators") stands for the
+places of that category the notice names specifically ("elevator E2"), else for all of
+them; a floor narrows the other places of its sentence. Clauses about a place that stays
+available, about a facility outside this map, or naming a place only vaguely ("some
+classrooms") restrict nothing.
 """
 from __future__ import annotations
 
 import re
 from datetime import datetime
-from typing import List, Optional, Sequence, Set, Tuple
+from typing import FrozenSet, List, Optional, Sequence, Set, Tuple
 
-from ..map.area import AreaType
-from .events import Event, time_window
+from ..map.area import AreaType, VerticalKind
+from ..map.osmag_map import OsmAgMap
+from . import notice_semantics as ns
+from .events import Event
 from .judges import Judgement
 from .mentions import Mention, PlaceLexicon, find_mentions
 from .messages import Message
+from .time_window import time_window
 
-HARD_CUES = (r"clos(?:e|ed|ure|ing)", r"shut(?:\s+down)?", r"renovat\w*", r"construct\w*",
-             r"refurbish\w*", r"repair\w*", r"maintenance", r"maintain\w*", r"upgrad\w*",
-             r"install\w*", r"drill", r"evacuat\w*", r"fire(?!\s+extinguisher)", r"alarm",
-             r"party", r"celebrat\w*", r"ceremony", r"gathering", r"crowd\w*", r"flood\w*",
-             r"leak\w*", r"hazard\w*", r"spill\w*", r"out of (?:service|order)",
-             r"not available", r"unavailable", r"blocked", r"restricted", r"no entry",
-             r"do not enter", r"don t enter", r"forbidden", r"prohibited", r"off limits",
-             r"inaccessible", r"disinfect\w*", r"fumigat\w*", r"paint\w*")
-SOFT_CUES = (r"busy", r"clean\w*", r"wet floor", r"slippery", r"noisy", r"visit\w*",
-             r"tour", r"exhibition", r"queue\w*")
-PROHIBIT_CUES = (r"don t (?:take|use|enter|go|cross|arrange)", r"do not (?:take|use|enter|go|"
-                 r"cross|arrange)", r"avoid\w*", r"refrain", r"keep (?:away|out)",
-                 r"stay (?:away|out)", r"not (?:be )?(?:used|allowed)")
-AVAILABLE_CUES = (r"can (?:still )?be (?:accessed|used|reached|entered)", r"remains? open",
-                  r"will (?:still )?be open", r"(?:is|are) (?:still )?open", r"available",
-                  r"not (?:be )?affected", r"unaffected", r"(?:is|are|remains?) accessible",
-                  r"as usual", r"alternative")
 UNIVERSAL = r"\b(?:the )?(?:whole|entire) building\b|\b(?:all|every) (?:areas?|rooms?|" \
             r"places?|floors?)\b"
-BAD_WEATHER_HARD = r"\b(?:storm\w*|typhoon|hurricane|snow\w*|ic[ey]|hail|flood\w*|blizzard)\b"
-BAD_WEATHER_SOFT = r"\b(?:rain\w*|shower\w*|drizzl\w*|wind\w*|fog\w*|wet)\b"
 
 
-def _any(patterns, text: str) -> Optional[str]:
-    for p in patterns:
-        m = re.search(rf"\b{p}\b", text)
-        if m:
-            return m.group(0)
-    return None
+def _body(text: str) -> str:
+    """The text without its header lines (send time, date, time)."""
+    return re.sub(r"^\s*(?:send time|date|time)\s*:.*$", " ", text,
+                  flags=re.IGNORECASE | re.MULTILINE)
 
 
 def _sentences(text: str) -> List[str]:
-    text = re.sub(r"^\s*(?:send time|date|time)\s*:.*$", " ", text,
-                  flags=re.IGNORECASE | re.MULTILINE)
+    text = _body(text)
     parts = re.split(r"(?<=[.!?;])\s+|\n\s*\n|\n(?=\s*\d+\s*[.)])|\s+-\s+", text)
     return [p.strip() for p in parts if p.strip()]
 
@@ -62,17 +46,25 @@ def _clauses(sentence: str) -> List[str]:
             if c.strip()]
 
 
+def _norm(text: str) -> str:
+    return " ".join(re.sub(r"[^0-9a-z]+", " ", text.lower()).split())
+
+
 def _narrow(m: Mention, specific: List[Mention]) -> Mention:
-    if m.kind not in ("usage", "alias"):
+    """A category ('the elevators') or a place standing for several areas ('the Mars
+    Lab') that the notice also names more precisely ('elevator E2', '1D-105') stands for
+    the precise places only."""
+    if m.kind not in ("usage", "alias") and len(m.areas) < 2:
         return m
-    named = [s.areas for s in specific if s.areas and s.areas <= m.areas]
+    named = [s.areas for s in specific if s.areas and s.areas <= m.areas and
+             (m.kind in ("usage", "alias") or s.areas < m.areas)]
     if not named:
         return m
     return Mention(m.phrase, m.kind, frozenset().union(*named), m.vague, m.start, m.end,
                    m.level)
 
 
-def _qualify_floors(places: List[Mention], osm_map) -> List[Mention]:
+def _qualify_floors(places: List[Mention], osm_map: OsmAgMap) -> List[Mention]:
     """'the B sector corridor on the second floor': the floor narrows the other places;
     a floor alone ('the second floor is closed') stands for the whole floor."""
     floors = {p.level for p in places if p.kind == "floor"}
@@ -81,14 +73,18 @@ def _qualify_floors(places: List[Mention], osm_map) -> List[Mention]:
         return places
     out = []
     for p in others:
-        narrowed = frozenset(a for a in p.areas
-                             if floors & set(osm_map.levels_of(a)))
+        narrowed = frozenset(a for a in p.areas if floors & set(osm_map.levels_of(a)))
         out.append(Mention(p.phrase, p.kind, narrowed or p.areas, p.vague, p.start, p.end))
     return out
 
 
-def _norm(text: str) -> str:
-    return " ".join(re.sub(r"[^0-9a-z]+", " ", text.lower()).split())
+def _blank(text: str, places: Sequence[Mention]) -> str:
+    """Normalised ``text`` with its place phrases blanked (for service/facility words)."""
+    out = _norm(text)
+    for p in sorted(places, key=lambda p: -len(p.phrase)):
+        if p.phrase:
+            out = re.sub(rf"\b{re.escape(p.phrase)}\b", "_", out)
+    return out
 
 
 class EventJudge:
@@ -100,68 +96,120 @@ class EventJudge:
         self.all_leaves = frozenset(m.leaf_ids)
         self.outdoor = frozenset(a for a in m.leaf_ids
                                  if m.areas[a].area_type is AreaType.OUTSIDE)
+        self.vertical = frozenset(a for a in m.leaf_ids
+                                  if m.areas[a].vertical is not VerticalKind.NONE)
 
     def judge(self, msg: Message, now: datetime, events: Sequence[Event] = ()
               ) -> Judgement:
-        """The rules' reading of one message (``events`` are not needed by the rules)."""
+        """The rules' reading of one message against the tracked ``events``."""
         if msg.is_time_update:
             return self._time_update(msg)
+        whole = msg.subject + "\n" + msg.text
+        specific = [p for p in find_mentions(self.lexicon, whole)
+                    if p.kind in ("name", "room_number", "occupant")]
         hard: Set[str] = set()
         soft: Set[str] = set()
+        lifted: Set[str] = set()
         named: List[str] = []
         cues: List[str] = []
-        # "Elevator maintenance ... elevator E2-P4 is out of service": a category the
-        # notice also names specifically stands for those places only
-        specific = [p for p in find_mentions(self.lexicon, msg.subject + "\n" + msg.text)
-                    if p.kind in ("name", "room_number", "occupant")]
+        seen: List[str] = []                  # why named places were not restricted
         for sentence in _sentences(msg.subject + "\n\n" + msg.text):
-            kept = " , ".join(c for c in _clauses(sentence)
-                              if not _any(AVAILABLE_CUES, _norm(c)))
-            low = _norm(kept)
-            cue_hard = _any(HARD_CUES, low) or _any(PROHIBIT_CUES, low)
-            cue_soft = _any(SOFT_CUES, low)
-            if not (cue_hard or cue_soft):
+            places = self._places(sentence, specific)
+            reading = ns.read(_norm(sentence), _blank(sentence, places))
+            if places and reading.service:
+                seen.append(f"{reading.service} is a service")
+            if reading.end:
+                ended = self._ended(places)
+                if ended:
+                    lifted |= ended
+                    named += [p.phrase for p in places]
+                    cues.append(f"end: {reading.end}")
                 continue
-            places = _qualify_floors([_narrow(p, specific)
-                                      for p in find_mentions(self.lexicon, kept)
-                                      if not p.vague], self.lexicon.map)
-            if re.search(UNIVERSAL, low):
-                places.append(Mention("the whole building", "universal", self.all_leaves))
-            if not places:
-                continue
-            target = hard if cue_hard else soft
-            for p in places:
-                target.update(p.areas)
-                named.append(p.phrase)
-            cues.append(cue_hard or cue_soft or "")
+            for target, areas, why in self._restrictions(sentence, places, reading):
+                (hard if target == ns.HARD else soft).update(areas)
+                named += [p.phrase for p in places] if areas is not self.outdoor else \
+                    ["the outdoor areas"]
+                cues.append(why)
         soft -= hard
-        if not hard and not soft:
-            return Judgement(False, "names no place of this map together with a "
-                             "disruption" if not named else "no disruption of a named place")
-        body = re.sub(r"^\s*send time\s*:.*$", " ", msg.subject + "\n" + msg.text,
-                      flags=re.IGNORECASE | re.MULTILINE)
-        start, end, how = time_window(body, msg.send_time, now)
+        lifted -= hard | soft
+        return self._verdict(msg, now, (hard, soft, lifted), named, cues, seen)
+
+    # --- the parts of a reading --------------------------------------------------------
+    def _places(self, sentence: str, specific: List[Mention]) -> List[Mention]:
+        """The places a sentence names: not vague, not in a clause about a place that
+        stays available or about a facility outside this map."""
+        out: List[Mention] = []
+        for clause in _clauses(sentence):
+            found = find_mentions(self.lexicon, clause)
+            low = _norm(clause)
+            if ns.available(low) or ns.foreign(_blank(clause, found)):
+                continue
+            out += [_narrow(p, specific) for p in found if not p.vague]
+        if re.search(UNIVERSAL, _norm(sentence)):
+            out.append(Mention("the whole building", "universal", self.all_leaves))
+        return _qualify_floors(out, self.lexicon.map)
+
+    def _restrictions(self, sentence: str, places: List[Mention], reading: ns.Reading
+                      ) -> List[Tuple[str, FrozenSet[str], str]]:
+        """(hard or soft, areas, why) of one sentence."""
+        out: List[Tuple[str, FrozenSet[str], str]] = []
+        if reading.stay_in and self.outdoor:
+            out.append((ns.HARD, self.outdoor, f"stay in: {reading.stay_in}"))
+        elif reading.weather and self.outdoor:
+            out.append((ns.SOFT, self.outdoor, f"weather: {reading.weather}"))
+        vertical = [p for p in places if p.areas and p.areas <= self.vertical]
+        for group, only_vertical in ((vertical, True),
+                                     ([p for p in places if p not in vertical], False)):
+            if not group:
+                continue
+            effect, why = reading.effect_of(only_vertical)
+            if effect is not None:
+                out.append((effect, frozenset().union(*(p.areas for p in group)), why))
+        return out
+
+    def _ended(self, places: List[Mention]) -> Set[str]:
+        """Areas an end sentence lifts: the places it names, never the whole building.
+        An end naming no place ("the closure is lifted") lifts nothing: which event it
+        means is a guess, and a guess may not open a closed area."""
+        return {a for p in places if p.kind != "universal" for a in p.areas}
+
+    def _verdict(self, msg: Message, now: datetime,
+                 areas: Tuple[Set[str], Set[str], Set[str]], named: List[str],
+                 cues: List[str], seen: List[str]) -> Judgement:
+        hard, soft, lifted = areas
         where = ", ".join(dict.fromkeys(named))
-        reason = f"'{', '.join(dict.fromkeys(cues))}' at {where}; window {how}"
+        what = "; ".join(dict.fromkeys(cues))
+        if not hard and not soft:
+            if lifted:
+                return Judgement(True, f"{what} at {where}: lifted", lifts=tuple(sorted(
+                    lifted)), named=tuple(dict.fromkeys(named)))
+            why = "names no place of this map together with a disruption that blocks " \
+                  "passage"
+            return Judgement(False, why + (f" ({'; '.join(dict.fromkeys(seen))})"
+                                           if seen else ""))
+        start, end, how = time_window(_body(msg.subject + "\n" + msg.text), msg.send_time, now)
+        reason = f"{what} at {where}; window {how}"
         summary = msg.subject or (_sentences(msg.text)[0][:160] if msg.text.strip() else msg.id)
         event = Event(msg.id, summary, start, end, tuple(sorted(hard)), tuple(sorted(soft)),
                       msg.id, reason)
-        return Judgement(True, reason, event, named=tuple(dict.fromkeys(named)))
+        return Judgement(True, reason, event, named=tuple(dict.fromkeys(named)),
+                         lifts=tuple(sorted(lifted)))
 
     def _time_update(self, msg: Message) -> Judgement:
-        weather = msg.weather.lower()
-        areas: Tuple[str, ...]
-        soft: Tuple[str, ...]
-        if self.outdoor and re.search(BAD_WEATHER_HARD, weather):
-            areas, soft = tuple(sorted(self.outdoor)), ()
-        elif self.outdoor and re.search(BAD_WEATHER_SOFT, weather):
-            areas, soft = (), tuple(sorted(self.outdoor))
-        else:
+        """A time update's weather limits the outdoor areas (soft: it tells no one to
+        stay in)."""
+        weather = _norm(msg.weather)
+        cue = ns.find(ns.WEATHER.cues, weather)
+        if not (self.outdoor and cue):
             return Judgement(True, f"time update {msg.clock:%Y-%m-%d %H:%M}"
                              + (f", weather {msg.weather}" if msg.weather else ""),
                              clock=msg.clock)
         assert msg.clock is not None
-        event = Event(f"weather:{msg.weather.lower()}", f"weather: {msg.weather}", msg.clock,
-                      msg.clock.replace(hour=23, minute=59, second=59), areas, soft, msg.id,
-                      f"weather '{msg.weather}' limits the outdoor areas")
+        event = Event(f"weather:{weather}", f"weather: {msg.weather}", msg.clock,
+                      msg.clock.replace(hour=23, minute=59, second=59), (),
+                      tuple(sorted(self.outdoor)), msg.id,
+                      f"weather: {cue} limits the outdoor areas")
         return Judgement(True, event.reason, event, clock=msg.clock)
+
+
+__all__ = ["EventJudge", "UNIVERSAL"]

@@ -31,6 +31,7 @@ class Judgement:
     clock: Optional[datetime] = None               # a time update: the time it announces
     named: Tuple[str, ...] = field(default=())     # the place phrases it found
     degraded: bool = False                         # the LLM failed; offline rules answered
+    lifts: Tuple[str, ...] = field(default=())     # areas an end notice reopens
 
 
 @dataclass(frozen=True)

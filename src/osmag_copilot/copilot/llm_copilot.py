@@ -25,7 +25,8 @@ from .. import resources
 from ..errors import UnknownNameError
 from ..map.osmag_map import OsmAgMap
 from .compact_map import compact_map
-from .events import Event, time_window
+from .events import Event
+from .time_window import time_window
 from .experience import Experience
 from .judges import (GoalGrounder, GoalGrounding, Judgement, MessageJudge, PathCheck,
                      PathJudge)
@@ -45,6 +46,7 @@ GOAL_SCHEMA = {"type": "object", "required": ["goal_area", "explanation"],
 EVENT_SCHEMA = {"type": "object", "required": ["relevant", "reason"],
                 "properties": {"relevant": {"type": "boolean"},
                                "reason": {"type": "string", "maxLength": 2000},
+                               "lifted_areas": _NAMES,
                                "event": {"anyOf": [{"type": "null"}, {
                                    "type": "object", "required": ["areas"],
                                    "properties": {"name": {"type": "string"},
@@ -282,10 +284,12 @@ class LLMMessageJudge:
             self.llm.fell_back()
             j = self.fallback.judge(msg, now, events)
             return Judgement(j.relevant, f"{j.reason} [offline: {err}]", j.event, j.clock,
-                             j.named, degraded=True)
+                             j.named, degraded=True, lifts=j.lifts)
         ev = doc.get("event")
+        lifted, _ = self.llm.grounder.ground_all(doc.get("lifted_areas") or [])
         if not doc["relevant"] or not ev:
-            return Judgement(False, str(doc["reason"])[:500])
+            return Judgement(bool(doc["relevant"] and lifted), str(doc["reason"])[:500],
+                             lifts=tuple(sorted(lifted)))
         hard, _ = self.llm.grounder.ground_all(ev.get("areas", []))
         soft, _ = self.llm.grounder.ground_all(ev.get("soft_areas", []))
         start, end, _how = time_window(msg.text, msg.send_time, now)
@@ -294,7 +298,7 @@ class LLMMessageJudge:
         event = Event(msg.id, str(ev.get("summary", ""))[:300] or msg.subject, start,
                       max(end, start), tuple(sorted(hard)), tuple(sorted(soft - hard)),
                       msg.id, str(doc["reason"])[:500])
-        return Judgement(True, event.reason, event)
+        return Judgement(True, event.reason, event, lifts=tuple(sorted(lifted)))
 
 
 def merge_restrictively(model: Judgement, rules: Judgement, msg: Message) -> Judgement:
@@ -302,20 +306,23 @@ def merge_restrictively(model: Judgement, rules: Judgement, msg: Message) -> Jud
     lift what the other restricts."""
     reason = f"llm: {model.reason}; rules: {rules.reason}"
     a, b = model.event, rules.event
+    restricted = set(a.areas + a.soft_areas if a else ()) | set(b.areas + b.soft_areas
+                                                               if b else ())
+    lifts = tuple(sorted(set(model.lifts) & set(rules.lifts) - restricted))
     if a is None and b is None:
         return Judgement(model.relevant or rules.relevant, reason, clock=rules.clock,
-                         named=rules.named)
+                         named=rules.named, lifts=lifts)
     if a is None or b is None:
         kept = a if a is not None else b
         assert kept is not None
         return Judgement(True, reason, replace(kept, reason=reason[:500]), rules.clock,
-                         rules.named)
+                         rules.named, lifts=lifts)
     hard = set(a.areas) | set(b.areas)
     soft = (set(a.soft_areas) | set(b.soft_areas)) - hard
     event = replace(b, start=min(a.start, b.start), end=max(a.end, b.end),
                     areas=tuple(sorted(hard)), soft_areas=tuple(sorted(soft)),
                     summary=b.summary or a.summary, reason=reason[:500], source=msg.id)
-    return Judgement(True, reason, event, rules.clock, rules.named)
+    return Judgement(True, reason, event, rules.clock, rules.named, lifts=lifts)
 
 
 class LLMPathJudge:

@@ -11,7 +11,7 @@ import re
 from dataclasses import dataclass
 from typing import Dict, FrozenSet, Iterable, List, Optional, Set, Tuple
 
-from ..map.area import AreaType
+from ..map.area import AreaType, VerticalKind
 from ..map.osmag_map import OsmAgMap, level_value
 from ..map.semantic_index import normalize_text, room_key
 
@@ -68,12 +68,35 @@ class PlaceLexicon:
                 for part in normalize_text(area.occupant).split():
                     if len(part) > 2:
                         self.people.setdefault(part, set()).update(leaves)
+        self._add_vertical_words(osm_map)
         self.sectors: Dict[str, Set[str]] = {}
         for match in osm_map.index.keys("sector"):
             letter = match.split()[-1]
             ids = {m.area_id for m in osm_map.index.exact(match, ("sector",))}
             self.sectors[letter] = {leaf for s in ids for leaf in osm_map.leaves_under(s)}
         self.max_len = max((len(k) for k in self.phrases), default=1)
+
+    def _add_vertical_words(self, osm_map: OsmAgMap) -> None:
+        """'lift'/'staircase' for the map's elevators/stairs, and a vertical area's short
+        name without its floor suffix ('SB-E2-F1' and 'SB-E2-F2': 'SB-E2', 'E2')."""
+        kinds = {VerticalKind.ELEVATOR: ("lift", "elevator"),
+                 VerticalKind.STAIRS: ("staircase", "stairwell", "stairway", "stairs")}
+        short: Dict[Tuple[str, ...], Set[str]] = {}
+        for kind, words in kinds.items():
+            leaves = {a for a in osm_map.leaf_ids if osm_map.areas[a].vertical is kind}
+            if not leaves:
+                continue
+            for w in words:
+                self.phrases.setdefault((w,), ("usage", set()))[1].update(leaves)
+            for a in leaves:
+                stem = re.sub(r"[-_ ]?f\d+$", "", normalize_text(osm_map.areas[a].name or ""))
+                tokens = tuple(stem.split())
+                if len(tokens) >= 2 and re.search(r"[a-z]", tokens[-1]):
+                    short.setdefault(tokens, set()).add(a)
+                    short.setdefault(tokens[-1:], set()).add(a)
+        for words, areas in short.items():
+            if words not in self.phrases:
+                self.phrases[words] = ("name", areas)
 
     def floor_leaves(self, number: int) -> Tuple[str, Set[str]]:
         """Leaves of the level whose value is ``number`` (or the number-th level)."""

@@ -117,6 +117,10 @@ class NavigationEventMonitor:
             msg, flags = _received_now(msg, now)
             judgement = self.judge.judge(msg, now, list(self.book.events.values()))
             reason = judgement.reason
+            if judgement.lifts:
+                ended = self.book.lift(frozenset(judgement.lifts), now)
+                reason += f" (lifted from {', '.join(ended)})" if ended else \
+                    " (no tracked event restricted those areas)"
             if judgement.event is not None:
                 event = judgement.event
                 if flags:

@@ -10,7 +10,7 @@ from __future__ import annotations
 import re
 from dataclasses import dataclass
 from datetime import datetime
-from typing import Dict, Optional, Tuple
+from typing import Dict, List, Optional, Tuple
 
 from shapely.errors import ShapelyError
 
@@ -23,6 +23,8 @@ from ..map.passage import PassageType
 
 _SPECIFIC = {"occupant": 0, "room_number": 0, "name": 0, "alias": 1, "usage": 2,
              "sector": 3, "floor": 4}
+_UP = re.compile(r"\bupstairs\b|\b(?:one )?floor (?:up|above)\b", re.IGNORECASE)
+_DOWN = re.compile(r"\bdownstairs\b|\b(?:one )?floor (?:down|below)\b", re.IGNORECASE)
 _SAME = re.compile(r"\bsame (?:room|place|area|office|lab)\b", re.IGNORECASE)
 
 
@@ -60,7 +62,7 @@ def ground_goal(osm_map: OsmAgMap, instruction: str, current_area: Optional[str]
     """The one leaf area an instruction sends the robot to, with an explanation."""
     lexicon = lexicon or PlaceLexicon(osm_map)
     mentions = find_mentions(lexicon, instruction)
-    level = floor_of(mentions)
+    level = floor_of(mentions) or relative_level(osm_map, instruction, current_area)
     if _SAME.search(instruction):
         if current_area is None:
             raise GroundingError("'the same room' needs the robot's current area (--from)")
@@ -70,6 +72,7 @@ def ground_goal(osm_map: OsmAgMap, instruction: str, current_area: Optional[str]
     if not places:
         return _fuzzy_goal(osm_map, instruction, current_area, level)
     best = min(places, key=lambda m: (_SPECIFIC.get(m.kind, 5), len(m.areas)))
+    best = _within(osm_map, best, places, level)
     if _SPECIFIC.get(best.kind, 5) >= 1 and len(best.areas) > 1:
         # "the computer vison lab": a generic word matched, a misspelt name may be meant
         try:
@@ -79,6 +82,34 @@ def ground_goal(osm_map: OsmAgMap, instruction: str, current_area: Optional[str]
         if fuzzy is not None:
             return fuzzy
     return choose_goal(osm_map, best, current_area, level)
+
+
+def relative_level(osm_map: OsmAgMap, text: str, current: Optional[str]) -> Optional[str]:
+    """'upstairs' / 'downstairs': the level above / below the robot's area."""
+    step = 1 if _UP.search(text) else -1 if _DOWN.search(text) else 0
+    if not step or not current or current not in osm_map.areas:
+        return None
+    levels = sorted(osm_map.levels, key=level_value)
+    here = osm_map.areas[current].level
+    if here not in levels:
+        return None
+    i = levels.index(here) + step
+    return levels[i] if 0 <= i < len(levels) else None
+
+
+def _within(osm_map: OsmAgMap, best: Mention, places: List[Mention],
+            level: Optional[str]) -> Mention:
+    """'the meeting room in the D sector': a place narrowed by the sectors named with
+    it, where they overlap (and keep an area on the floor asked for)."""
+    areas = best.areas
+    for other in places:
+        both = areas & other.areas
+        if level and not any(level in osm_map.levels_of(a) for a in both):
+            continue
+        if other is not best and other.kind == "sector" and both:
+            areas = both
+    return best if areas == best.areas else Mention(best.phrase, best.kind, areas,
+                                                    best.vague, best.start, best.end)
 
 
 def choose_goal(osm_map: OsmAgMap, m: Mention, current: Optional[str],

@@ -38,6 +38,8 @@ def bench_copilot(m: OsmAgMap, cases_dir: str, messages_file: str,
         replay(clock, copilot.monitor.receive, case.messages)
         active = copilot.monitor.active()
         found: Set[str] = set().union(*(e.areas for e in active)) if active else set()
+        # closed in the world: what the notices close (hard); soft and unannounced
+        # closures are met by driving (the door fails, the path is replanned)
         closed = m.leaves_named(case.closed_areas)
         for start_name, _goal_name in case.trials:
             start = m.resolve_area(start_name)
@@ -59,7 +61,10 @@ def bench_copilot(m: OsmAgMap, cases_dir: str, messages_file: str,
                                "closed_found": len(closed & found),
                                "closed_recall": len(closed & found) / len(closed)
                                if closed else 1,
-                               "missed": sorted(m.display(a) for a in closed - found)}
+                               "missed": sorted(m.display(a) for a in closed - found),
+                               "approved_entering": sum(
+                                   1 for r in rows if r["case"] == case.name and
+                                   r.get("said_valid") and r["entered"])}
     doc = _scores(rows)
     doc["cases"] = per_case
     text = compact_map(m)

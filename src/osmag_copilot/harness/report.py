@@ -77,6 +77,24 @@ def _table(results: Dict[str, Any], cases: List[str], cell) -> List[str]:
     return lines
 
 
+def _trial_table(doc: Dict[str, Any]) -> List[str]:
+    """Trials down (start -> goal), configurations across."""
+    cfgs = [c for c in CONFIGS if c in doc["configs"]]
+    lines = ["| trial | start | goal | " + " | ".join(cfgs) + " |",
+             "|---|---|---|" + "---|" * len(cfgs)]
+    first = doc["configs"][cfgs[0]]["trials"] if cfgs else []
+    for i, t in enumerate(first):
+        cells = []
+        for cfg in cfgs:
+            trials = doc["configs"][cfg]["trials"]
+            r = trials[i] if i < len(trials) else None
+            cells.append("" if r is None else
+                         f"{r['length_m']:.1f} / {r['replans']} / {r['restricted_entries']}"
+                         + (" F" if r["failed"] else ""))
+        lines.append(f"| {i + 1} | {t['start']} | {t['goal']} | " + " | ".join(cells) + " |")
+    return lines
+
+
 def write_report(results: Dict[str, Any], osm_map: OsmAgMap, out: Path,
                  figures: bool = True) -> Dict[str, Path]:
     out.mkdir(parents=True, exist_ok=True)
@@ -94,6 +112,11 @@ def write_report(results: Dict[str, Any], osm_map: OsmAgMap, out: Path,
     lines += ["", "## Per case, from the measurements", ""]
     for c in cases:
         lines.append(f"- **{c}**: " + "; ".join(_explain(c, results["cases"][c])))
+    lines += ["", "## Per trial", "",
+              "Length in metres / replans / restricted-area entries (F: the trial failed).",
+              ""]
+    for c in cases:
+        lines += [f"### {c}", "", *_trial_table(results["cases"][c]), ""]
     paths["report"].write_text("\n".join(lines) + "\n", encoding="utf-8")
     if figures:
         for c in cases:
