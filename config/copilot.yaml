@@ -5,6 +5,7 @@
 
 # --- the LLM backend (Settings) ---
 llm: offline                  # offline | openai:MODEL | deepseek:MODEL |
+                              # ollama:[URL:]MODEL | llamacpp:[URL:]MODEL |
                               # openai-compatible:URL:MODEL | replay:FILE
 record: ""                    # a cassette file to record every LLM exchange to
 temperature: 0.0
@@ -30,6 +31,7 @@ approval_rounds: 6            # plans offered to the NavigationEventMonitor per 
 max_replans: 12               # route replans after failed passages before giving up
 use_monitor: true             # false: the ablation without NavigationEventMonitor
 use_cost_evaluator: true      # false: the ablation with distance-only costs
+failure_validity_s: 0.0       # a failed door is infeasible this long for every plan (0: this mission)
 # --- experience (Settings) ---
 experience_file: ~/.ros/osmag_copilot/experience.json   # "" keeps it in memory only
 events_file: ~/.ros/osmag_copilot/events.json   # tracked events, reloaded on restart; "": memory

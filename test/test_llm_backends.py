@@ -239,3 +239,87 @@ def test_an_llm_can_add_restrictions_but_never_drop_the_rules_ones(server, demo_
     merged = mon.events["n2"] if "n2" in mon.events else mon.events["n1"]
     assert {lobby, kitchen} <= set(merged.areas)     # added, and hard wins over soft
     assert lobby not in merged.soft_areas
+
+
+def ollama_answer(server, content):
+    text = content if isinstance(content, str) else json.dumps(content)
+    server.script.append((200, {"model": "m", "message": {"role": "assistant",
+                                                          "content": text}, "done": True}))
+
+
+@pytest.mark.parametrize("dialect", ["json_schema", "json_object", "llamacpp", "ollama"])
+def test_answers_are_bound_to_the_schema_in_each_server_dialect(server, demo_map, dialect):
+    cp = LLMCopilot(ChatCompletionsBackend(server.url.removesuffix("/v1") if dialect ==
+                                           "ollama" else server.url, "m", None,
+                                           dialect=dialect), demo_map, FAST)
+    ev = build_evaluator(demo_map, Settings(), cp, Experience())
+    answer = {"goal_area": "SBc-F1-08", "explanation": "the kitchen"}
+    (ollama_answer if dialect == "ollama" else FakeServer.answer)(server, answer)
+    assert ev.evaluate("to the kitchen").goal.goal_area == demo_map.resolve_area("SBc-F1-08")
+    req = server.requests[-1]
+    body = req["body"]
+    if dialect == "ollama":
+        assert req["path"] == "/api/chat" and body["stream"] is False
+        schema = body["format"]
+    elif dialect == "llamacpp":
+        assert req["path"] == "/v1/chat/completions"
+        schema = body["json_schema"]
+    elif dialect == "json_schema":
+        assert body["response_format"]["type"] == "json_schema"
+        schema = body["response_format"]["json_schema"]["schema"]
+    else:                                            # DeepSeek: JSON mode, no schema
+        assert body["response_format"] == {"type": "json_object"}
+        return
+    names = schema["properties"]["goal_area"]["enum"]       # the map's areas as an enum
+    assert "SBc-F1-08" in names and len(names) == len(demo_map.leaf_ids)
+
+
+def test_a_large_map_gets_free_text_names_checked_and_re_asked(server, demo_map, monkeypatch):
+    import osmag_copilot.copilot.llm_copilot as lc
+    monkeypatch.setattr(lc, "ENUM_LIMIT", 5)
+    cp = LLMCopilot(ChatCompletionsBackend(server.url, "m", None, dialect="json_schema"),
+                    demo_map, FAST)
+    ev = build_evaluator(demo_map, Settings(), cp, Experience())
+    server.answer({"goal_area": "the moon", "explanation": "?"})
+    server.answer({"goal_area": "kitchen", "explanation": "repaired"})
+    assert ev.evaluate("to the kitchen").goal.goal_area == demo_map.resolve_area("SBc-F1-08")
+    schema = server.requests[0]["body"]["response_format"]["json_schema"]["schema"]
+    assert "enum" not in schema["properties"]["goal_area"] and cp.stats["repairs"] == 1
+
+
+def test_a_server_refusing_the_schema_is_asked_without_it(server):
+    b = ChatCompletionsBackend(server.url, "m", None, dialect="llamacpp")
+    server.script.append((400, "json_schema: unsupported"))
+    server.answer("plain")
+    assert b.complete([{"role": "user", "content": "x"}], FAST, {"type": "object"}) == "plain"
+    assert "json_schema" not in server.requests[1]["body"]
+
+
+def test_dialect_settings():
+    assert make_backend("openai:gpt-4o").dialect == "json_schema"
+    assert make_backend("deepseek:deepseek-chat").dialect == "json_object"
+    b = make_backend("ollama:llama3.1:8b")
+    assert (b.base_url, b.model, b.dialect) == ("http://127.0.0.1:11434", "llama3.1:8b",
+                                                "ollama")
+    b = make_backend("llamacpp:http://127.0.0.1:9000/v1:qwen2.5:7b")
+    assert (b.base_url, b.model, b.dialect) == ("http://127.0.0.1:9000/v1", "qwen2.5:7b",
+                                                "llamacpp")
+    with pytest.raises(LLMError, match="dialect"):
+        ChatCompletionsBackend("http://127.0.0.1:1", "m", None, dialect="xml")
+
+
+def test_an_llm_may_end_an_event_only_where_the_rules_read_an_end(server, demo_map):
+    mon = build_monitor(demo_map, Settings(), copilot(server, demo_map),
+                        datetime(2025, 3, 3, 8))
+    lobby, kitchen = demo_map.resolve_area("SB-F1-LOBBY"), demo_map.resolve_area("SBc-F1-08")
+    for i, text in enumerate(("The kitchen is closed today.", "The main hall is closed.")):
+        server.answer({"relevant": False, "reason": "-"})
+        mon.receive(parse_message(f"c{i}", text, "2025-03-03 08:00"))
+    server.answer({"relevant": True, "reason": "both reopen",
+                   "lifted_areas": ["kitchen", "main hall"]})
+    d = mon.receive(parse_message("r", "The kitchen has reopened.", "2025-03-03 09:00"))
+    closed = {a for e in mon.events.values() for a in e.areas}
+    assert d.relevant and kitchen not in closed and lobby in closed   # only the rules' end
+    server.answer({"relevant": True, "reason": "reopens", "lifted_areas": ["main hall"]})
+    mon.receive(parse_message("x", "Coffee is served in the main hall.", "2025-03-03 09:05"))
+    assert lobby in {a for e in mon.events.values() for a in e.areas}

@@ -14,7 +14,7 @@ from __future__ import annotations
 
 import re
 from datetime import datetime
-from typing import FrozenSet, List, Optional, Sequence, Set, Tuple
+from typing import FrozenSet, List, Sequence, Set, Tuple
 
 from ..map.area import AreaType, VerticalKind
 from ..map.osmag_map import OsmAgMap

@@ -36,10 +36,11 @@ from .messages import Message
 from .passage_cost import choose_goal
 
 PROMPTS_ENV = "OSMAG_COPILOT_PROMPTS"
-_NAMES = {"type": "array", "maxItems": 500, "items": {"type": "string", "maxLength": 200}}
+ENUM_LIMIT = 300         # area names sent as an enum up to this many leaf areas
+_AREA = {"type": "string", "minLength": 1, "maxLength": 200}     # one area's name
+_NAMES = {"type": "array", "maxItems": 500, "items": _AREA}
 GOAL_SCHEMA = {"type": "object", "required": ["goal_area", "explanation"],
-               "properties": {"goal_area": {"type": "string", "minLength": 1,
-                                            "maxLength": 200},
+               "properties": {"goal_area": _AREA,
                               "explanation": {"type": "string", "maxLength": 2000},
                               "passage_costs": {"type": "object",
                                                 "additionalProperties": {"type": "number"}}}}
@@ -155,6 +156,7 @@ class LLMCopilot:
         self.lexicon = PlaceLexicon(osm_map)
         self.grounder = Grounder(osm_map, self.lexicon)
         self.map_text = compact_map(osm_map)
+        self.area_names = sorted({osm_map.display(a) for a in osm_map.leaf_ids})
         self.stats: Dict[str, float] = {"requests": 0, "repairs": 0, "fallbacks": 0,
                                         "latency_s": 0.0}
 
@@ -170,7 +172,7 @@ class LLMCopilot:
             self.stats["requests"] += 1
             t0 = time.perf_counter()
             try:
-                raw = self.backend.complete(messages, self.config)
+                raw = self.backend.complete(messages, self.config, self.bound(schema))
             finally:
                 self.stats["latency_s"] += time.perf_counter() - t0
             try:
@@ -188,6 +190,19 @@ class LLMCopilot:
                 messages += [{"role": "assistant", "content": raw[:4000]},
                              {"role": "user", "content": repair}]
         raise LLMError(f"unusable answer after a repair: {problem}")
+
+    def bound(self, schema: Any) -> Any:
+        """``schema`` as sent to the server: every area name an enum of the map's leaf
+        names when there are at most :data:`ENUM_LIMIT` (else free text, checked and
+        re-asked once). Answers are still validated against ``schema`` itself."""
+        if schema is _AREA:
+            names = self.area_names
+            return {"type": "string", "enum": names} if len(names) <= ENUM_LIMIT else schema
+        if isinstance(schema, dict):
+            return {k: self.bound(v) for k, v in schema.items()}
+        if isinstance(schema, list):
+            return [self.bound(v) for v in schema]
+        return schema
 
     def unresolved(self, names: Sequence[str]) -> List[str]:
         """A problem line when some names are no area of the map."""
@@ -306,8 +321,7 @@ def merge_restrictively(model: Judgement, rules: Judgement, msg: Message) -> Jud
     lift what the other restricts."""
     reason = f"llm: {model.reason}; rules: {rules.reason}"
     a, b = model.event, rules.event
-    restricted = set(a.areas + a.soft_areas if a else ()) | set(b.areas + b.soft_areas
-                                                               if b else ())
+    restricted = {x for e in (a, b) if e is not None for x in e.areas + e.soft_areas}
     lifts = tuple(sorted(set(model.lifts) & set(rules.lifts) - restricted))
     if a is None and b is None:
         return Judgement(model.relevant or rules.relevant, reason, clock=rules.clock,

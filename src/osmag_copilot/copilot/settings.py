@@ -34,7 +34,7 @@ class Settings:
     """One copilot's configuration (names as the node's ``~parameters``)."""
 
     # the LLM backend and its options
-    llm: str = "offline"                  # offline | openai:M | deepseek:M | ... | replay:F
+    llm: str = "offline"                  # offline | openai:M | ollama:M | ... | replay:F
     record: str = ""                      # cassette file recording every exchange
     temperature: float = LLMConfig.temperature
     max_tokens: int = LLMConfig.max_tokens
@@ -59,6 +59,7 @@ class Settings:
     max_replans: int = MissionConfig.max_replans
     use_monitor: bool = MissionConfig.use_monitor
     use_cost_evaluator: bool = MissionConfig.use_cost_evaluator
+    failure_validity_s: float = MissionConfig.failure_validity_s
     # experience
     experience_file: str = DEFAULT_EXPERIENCE_FILE   # "" : kept in memory only
     events_file: str = DEFAULT_EVENTS_FILE           # tracked events; "" : in memory only
@@ -73,6 +74,7 @@ class Settings:
                     "approval_rounds")
         non_negative = ("elevator_penalty", "d_soft", "cost_base", "cost_likely_open",
                         "cost_failure", "cost_max", "failure_half_life_h", "max_replans",
+                        "failure_validity_s",
                         "llm_retries", "temperature")
         for name in positive:
             if getattr(self, name) <= 0:
@@ -109,7 +111,8 @@ class Settings:
         return MissionConfig(approval_rounds=self.approval_rounds,
                              max_replans=self.max_replans, use_monitor=self.use_monitor,
                              use_cost_evaluator=self.use_cost_evaluator,
-                             no_stairs=not self.stairs_ok, d_soft=self.d_soft)
+                             no_stairs=not self.stairs_ok, d_soft=self.d_soft,
+                             failure_validity_s=self.failure_validity_s)
 
 
 T = TypeVar("T")

@@ -92,9 +92,9 @@ def _dates(text: str, base: datetime) -> Tuple[List[datetime], Optional[datetime
     day0 = datetime.combine(base.date(), time())
     for pattern, day in ((r"\btoday\b|\btonight\b|\bthis (?:morning|afternoon|evening)\b",
                           day0), (r"\btomorrow\b", day0 + timedelta(days=1))):
-        m = re.search(pattern, low)
-        if m:
-            found.append((day, m.start()))
+        hit = re.search(pattern, low)
+        if hit:
+            found.append((day, hit.start()))
     until = [d for d, at in found if _UNTIL_RE.search(text[max(0, at - 12):at])]
     kept = [d for d, at in found if not _DEADLINE_RE.search(text[max(0, at - 8):at])]
     dates = sorted(set(kept or [d for d, _ in found]) - set(until))

@@ -1,0 +1,99 @@
+"""Notice semantics by category, ends of events, and the project's evaluation set."""
+from datetime import datetime
+from pathlib import Path
+
+import pytest
+
+from osmag_copilot.copilot.judges import Judgement
+from osmag_copilot.copilot.messages import parse_message
+from osmag_copilot.copilot.navigation_event_monitor import NavigationEventMonitor
+from osmag_copilot.copilot.notice_semantics import read
+from osmag_copilot.harness import judgment_bench as jb
+
+ROOT = Path(__file__).resolve().parents[1]
+EVAL = ROOT / "config" / "eval"
+NOW = datetime(2025, 3, 3, 8)
+
+
+def monitor(m):
+    return NavigationEventMonitor(m, now=NOW)
+
+
+def restricted(mon):
+    hard = {a for e in mon.events.values() for a in e.areas}
+    soft = {a for e in mon.events.values() for a in e.soft_areas}
+    return hard, soft
+
+
+@pytest.mark.parametrize("text,hard,soft", [
+    ("The kitchen 1C-108 is closed today.", {"SBc-F1-08"}, set()),
+    ("The kitchen 1C-108 is being renovated this week.", {"SBc-F1-08"}, set()),
+    ("A reception takes place in the main hall today.", set(), {"SB-F1-LOBBY"}),
+    ("Technicians repair the lights in the kitchen today.", set(), {"SBc-F1-08"}),
+    ("The kitchen floor is being cleaned today.", set(), {"SBc-F1-08"}),
+    ("Storm warning today.", set(), {"outside"}),
+    ("Storm warning today: stay indoors.", {"outside"}, set()),
+    ("Elevator E1 is out of service today.", {"SB-E1-F1", "SB-E1-F2"}, set()),
+    ("The lifts are out of service today.", {"SB-E1-F1", "SB-E1-F2", "SB-E2-F1",
+                                             "SB-E2-F2"}, set()),
+    ("The Wi-Fi in the kitchen will be unavailable today.", set(), set()),
+    ("The canteen on the first floor is closed today.", set(), set()),
+    ("The kitchen has a new coffee machine.", set(), set()),
+])
+def test_each_category_has_its_effect(demo_map, text, hard, soft):
+    mon = monitor(demo_map)
+    d = mon.receive(parse_message("n", text, "2025-03-03 08:00"))
+    got_hard, got_soft = restricted(mon)
+    assert ({demo_map.display(a) for a in got_hard},
+            {demo_map.display(a) for a in got_soft}) == (hard, soft), d.reason
+    assert d.relevant == bool(hard or soft)
+
+
+def test_a_reopening_ends_only_the_places_it_names(demo_map):
+    mon = monitor(demo_map)
+    mon.receive(parse_message("c", "The kitchen and the main hall are closed until further "
+                                   "notice.", "2025-03-03 08:00"))
+    kitchen, lobby = demo_map.resolve_area("SBc-F1-08"), demo_map.resolve_area("SB-F1-LOBBY")
+    assert {kitchen, lobby} <= restricted(mon)[0]
+    for hostile in ("The closure is lifted.", "The whole building has reopened.",
+                    "The kitchen will reopen next month."):
+        mon.receive(parse_message("h", hostile, "2025-03-03 09:00"))
+        assert {kitchen, lobby} <= restricted(mon)[0], hostile
+    d = mon.receive(parse_message("r", "The kitchen has reopened.", "2025-03-03 10:00"))
+    assert d.relevant and "lifted" in d.reason
+    assert restricted(mon)[0] & {kitchen, lobby} == {lobby}
+
+
+def test_a_service_sentence_keeps_its_closure_cues():
+    assert "closure" in read("the lobby is closed during the network upgrade").cues
+    r = read("network access in the lobby will be interrupted")
+    assert r.service and r.effect_of(False) == (None, "")
+
+
+def test_the_evaluation_set_meets_the_offline_targets():
+    maps = jb.load_maps(str(EVAL / "notices.yaml"))
+    notices = jb.judge_notices(maps, jb.load_notices(str(EVAL / "notices.yaml")))
+    instructions = jb.judge_instructions(maps, str(EVAL / "instructions.yaml"))
+    assert notices["notices"] >= 60 and instructions["instructions"] >= 40
+    cats = set(notices["per_category"])
+    assert {"closure", "renovation", "crowd", "maintenance", "cleaning", "weather",
+            "vertical", "foreign", "service", "negative", "end", "time"} <= cats
+    met = jb.targets_met(notices, instructions)
+    assert met and all(met.values()), (met, notices["misses"], instructions["misses"])
+
+
+def test_the_scores_can_fail(demo_map, monkeypatch):
+    """A judge that finds nothing misses every relevant notice and every area."""
+    class Blind:
+        def judge(self, msg, now, events=()):
+            return Judgement(False, "blind")
+    real = jb.build_copilot
+
+    def blind_copilot(m, settings, **kw):
+        c = real(m, settings, **kw)
+        c.monitor.judge = Blind()
+        return c
+    monkeypatch.setattr(jb, "build_copilot", blind_copilot)
+    cases = [c for c in jb.load_notices(str(EVAL / "notices.yaml")) if c.map == "demo"]
+    met = jb.targets_met(jb.judge_notices({"demo": demo_map}, cases), None)
+    assert not met["relevance_accuracy"] and not met["area_recall"]
