@@ -19,7 +19,7 @@ from .clock import Clock
 from .event_book import EventBook
 from .event_judge import EventJudge
 from .experience import Experience
-from .experience_store import ExperienceStore
+from .experience_store import ExperienceSource, ExperienceStore
 from .llm_backend import LLMError, make_backend
 from .llm_copilot import (LLMCopilot, LLMGoalGrounder, LLMMessageJudge, LLMPathJudge,
                           missing_prompts, prompts_dir)
@@ -108,7 +108,7 @@ def build_copilot(osm_map: OsmAgMap, settings: Settings = Settings(), *,
                   llm: Optional[LLMCopilot] = None,
                   planner: Optional[PassagePlanner] = None,
                   monitor: Optional[NavigationEventMonitor] = None,
-                  store: Optional[ExperienceStore] = None,
+                  store: Optional[ExperienceSource] = None,
                   now: Optional[datetime] = None, clock: Optional[Clock] = None) -> Copilot:
     """A wired copilot. ``llm`` defaults to what the settings name; ``planner``,
     ``monitor`` and ``store`` may be shared or prebuilt (they must match ``settings``)."""

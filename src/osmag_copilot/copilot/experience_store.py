@@ -5,11 +5,29 @@ in one JSON file shared by every robot and process that uses it (locked, atomic 
 from __future__ import annotations
 
 from datetime import datetime
-from typing import Any, Dict, Optional
+from typing import Any, Dict, FrozenSet, Optional, Protocol
 
 from ..map.osmag_map import OsmAgMap
 from .experience import Experience, ExperienceError
 from .json_file import Doc, LockedJsonFile
+
+
+class ExperienceSource(Protocol):
+    """Where a copilot reads and writes experience: a file of its own
+    (:class:`ExperienceStore`) or a fleet's (:class:`~.fleet.FleetMember`)."""
+
+    path: Any
+
+    def experience(self) -> Experience: ...
+
+    def record(self, passage_id: str, success: bool, when: datetime, note: str = "",
+               robot: str = "") -> Any: ...
+
+    def summary(self) -> Dict[str, Dict[str, Any]]: ...
+
+    def reset(self, passage_id: Optional[str] = None) -> int: ...
+
+    def closed_doors(self) -> FrozenSet[str]: ...
 
 
 class ExperienceStore:
@@ -53,6 +71,10 @@ class ExperienceStore:
             return doc
         self.file.update(forget)
         return removed
+
+    def closed_doors(self) -> FrozenSet[str]:
+        """A lone robot has no building door feed."""
+        return frozenset()
 
     def summary(self) -> Dict[str, Dict[str, Any]]:
         """Per passage: successes, failures, last record (for the service and the CLI)."""

@@ -19,7 +19,8 @@ from ..map.osmag_map import OsmAgMap
 from ..planning.passage_planner import (D_SOFT, PassagePlanner, PlanRequest, PlanResult,
                                         Waypoint)
 from .experience import Experience
-from .experience_store import ExperienceStore
+from .experience_store import ExperienceSource
+from .fleet import recent_failures
 from .judges import PathCheck
 from .navigation_event_monitor import NavigationEventMonitor
 from .passage_cost import GroundingError, PassageCostEvaluator
@@ -45,6 +46,7 @@ class MissionConfig:
     use_cost_evaluator: bool = True  # ablation: distance-only costs
     no_stairs: bool = True
     d_soft: float = D_SOFT
+    failure_validity_s: float = 0.0  # a failed door is infeasible this long (0: this mission)
 
 
 @dataclass(frozen=True)
@@ -130,7 +132,7 @@ class Copilot:
 
     def __init__(self, osm_map: OsmAgMap, planner: PassagePlanner,
                  monitor: NavigationEventMonitor, evaluator: PassageCostEvaluator,
-                 store: Optional[ExperienceStore] = None,
+                 store: Optional[ExperienceSource] = None,
                  config: MissionConfig = MissionConfig(), robot: str = "") -> None:
         self.map, self.planner, self.monitor = osm_map, planner, monitor
         self.evaluator, self.store, self.config, self.robot = evaluator, store, config, robot
@@ -138,6 +140,14 @@ class Copilot:
 
     def _experience(self) -> Experience:
         return self.store.experience() if self.store else self.evaluator.experience
+
+    def standing_infeasible(self) -> Set[str]:
+        """Passages no plan may use now: doors the building reports closed, and doors
+        that failed (for any robot sharing the experience) within
+        ``failure_validity_s``."""
+        closed = set(self.store.closed_doors()) if self.store else set()
+        return closed | set(recent_failures(self._experience(), self.monitor.clock(),
+                                            self.config.failure_validity_s))
 
     def ground(self, instruction: str, goal_area: str, start_area: Optional[str]
                ) -> Tuple[str, Dict[str, float], bool, str]:
@@ -221,8 +231,8 @@ class Copilot:
         """The approved plan without moving: (approval, goal, degraded, explanation)."""
         start_area = self.map.area_at(*pose)
         goal, costs, degraded, why = self.ground(instruction, goal_area, start_area)
-        return self.approve(goal, (pose[0], pose[1]), pose[2], costs, set()), goal, \
-            degraded, why
+        return self.approve(goal, (pose[0], pose[1]), pose[2], costs,
+                            self.standing_infeasible()), goal, degraded, why
 
     def run(self, instruction: str, executor: Executor, goal_area: str = "",
             feedback: Optional[Feedback] = None,
@@ -243,7 +253,8 @@ class Copilot:
             if cancelled():
                 return self._end(result, ErrorCode.PREEMPTED, "cancelled")
             x, y, level = executor.pose()
-            approval = self.approve(goal, (x, y), level, costs, infeasible)
+            approval = self.approve(goal, (x, y), level, costs,
+                                    infeasible | self.standing_infeasible())
             if not approval.found or approval.plan is None:
                 return self._end(result, approval.code, approval.message)
             plan = approval.plan
