@@ -50,6 +50,8 @@ nominal_speed: 0.6            # m/s for the ETA in the feedback
 level: ""                     # the robot's floor until /level says ("": the first)
 move_base_silence: 10.0       # s (wall) without move_base status: the mission fails, no door blamed
 clock_anchor: ""              # under simulated time: the calendar at sim time 0 ("": wall now)
+fleet: ""                     # the fleet node's namespace, e.g. /fleet ("": a lone robot; docs/FLEET.md)
+fleet_timeout: 3.0            # s (wall) without a fleet state: navigate on the local copy, degraded
 ride_elevator: ride_elevator  # the RideElevator action (stage_sim, or a real elevator bridge)
 set_level_service: set_level  # the map server's floor switch after a ride
 initialpose_topic: initialpose  # where the pose is re-published after a ride (AMCL)

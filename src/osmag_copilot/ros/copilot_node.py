@@ -4,7 +4,8 @@ Notifications in, a `navigate` action out: a thin shell over osmag_copilot.copil
 that drives the map server (restrict_map) and move_base. Interfaces in docs/ROS.md.
 """
 import json
-from typing import Any, List
+from pathlib import Path
+from typing import Any, List, Optional
 
 import actionlib
 from dateutil import parser as dateparser
@@ -17,6 +18,7 @@ from visualization_msgs.msg import MarkerArray
 from ..map.loader import load
 from ..copilot.builder import build_copilot, build_llm, floor_height
 from ..copilot.clock import AnchoredClock
+from ..copilot.fleet import FleetMember
 from ..copilot.messages import MAX_MESSAGE_CHARS, log_safe, parse_message
 from ..copilot.mission import Progress, RouteUpdate
 from ..copilot.settings import Settings, SettingsError, settings_from
@@ -30,6 +32,7 @@ from .checks import guarded
 from .convert import markers_to_msg, pose
 from .diagnostics import CopilotDiagnostics
 from .executor import NodeSettings, RosExecutor
+from .fleet_link import FleetLink
 
 
 MAX_LISTED = 100            # events in one list_events reply (the JSON says how many more)
@@ -54,10 +57,13 @@ class CopilotNode:
         if self.node_settings.clock_anchor:
             anchor = dateparser.parse(self.node_settings.clock_anchor)
         self.llm = build_llm(self.map, self.settings)
-        self.copilot = build_copilot(self.map, self.settings, llm=self.llm,
+        self.member = self._fleet_member()
+        self.copilot = build_copilot(self.map, self.settings, llm=self.llm, store=self.member,
                                      clock=AnchoredClock(lambda: rospy.Time.now().to_sec(),
                                                          anchor))
         self.monitor = self.copilot.monitor
+        self.fleet = FleetLink(self.node_settings.fleet, self.member, self.monitor,
+                               self.node_settings.fleet_timeout) if self.member else None
         self.store = self.copilot.store
         self.floor_height = floor_height(self.map, self.settings)
         self.counter = 0
@@ -80,9 +86,24 @@ class CopilotNode:
         self.diagnostics = CopilotDiagnostics(self, self.executor.server_alive,
                                               self._fallbacks if self.llm else None)
         where = self.store.path if self.store else "memory only"
+        if self.fleet is not None:
+            where = f"the fleet at {self.fleet.ns} (local copy {where})"
         rospy.loginfo(f"copilot: {len(self.map.areas)} areas, llm {self.settings.llm}, "
                       f"floor height {self.floor_height:g} m, clearance "
                       f"{self.settings.clearance:g} m, experience {where}")
+
+    def _fleet_member(self) -> Optional[FleetMember]:
+        """With ``~fleet``: the fleet's experience, a local copy kept in
+        ``~experience_file`` (the robot's outbox)."""
+        if not self.node_settings.fleet:
+            return None
+        name = self.settings.robot_name or rospy.get_namespace().strip("/") or "robot"
+        path = self.settings.experience_file
+        return FleetMember(name, str(Path(path).expanduser()) if path else "", self.map)
+
+    def fleet_degraded(self) -> str:
+        """Why the robot navigates on its local copy ("" when the fleet is reachable)."""
+        return self.fleet.degraded_reason() if self.fleet is not None else ""
 
     def _fallbacks(self) -> float:
         return self.llm.stats["fallbacks"] if self.llm is not None else 0.0
@@ -97,6 +118,8 @@ class CopilotNode:
                           checks.text("send_time", msg.send_time, 100) or None,
                           checks.text("subject", msg.subject, 300))
         d = self.monitor.receive(m)
+        if self.fleet is not None and not self.fleet.alive():
+            self.fleet.hold(msg)           # the fleet judges it too when it is back
         rospy.loginfo(f"copilot: notification {log_safe(mid, 60)}: "
                       f"{'relevant' if d.relevant else 'irrelevant'}: {log_safe(d.reason)}")
 
@@ -148,6 +171,10 @@ class CopilotNode:
             if self.store is None:
                 return ResetExperienceResponse(False, 0, "no experience store (the "
                                                "experience_file parameter is empty)")
+            if self.fleet is not None:
+                return ResetExperienceResponse(False, 0, "the fleet node owns the "
+                                               f"experience: call "
+                                               f"{self.fleet.ns}/reset_experience")
             n = self.store.reset(pid)
         except OsmAgError as err:
             return ResetExperienceResponse(False, 0, str(err))
@@ -201,6 +228,8 @@ class CopilotNode:
                     if len(names) > MAX_FEEDBACK_EVENTS else [])
                 self._publish_route(progress.route)
             fb.events = list(events)
+            fb.degraded_reason = self.fleet_degraded()
+            fb.degraded = bool(fb.degraded_reason)
             self.server.publish_feedback(fb)
 
         if not self.executor.wait_ready(30.0):

@@ -61,11 +61,12 @@ class CopilotDiagnostics:
             except Exception as err:            # noqa: BLE001 - reported, not raised
                 problems.append(f"experience store unreadable: {err}")
         degraded, alive = self.degraded(), self.move_base_alive()
+        fleet = n.fleet_degraded()
         if problems:
             stat.summary(DiagnosticStatus.ERROR, "; ".join(problems))
-        elif degraded or not alive:
+        elif degraded or not alive or fleet:
             why = (["LLM degraded: the offline rules answered"] if degraded else []) + \
-                ([] if alive else ["no move_base action server"])
+                ([] if alive else ["no move_base action server"]) + ([fleet] if fleet else [])
             stat.summary(DiagnosticStatus.WARN, "; ".join(why))
         else:
             stat.summary(DiagnosticStatus.OK, "ready")
@@ -76,5 +77,10 @@ class CopilotDiagnostics:
         stat.add("experience store", str(store.path) if store else "memory only")
         stat.add("experience records", records)
         stat.add("move_base connected", str(alive).lower())
+        if n.fleet is not None:
+            stat.add("fleet", n.fleet.ns)
+            stat.add("fleet degraded", str(bool(fleet)).lower())
+            stat.add("fleet records unsent", str(len(n.member.unsent())))
+            stat.add("notifications held for the fleet", str(n.fleet.held()))
         stat.add("clock", n.monitor.clock().isoformat(timespec="seconds"))
         return stat

@@ -47,6 +47,8 @@ class NodeSettings:
     initialpose_topic: str = "initialpose"  # re-localisation after a ride (AMCL)
     ride_timeout: float = 120.0             # s (wall) for one elevator ride
     clock_anchor: str = ""                  # simulated time's calendar start ("": wall now)
+    fleet: str = ""                         # the fleet node's namespace ("": a lone robot)
+    fleet_timeout: float = 3.0              # s (wall) without a fleet state: degraded
 
 
 TERMINAL = {actionlib.GoalStatus.SUCCEEDED, actionlib.GoalStatus.ABORTED,

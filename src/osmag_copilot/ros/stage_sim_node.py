@@ -9,7 +9,7 @@ import math
 import threading
 import time
 import warnings
-from typing import Dict, Optional
+from typing import Dict, Optional, Sequence
 
 import actionlib
 import numpy as np
@@ -39,7 +39,9 @@ from osmag_copilot.sim import Goal, GoalStatus, SimError, Simulator, load_world
 from osmag_copilot.sim.global_planner import PlanOutcome
 from osmag_copilot.sim.move_base import params_from
 from osmag_copilot.map.osmag_map import level_value
-from osmag_copilot.msg import (RideElevatorAction, RideElevatorFeedback, RideElevatorGoal,
+from osmag_copilot.map.passage import PassageType
+from osmag_copilot.msg import (DoorState, RideElevatorAction, RideElevatorFeedback,
+                               RideElevatorGoal,
                                RideElevatorResult)
 from osmag_copilot.srv import Teleport, TeleportResponse
 
@@ -465,11 +467,32 @@ class StageSimNode:
         self.io: Dict[str, RobotIO] = {n: RobotIO(self, n, p) for n, p in prefixes.items()}
         self.tf_static_pub.publish(TFMessage([io.laser_tf(self.stamp())
                                               for io in self.io.values()]))
+        if bool(rospy.get_param("~door_feed", world.door_feed)):
+            self._start_door_feed(osm_map, world.closed_passages,
+                                  float(rospy.get_param("~door_feed_period", 1.0)))
         rospy.loginfo(f"stage_sim: {len(self.io)} robot(s) {sorted(self.io)}, speedup "
                       f"{speedup}, closed passages {len(world.closed_passages)}")
 
     def stamp(self) -> rospy.Time:
         return rospy.Time.from_sec(self.sim.time)
+
+    def _start_door_feed(self, osm_map, closed: Sequence[str], period: float) -> None:
+        """The true state of every door on ``/door_states`` (Open-RMF style), each
+        ``period`` s on the wall clock: the world's closed passages closed, the rest open."""
+        pub = rospy.Publisher("/door_states", DoorState, queue_size=200)
+        doors = sorted(p for p, v in osm_map.passages.items()
+                       if v.passage_type is not PassageType.OPENING and not v.inter_floor)
+        shut = set(closed)
+
+        def loop() -> None:
+            while not rospy.is_shutdown():
+                stamp = self.stamp()
+                for pid in doors:
+                    pub.publish(DoorState(door_time=stamp, door_name=pid,
+                                          current_mode=DoorState.MODE_CLOSED if pid in shut
+                                          else DoorState.MODE_OPEN))
+                time.sleep(period)
+        threading.Thread(target=loop, name="door-feed", daemon=True).start()
 
     def spin(self) -> None:
         wall0, sim0 = time.monotonic(), self.sim.time

@@ -50,6 +50,7 @@ WORLD_SCHEMA: Dict[str, Any] = {
     "properties": {
         "resolution": {"type": "number", "exclusiveMinimum": 0, "maximum": 1},
         "closed_passages": {"type": "array", "items": {"type": ["string", "integer"]}},
+        "door_feed": {"type": "boolean"},
         "obstacles": {"type": "array", "items": {
             "type": "object", "additionalProperties": False,
             "required": ["x", "y", "level"],
@@ -135,6 +136,7 @@ class WorldConfig:
 
     robots: Tuple[RobotSpec, ...]
     closed_passages: Tuple[str, ...] = ()
+    door_feed: bool = False          # stage_sim publishes the doors' true states
     obstacles: Tuple[Box, ...] = ()
     resolution: float = 0.05
     elevator_ride_time: float = 10.0
@@ -199,6 +201,7 @@ def parse_world(data: Optional[Mapping[str, Any]], osm_map: OsmAgMap,
                       width=float(b.get("width", 0.5)), depth=float(b.get("depth", 0.5)),
                       yaw=float(b.get("yaw", 0.0))) for b in data.get("obstacles", []))
     return WorldConfig(robots=tuple(robots), closed_passages=tuple(closed), obstacles=boxes,
+                       door_feed=bool(data.get("door_feed", False)),
                        resolution=float(data.get("resolution", 0.05)),
                        elevator_ride_time=float(data.get("elevator_ride_time", 10.0)),
                        cmd_vel_timeout=float(data.get("cmd_vel_timeout", 0.5)),
