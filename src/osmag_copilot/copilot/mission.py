@@ -138,7 +138,8 @@ class Copilot:
         self.evaluator, self.store, self.config, self.robot = evaluator, store, config, robot
         self._plan_lock = threading.RLock()
 
-    def _experience(self) -> Experience:
+    def experience(self) -> Experience:
+        """The experience the next plan is costed with (the store's, or in memory)."""
         return self.store.experience() if self.store else self.evaluator.experience
 
     def standing_infeasible(self) -> Set[str]:
@@ -146,14 +147,14 @@ class Copilot:
         that failed (for any robot sharing the experience) within
         ``failure_validity_s``."""
         closed = set(self.store.closed_doors()) if self.store else set()
-        return closed | set(recent_failures(self._experience(), self.monitor.clock(),
+        return closed | set(recent_failures(self.experience(), self.monitor.clock(),
                                             self.config.failure_validity_s))
 
     def ground(self, instruction: str, goal_area: str, start_area: Optional[str]
                ) -> Tuple[str, Dict[str, float], bool, str]:
         """Goal area, pc_i, degraded, explanation."""
         with self._plan_lock:
-            self.evaluator.experience = self._experience()
+            self.evaluator.experience = self.experience()
             now = self.monitor.clock()
             if goal_area:
                 goal = self.map.resolve_area(goal_area)

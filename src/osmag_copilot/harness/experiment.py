@@ -116,23 +116,19 @@ def _entries(m: OsmAgMap, trace, closed: set) -> Tuple[int, int]:
     return entries, samples
 
 
-_MAPS: Dict[str, OsmAgMap] = {}
+MAPS: Dict[str, OsmAgMap] = {}
 
 
-def _map(path: str) -> OsmAgMap:
-    if path not in _MAPS:
-        _MAPS[path] = load(path)
-    return _MAPS[path]
+def map_at(path: str) -> OsmAgMap:
+    if path not in MAPS:
+        MAPS[path] = load(path)
+    return MAPS[path]
 
 
-def run_unit(args: Tuple[str, Case, str, int, Settings]) -> Dict[str, Any]:
-    """All trials of one case under one configuration (runs in a worker process)."""
-    map_path, case, config, seed, settings = args
-    t0 = time.perf_counter()
-    m = _map(case.extra.get("map") or map_path)
+def case_sim(m: OsmAgMap, case: Case, seed: int, settings: Settings) -> Simulator:
+    """The case's world: its closed doors, one robot at the first trial's start."""
     closed_doors = [pid for pid in (_passage(m, n, case.floor) for n in case.closed_passages)
                     if pid]
-    closed = m.leaves_named(case.closed_areas)
     start0 = m.areas[m.resolve_area(case.trials[0][0])]
     x0, y0 = start0.anchor()
     world = parse_world({"closed_passages": closed_doors, "lidar": {"seed": seed},
@@ -140,60 +136,96 @@ def run_unit(args: Tuple[str, Case, str, int, Settings]) -> Dict[str, Any]:
                         settings.clearance)
     sim = Simulator(m, world)
     sim.record_trace = True
+    return sim
+
+
+def copilot_settings(settings: Settings, case: Case, config: str, experience_file: str
+                     ) -> Settings:
+    """A copilot configuration's settings for one case (a bench keeps no events)."""
+    return replace(settings, use_monitor=config != "no_monitor",
+                   use_cost_evaluator=config != "no_cost_evaluator",
+                   stairs_ok=bool(case.extra.get("stairs_ok", False)),
+                   experience_file=experience_file, events_file="")
+
+
+def start_trial(m: OsmAgMap, sim: Simulator, start: str, clear: bool = True) -> None:
+    sa = m.areas[m.resolve_area(start)]
+    sx, sy = sa.anchor()
+    sim.teleport("robot0", sx, sy, 0.0, sa.level, clear_costmaps=clear)
+    sim.robots["robot0"].trace = []
+
+
+def copilot_trial(m: OsmAgMap, sim: Simulator, copilot: Any, case: Case, goal: str
+                  ) -> Tuple[bool, int, str, str]:
+    """One copilot mission: (failed, replans, message, goal grounded)."""
+    robot = sim.robots["robot0"]
+    res = copilot.run(case.instruction, SimExecutor(sim, timeout_s=case.timeout_s))
+    here = m.area_at(robot.state.x, robot.state.y, robot.state.level)
+    failed = not res.success or (here is not None and m.display(here) != goal and
+                                 here != m.resolve_area(goal))
+    return failed, res.replans, res.message, m.display(res.goal_area) if res.goal_area \
+        else ""
+
+
+def trial_row(m: OsmAgMap, sim: Simulator, closed: set, start: str, goal: str,
+              since: Tuple[float, float, float], outcome: Tuple[bool, int, str, str]
+              ) -> Dict[str, Any]:
+    """One trial's figures; ``since``: (distance, sim time, wall time) at its start."""
+    robot = sim.robots["robot0"]
+    failed, replans, message, grounded = outcome
+    entries, samples = _entries(m, robot.trace, closed)
+    return {"start": start, "goal": goal, "goal_grounded": grounded,
+            "length_m": round(robot.distance - since[0], 2),
+            "restricted_entries": entries, "restricted_samples": samples,
+            "failed": bool(failed), "replans": replans,
+            "sim_s": round(sim.time - since[1], 1),
+            "wall_s": round(time.perf_counter() - since[2], 2),
+            "message": message[:200],
+            "path": [(round(x, 2), round(y, 2), lv) for x, y, lv in robot.trace[::5]]}
+
+
+def run_unit(args: Tuple[str, Case, str, int, Settings]) -> Dict[str, Any]:
+    """All trials of one case under one configuration (runs in a worker process)."""
+    map_path, case, config, seed, settings = args
+    t0 = time.perf_counter()
+    m = map_at(case.extra.get("map") or map_path)
+    closed = m.leaves_named(case.closed_areas)
+    sim = case_sim(m, case, seed, settings)
     robot = sim.robots["robot0"]
     llm = build_llm(m, settings) if config in COPILOT_CONFIGS else None
     trials: List[Dict[str, Any]] = []
     with tempfile.TemporaryDirectory() as tmp:
         copilot = None
         if config in COPILOT_CONFIGS:
-            run_settings = replace(settings, use_monitor=config != "no_monitor",
-                                   use_cost_evaluator=config != "no_cost_evaluator",
-                                   stairs_ok=bool(case.extra.get("stairs_ok", False)),
-                                   experience_file=str(Path(tmp) / "experience.json"),
-                                   events_file="")
             clock = ScriptedClock()          # the case's scripted time messages move it
-            copilot = build_copilot(m, run_settings, llm=llm, clock=clock)
+            copilot = build_copilot(m, copilot_settings(settings, case, config, str(
+                Path(tmp) / "experience.json")), llm=llm, clock=clock)
             replay(clock, copilot.monitor.receive, case.messages)
         for start, goal in case.trials:
-            sa = m.areas[m.resolve_area(start)]
-            sx, sy = sa.anchor()
-            sim.teleport("robot0", sx, sy, 0.0, sa.level,
-                         clear_costmaps=config != "move_base_kept")
-            robot.trace = []
-            d0, t_sim, t_wall = robot.distance, sim.time, time.perf_counter()
+            start_trial(m, sim, start, clear=config != "move_base_kept")
+            since = (robot.distance, sim.time, time.perf_counter())
             calls0 = dict(llm.stats) if llm else {}
-            replans, reached_goal, message = 0, "", ""
             if copilot is not None:
-                res = copilot.run(case.instruction, SimExecutor(sim, timeout_s=case.timeout_s))
-                replans, message = res.replans, res.message
-                here = m.area_at(robot.state.x, robot.state.y, robot.state.level)
-                failed = not res.success or (here is not None and
-                                             m.display(here) != goal and
-                                             here != m.resolve_area(goal))
-                reached_goal = m.display(res.goal_area) if res.goal_area else ""
+                outcome = copilot_trial(m, sim, copilot, case, goal)
             else:
                 sim.reset_map("robot0")
                 ga = m.areas[m.resolve_area(goal)]
                 gx, gy = ga.anchor()
                 plans0 = robot.move_base.plans_made          # counted over every trial
                 out = sim.drive("robot0", Goal(gx, gy, None, ga.level), case.timeout_s)
-                failed, message, reached_goal = not out.reached, out.reason, goal
-                replans = max(robot.move_base.plans_made - plans0 - 1, 0)
-            entries, samples = _entries(m, robot.trace, closed)
-            trials.append({"start": start, "goal": goal, "goal_grounded": reached_goal,
-                           "length_m": round(robot.distance - d0, 2),
-                           "restricted_entries": entries, "restricted_samples": samples,
-                           "failed": bool(failed), "replans": replans,
-                           "llm_calls": (llm.stats["requests"] - calls0.get("requests", 0))
-                           if llm else 0,
-                           "llm_latency_s": round(llm.stats["latency_s"] -
-                                                  calls0.get("latency_s", 0.0), 3)
-                           if llm else 0.0,
-                           "sim_s": round(sim.time - t_sim, 1),
-                           "wall_s": round(time.perf_counter() - t_wall, 2),
-                           "message": message[:200],
-                           "path": [(round(x, 2), round(y, 2), lv)
-                                    for x, y, lv in robot.trace[::5]]})
+                outcome = (not out.reached, max(robot.move_base.plans_made - plans0 - 1, 0),
+                           out.reason, goal)
+            row = trial_row(m, sim, closed, start, goal, since, outcome)
+            row["llm_calls"] = int(llm.stats["requests"] - calls0.get("requests", 0)) \
+                if llm else 0
+            row["llm_latency_s"] = round(llm.stats["latency_s"] -
+                                         calls0.get("latency_s", 0.0), 3) if llm else 0.0
+            trials.append(row)
+    return summarize(case, config, trials, t0)
+
+
+def summarize(case: Case, config: str, trials: List[Dict[str, Any]], t0: float
+              ) -> Dict[str, Any]:
     lengths = [t["length_m"] for t in trials]
     return {"case": case.name, "config": config, "closed_areas": case.closed_areas,
             "mean_length_m": round(sum(lengths) / len(lengths), 1) if lengths else None,
