@@ -110,3 +110,18 @@ def test_a_door_one_robot_found_locked_is_avoided_by_the_next(demo_map, planner)
     assert pid in before.plan.passages and pid not in after.plan.passages
     m1.on_fleet_state(ledger.records(), [pid])                 # the building says closed
     assert pid in cp1.standing_infeasible()
+
+
+def test_the_fleet_experiment_meets_a_locked_door_once_when_sharing(tmp_path, capsys):
+    import json
+    from osmag_copilot.cli import main
+    rc = main(["experiment", "--map", str(ROOT / "maps" / "demo_building.osm"), "--cases",
+               str(ROOT / "config" / "cases" / "demo_fleet.yaml"), "--fleet", "2",
+               "--trials", "4", "--processes", "1", "--out", str(tmp_path), "--json"])
+    doc = json.loads(capsys.readouterr().out)
+    assert rc == 0
+    cfg = doc["cases"]["demo_fleet"]["configs"]
+    assert cfg["fleet_shared"]["door_failures"] == 1          # robot1 never tries it
+    assert cfg["fleet_alone"]["door_failures"] == 2           # each robot once
+    assert cfg["fleet_shared"]["failures"] == cfg["fleet_alone"]["failures"] == 0
+    assert "| demo_fleet |" in (tmp_path / "report.md").read_text()

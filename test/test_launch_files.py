@@ -12,7 +12,9 @@ EXPECTED = {"sim.launch": {"/osmag_map_server", "/stage_sim"},
             "copilot_sim.launch": {"/osmag_map_server", "/stage_sim", "/copilot"},
             "baseline_sim.launch": {"/copilot/osmag_map_server", "/baseline/osmag_map_server",
                                     "/stage_sim", "/copilot"},
-            "demo.launch": {"/osmag_map_server", "/stage_sim", "/copilot", "/copilot_demo"}}
+            "demo.launch": {"/osmag_map_server", "/stage_sim", "/copilot", "/copilot_demo"},
+            # fleet_robots starts stage_sim, the map servers and copilots of the world file
+            "fleet_sim.launch": {"/fleet", "/fleet_robots"}}
 
 
 @pytest.mark.parametrize("name", sorted(EXPECTED))

@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import argparse
 import json
+from dataclasses import replace
 import math
 import os
 import sys
@@ -594,6 +595,8 @@ def cmd_experiment(args: argparse.Namespace) -> int:
         return _fail(args, str(err), EXIT_FAILED)
     if not cases:
         raise UsageError("no case file found in --cases")
+    if args.fleet:
+        return _fleet_experiment(args, cases)
     configs = _names(args.configs) or list(CONFIGS)
     bad = [c for c in configs if c not in CONFIGS]
     if bad:
@@ -605,6 +608,34 @@ def cmd_experiment(args: argparse.Namespace) -> int:
     doc["outputs"] = {k: str(v) for k, v in paths.items()}
     _emit(args, doc, Path(paths["report"]).read_text(encoding="utf-8"))
     return EXIT_OK
+
+
+def _fleet_experiment(args: argparse.Namespace, cases: List[Any]) -> int:
+    """experiment --fleet N: fleet_shared beside fleet_alone (docs/FLEET.md)."""
+    from .harness.fleet_experiment import fleet_report, run_fleet_experiment
+    if args.configs:
+        raise UsageError("--fleet runs fleet_shared and fleet_alone; --configs does not apply")
+    if args.trials:
+        cases = [replace(c, trials=c.trials[:args.trials]) for c in cases]
+    results = run_fleet_experiment(args.map, cases, args.fleet, args.seed, _settings(args),
+                                   args.processes)
+    out = Path(args.out)
+    out.mkdir(parents=True, exist_ok=True)
+    (out / "results.json").write_text(json.dumps(results, indent=1), encoding="utf-8")
+    text = fleet_report(results)
+    (out / "report.md").write_text(text, encoding="utf-8")
+    doc = {"robots": results["robots"], "seed": results["seed"], "wall_s": results["wall_s"],
+           "cases": {c: {"configs": {k: {f: r[f] for f in FLEET_FIELDS}
+                                     for k, r in d["configs"].items()}}
+                     for c, d in results["cases"].items()},
+           "outputs": {"results": str(out / "results.json"),
+                       "report": str(out / "report.md")}}
+    _emit(args, doc, text)
+    return EXIT_OK
+
+
+FLEET_FIELDS = ("total_length_m", "mean_length_m", "door_failures", "restricted_entries",
+                "failures", "replans", "robots")
 
 
 def llm_opts(sp: argparse.ArgumentParser) -> None:
@@ -761,6 +792,9 @@ def build_parser() -> argparse.ArgumentParser:
     sp.add_argument("--seed", type=SEED, default=0)
     sp.add_argument("--processes", type=_number(int, 1, 64), default=2)
     sp.add_argument("--no-figures", action="store_true")
+    sp.add_argument("--fleet", type=_number(int, 1, 64), metavar="N",
+                    help="spread each case's trials over N robots: sharing one fleet's "
+                         "experience beside each learning alone (docs/FLEET.md)")
     sp.add_argument("--out", required=True, metavar="DIR")
     llm_opts(sp)
     sp = add("generate", "write the demo building or a synthetic campus", cmd_generate)
