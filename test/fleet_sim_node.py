@@ -13,7 +13,7 @@ import rospy
 import rostest
 from actionlib_msgs.msg import GoalStatus
 
-from osmag_copilot.msg import FleetState, NavigateAction, NavigateGoal
+from osmag_copilot.msg import FleetState, NavigateAction, NavigateGoal, Notification
 from osmag_copilot.srv import GetExperience, PlanRoute
 
 WEST_DOOR = "SBa-F2-08_to_SBa-F2-COR"
@@ -90,6 +90,10 @@ class FleetSim(unittest.TestCase):
         rosnode.kill_nodes(["/fleet"])
         wall_wait(lambda: "/fleet" not in rosnode.get_node_names(), 20, "the fleet to die")
         time.sleep(4.0)                                        # > fleet_timeout (3 s)
+        notices = rospy.Publisher("/notifications", Notification, queue_size=10)
+        time.sleep(1.0)
+        notices.publish(Notification(source="office", subject="Kitchen closed",
+                                     body="The kitchen 1C-108 is closed today."))
         state, res1 = self.r1.navigate("go to room 2A-203")
         self.assertEqual(state, GoalStatus.SUCCEEDED, res1.message)
         self.assertTrue(any(f.degraded for f in self.r1.feedback))
@@ -113,6 +117,11 @@ class FleetSim(unittest.TestCase):
         summary = json.loads(rospy.ServiceProxy("/fleet/get_experience", GetExperience)()
                              .json)
         self.assertGreaterEqual(summary[WEST_DOOR]["failures"], 1)
+        # the notice both robots held during the outage is judged once, after the restart
+        wall_wait(lambda: any(e.summary == "Kitchen closed" for e in self.state.events), 20,
+                  "the held notice at the fleet")
+        time.sleep(2.0)
+        self.assertEqual(self.state.notifications, 1)
         launch.stop()
 
 
