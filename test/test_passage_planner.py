@@ -1,6 +1,7 @@
 """The passage planner: routes, constraints, no-path reasons, floors, optimality."""
 import math
 import random
+from dataclasses import replace
 
 import numpy as np
 import pytest
@@ -183,13 +184,16 @@ def test_astar_is_optimal_against_dijkstra(paper_planner):
     assert checked > 40
 
 
-def test_hierarchical_scope_is_reported_and_widened(demo_planner):
-    res = plan(demo_planner, "SBa-F1-02", "SBc-F1-07")
-    assert demo_planner.map.display(res.scope) == "SB-F1"
+def test_the_reference_a_star_s_scope_is_reported_and_widened(demo_planner):
     m = demo_planner.map
-    wide = plan(demo_planner, "SBa-F1-02", "SBc-F1-07",
-                avoid=frozenset([m.resolve_area("SBb-F1-COR")]))
+    req = PlanRequest(goal_area=m.resolve_area("SBc-F1-07"),
+                      start_area=m.resolve_area("SBa-F1-02"))
+    res = demo_planner.plan_reference(req)
+    assert m.display(res.scope) == "SB-F1"
+    wide = demo_planner.plan_reference(replace(req, avoid=frozenset([m.resolve_area(
+        "SBb-F1-COR")])))
     assert wide.found and wide.scope is None          # needed floor 2 or the outside
+    assert demo_planner.plan(req).cost == pytest.approx(res.cost)   # compiled: flat
 
 
 def test_hierarchical_equals_flat_under_constraints(demo_planner):
@@ -201,8 +205,8 @@ def test_hierarchical_equals_flat_under_constraints(demo_planner):
         s, g = rng.sample(leaves, 2)
         kw = dict(goal_area=g, start_area=s, soft_avoid=frozenset(rng.sample(corridors, 2)),
                   d_soft=rng.choice([10.0, 200.0]), no_stairs=rng.random() < 0.5)
-        h = demo_planner.plan(PlanRequest(**kw))
-        f = demo_planner.plan(PlanRequest(hierarchical=False, **kw))
+        h = demo_planner.plan_reference(PlanRequest(**kw))
+        f = demo_planner.plan_reference(PlanRequest(hierarchical=False, **kw))
         assert h.found == f.found
         if f.found:
             assert h.cost == pytest.approx(f.cost)

@@ -1,7 +1,8 @@
 """Benchmarks that measure a target against a baseline in the same run.
 
-- :func:`bench_plan`: the passage planner against a compiled grid planner
-  (skimage.graph.MCP_Geometric) on the full rendered floor, same random long routes.
+- :func:`bench_plan`: the passage planner's compiled search against its reference A*
+  (every request kind) and against a compiled grid planner (skimage.graph.MCP_Geometric)
+  on the full rendered floor, same random long routes.
 - :func:`bench_distances`: d_ij by visibility graph against the grid method, the
   cache load against recomputing.
 """
@@ -11,8 +12,9 @@ import math
 import random
 import tempfile
 import time
+from dataclasses import replace
 from pathlib import Path
-from typing import Dict, List, Optional, Tuple
+from typing import Any, Dict, List, Optional, Tuple
 
 import numpy as np
 
@@ -97,26 +99,87 @@ class GridPlanner:
         return float(steps)
 
 
+KINDS = ("plain", "hard_avoid", "soft_avoid", "infeasible", "passage_costs",
+         "start_point", "multi_floor")
+
+
+def plan_requests(osm_map: OsmAgMap, pairs: List[Tuple[str, str, str]], seed: int
+                  ) -> Dict[str, List[PlanRequest]]:
+    """Per kind, one request per route: the route alone, with 5 areas to avoid, 8 to try
+    to avoid, 6 infeasible passages, an experience's pc_i (one vector for the run), from
+    a point inside the start area, or to a random area on another floor."""
+    rng = random.Random(seed + 1)
+    leaves = [a for a in osm_map.leaf_ids if osm_map.passages_of(a)]
+    pids = sorted(osm_map.passages)
+    pc = {p: rng.choice([0.0, 10.0, 10.0, 10.0, 40.0, 100.0]) for p in pids}
+    other = {lv: [a for a in leaves if osm_map.areas[a].level != lv]
+             for lv in osm_map.levels}
+    out: Dict[str, List[PlanRequest]] = {k: [] for k in KINDS}
+    for s, g, lv in pairs:
+        base = PlanRequest(goal_area=g, start_area=s)
+        out["plain"].append(base)
+        out["hard_avoid"].append(replace(base, avoid=frozenset(rng.sample(leaves, 5)) -
+                                         {s, g}))
+        out["soft_avoid"].append(replace(base, soft_avoid=frozenset(rng.sample(leaves, 8))))
+        out["infeasible"].append(replace(base, infeasible=frozenset(rng.sample(pids, 6))))
+        out["passage_costs"].append(replace(base, passage_costs=pc))
+        pt = osm_map.areas[s].polygon.representative_point()
+        out["start_point"].append(replace(base, start_area=None, start_xy=(pt.x, pt.y),
+                                          start_level=lv))
+        if other.get(lv):
+            out["multi_floor"].append(replace(base, goal_area=rng.choice(other[lv])))
+    return out
+
+
+def _timed(plan, req: PlanRequest, repeats: int) -> Tuple[float, float, Any]:
+    """(first call, best of ``repeats``) in ms, and the result."""
+    first, best, res = math.inf, math.inf, None
+    for i in range(repeats):
+        t = time.perf_counter()
+        res = plan(req)
+        dt = (time.perf_counter() - t) * 1000
+        first = dt if i == 0 else first
+        best = min(best, dt)
+    return first, best, res
+
+
 def bench_plan(osm_map: OsmAgMap, routes: int = 50, seed: int = 0, grid: bool = True,
                repeats: int = 5, settings: Settings = Settings()
-               ) -> Dict[str, Optional[float]]:
-    """The passage planner against the grid planner on the same routes."""
+               ) -> Dict[str, Any]:
+    """The compiled search against the reference A* (every request kind) and the grid
+    planner (plain routes), on the same random long routes."""
     planner = build_planner(osm_map, settings)
     pairs = long_routes(osm_map, routes, seed)
+    requests = plan_requests(osm_map, pairs, seed)
+    kinds: Dict[str, Dict[str, float]] = {}
     graph_ms: List[float] = []
     graph_len: Dict[int, float] = {}
-    for i, (s, g, _) in enumerate(pairs):
-        req = PlanRequest(goal_area=g, start_area=s)
-        best = math.inf
-        for _ in range(repeats):
-            t = time.perf_counter()
-            res = planner.plan(req)
-            best = min(best, time.perf_counter() - t)
-        graph_ms.append(best * 1000)
-        if res.found:
-            graph_len[i] = res.length_m
-    out: Dict[str, Optional[float]] = {
-        "routes": len(pairs), "graph_plan_ms_p50": percentile(graph_ms, 0.5),
+    mismatches = 0
+    for kind, reqs in requests.items():
+        new_ms, old_ms, cold_ms = [], [], []
+        for i, req in enumerate(reqs):
+            cold, best, res = _timed(planner.plan, req, repeats)
+            _cold, ref_best, ref = _timed(planner.plan_reference, req, repeats)
+            new_ms.append(best)
+            cold_ms.append(cold)
+            old_ms.append(ref_best)
+            mismatches += int(bool(res.found != ref.found or (
+                res.found and abs(float(res.cost) - float(ref.cost)) > 1e-9)))
+            if kind == "plain":
+                graph_ms.append(best)
+                if res.found:
+                    graph_len[i] = res.length_m
+        p50, old50 = percentile(new_ms, 0.5), percentile(old_ms, 0.5)
+        kinds[kind] = {"requests": len(reqs), "plan_us_p50": 1000 * p50,
+                       "plan_us_p95": 1000 * percentile(new_ms, 0.95),
+                       "first_call_us_p50": 1000 * percentile(cold_ms, 0.5),
+                       "first_call_us_p95": 1000 * percentile(cold_ms, 0.95),
+                       "astar_us_p50": 1000 * old50,
+                       "astar_us_p95": 1000 * percentile(old_ms, 0.95),
+                       "speedup_vs_astar_p50": old50 / p50 if p50 > 0 else math.nan}
+    out: Dict[str, Any] = {
+        "routes": len(pairs), "seed": seed, "kinds": kinds, "cost_mismatches": mismatches,
+        "graph_plan_ms_p50": percentile(graph_ms, 0.5),
         "graph_plan_ms_p95": percentile(graph_ms, 0.95), "grid_plan_ms_p50": None,
         "speedup_p50": None, "length_overhead_p50": None}
     if not grid:

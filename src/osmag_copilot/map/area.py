@@ -3,6 +3,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 from enum import Enum
+from functools import cached_property
 from typing import Mapping, Optional, Tuple
 
 from shapely.geometry import Point, Polygon
@@ -90,6 +91,11 @@ class Area:
 
     def anchor(self) -> Tuple[float, float]:
         """The centroid, or a point inside the area when the centroid falls outside."""
+        return self.anchor_xy
+
+    @cached_property
+    def anchor_xy(self) -> Tuple[float, float]:
+        """:meth:`anchor`, computed once (the polygon never changes)."""
         c = self.polygon.centroid
         if self.polygon.contains(c):
             return (c.x, c.y)

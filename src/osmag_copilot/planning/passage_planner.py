@@ -27,6 +27,7 @@ from .distance_table import ANCHOR, DistanceTable, load_or_compute
 from ..map.connectivity import Connectivity, connectivity, why_unreachable
 from ..map.elevation import elevation
 from ..map.osmag_map import OsmAgMap
+from .graph_search import Chain, GraphSearch, SearchRequest
 from .passage_graph import GraphConfig, PassageGraph
 
 _S, _G = -1, -2          # virtual start and goal vertices
@@ -108,10 +109,38 @@ class PassagePlanner:
                         if osm_map.areas[a].vertical is VerticalKind.STAIRS}
         self._edge_stairs = [e.stairs or any(a in stairs_areas for a in e.areas)
                              for e in g.edges]
+        self.search = GraphSearch(g, self._edge_base, self._edge_stairs)
+        self._anchor_cache: Dict[str, List[float]] = {}
+        self._area_cache: Dict[Tuple[str, float, float], Optional[str]] = {}
+        self._geometry: Optional[Tuple[List[Tuple[float, float]],
+                                       List[Tuple[float, float]]]] = None
 
     # --- public -----------------------------------------------------------------------
     def plan(self, request: PlanRequest) -> PlanResult:
-        """Plan a route; a result without a path carries the reason, never an exception."""
+        """Plan a route; a result without a path carries the reason, never an exception.
+        The search is compiled (:mod:`.graph_search`); ``hierarchical`` is ignored."""
+        query, why = self._prepare(request)
+        if query is None:
+            return PlanResult(False, why)
+        if request.goal_area in request.avoid:
+            return PlanResult(False, f"the goal area {self.map.display(request.goal_area)} "
+                                     "is in the areas to avoid")
+        chain, cost = self.search.search(self._search_request(query, request))
+        if chain is None:
+            return PlanResult(False, self._no_path_reason(query, request))
+        return self._result(query, request, chain, cost, None)
+
+    def _search_request(self, q: _Query, r: PlanRequest) -> SearchRequest:
+        index = self.graph.area_index
+        return SearchRequest(
+            q.start_area, q.goal_area, q.start_edges, q.goal_edges, q.direct,
+            frozenset(index[a] for a in r.avoid if a in index),
+            frozenset(index[a] for a in r.soft_avoid if a in index), r.infeasible,
+            r.passage_costs, r.no_stairs, r.d_soft)
+
+    def plan_reference(self, request: PlanRequest) -> PlanResult:
+        """The same plan by the A* in Python (hierarchical when the request says): the
+        baseline of bench-plan and of the equality test."""
         query, why = self._prepare(request)
         if query is None:
             return PlanResult(False, why)
@@ -125,7 +154,7 @@ class PassagePlanner:
             found = self._astar(query, request, allowed)
             expanded += found[2]
             if found[0] is not None and found[1] <= found[3] + 1e-9:
-                res = self._result(query, request, found[0], found[1], scope)
+                res = self._result(query, request, _chain_of(found[0]), found[1], scope)
                 return replace(res, expanded=expanded)
         reason = self._no_path_reason(query, request)
         return PlanResult(False, reason, expanded=expanded)
@@ -141,7 +170,7 @@ class PassagePlanner:
             if level is None:
                 level = m.areas[start_area].level if start_area else m.levels[0]
             if start_area is None:
-                start_area = m.area_at(r.start_xy[0], r.start_xy[1], level)
+                start_area = self._area_at(r.start_xy[0], r.start_xy[1], level)
                 if start_area is None:
                     return None, (f"the start position ({r.start_xy[0]:.2f}, "
                                   f"{r.start_xy[1]:.2f}) is inside no area on level {level}")
@@ -152,7 +181,7 @@ class PassagePlanner:
         sverts = g.area_vertices[sa]
         if r.start_xy is None:
             start_xy = m.areas[start_area].anchor()
-            lengths = [dist.length(g.vertices[v][0], ANCHOR) for v in sverts]
+            lengths = self._anchor_lengths(start_area)
         else:
             start_xy = (float(r.start_xy[0]), float(r.start_xy[1]))
             key = (start_area, round(start_xy[0], 2), round(start_xy[1], 2))
@@ -167,8 +196,7 @@ class PassagePlanner:
                     self._point_cache.clear()
                 self._point_cache[key] = lengths
         start_level = level or m.areas[start_area].level
-        gdist = self.table.areas[r.goal_area]
-        goal_edges = {v: gdist.length(g.vertices[v][0], ANCHOR) for v in g.area_vertices[ga]}
+        goal_edges = dict(zip(g.area_vertices[ga], self._anchor_lengths(r.goal_area)))
         goal_xy = m.areas[r.goal_area].anchor()
         goal_z = tuple(elevation(lv, g.config.floor_height)
                        for lv in m.levels_of(r.goal_area))
@@ -182,6 +210,25 @@ class PassagePlanner:
         start_edges = [(v, d) for v, d in zip(sverts, lengths) if math.isfinite(d)]
         return _Query(sa, start_xy, start_level, start_edges, ga, goal_xy, goal_edges, goal_z,
                       direct), ""
+
+    def _area_at(self, x: float, y: float, level: str) -> Optional[str]:
+        """The leaf area at a pose (kept per centimetre: replanning starts from one pose)."""
+        key = (level, round(x, 2), round(y, 2))
+        if key not in self._area_cache:
+            if len(self._area_cache) > 256:
+                self._area_cache.clear()
+            self._area_cache[key] = self.map.area_at(x, y, level)
+        return self._area_cache[key]
+
+    def _anchor_lengths(self, area: str) -> List[float]:
+        """d_ij from the area's anchor to each of its vertices (kept per area)."""
+        got = self._anchor_cache.get(area)
+        if got is None:
+            g, dist = self.graph, self.table.areas[area]
+            got = [dist.length(g.vertices[v][0], ANCHOR)
+                   for v in g.area_vertices[g.area_index[area]]]
+            self._anchor_cache[area] = got
+        return got
 
     def _scopes(self, r: PlanRequest) -> List[Optional[str]]:
         """LCA of start and goal, then its ancestors, then the whole map (None)."""
@@ -292,16 +339,9 @@ class PassagePlanner:
         return None, math.inf, expanded, exit_bound
 
     # --- results ----------------------------------------------------------------------
-    def _result(self, q: _Query, r: PlanRequest, parent: Dict[int, Tuple[int, int]],
-                cost: float, scope: Optional[str]) -> PlanResult:
+    def _result(self, q: _Query, r: PlanRequest, chain: Chain, cost: float,
+                scope: Optional[str]) -> PlanResult:
         g, m = self.graph, self.map
-        chain: List[Tuple[int, int]] = []           # (vertex, edge into it)
-        v = _G
-        while v != _S:
-            u, e = parent[v]
-            chain.append((v, e))
-            v = u
-        chain.reverse()
         verts = [v for v, _ in chain if v >= 0]
         areas: List[str] = [m.areas[g.area_ids[q.start_area]].id]
         length = 0.0
@@ -332,26 +372,39 @@ class PassagePlanner:
 
     def _waypoints(self, q: _Query, verts: Sequence[int]) -> Tuple[Waypoint, ...]:
         g, m = self.graph, self.map
+        mids, normals = self._vertex_geometry()
         pts = [q.start_xy] + [g.xy[v] for v in verts] + [q.goal_xy]
         out: List[Waypoint] = []
+        atan2 = math.atan2
         for i, v in enumerate(verts):
             pid, level = g.vertices[v]
-            p = m.passages[pid]
             prev, nxt = pts[i], pts[i + 2]
             tx, ty = nxt[0] - prev[0], nxt[1] - prev[1]
-            nx, ny = -(p.b[1] - p.a[1]), p.b[0] - p.a[0]
-            if math.hypot(nx, ny) < 1e-6:
+            nx, ny = normals[v]
+            if nx == 0.0 and ny == 0.0:
                 nx, ny = tx, ty
             elif nx * tx + ny * ty < 0:
                 nx, ny = -nx, -ny
-            out.append(Waypoint(p.midpoint[0], p.midpoint[1], math.atan2(ny, nx), level, pid))
+            out.append(Waypoint(mids[v][0], mids[v][1], atan2(ny, nx), level, pid))
         last = pts[-2]
-        yaw = math.atan2(q.goal_xy[1] - last[1], q.goal_xy[0] - last[0]) if verts else 0.0
+        yaw = atan2(q.goal_xy[1] - last[1], q.goal_xy[0] - last[0]) if verts else 0.0
         goal_level = m.areas[g.area_ids[q.goal_area]].level
         if verts:
             goal_level = g.vertices[verts[-1]][1]
         out.append(Waypoint(q.goal_xy[0], q.goal_xy[1], yaw, goal_level, None))
         return tuple(out)
+
+    def _vertex_geometry(self) -> Tuple[List[Tuple[float, float]], List[Tuple[float, float]]]:
+        """Per vertex: its passage's midpoint and normal ((0, 0) for a point passage)."""
+        if self._geometry is None:
+            mids, normals = [], []
+            for pid, _level in self.graph.vertices:
+                p = self.map.passages[pid]
+                nx, ny = -(p.b[1] - p.a[1]), p.b[0] - p.a[0]
+                mids.append(p.midpoint)
+                normals.append((0.0, 0.0) if math.hypot(nx, ny) < 1e-6 else (nx, ny))
+            self._geometry = (mids, normals)
+        return self._geometry
 
     def _no_path_reason(self, q: _Query, r: PlanRequest) -> str:
         """Which constraint cut the graph: relax each in turn and see if a path appears."""
@@ -362,7 +415,7 @@ class PassagePlanner:
             ("stairs", replace(r, no_stairs=False)),
         ]
         cut = [name for name, rr in relax
-               if self._astar(q, rr, None)[0] is not None]
+               if self.search.search(self._search_request(q, rr))[0] is not None]
         closed = sorted(m.display_passage(p) for p in r.infeasible if p in m.passages)
         names = {
             "infeasible": f"the closed or infeasible passages {closed}",
@@ -372,8 +425,8 @@ class PassagePlanner:
         goal = m.display(r.goal_area)
         if cut:
             return f"no path to {goal}: cut off by " + " or by ".join(names[c] for c in cut)
-        if self._astar(q, replace(r, infeasible=frozenset(), avoid=frozenset(),
-                                  no_stairs=False), None)[0] is not None:
+        if self.search.search(self._search_request(q, replace(
+                r, infeasible=frozenset(), avoid=frozenset(), no_stairs=False)))[0] is not None:
             return (f"no path to {goal}: cut off by the closed passages, areas to avoid and "
                     "stairs exclusion together")
         if not q.goal_edges:
@@ -389,3 +442,15 @@ class PassagePlanner:
         if self._connectivity is None:
             self._connectivity = connectivity(self.map)
         return self._connectivity
+
+
+def _chain_of(parent: Dict[int, Tuple[int, int]]) -> Chain:
+    """The A*'s parent links as a chain of (vertex, edge into it), start first."""
+    chain: Chain = []
+    v = _G
+    while v != _S:
+        u, e = parent[v]
+        chain.append((v, e))
+        v = u
+    chain.reverse()
+    return chain

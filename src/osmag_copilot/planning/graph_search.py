@@ -1,0 +1,295 @@
+"""Compiled search over AG': CSR arrays built once, per-request weights, scipy's Dijkstra.
+
+The passage graph's edges become directed arcs in one CSR matrix with two virtual
+vertices, the start S (an arc to every vertex) and the goal G (an arc from every vertex).
+A request only writes a weight vector: every arc costs ``base + pc_u + pc_v`` plus d_soft
+where it runs through an area to try to avoid, and ``inf`` where it touches an area to
+avoid, a stair (for a wheeled robot) or an infeasible passage; S's arcs carry the start
+distances, G's the goal distances, the rest ``inf``. ``scipy.sparse.csgraph.dijkstra``
+then searches in compiled code.
+
+The common case pays for itself: per pc vector (and stairs choice) the all-pairs table of
+the unmodified graph is computed once, when the vector is asked for a second time (graphs
+up to :data:`APSP_MAX_VERTICES`), and kept (:data:`APSP_CACHE` vectors). A request then takes the cheapest start-goal combination from
+the table; since avoids, soft areas and infeasible passages only raise weights, that path
+is optimal for the request whenever it touches none of them, and the full search runs
+only when it does. Costs equal the reference A*'s (a test compares them).
+"""
+from __future__ import annotations
+
+import hashlib
+import threading
+from collections import OrderedDict
+from dataclasses import dataclass
+from typing import Dict, FrozenSet, List, Mapping, Optional, Sequence, Tuple
+
+import numpy as np
+from scipy.sparse import csr_matrix
+from scipy.sparse.csgraph import dijkstra
+
+from .passage_graph import PassageGraph
+
+APSP_MAX_VERTICES = 3000      # all-pairs tables up to this many vertices (72 MB at 3000)
+APSP_CACHE = 4                # pc vectors whose tables are kept
+INF = np.inf
+
+Chain = List[Tuple[int, int]]          # (vertex, edge into it): -1 start, -2 goal, -3 direct
+Table = Tuple[np.ndarray, np.ndarray]  # all-pairs distances, predecessors
+
+
+@dataclass(frozen=True)
+class SearchRequest:
+    """What one search needs, in graph indices."""
+
+    start_area: int
+    goal_area: int
+    start_edges: Sequence[Tuple[int, float]]       # (vertex, distance from the start)
+    goal_edges: Mapping[int, float]                # vertex -> distance to the goal
+    direct: float                                  # start to goal inside one area
+    avoid: FrozenSet[int]                          # area indices (the start area exempt)
+    soft: FrozenSet[int]
+    infeasible: FrozenSet[str]                     # passage ids
+    passage_costs: Mapping[str, float]
+    no_stairs: bool
+    d_soft: float
+
+
+class GraphSearch:
+    """The CSR form of one passage graph; thread-safe for concurrent queries."""
+
+    def __init__(self, graph: PassageGraph, edge_base: Sequence[float],
+                 edge_stairs: Sequence[bool]) -> None:
+        n, e_count = len(graph.vertices), len(graph.edges)
+        self.n, self.S, self.G = n, n, n + 1
+        self.pids = sorted({pid for pid, _ in graph.vertices})
+        pid_index = {p: i for i, p in enumerate(self.pids)}
+        self.vertex_pid = np.array([pid_index[p] for p, _ in graph.vertices], dtype=np.int64)
+        self.pid_vertices: Dict[str, List[int]] = {}
+        for v, (p, _) in enumerate(graph.vertices):
+            self.pid_vertices.setdefault(p, []).append(v)
+        n_areas = len(graph.area_ids)
+        eu = np.array([e.u for e in graph.edges], dtype=np.int64)
+        ev = np.array([e.v for e in graph.edges], dtype=np.int64)
+        ea0 = np.array([e.areas[0] for e in graph.edges], dtype=np.int64)
+        ea1 = np.array([e.areas[1] if len(e.areas) > 1 else n_areas for e in graph.edges],
+                       dtype=np.int64)
+        base = np.asarray(edge_base, dtype=float)
+        stairs = np.asarray(edge_stairs, dtype=bool)
+        verts = np.arange(n, dtype=np.int64)
+        # arcs: graph both ways, then v -> G for every v, then S -> v for every v, S -> G
+        src = np.concatenate([eu, ev, verts, np.full(n, self.S), [self.S]])
+        dst = np.concatenate([ev, eu, np.full(n, self.G), verts, [self.G]])
+        kind = np.concatenate([np.arange(e_count), np.arange(e_count), np.full(n, -2),
+                               np.full(n, -1), [-3]])
+        order = np.argsort(src, kind="stable")
+        self.src, self.dst, self.kind = src[order], dst[order], kind[order]
+        self.indptr = np.searchsorted(self.src, np.arange(n + 3)).astype(np.int32)
+        self.indices = self.dst.astype(np.int32)
+        graph_arc = self.kind >= 0
+        self.graph_pos = np.nonzero(graph_arc)[0]
+        g_edge = self.kind[self.graph_pos]
+        self.g_src, self.g_dst = self.src[self.graph_pos], self.dst[self.graph_pos]
+        self.g_base, self.g_stairs = base[g_edge], stairs[g_edge]
+        self.g_area0, self.g_area1 = ea0[g_edge], ea1[g_edge]
+        self.g_edge = g_edge
+        self.n_areas = n_areas
+        self.goal_pos = np.empty(n, dtype=np.int64)       # arc position of v -> G
+        self.start_pos = np.empty(n, dtype=np.int64)      # arc position of S -> v
+        gp = np.nonzero(self.kind == -2)[0]
+        self.goal_pos[self.src[gp]] = gp
+        sp = np.nonzero(self.kind == -1)[0]
+        self.start_pos[self.dst[sp]] = sp
+        self.direct_pos = int(np.nonzero(self.kind == -3)[0][0])
+        # the cheapest edge between two vertices (parallel edges differ in base only),
+        # with and without stairs: the all-pairs tables use one arc per vertex pair
+        self.best_edge: Dict[Tuple[bool, int, int], int] = {}
+        for e in range(e_count):
+            for a, b in ((int(eu[e]), int(ev[e])), (int(ev[e]), int(eu[e]))):
+                for no_st in (False, True):
+                    if no_st and stairs[e]:
+                        continue
+                    k = self.best_edge.get((no_st, a, b))
+                    if k is None or base[e] < base[k]:
+                        self.best_edge[(no_st, a, b)] = e
+        self.pairs: Dict[bool, Tuple[np.ndarray, np.ndarray, np.ndarray]] = {}
+        for no_st in (False, True):
+            items = [(a, b, e) for (ns, a, b), e in self.best_edge.items() if ns == no_st]
+            arr = np.array(items, dtype=np.int64).reshape(-1, 3)
+            self.pairs[no_st] = (arr[:, 0], arr[:, 1], arr[:, 2])
+        arcs: Dict[Tuple[int, int], List[int]] = {}               # (a, b) -> arc positions
+        positions: List[int] = [int(k) for k in self.graph_pos.tolist()]
+        for k in positions:
+            arcs.setdefault((int(self.src[k]), int(self.dst[k])), []).append(k)
+        self.parallel = {ab: np.array(ks, dtype=np.int64) for ab, ks in arcs.items()}
+        self._csr = csr_matrix((np.zeros(len(self.kind)), self.indices, self.indptr),
+                               shape=(n + 2, n + 2))
+        self._lock = threading.Lock()             # the CSR's weights are per request
+        self._zeros = np.zeros(n)
+        self._last_pc: Optional[Tuple[Mapping[str, float], np.ndarray]] = None
+        self.edge_areas = [tuple(e.areas) for e in graph.edges]
+        self.edge_stairs = stairs
+        self.edge_base = base
+        self._tables: "OrderedDict[bytes, Table]" = OrderedDict()
+        self._seen: "OrderedDict[bytes, None]" = OrderedDict()
+
+    # --- weights ---------------------------------------------------------------------------
+    def pc_vector(self, pc: Mapping[str, float]) -> np.ndarray:
+        """pc_i per vertex (the last mapping's vector is kept: a request's pc_i are
+        read as immutable, and the approval rounds of one mission share them)."""
+        if not pc:
+            return self._zeros
+        last = self._last_pc
+        if last is not None and last[0] is pc:
+            return last[1]
+        per_pid = np.fromiter((pc.get(p, 0.0) for p in self.pids), dtype=float,
+                              count=len(self.pids))
+        vec = per_pid[self.vertex_pid]
+        self._last_pc = (pc, vec)
+        return vec
+
+    def _graph_weights(self, pcv: np.ndarray, no_stairs: bool) -> np.ndarray:
+        w = self.g_base + pcv[self.g_src] + pcv[self.g_dst]
+        if no_stairs:
+            w = np.where(self.g_stairs, INF, w)
+        return w
+
+    def _table(self, pcv: np.ndarray, no_stairs: bool) -> Optional[Table]:
+        """All-pairs distances and predecessors of the unmodified graph (cached)."""
+        if self.n > APSP_MAX_VERTICES:
+            return None
+        key = hashlib.blake2b(pcv.tobytes() + bytes([no_stairs]), digest_size=16).digest()
+        hit = self._tables.get(key)
+        if hit is not None:
+            self._tables.move_to_end(key)
+            return hit
+        if key not in self._seen:          # built for a vector asked for a second time
+            self._seen[key] = None
+            while len(self._seen) > 64:
+                self._seen.popitem(last=False)
+            return None
+        a, b, e = self.pairs[no_stairs]
+        w = self.edge_base[e] + pcv[a] + pcv[b]
+        m = csr_matrix((w, (a, b)), shape=(self.n, self.n))     # one arc per pair
+        dist, pred = dijkstra(m, directed=True, return_predecessors=True)
+        self._tables[key] = (dist, pred)
+        while len(self._tables) > APSP_CACHE:
+            self._tables.popitem(last=False)
+        return dist, pred
+
+    # --- search ----------------------------------------------------------------------------
+    def search(self, q: SearchRequest) -> Tuple[Optional[Chain], float]:
+        """The cheapest chain S -> ... -> G and its cost (None, inf without a path)."""
+        pcv = self.pc_vector(q.passage_costs)
+        soft_start = q.d_soft if q.start_area in q.soft else 0.0
+        soft_goal = q.d_soft if q.goal_area in q.soft else 0.0
+        starts = [(v, d + soft_start + pcv[v]) for v, d in q.start_edges
+                  if self.pids[self.vertex_pid[v]] not in q.infeasible]
+        goals = [(v, d + pcv[v] + soft_goal) for v, d in q.goal_edges.items()]
+        direct = q.direct + soft_start
+        table = self._table(pcv, q.no_stairs)
+        if table is not None:
+            found = self._from_table(table, starts, goals, direct, q)
+            if found is not None:
+                return found
+        return self._dijkstra(pcv, starts, goals, direct, q)
+
+    def _from_table(self, table: Table,
+                    starts: List[Tuple[int, float]], goals: List[Tuple[int, float]],
+                    direct: float, q: SearchRequest) -> Optional[Tuple[Optional[Chain],
+                                                                       float]]:
+        """The table's answer if the request changes nothing on its path, else None."""
+        dist, pred = table
+        best, chain = direct, [(-2, -3)] if np.isfinite(direct) else None
+        if starts and goals:
+            sv = np.fromiter((v for v, _ in starts), dtype=np.int64, count=len(starts))
+            sc = np.fromiter((c for _, c in starts), dtype=float, count=len(starts))
+            gv = np.fromiter((v for v, _ in goals), dtype=np.int64, count=len(goals))
+            gc = np.fromiter((c for _, c in goals), dtype=float, count=len(goals))
+            total = sc[:, None] + dist[sv][:, gv] + gc[None, :]
+            i, j = np.unravel_index(int(np.argmin(total)), total.shape)
+            if total[i, j] < best:
+                best = float(total[i, j])
+                chain = self._table_chain(pred, int(sv[i]), int(gv[j]), q.no_stairs)
+        if chain is None:
+            return None, INF           # no path even unmodified: none with restrictions
+        if not self._untouched(chain, q):
+            return None
+        return chain, best
+
+    def _table_chain(self, pred: np.ndarray, s: int, g: int, no_stairs: bool) -> Chain:
+        path = [g]
+        while path[-1] != s:
+            path.append(int(pred[s, path[-1]]))
+        path.reverse()
+        chain: Chain = [(s, -1)]
+        for a, b in zip(path, path[1:]):
+            chain.append((b, self.best_edge[(no_stairs, a, b)]))
+        chain.append((-2, -2))
+        return chain
+
+    def _untouched(self, chain: Chain, q: SearchRequest) -> bool:
+        """No area to avoid or try to avoid, no infeasible passage on the chain."""
+        for v, e in chain:
+            if v >= 0 and self.pids[self.vertex_pid[v]] in q.infeasible:
+                return False
+            if e >= 0:
+                for a in self.edge_areas[e]:
+                    if a in q.soft or (a in q.avoid and a != q.start_area):
+                        return False
+        return True
+
+    def _dijkstra(self, pcv: np.ndarray, starts: List[Tuple[int, float]],
+                  goals: List[Tuple[int, float]], direct: float, q: SearchRequest,
+                  bound: float = INF) -> Tuple[Optional[Chain], float]:
+        """The full search on this request's weights (``bound``: a feasible path's cost,
+        so nothing dearer is explored)."""
+        w = np.full(len(self.kind), INF)
+        gw = self._graph_weights(pcv, q.no_stairs)
+        if q.soft:
+            soft = np.zeros(self.n_areas + 1, dtype=bool)
+            soft[list(q.soft)] = True
+            gw = gw + np.where(soft[self.g_area0] | soft[self.g_area1], q.d_soft, 0.0)
+        bad = None
+        if q.avoid:
+            bad_area = np.zeros(self.n_areas + 1, dtype=bool)
+            bad_area[[a for a in q.avoid if a != q.start_area]] = True
+            bad = bad_area[self.g_area0] | bad_area[self.g_area1]
+        if q.infeasible:
+            bad_v = np.zeros(self.n, dtype=bool)
+            for p in q.infeasible:
+                bad_v[self.pid_vertices.get(p, [])] = True
+            bad_arc = bad_v[self.g_dst] | bad_v[self.g_src]
+            bad = bad_arc if bad is None else bad | bad_arc
+        w[self.graph_pos] = gw if bad is None else np.where(bad, INF, gw)
+        for v, c in starts:
+            w[self.start_pos[v]] = min(c, w[self.start_pos[v]])
+        for v, c in goals:
+            w[self.goal_pos[v]] = c
+        w[self.direct_pos] = direct
+        with self._lock:
+            self._csr.data[:] = w
+            dist, pred = dijkstra(self._csr, directed=True, indices=self.S,
+                                  return_predecessors=True, limit=bound * (1 + 1e-9))
+        cost = float(dist[self.G])
+        if not np.isfinite(cost):
+            return None, INF
+        return self._chain(pred, w, cost), cost
+
+    def _chain(self, pred: np.ndarray, w: np.ndarray, cost: float) -> Chain:
+        path = [self.G]
+        while path[-1] != self.S:
+            path.append(int(pred[path[-1]]))
+        path.reverse()                                   # S, v1, ..., G
+        if len(path) == 2:
+            return [(-2, -3)]
+        chain: Chain = [(path[1], -1)]
+        for a, b in zip(path[1:-1], path[2:-1]):
+            chain.append((b, self._edge_between(a, b, w)))
+        chain.append((-2, -2))
+        return chain
+
+    def _edge_between(self, a: int, b: int, w: np.ndarray) -> int:
+        """The cheapest arc a -> b under this request's weights (parallel edges)."""
+        pos = self.parallel[(a, b)]
+        return int(self.kind[pos[int(np.argmin(w[pos]))]] if len(pos) > 1 else
+                   self.kind[pos[0]])

@@ -1,0 +1,77 @@
+"""The compiled search gives exactly the reference A*'s costs, on every kind of request."""
+import random
+
+import pytest
+
+from conftest import SHARED, shared
+from osmag_copilot.copilot.builder import build_planner
+from osmag_copilot.copilot.settings import Settings
+from osmag_copilot.harness import campus
+from osmag_copilot.map.loader import load, parse
+from osmag_copilot.planning.passage_planner import PlanRequest
+
+PAPER = SHARED / "shanghaitech" / "2F_ShanghaiTech_merge.osm"
+
+
+def random_requests(m, n, seed):
+    """``n`` requests of every kind: plain, hard and soft avoids, infeasible passages,
+    pc_i, start points inside an area, no stairs, several at once."""
+    rng = random.Random(seed)
+    leaves = [a for a in m.leaf_ids if m.passages_of(a)]
+    pids = sorted(m.passages)
+    costs = {p: rng.choice([0.0, 10.0, 10.0, 40.0, 100.0]) for p in pids}
+    out = []
+    for i in range(n):
+        s, g = rng.sample(leaves, 2)
+        kw = {}
+        kind = i % 8
+        if kind in (1, 7):
+            kw["avoid"] = frozenset(rng.sample(leaves, 6)) - {g}
+        if kind in (2, 7):
+            kw["soft_avoid"] = frozenset(rng.sample(leaves, 8))
+        if kind in (3, 7):
+            kw["infeasible"] = frozenset(rng.sample(pids, 8))
+        if kind in (4, 7):
+            kw["passage_costs"] = costs if rng.random() < 0.7 else \
+                {p: rng.uniform(0, 100) for p in pids}
+        if kind == 5:
+            area = m.areas[s]
+            x, y = area.anchor()
+            kw.update(start_area=None, start_xy=(x, y), start_level=area.level)
+        if kind == 6:
+            kw["no_stairs"] = True
+        kw.setdefault("start_area", s)
+        out.append(PlanRequest(goal_area=g, **kw))
+    return out
+
+
+def compare(planner, requests):
+    found = 0
+    for r in requests:
+        a, b = planner.plan(r), planner.plan_reference(r)
+        assert a.found == b.found, (r, a.reason, b.reason)
+        if a.found:
+            found += 1
+            assert abs(a.cost - b.cost) <= 1e-9, (r, a.cost, b.cost)
+            assert a.areas[0] == b.areas[0] and a.areas[-1] == b.areas[-1]
+        else:
+            assert a.reason == b.reason
+    return found
+
+
+def test_the_paper_building_1000_requests():
+    m = load(shared(PAPER))
+    planner = build_planner(m, Settings())
+    found = compare(planner, random_requests(m, 1000, seed=3))
+    assert found > 800                   # the comparison covered real routes
+
+
+@pytest.fixture(scope="module")
+def campus_planner():
+    m = parse(campus.build(), "campus")              # 8 x 8 buildings, 5 floors
+    return build_planner(m, Settings())
+
+
+def test_a_campus_1000_requests(campus_planner):
+    found = compare(campus_planner, random_requests(campus_planner.map, 1000, seed=4))
+    assert found > 800
