@@ -177,7 +177,6 @@ class PassagePlanner:
         if start_area is None or start_area not in g.area_index:
             return None, f"start {start_area!r} is not a leaf area of the map"
         sa, ga = g.area_index[start_area], g.area_index[r.goal_area]
-        dist = self.table.areas[start_area]
         sverts = g.area_vertices[sa]
         if r.start_xy is None:
             start_xy = m.areas[start_area].anchor()
