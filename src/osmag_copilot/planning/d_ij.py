@@ -16,7 +16,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from typing import List, Sequence, Tuple
+from typing import List, Optional, Sequence, Tuple
 
 import numpy as np
 from scipy.sparse import coo_matrix
@@ -81,7 +81,7 @@ def in_area_distances(polygon: Polygon, points: Sequence[Point2],
         free = _eroded(polygon, clearance)
         if free is None:
             continue
-        d = solver(free, points, config.resolution, clearance)
+        d = solver(free, points, config.resolution, clearance, todo)
         better = todo & np.isfinite(d)
         lengths[better] = d[better]
         kept[better] = clearance
@@ -143,7 +143,8 @@ def _snap(free, pts: Sequence[Point2]) -> Tuple[List[Point2], np.ndarray]:
 
 
 def _visibility_lengths(free, pts: Sequence[Point2], _resolution: float,
-                        _clearance: float) -> np.ndarray:
+                        _clearance: float, _todo: Optional[np.ndarray] = None
+                        ) -> np.ndarray:
     k = len(pts)
     snapped, legs = _snap(free, pts)
     if len(_components(free)) == 1 and _is_convex(free):
@@ -177,7 +178,7 @@ def _is_convex(poly) -> bool:
 
 
 def _grid_lengths(free, pts: Sequence[Point2], resolution: float,
-                  clearance: float) -> np.ndarray:
+                  clearance: float, todo: Optional[np.ndarray] = None) -> np.ndarray:
     """Grid geodesics on a raster of the free space (MCP_Geometric, 8-connected)."""
     from skimage.draw import polygon as draw_polygon
     from skimage.graph import MCP_Geometric
@@ -214,12 +215,15 @@ def _grid_lengths(free, pts: Sequence[Point2], resolution: float,
         legs[i] = math.hypot(ox + c2 * resolution - x, oy + r2 * resolution - y)
     costs = np.where(mask, 1.0, np.inf)
     mcp = MCP_Geometric(costs, fully_connected=True)
-    for i in range(k):
-        cum, _ = mcp.find_costs([cells[i]])
-        for j in range(k):
+    for i in range(k - 1):          # symmetric: each source searches until its later points
+        later = [j for j in range(i + 1, k) if todo is None or todo[i, j]]
+        if not later:
+            continue                # (a finer clearance: only the pairs still unreached)
+        cum, _ = mcp.find_costs([cells[i]], [cells[j] for j in later], find_all_ends=True)
+        for j in later:
             v = cum[cells[j]] * resolution
             if np.isfinite(v):
-                out[i, j] = v + legs[i] + legs[j]
+                out[i, j] = out[j, i] = v + legs[i] + legs[j]
     np.fill_diagonal(out, 0.0)
     return out
 

@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import json
 import math
+import multiprocessing
 import os
 import tempfile
 from dataclasses import asdict, dataclass
@@ -107,10 +108,43 @@ def compute_area(osm_map: OsmAgMap, area_id: str, config: DijConfig) -> AreaDist
     return AreaDistances(area_id, keys, res.lengths, res.clearance)
 
 
-def compute_table(osm_map: OsmAgMap, config: DijConfig = DijConfig()) -> DistanceTable:
-    """d_ij for every leaf area (no cache)."""
-    areas = {a: compute_area(osm_map, a, config) for a in osm_map.leaf_ids}
-    return DistanceTable(osm_map.content_hash, config, areas)
+DIJ_PROCESSES_ENV = "OSMAG_DIJ_PROCESSES"    # worker processes for d_ij (default 2)
+_WORK: Optional[Tuple[OsmAgMap, DijConfig]] = None
+
+
+def _work(area_id: str) -> AreaDistances:
+    assert _WORK is not None
+    return compute_area(_WORK[0], area_id, _WORK[1])
+
+
+def dij_processes() -> int:
+    """Processes for a cold d_ij table: $OSMAG_DIJ_PROCESSES, else 2 (1: in-process)."""
+    try:
+        n = int(os.environ.get(DIJ_PROCESSES_ENV, "2"))
+    except ValueError:
+        n = 1
+    return max(1, min(n, os.cpu_count() or 1))
+
+
+def compute_table(osm_map: OsmAgMap, config: DijConfig = DijConfig(),
+                  processes: Optional[int] = None) -> DistanceTable:
+    """d_ij for every leaf area (no cache); largest areas first, over ``processes``
+    forked workers (the results do not depend on how many)."""
+    global _WORK
+    n = dij_processes() if processes is None else processes
+    ids = sorted(osm_map.leaf_ids, key=lambda a: -osm_map.areas[a].polygon.area)
+    if n <= 1 or len(ids) < 8 or multiprocessing.current_process().daemon or \
+            "fork" not in multiprocessing.get_all_start_methods():      # a pool's worker: here
+        return DistanceTable(osm_map.content_hash, config,
+                             {a: compute_area(osm_map, a, config) for a in osm_map.leaf_ids})
+    _WORK = (osm_map, config)
+    try:
+        with multiprocessing.get_context("fork").Pool(n) as pool:
+            done = dict(zip(ids, pool.map(_work, ids, chunksize=1)))
+    finally:
+        _WORK = None
+    return DistanceTable(osm_map.content_hash, config,
+                         {a: done[a] for a in osm_map.leaf_ids})
 
 
 # --- cache ------------------------------------------------------------------------------

@@ -11,9 +11,10 @@ then searches in compiled code.
 The common case pays for itself: per pc vector (and stairs choice) the all-pairs table of
 the unmodified graph is computed once, when the vector is asked for a second time (graphs
 up to :data:`APSP_MAX_VERTICES`), and kept (:data:`APSP_CACHE` vectors). A request then
-takes the cheapest start-goal combination from the table; since avoids, soft areas and infeasible passages only raise weights, that path
-is optimal for the request whenever it touches none of them, and the full search runs
-only when it does. Costs equal the reference A*'s (a test compares them).
+takes the cheapest start-goal combination from the table; since avoids, soft areas and
+infeasible passages only raise weights, that path is optimal for the request whenever it
+touches none of them, and the full search runs only when it does. Costs equal the
+reference A*'s (a test compares them).
 """
 from __future__ import annotations
 
