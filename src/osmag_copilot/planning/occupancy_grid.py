@@ -9,9 +9,10 @@ from __future__ import annotations
 
 import math
 import os
+from collections import OrderedDict
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Dict, Iterable, List, Optional, Tuple
+from typing import Dict, FrozenSet, Iterable, List, Optional, Set, Tuple
 
 import numpy as np
 from PIL import Image, ImageDraw
@@ -24,6 +25,7 @@ from ..map.osmag_map import OsmAgMap
 
 FREE, OCCUPIED, UNKNOWN = 0, 100, -1
 WALL_THICKNESS = 0.1          # metres drawn as wall on each area boundary
+GRID_CACHE = 6                # restricted grids kept per floor (each is one byte a cell)
 MAX_DOOR_GAP = 1.0            # m; a door farther than this from an outline is a map error
 
 
@@ -92,6 +94,8 @@ class LevelRaster:
             walls = binary_dilation(walls, iterations=self.wall_cells // 2)
         self.walls = walls
         self._doors: Dict[str, Tuple[np.ndarray, np.ndarray]] = {}
+        self._grids: "OrderedDict[Tuple[FrozenSet[str], FrozenSet[str]], OccupancyGrid]" = \
+            OrderedDict()
 
     def _rc(self, coords) -> Tuple[np.ndarray, np.ndarray]:
         xy = np.asarray(coords, dtype=float)
@@ -151,6 +155,19 @@ class LevelRaster:
         except ``closed``; other areas inside the building are occupied."""
         chosen_areas = set(self.area_ids if areas is None else areas) & set(self.area_ids)
         chosen_p = set(self.passage_ids if passages is None else passages) - set(closed)
+        key = (frozenset(chosen_areas), frozenset(chosen_p))
+        hit = self._grids.get(key)
+        if hit is not None:                 # restrictions recur: every replan, every trial
+            self._grids.move_to_end(key)
+            return hit
+        grid = self._render(chosen_areas, chosen_p)
+        grid.data.setflags(write=False)     # shared: nobody may change a served map
+        self._grids[key] = grid
+        while len(self._grids) > GRID_CACHE:
+            self._grids.popitem(last=False)
+        return grid
+
+    def _render(self, chosen_areas: Set[str], chosen_p: Set[str]) -> OccupancyGrid:
         data = np.where(self.inside, np.int8(OCCUPIED), np.int8(UNKNOWN)).astype(np.int8)
         for aid in chosen_areas:
             sl_r, sl_c, mask = self.area_mask(aid)

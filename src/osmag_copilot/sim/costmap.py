@@ -8,7 +8,8 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from typing import Optional, Tuple
+from collections import OrderedDict
+from typing import Callable, Optional, Tuple
 
 import numpy as np
 from scipy.ndimage import binary_dilation
@@ -52,6 +53,39 @@ def inflate(lethal: np.ndarray, resolution: float, p: CostmapParams) -> np.ndarr
     return cost
 
 
+StaticLayer = Tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]
+STATIC_CACHE = 6             # static layers kept (a restricted map recurs every replan)
+_STATIC: "OrderedDict[Tuple[int, CostmapParams], Tuple[np.ndarray, StaticLayer]]" = \
+    OrderedDict()
+
+
+def _static_layer(grid: OccupancyGrid, p: CostmapParams,
+                  inflate_static: Callable[[np.ndarray, np.ndarray], np.ndarray]
+                  ) -> StaticLayer:
+    """(lethal, unknown, inflated cost, known walls) of a static map; kept for a read-only
+    map (the map server's restricted grids are), else computed."""
+    data = grid.data
+    key = (id(data), p)
+    hit = _STATIC.get(key)
+    if hit is not None and hit[0] is data:
+        _STATIC.move_to_end(key)
+        return hit[1]
+    lethal = data >= 65                           # map_server's occupied_thresh
+    unknown = data == UNKNOWN if p.track_unknown_space else np.zeros(data.shape, bool)
+    cost = inflate_static(lethal, unknown)
+    # Hits this close to a wall the map shows are that wall, not a new obstacle.
+    near = int(math.ceil(p.known_obstacle_margin / grid.resolution))
+    known = binary_dilation(lethal, iterations=near) if near else lethal
+    layer = (lethal, unknown, cost, known)
+    if not data.flags.writeable:
+        for a in layer:
+            a.setflags(write=False)
+        _STATIC[key] = (data, layer)
+        while len(_STATIC) > STATIC_CACHE:
+            _STATIC.popitem(last=False)
+    return layer
+
+
 class Costmap:
     """The costmap of one floor, built on a static map (nav_msgs/OccupancyGrid semantics)."""
 
@@ -59,29 +93,50 @@ class Costmap:
         self.params, self.resolution, self.level = params, grid.resolution, grid.level
         self.origin = grid.origin
         self.shape = grid.data.shape
-        self.static_lethal = grid.data >= 65         # map_server's occupied_thresh
-        self.unknown = grid.data == UNKNOWN if params.track_unknown_space else \
-            np.zeros(self.shape, dtype=bool)
-        self.static_cost = self._inflate_static()
-        self.obstacles = np.zeros(self.shape, dtype=bool)
-        # Hits this close to a wall the map shows are that wall, not a new obstacle.
-        near = int(math.ceil(params.known_obstacle_margin / self.resolution))
-        self.known = binary_dilation(self.static_lethal, iterations=near) if near else \
-            self.static_lethal
-        self.costs = self.static_cost.copy()
         self._margin = int(math.ceil(params.inflation_radius / self.resolution)) + 1
+        static = _static_layer(grid, params, self._inflate_static)
+        self.static_lethal, self.unknown, self.static_cost, self.known = static
+        self.obstacles = np.zeros(self.shape, dtype=bool)
+        self.costs = self.static_cost.copy()
+        self._trav: Optional[np.ndarray] = None      # search costs (global planner), kept
+        self._trav_key: Tuple[float, bool] = (0.0, False)
 
-    def _inflate_static(self) -> np.ndarray:
+    def traversal(self, cost_factor: float, allow_unknown: bool) -> np.ndarray:
+        """Per-cell search cost ``1 + cost_factor * cost / 252``, ``inf`` where the
+        robot cannot stand; updated where the costs change (read-only for callers)."""
+        key = (cost_factor, allow_unknown)
+        if self._trav is None or self._trav_key != key:
+            self._trav_key = key
+            self._trav = self._traversal_of(self.costs)
+        return self._trav
+
+    def _traversal_of(self, c: np.ndarray) -> np.ndarray:
+        cost_factor, allow_unknown = self._trav_key
+        cost = 1.0 + cost_factor * (c.astype(np.float32) / 252.0)
+        blocked = c >= INSCRIBED
+        if allow_unknown:
+            blocked &= c != 255
+        cost[blocked] = np.inf
+        return cost
+
+    def _costs_changed(self, win: Optional[Tuple[slice, slice]] = None) -> None:
+        if self._trav is not None:
+            if win is None:
+                self._trav = self._traversal_of(self.costs)
+            else:
+                self._trav[win] = self._traversal_of(self.costs[win])
+
+    def _inflate_static(self, static_lethal: np.ndarray, unknown: np.ndarray) -> np.ndarray:
         cost = np.full(self.shape, LETHAL, dtype=np.uint8)
-        open_ = ~self.static_lethal & ~self.unknown
+        open_ = ~static_lethal & ~unknown
         if open_.any():
             rows, cols = np.nonzero(open_.any(axis=1))[0], np.nonzero(open_.any(axis=0))[0]
             m = int(math.ceil(self.params.inflation_radius / self.resolution)) + 2
             r0, r1 = max(rows[0] - m, 0), min(rows[-1] + m + 1, self.shape[0])
             c0, c1 = max(cols[0] - m, 0), min(cols[-1] + m + 1, self.shape[1])
-            cost[r0:r1, c0:c1] = inflate(self.static_lethal[r0:r1, c0:c1], self.resolution,
+            cost[r0:r1, c0:c1] = inflate(static_lethal[r0:r1, c0:c1], self.resolution,
                                          self.params)
-        cost[self.unknown] = NO_INFORMATION
+        cost[unknown] = NO_INFORMATION
         return cost
 
     # --- coordinates --------------------------------------------------------------------
@@ -154,6 +209,7 @@ class Costmap:
         merged = np.maximum(self.static_cost[win], obst[inner])
         merged[self.static_cost[win] == NO_INFORMATION] = NO_INFORMATION
         self.costs[win] = merged
+        self._costs_changed(win)
 
     def clear_obstacles(self, x: Optional[float] = None, y: Optional[float] = None,
                         keep_within: float = 0.0) -> None:
@@ -170,6 +226,7 @@ class Costmap:
         """Replace the obstacle layer (same shape) and re-inflate where it has cells."""
         self.obstacles = mask.copy()
         self.costs = self.static_cost.copy()
+        self._trav = None                            # rebuilt on the next plan
         rr, cc = np.nonzero(self.obstacles)
         if rr.size:
             m = self._margin

@@ -10,13 +10,13 @@ from __future__ import annotations
 import math
 import time
 from dataclasses import dataclass
-from typing import List, Optional, Tuple
+from typing import Callable, List, Optional, Tuple
 
 import numpy as np
 from scipy.ndimage import binary_dilation
 from skimage.graph import MCP_Geometric
 
-from .costmap import INSCRIBED, Costmap
+from .costmap import Costmap
 
 Cell = Tuple[int, int]
 
@@ -44,24 +44,24 @@ class PlanOutcome:
 
 
 def traversal_costs(costmap: Costmap, start: Cell, radius_cells: int,
-                    p: PlannerParams) -> np.ndarray:
-    """Per-cell cost for the search: inf where the robot cannot stand.
+                    p: PlannerParams) -> Tuple[np.ndarray, Callable[[], None]]:
+    """Per-cell cost for the search: inf where the robot cannot stand, and a function
+    that undoes the footprint patch (the array is the costmap's, kept between plans).
 
     Cells under the robot's own footprint are admitted, as navfn clears the robot cell,
     so a robot pressed against an obstacle can still plan away from it.
     """
-    c = costmap.costs
-    cost = 1.0 + p.cost_factor * (c.astype(np.float32) / 252.0)
-    blocked = c >= INSCRIBED
-    if p.allow_unknown:
-        blocked &= c != 255
-    cost[blocked] = np.inf
+    cost = costmap.traversal(p.cost_factor, p.allow_unknown)
     r0, c0 = start
     n = radius_cells
     sl = (slice(max(r0 - n, 0), r0 + n + 1), slice(max(c0 - n, 0), c0 + n + 1))
+    saved = cost[sl].copy()
     sub = cost[sl]
     sub[~np.isfinite(sub)] = 1.0 + p.cost_factor
-    return cost
+
+    def restore() -> None:
+        cost[sl] = saved
+    return cost, restore
 
 
 def _search(cost: np.ndarray, start: Cell, goal: Cell) -> Optional[List[Cell]]:
@@ -164,8 +164,17 @@ def make_plan(costmap: Costmap, start_xy: Tuple[float, float], goal_xy: Tuple[fl
         if not (0 <= r < rows and 0 <= c < cols):
             return fail(f"the {name} is off the map of level {costmap.level}")
     start, goal0 = (int(sr), int(sc)), (int(gr), int(gc))
-    cost = traversal_costs(costmap, start,
-                           int(math.ceil(radius / costmap.resolution)), p)
+    cost, restore = traversal_costs(costmap, start,
+                                    int(math.ceil(radius / costmap.resolution)), p)
+    try:
+        return _plan_on(cost, costmap, start, goal0, start_xy, goal_xy, p, coarse, fail, t0)
+    finally:
+        restore()
+
+
+def _plan_on(cost: np.ndarray, costmap: Costmap, start: Cell, goal0: Cell,
+             start_xy: Tuple[float, float], goal_xy: Tuple[float, float], p: PlannerParams,
+             coarse: bool, fail: Callable[[str], PlanOutcome], t0: float) -> PlanOutcome:
     goal = _nearest_admissible(cost, goal0,
                                int(math.floor(p.default_tolerance / costmap.resolution)))
     if goal is None:
