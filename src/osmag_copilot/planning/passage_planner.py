@@ -119,16 +119,24 @@ class PassagePlanner:
     def plan(self, request: PlanRequest) -> PlanResult:
         """Plan a route; a result without a path carries the reason, never an exception.
         The search is compiled (:mod:`.graph_search`); ``hierarchical`` is ignored."""
-        query, why = self._prepare(request)
+        query, refused = self._admit(request)
         if query is None:
-            return PlanResult(False, why)
-        if request.goal_area in request.avoid:
-            return PlanResult(False, f"the goal area {self.map.display(request.goal_area)} "
-                                     "is in the areas to avoid")
+            return refused
         chain, cost = self.search.search(self._search_request(query, request))
         if chain is None:
             return PlanResult(False, self._no_path_reason(query, request))
         return self._result(query, request, chain, cost, None)
+
+    def _admit(self, request: PlanRequest) -> Tuple[Optional[_Query], PlanResult]:
+        """The query of a request, or why it is refused before any search."""
+        query, why = self._prepare(request)
+        if query is None:
+            return None, PlanResult(False, why)
+        if request.goal_area in request.avoid:
+            return None, PlanResult(False, f"the goal area "
+                                    f"{self.map.display(request.goal_area)} is in the areas "
+                                    "to avoid")
+        return query, PlanResult(False, "")
 
     def _search_request(self, q: _Query, r: PlanRequest) -> SearchRequest:
         index = self.graph.area_index
@@ -141,12 +149,9 @@ class PassagePlanner:
     def plan_reference(self, request: PlanRequest) -> PlanResult:
         """The same plan by the A* in Python (hierarchical when the request says): the
         baseline of bench-plan and of the equality test."""
-        query, why = self._prepare(request)
+        query, refused = self._admit(request)
         if query is None:
-            return PlanResult(False, why)
-        if request.goal_area in request.avoid:
-            return PlanResult(False, f"the goal area {self.map.display(request.goal_area)} "
-                                     "is in the areas to avoid")
+            return refused
         scopes = self._scopes(request) if request.hierarchical else [None]
         expanded = 0
         for scope in scopes:

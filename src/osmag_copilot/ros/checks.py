@@ -17,6 +17,8 @@ from typing import Any, Callable, Optional, Tuple, TypeVar
 import rospy
 
 from ..copilot.messages import log_safe
+from ..copilot.settings import SettingsError
+from ..errors import OsmAgError
 
 QUATERNION_TOLERANCE = 0.1      # |q| within 1 ± this is normalised; beyond, rejected
 MAX_TEXT_CHARS = 2000           # instruction, goal area, frame names
@@ -128,3 +130,16 @@ def _forget_old_goals(simple_server: Any) -> None:
         if not simple_server.is_active():
             simple_server.current_goal = ServerGoalHandle()
             simple_server.next_goal = ServerGoalHandle()
+
+
+def run_node(name: str, build: Callable[[], object]) -> int:
+    """Start a node: ``build`` it (a bad map or setting is one fatal line and exit 1),
+    then spin until shutdown."""
+    rospy.init_node(name)
+    try:
+        build()
+    except (OsmAgError, SettingsError, KeyError, ValueError) as err:
+        rospy.logfatal(f"{name}: {err}")
+        return 1
+    rospy.spin()
+    return 0

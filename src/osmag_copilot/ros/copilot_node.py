@@ -21,7 +21,7 @@ from ..copilot.clock import AnchoredClock
 from ..copilot.fleet import FleetMember
 from ..copilot.messages import MAX_MESSAGE_CHARS, log_safe, parse_message
 from ..copilot.mission import Progress, RouteUpdate
-from ..copilot.settings import Settings, SettingsError, settings_from
+from ..copilot.settings import Settings, settings_from
 from ..errors import OsmAgError
 from ..msg import NavigateAction, NavigateFeedback, NavigateResult, Notification
 from ..planning.map_server import route_markers
@@ -284,11 +284,4 @@ class CopilotNode:
 
 
 def main() -> int:
-    rospy.init_node("copilot")
-    try:
-        CopilotNode()
-    except (OsmAgError, SettingsError, KeyError, ValueError) as err:
-        rospy.logfatal(f"copilot: {err}")
-        return 1
-    rospy.spin()
-    return 0
+    return checks.run_node("copilot", CopilotNode)

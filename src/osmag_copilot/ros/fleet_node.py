@@ -24,7 +24,7 @@ from ..copilot.builder import build_llm, build_monitor
 from ..copilot.clock import AnchoredClock
 from ..copilot.fleet import DoorBoard, FleetLedger, NoticeLedger, notice_key
 from ..copilot.messages import MAX_MESSAGE_CHARS, log_safe, parse_message
-from ..copilot.settings import Settings, SettingsError, settings_from
+from ..copilot.settings import Settings, settings_from
 from ..errors import OsmAgError
 from ..map.loader import load
 from ..msg import DoorState, FleetState, Notification
@@ -176,11 +176,4 @@ def _expand(path: str) -> str:
 
 
 def main() -> int:
-    rospy.init_node("fleet")
-    try:
-        FleetNode()
-    except (OsmAgError, SettingsError, KeyError, ValueError) as err:
-        rospy.logfatal(f"fleet: {err}")
-        return 1
-    rospy.spin()
-    return 0
+    return checks.run_node("fleet", FleetNode)
