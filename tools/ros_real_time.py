@@ -5,9 +5,9 @@ Run with a master and `roslaunch osmag_copilot sim.launch speedup:=max map:=MAP`
 
     /usr/bin/python3 tools/ros_real_time.py MAP --start AREA --goal AREA
 
-(with the workspace sourced). It sends one move_base goal to the goal area's anchor, times it on /clock against the wall clock, then drives the
-same goal from the same start in the in-process simulator and prints both factors
-(docs/BENCHMARKS.md).
+(with the workspace sourced). It sends one move_base goal to the goal area's anchor,
+times it on /clock against the wall clock, then drives the same goal from the same start
+in the in-process simulator and prints both factors (docs/BENCHMARKS.md).
 """
 import argparse
 import json
