@@ -45,6 +45,16 @@ def test_records_are_kept_once_and_survive_restarts(tmp_path, demo_map):
     assert len(again.add(a2.unsent())) == 1 and len(again.records()) == 2
 
 
+def test_an_experience_store_is_never_taken_for_an_outbox(tmp_path, demo_map):
+    from osmag_copilot.copilot.experience_store import ExperienceStore
+    path = tmp_path / "experience.json"
+    ExperienceStore(str(path)).record(demo_map.resolve_passage(DOOR), False, NOW)
+    before = path.read_text()
+    with pytest.raises(FleetError, match="not a fleet outbox"):
+        FleetMember("robot0", str(path))
+    assert path.read_text() == before                         # nothing overwritten
+
+
 def test_a_member_navigates_on_its_copy_while_the_fleet_is_away(tmp_path, demo_map):
     pid = demo_map.resolve_passage(DOOR)
     ledger = FleetLedger()

@@ -29,6 +29,7 @@ from .json_file import Doc, LockedJsonFile
 
 MAX_NOTICE_KEYS = 10000         # notifications remembered as judged (oldest forgotten)
 DOOR_CLOSED, DOOR_MOVING, DOOR_OPEN = 0, 1, 2     # Open-RMF's DoorMode values
+OUTBOX_KEYS = {"robot", "serial", "pending", "fleet", "closed_doors"}
 
 
 class FleetError(OsmAgError):
@@ -162,6 +163,9 @@ class FleetMember:
         self._session = uuid.uuid4().hex[:6]
         if self.file is not None:
             doc = self.file.read()
+            if doc and not OUTBOX_KEYS >= set(doc):
+                raise FleetError(f"{outbox} is not a fleet outbox (a robot's own experience "
+                                 "store?): give the fleet copilot another experience_file")
             self._serial = int(doc.get("serial", 0))
             for d in doc.get("pending", []):
                 r = TraversalRecord.from_json(d)

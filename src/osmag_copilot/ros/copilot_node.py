@@ -21,7 +21,7 @@ from ..copilot.clock import AnchoredClock
 from ..copilot.fleet import FleetMember
 from ..copilot.messages import MAX_MESSAGE_CHARS, log_safe, parse_message
 from ..copilot.mission import Progress, RouteUpdate
-from ..copilot.settings import Settings, settings_from
+from ..copilot.settings import DEFAULT_EXPERIENCE_FILE, Settings, settings_from
 from ..errors import OsmAgError
 from ..msg import NavigateAction, NavigateFeedback, NavigateResult, Notification
 from ..planning.map_server import route_markers
@@ -99,6 +99,8 @@ class CopilotNode:
             return None
         name = self.settings.robot_name or rospy.get_namespace().strip("/") or "robot"
         path = self.settings.experience_file
+        if path == DEFAULT_EXPERIENCE_FILE:          # never the lone robot's store
+            path = str(Path(path).parent / f"{name}_fleet_outbox.json")
         return FleetMember(name, str(Path(path).expanduser()) if path else "", self.map)
 
     def fleet_degraded(self) -> str:
