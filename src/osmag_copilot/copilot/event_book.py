@@ -109,7 +109,11 @@ class EventBook:
         return changed
 
     def replace_all(self, events: List[Event]) -> None:
-        self.events = {e.name: e for e in events}
+        """Take these events (a fleet's state, a file); written only when they differ."""
+        new = {e.name: e for e in events}
+        if new == self.events:
+            return
+        self.events = new
         self.save()
 
     def prune(self, now: datetime, save: bool = True) -> List[str]:

@@ -217,10 +217,13 @@ class FleetMember:
                        closed_doors: Iterable[str]) -> None:
         """The fleet's snapshot replaces the last one; own records it holds are done."""
         with self._lock:
-            self._fleet = {r.id: r for r in records}
-            for rid in [i for i in self._pending if i in self._fleet]:
+            fleet, closed = {r.id: r for r in records}, frozenset(closed_doors)
+            done = [i for i in self._pending if i in fleet]
+            if fleet == self._fleet and closed == self._closed and not done:
+                return                         # the heartbeat repeats: nothing to write
+            self._fleet, self._closed = fleet, closed
+            for rid in done:
                 del self._pending[rid]
-            self._closed = frozenset(closed_doors)
             self._save()
 
     def closed_doors(self) -> FrozenSet[str]:

@@ -15,7 +15,7 @@ outage                    hard    out of service/order, not operating, broken, s
 crowd                     soft    party, ceremony, reception, exhibition, fair, tour, guests
 works                     soft    maintenance, repair, technicians, painters, ladders
 cleaning                  soft    cleaning, waxing, polishing, wet floor, slippery
-avoidance                 soft    avoid, refrain, stay clear, limit time
+avoidance                 soft    avoid, refrain, stay clear, minimise
 weather                   soft    rain, storm, snow, ice, heat, cold, smog, air quality:
                                   the outdoor areas; hard with "stay indoors", "do not go
                                   out"
@@ -71,8 +71,8 @@ OUTAGE = Category("outage", HARD, (
 CROWD = Category("crowd", SOFT, (
     r"part(?:y|ies)", r"celebrat\w*", r"ceremon\w*", r"reception(?!\s+desk)",
     r"gathering\w*", r"crowd\w*", r"exhibition\w*", r"fairs?", r"festival\w*",
-    r"concerts?", r"tours?", r"touring", r"visitors?", r"open day", r"guests?", r"booths?",
-    r"queue\w*", r"graduation", r"busy", r"many people"))
+    r"concerts?", r"tours?", r"touring", r"visitors?", r"open day", r"guests?",
+    r"queue\w*", r"busy"))
 WORKS = Category("works", SOFT, (
     r"maintenance", r"maintain\w*", r"repair\w*", r"technicians?", r"electricians?",
     r"plumbers?", r"contractors?", r"workers?", r"painters?", r"(?:re)?painting",
@@ -80,8 +80,7 @@ WORKS = Category("works", SOFT, (
 CLEANING = Category("cleaning", SOFT, (
     r"clean\w*", r"wax\w*", r"polish\w*", r"mop\w*", r"wet floors?", r"wet", r"slippery"))
 AVOIDANCE = Category("avoidance", SOFT, (
-    r"avoid\w*", r"refrain\w*", r"stay clear", r"keep clear", r"limit (?:your )?time",
-    r"minimi[sz]e"))
+    r"avoid\w*", r"refrain\w*", r"stay clear", r"keep clear", r"minimi[sz]e"))
 WEATHER = Category("weather", SOFT, (
     r"rain\w*", r"storm\w*", r"thunder\w*", r"lightning", r"typhoons?", r"hurricanes?",
     r"snow\w*", r"ic[ey]", r"hail\w*", r"blizzards?", r"gales?", r"strong winds?",

@@ -92,7 +92,6 @@ class GraphSearch:
         self.g_src, self.g_dst = self.src[self.graph_pos], self.dst[self.graph_pos]
         self.g_base, self.g_stairs = base[g_edge], stairs[g_edge]
         self.g_area0, self.g_area1 = ea0[g_edge], ea1[g_edge]
-        self.g_edge = g_edge
         self.n_areas = n_areas
         self.goal_pos = np.empty(n, dtype=np.int64)       # arc position of v -> G
         self.start_pos = np.empty(n, dtype=np.int64)      # arc position of S -> v
@@ -128,7 +127,6 @@ class GraphSearch:
         self._zeros = np.zeros(n)
         self._last_pc: Optional[Tuple[Mapping[str, float], np.ndarray]] = None
         self.edge_areas = [tuple(e.areas) for e in graph.edges]
-        self.edge_stairs = stairs
         self.edge_base = base
         self._tables: "OrderedDict[bytes, Table]" = OrderedDict()
         self._seen: "OrderedDict[bytes, None]" = OrderedDict()
