@@ -75,7 +75,7 @@ class FleetSim(unittest.TestCase):
         # robot0 meets the unannounced closed door, records it, replans
         before = self.r1.plan("bring this to room 2A-208")
         self.assertTrue(before.success, before.message)
-        self.assertIn(WEST_DOOR, before.passages)            # robot1 would try it too
+        self.assertIn(WEST_DOOR, before.passages, before)  # robot1 would try it too
         state, res = self.r0.navigate("bring this to room 2A-208")
         self.assertEqual(state, GoalStatus.SUCCEEDED, res.message)
         self.assertGreaterEqual(len([f for f in self.r0.feedback if f.state == "driving"]), 1)

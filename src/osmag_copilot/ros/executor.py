@@ -81,7 +81,8 @@ class RosExecutor:
         self.driven = 0.0
         self._last: Optional[Tuple[float, float]] = None
         self.maps_seen = 0
-        rospy.Subscriber("level", String, self._on_level, queue_size=1)
+        self.level_heard = threading.Event()
+        self.level_sub = rospy.Subscriber("level", String, self._on_level, queue_size=1)
         rospy.Subscriber("odom", Odometry, self._on_odom, queue_size=50)
         rospy.Subscriber(settings.map_topic, OccupancyGrid, self._on_map, queue_size=1)
         self.last_status = -math.inf              # wall time of move_base's last status
@@ -104,6 +105,7 @@ class RosExecutor:
     def _on_level(self, msg: String) -> None:
         if msg.data in self.map.levels:
             self.level = msg.data
+            self.level_heard.set()
         else:
             rospy.logwarn_throttle(10.0, f"copilot: level {log_safe(msg.data, 40)!r} is not "
                                    f"in the map (levels {self.map.levels}); ignored")
@@ -140,8 +142,20 @@ class RosExecutor:
                 if time.monotonic() > deadline or rospy.is_shutdown():
                     raise
                 time.sleep(0.02)
+        self._await_level(deadline)
         tr = t.transform.translation
         return tr.x, tr.y, self.level
+
+    def _await_level(self, deadline: float) -> None:
+        """A floor that somebody publishes on ``level`` (latched) is heard before the
+        first plan: until then ``level`` is only the ``~level`` parameter or the map's
+        first floor. Without a publisher, or past the wall-clock deadline, it is kept."""
+        while not self.level_heard.is_set() and self.level_sub.get_num_connections() > 0:
+            if time.monotonic() > deadline or rospy.is_shutdown():
+                rospy.logwarn(f"copilot: no message on level yet; planning on level "
+                              f"{self.level}")
+                return
+            self.level_heard.wait(0.02)
 
     def restrict(self, areas: Tuple[str, ...], passages: Tuple[str, ...]) -> None:
         m = self.map
