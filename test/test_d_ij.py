@@ -128,3 +128,50 @@ def test_outside_d_ij_goes_round_the_building_it_encloses():
     w, e = d.keys.index(m.resolve_passage("west")), d.keys.index(m.resolve_passage("east"))
     assert 29.0 < d.lengths[w, e] < 34.0           # round: 5 + 20 + 5 m, not 20 through
     assert np.isfinite(d.lengths).all()            # the anchor too (snapped outdoors)
+
+
+def _random_points(poly, n, rng):
+    from shapely.geometry import Point
+    minx, miny, maxx, maxy = poly.bounds
+    out = []
+    while len(out) < n:
+        x, y = rng.uniform(minx, maxx), rng.uniform(miny, maxy)
+        if poly.contains(Point(x, y)) or len(out) % 4 == 3:   # some just outside/at walls
+            out.append((x, y))
+    return out
+
+
+NECK = Polygon([(0, 0), (4, 0), (4, 1.8), (5, 1.8), (5, 0), (9, 0), (9, 4), (5, 4),
+                (5, 2.2), (4, 2.2), (4, 4), (0, 4)])
+
+
+@pytest.mark.parametrize("poly,targets", [
+    (L_ROOM, [(10, 1), (1, 10), (1, 0)]),                     # reflex corner
+    (Polygon([(0, 0), (6, 0), (6, 4), (0, 4)]), [(0, 2), (6, 2)]),   # convex
+    (NECK, [(0, 2), (9, 2), (4.5, 4)]),                       # a neck: the ladder's rungs
+])
+def test_point_solver_gives_point_distances_values_to_the_bit(poly, targets):
+    from osmag_copilot.planning.d_ij import PointSolver
+    rng = np.random.default_rng(3)
+    solver = PointSolver(poly, targets, DijConfig(clearance=0.25))
+    for p in _random_points(poly, 25, rng):
+        want = point_distances(poly, p, targets, DijConfig(clearance=0.25))
+        got = solver.distances(p)
+        assert np.array_equal(np.isfinite(want), np.isfinite(got))
+        assert np.array_equal(want[np.isfinite(want)], got[np.isfinite(got)]), (p, want, got)
+
+
+def test_point_solver_on_the_paper_buildings_largest_areas(paper_map):
+    from osmag_copilot.planning.d_ij import PointSolver
+    from osmag_copilot.planning.distance_table import area_points
+    rng = np.random.default_rng(5)
+    leaves = sorted((paper_map.areas[i] for i in paper_map.leaf_ids
+                     if paper_map.areas[i].polygon.area < 5000
+                     and len(paper_map.passages_of(i)) >= 3),
+                    key=lambda a: -len(a.polygon.exterior.coords))[:3]
+    assert leaves
+    for a in leaves:
+        pts = area_points(paper_map, a.id)[1]
+        solver = PointSolver(a.polygon, pts)
+        for p in _random_points(a.polygon, 6, rng):
+            assert np.array_equal(solver.distances(p), point_distances(a.polygon, p, pts))

@@ -231,3 +231,52 @@ def test_global_plan_within_one_coarse_block(hall_map):
     cm = Costmap(render_level(hall_map, "1"), CostmapParams())
     out = make_plan(cm, (5.0, 4.0), (5.05, 4.02), 0.25)
     assert out.ok and out.length_m < 0.2
+
+
+@pytest.mark.parametrize("tile", [40, 256])
+def test_restricted_static_layer_equals_the_full_inflation(demo_map, monkeypatch, tile):
+    """The static layer of a restricted map computes distances only where the map is
+    open, tile by tile; every cell's cost must equal the whole window's inflation."""
+    from osmag_copilot.sim import costmap
+    from osmag_copilot.sim.costmap import NO_INFORMATION, inflate
+    monkeypatch.setattr(costmap, "STATIC_TILE", tile)
+    p = CostmapParams()
+    route = [a for a in demo_map.leaves_on_level("2")][:4]
+    g = render_level(demo_map, "2", 0.05, areas=route)
+    lethal, unknown = g.data >= 65, g.data == -1
+    cm = Costmap(g, p)
+    want = inflate(lethal, 0.05, p)                 # every cell's distance computed
+    want[unknown] = NO_INFORMATION
+    assert (~lethal & ~unknown).any() and (want > 0).any()
+    assert np.array_equal(cm.static_cost, want)
+
+
+def _reshape_block_min(cost, k):
+    pr, pc = (-cost.shape[0]) % k, (-cost.shape[1]) % k
+    padded = np.pad(cost, ((0, pr), (0, pc)), constant_values=np.inf)
+    return padded.reshape(padded.shape[0] // k, k, padded.shape[1] // k, k).min(axis=(1, 3))
+
+
+@pytest.mark.parametrize("shape,k", [((13, 7), 4), ((8, 8), 4), ((1, 5), 3), ((9, 9), 1)])
+def test_block_min_is_the_padded_block_minimum(shape, k):
+    from osmag_copilot.sim.costmap import block_min
+    a = np.random.default_rng(1).random(shape).astype(np.float32)
+    a[a < 0.2] = np.inf
+    assert np.array_equal(block_min(a, k), _reshape_block_min(a, k))
+
+
+def test_kept_block_minima_follow_scan_updates(hall_map):
+    """The coarse grid the global planner reads is kept in the costmap; after marking,
+    clearing and a reset it must equal a fresh block minimum of the traversal costs."""
+    cm = Costmap(render_level(hall_map, "1"), CostmapParams())
+    angles = np.linspace(-math.pi, math.pi, 90, endpoint=False)
+    fresh = _reshape_block_min(cm.traversal(3.0, False), 4)
+    assert np.array_equal(cm.block_minimum(4), fresh)
+    for ranges in (np.full(90, 1.3), np.full(90, np.inf), np.full(90, 2.1)):
+        assert cm.update(5.0, 4.0, 0.0, angles, ranges)           # marked or cleared
+        now = _reshape_block_min(cm.traversal(3.0, False), 4)
+        assert np.array_equal(cm.block_minimum(4), now)
+    assert not np.array_equal(now, fresh)                           # the obstacles count
+    cm.clear_obstacles()
+    cm.traversal(3.0, False)
+    assert np.array_equal(cm.block_minimum(4), fresh)

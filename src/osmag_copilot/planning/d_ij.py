@@ -95,6 +95,86 @@ def point_distances(polygon: Polygon, source: Point2, targets: Sequence[Point2],
     return res.lengths[0, 1:]
 
 
+class PointSolver:
+    """``point_distances`` from many points to the same targets of one area (the robot's
+    poses to its area's doors), with the same values.
+
+    Per clearance of the ladder the eroded polygon, the snapped targets and the sight
+    lines among targets and reflex vertices are found once; a new point adds only its own
+    sight lines (n segment tests instead of n squared) and one Dijkstra over the graph
+    assembled in ``point_distances``' own edge order, so the sums are the same to the bit.
+    """
+
+    def __init__(self, polygon: Polygon, targets: Sequence[Point2],
+                 config: DijConfig = DijConfig()) -> None:
+        self.polygon, self.targets, self.config = polygon, list(targets), config
+        self._rungs: dict = {}
+
+    def distances(self, source: Point2) -> np.ndarray:
+        k = len(self.targets)
+        if self.config.method != "visibility" or k == 0:
+            return point_distances(self.polygon, source, self.targets, self.config)
+        out = np.full(k, np.inf)
+        for clearance in self.config.ladder():
+            todo = ~np.isfinite(out)
+            if not todo.any():
+                break
+            rung = self._rung(clearance)
+            if rung is None:
+                continue
+            d = rung.from_point(source)
+            better = todo & np.isfinite(d)
+            out[better] = d[better]
+        return out
+
+    def _rung(self, clearance: float) -> "Optional[_Rung]":
+        if clearance not in self._rungs:
+            free = _eroded(self.polygon, clearance)
+            self._rungs[clearance] = None if free is None else _Rung(free, self.targets)
+        return self._rungs[clearance]
+
+
+class _Rung:
+    """The visibility graph of one eroded polygon without the source point."""
+
+    def __init__(self, free, targets: Sequence[Point2]) -> None:
+        self.free, self.pfree = free, prep(free)
+        self.snapped, self.legs = _snap(free, targets)
+        self.convex = len(_components(free)) == 1 and _is_convex(free)
+        if self.convex:
+            return
+        self.nodes = self.snapped + _reflex_vertices(free)
+        self.inside = prep(free.buffer(_TOL, QUAD_SEGMENTS))
+        rows, cols, vals = _sight_lines(self.inside, self.nodes)
+        self.rows = np.asarray(rows, dtype=np.intp) + 1       # the source is node 0
+        self.cols = np.asarray(cols, dtype=np.intp) + 1
+        self.vals = np.asarray(vals, dtype=float)
+
+    def from_point(self, source: Point2) -> np.ndarray:
+        (sx, sy), leg = self._snap_source(source)
+        k = len(self.snapped)
+        if self.convex:
+            xy = np.asarray([(sx, sy), *self.snapped])
+            diff = xy[0] - xy[1:]
+            return np.hypot(diff[:, 0], diff[:, 1]) + leg + self.legs
+        n = len(self.nodes) + 1
+        srow, scol, sval = _sight_lines(self.inside, [(sx, sy), *self.nodes], only=0)
+        graph = coo_matrix((np.concatenate([sval, self.vals]),
+                            (np.concatenate([np.asarray(srow, dtype=np.intp), self.rows]),
+                             np.concatenate([np.asarray(scol, dtype=np.intp), self.cols]))),
+                           shape=(n, n)).tocsr()
+        dist = shortest_path(graph, method="D", directed=False, indices=[0])[0, 1:k + 1]
+        return dist + leg + self.legs
+
+    def _snap_source(self, source: Point2) -> Tuple[Point2, float]:
+        x, y = source
+        p = Point(x, y)
+        if self.pfree.contains(p):
+            return (x, y), 0.0
+        q = nearest_points(self.free, p)[0]
+        return (q.x, q.y), math.hypot(q.x - x, q.y - y)
+
+
 # --- geometry helpers -------------------------------------------------------------------
 def _eroded(polygon: Polygon, clearance: float):
     free = polygon.buffer(-clearance, QUAD_SEGMENTS, join_style=1)   # quad_segs in 2.x
@@ -155,9 +235,23 @@ def _visibility_lengths(free, pts: Sequence[Point2], _resolution: float,
         return out
     nodes = snapped + _reflex_vertices(free)
     inside = prep(free.buffer(_TOL, QUAD_SEGMENTS))
-    rows, cols, vals = [], [], []
+    rows, cols, vals = _sight_lines(inside, nodes)
     n = len(nodes)
-    for i in range(n):
+    graph = coo_matrix((vals, (rows, cols)), shape=(n, n)).tocsr()
+    dist = shortest_path(graph, method="D", directed=False, indices=list(range(k)))[:, :k]
+    out = dist + legs[:, None] + legs[None, :]
+    np.fill_diagonal(out, 0.0)
+    return out
+
+
+def _sight_lines(inside, nodes: Sequence[Point2], only: Optional[int] = None
+                 ) -> Tuple[List[int], List[int], List[float]]:
+    """Edges (i < j) of the visibility graph, in row order; ``only``: of node i alone."""
+    rows: List[int] = []
+    cols: List[int] = []
+    vals: List[float] = []
+    n = len(nodes)
+    for i in range(n) if only is None else (only,):
         xi, yi = nodes[i]
         for j in range(i + 1, n):
             xj, yj = nodes[j]
@@ -165,11 +259,7 @@ def _visibility_lengths(free, pts: Sequence[Point2], _resolution: float,
                 rows.append(i)
                 cols.append(j)
                 vals.append(max(math.hypot(xj - xi, yj - yi), 1e-9))
-    graph = coo_matrix((vals, (rows, cols)), shape=(n, n)).tocsr()
-    dist = shortest_path(graph, method="D", directed=False, indices=list(range(k)))[:, :k]
-    out = dist + legs[:, None] + legs[None, :]
-    np.fill_diagonal(out, 0.0)
-    return out
+    return rows, cols, vals
 
 
 def _is_convex(poly) -> bool:
@@ -228,4 +318,5 @@ def _grid_lengths(free, pts: Sequence[Point2], resolution: float,
     return out
 
 
-__all__ = ["ROBOT_CLEARANCE", "DijConfig", "PairResult", "in_area_distances", "point_distances"]
+__all__ = ["ROBOT_CLEARANCE", "DijConfig", "PairResult", "PointSolver", "in_area_distances",
+           "point_distances"]

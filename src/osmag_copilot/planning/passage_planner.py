@@ -22,7 +22,7 @@ from dataclasses import dataclass, field, replace
 from typing import Dict, FrozenSet, List, Mapping, Optional, Sequence, Tuple
 
 from ..map.area import VerticalKind
-from .d_ij import DijConfig, point_distances
+from .d_ij import DijConfig, PointSolver
 from .distance_table import ANCHOR, DistanceTable, load_or_compute
 from ..map.connectivity import Connectivity, connectivity, why_unreachable
 from ..map.elevation import elevation
@@ -99,6 +99,7 @@ class PassagePlanner:
         self.table = table if table is not None else load_or_compute(osm_map, dij_config)
         self.graph = PassageGraph(osm_map, self.table, graph_config)
         self._point_cache: Dict[Tuple[str, float, float], List[float]] = {}
+        self._solvers: Dict[Tuple[str, bool], PointSolver] = {}
         self._connectivity: Optional[Connectivity] = None
         g = self.graph
         self._vertex_pid = [v[0] for v in g.vertices]
@@ -193,9 +194,7 @@ class PassagePlanner:
             if cached is not None:
                 lengths = cached
             else:                        # replanning rounds start from the same pose
-                pts = [g.xy[v] for v in sverts]
-                lengths = list(point_distances(m.areas[start_area].polygon, start_xy, pts,
-                                               self.dij_config))
+                lengths = list(self._solver(start_area, False).distances(start_xy))
                 if len(self._point_cache) > 256:
                     self._point_cache.clear()
                 self._point_cache[key] = lengths
@@ -209,11 +208,22 @@ class PassagePlanner:
             if r.start_xy is None:
                 direct = 0.0
             else:
-                direct = float(point_distances(m.areas[start_area].polygon, start_xy,
-                                               [goal_xy], self.dij_config)[0])
+                direct = float(self._solver(start_area, True).distances(start_xy)[0])
         start_edges = [(v, d) for v, d in zip(sverts, lengths) if math.isfinite(d)]
         return _Query(sa, start_xy, start_level, start_edges, ga, goal_xy, goal_edges, goal_z,
                       direct), ""
+
+    def _solver(self, area: str, to_anchor: bool) -> PointSolver:
+        """d_ij from any point of ``area`` to its vertices (or to its anchor), kept per
+        area: a replan from a new pose reuses the area's sight lines."""
+        key = (area, to_anchor)
+        if key not in self._solvers:
+            g = self.graph
+            pts = [self.map.areas[area].anchor()] if to_anchor else \
+                [g.xy[v] for v in g.area_vertices[g.area_index[area]]]
+            self._solvers[key] = PointSolver(self.map.areas[area].polygon, pts,
+                                             self.dij_config)
+        return self._solvers[key]
 
     def _area_at(self, x: float, y: float, level: str) -> Optional[str]:
         """The leaf area at a pose (kept per centimetre: replanning starts from one pose)."""

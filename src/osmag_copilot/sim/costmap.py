@@ -12,7 +12,6 @@ from collections import OrderedDict
 from typing import Callable, Optional, Tuple
 
 import numpy as np
-from scipy.ndimage import binary_dilation
 
 from ..planning.d_ij import ROBOT_CLEARANCE
 from ..planning.occupancy_grid import UNKNOWN, OccupancyGrid
@@ -21,6 +20,7 @@ from .clearance import clearance
 FREE_SPACE, INSCRIBED, LETHAL, NO_INFORMATION = 0, 253, 254, 255
 
 INFLATION_MARGIN = 0.30     # m of decaying cost beyond the robot's radius
+STATIC_TILE = 256           # cells: a restricted map's inflation skips tiles it does not open
 
 
 @dataclass(frozen=True)
@@ -39,11 +39,14 @@ class CostmapParams:
     known_obstacle_margin: float = 0.1
 
 
-def inflate(lethal: np.ndarray, resolution: float, p: CostmapParams) -> np.ndarray:
-    """Inflated cost of every cell of a lethal mask (uint8, no unknown)."""
+def inflate(lethal: np.ndarray, resolution: float, p: CostmapParams,
+            need: Optional[np.ndarray] = None) -> np.ndarray:
+    """Inflated cost of every cell of a lethal mask (uint8, no unknown); with ``need``,
+    only of the cells it marks and the lethal ones (the others read free)."""
     if not lethal.any():
         return np.zeros(lethal.shape, dtype=np.uint8)
-    dist = clearance(lethal, resolution, p.inflation_radius + resolution)
+    dist = clearance(lethal, resolution, p.inflation_radius + resolution,
+                     tile=STATIC_TILE if need is not None else 1024, need=need)
     cost = np.zeros(lethal.shape, dtype=np.uint8)
     ring = (dist > p.robot_radius) & (dist <= p.inflation_radius)
     cost[ring] = (252.0 * np.exp(-p.cost_scaling_factor * (dist[ring] - p.robot_radius))
@@ -53,7 +56,7 @@ def inflate(lethal: np.ndarray, resolution: float, p: CostmapParams) -> np.ndarr
     return cost
 
 
-StaticLayer = Tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]
+StaticLayer = Tuple[np.ndarray, np.ndarray, np.ndarray]
 STATIC_CACHE = 6             # static layers kept (a restricted map recurs every replan)
 _STATIC: "OrderedDict[Tuple[int, CostmapParams], Tuple[np.ndarray, StaticLayer]]" = \
     OrderedDict()
@@ -62,8 +65,8 @@ _STATIC: "OrderedDict[Tuple[int, CostmapParams], Tuple[np.ndarray, StaticLayer]]
 def _static_layer(grid: OccupancyGrid, p: CostmapParams,
                   inflate_static: Callable[[np.ndarray, np.ndarray], np.ndarray]
                   ) -> StaticLayer:
-    """(lethal, unknown, inflated cost, known walls) of a static map; kept for a read-only
-    map (the map server's restricted grids are), else computed."""
+    """(lethal, unknown, inflated cost) of a static map; kept for a read-only map (the map
+    server's restricted grids are), else computed."""
     data = grid.data
     key = (id(data), p)
     hit = _STATIC.get(key)
@@ -73,10 +76,7 @@ def _static_layer(grid: OccupancyGrid, p: CostmapParams,
     lethal = data >= 65                           # map_server's occupied_thresh
     unknown = data == UNKNOWN if p.track_unknown_space else np.zeros(data.shape, bool)
     cost = inflate_static(lethal, unknown)
-    # Hits this close to a wall the map shows are that wall, not a new obstacle.
-    near = int(math.ceil(p.known_obstacle_margin / grid.resolution))
-    known = binary_dilation(lethal, iterations=near) if near else lethal
-    layer = (lethal, unknown, cost, known)
+    layer = (lethal, unknown, cost)
     if not data.flags.writeable:
         for a in layer:
             a.setflags(write=False)
@@ -84,6 +84,28 @@ def _static_layer(grid: OccupancyGrid, p: CostmapParams,
         while len(_STATIC) > STATIC_CACHE:
             _STATIC.popitem(last=False)
     return layer
+
+
+def block_min(cost: np.ndarray, k: int) -> np.ndarray:
+    """Minimum over k x k blocks; cells past the grid's edge count as inf."""
+    rows, cols = cost.shape
+    by_rows = np.full((-(-rows // k), cols), np.inf, dtype=cost.dtype)
+    for i in range(k):                      # k strided views: no reshape, no padded copy
+        part = cost[i::k]
+        np.minimum(by_rows[:part.shape[0]], part, out=by_rows[:part.shape[0]])
+    out = np.full((by_rows.shape[0], -(-cols // k)), np.inf, dtype=cost.dtype)
+    for j in range(k):
+        part = by_rows[:, j::k]
+        np.minimum(out[:, :part.shape[1]], part, out=out[:, :part.shape[1]])
+    return out
+
+
+def update_block_min(blocks: np.ndarray, cost: np.ndarray, k: int,
+                     win: Tuple[slice, slice]) -> None:
+    """Recompute, in place, the blocks of ``block_min(cost, k)`` that ``win`` touches."""
+    b0, b1 = win[0].start // k, -(-win[0].stop // k)
+    d0, d1 = win[1].start // k, -(-win[1].stop // k)
+    blocks[b0:b1, d0:d1] = block_min(cost[b0 * k:b1 * k, d0 * k:d1 * k], k)
 
 
 class Costmap:
@@ -95,11 +117,40 @@ class Costmap:
         self.shape = grid.data.shape
         self._margin = int(math.ceil(params.inflation_radius / self.resolution)) + 1
         static = _static_layer(grid, params, self._inflate_static)
-        self.static_lethal, self.unknown, self.static_cost, self.known = static
+        self.static_lethal, self.unknown, self.static_cost = static
+        # Hits this close to a wall the map shows are that wall, not a new obstacle: the
+        # cells within ``near`` steps (4-connected, as binary_dilation's iterations).
+        near = int(math.ceil(params.known_obstacle_margin / grid.resolution))
+        self._near = np.array([(dr, dc) for dr in range(-near, near + 1)
+                               for dc in range(-near, near + 1) if abs(dr) + abs(dc) <= near],
+                              dtype=np.intp).reshape(-1, 2)
         self.obstacles = np.zeros(self.shape, dtype=bool)
         self.costs = self.static_cost.copy()
         self._trav: Optional[np.ndarray] = None      # search costs (global planner), kept
         self._trav_key: Tuple[float, bool] = (0.0, False)
+        self._blocks: Optional[np.ndarray] = None    # per-block minimum of _trav
+        self._block_k = 0
+
+    def known(self, r: np.ndarray, c: np.ndarray) -> np.ndarray:
+        """Whether cells (in the grid) lie within ``known_obstacle_margin`` of a wall of
+        the static map: the map's lethal cells dilated, looked up only where asked."""
+        rr = r[None, :] + self._near[:, 0:1]
+        cc = c[None, :] + self._near[:, 1:2]
+        ok = (rr >= 0) & (rr < self.shape[0]) & (cc >= 0) & (cc < self.shape[1])
+        np.clip(rr, 0, self.shape[0] - 1, out=rr)
+        np.clip(cc, 0, self.shape[1] - 1, out=cc)
+        return (self.static_lethal[rr, cc] & ok).any(axis=0)
+
+    def block_minimum(self, k: int) -> np.ndarray:
+        """The minimum of ``traversal`` over k x k blocks (the global planner's coarse
+        grid; cells past the edge count as inf), kept and updated where costs change.
+        Call it with the traversal costs as the costmap holds them (not patched)."""
+        if self._trav is None:
+            raise ValueError("block_minimum before traversal")
+        if self._blocks is None or self._block_k != k:
+            self._block_k = k
+            self._blocks = block_min(self._trav, k)
+        return self._blocks
 
     def traversal(self, cost_factor: float, allow_unknown: bool) -> np.ndarray:
         """Per-cell search cost ``1 + cost_factor * cost / 252``, ``inf`` where the
@@ -108,6 +159,7 @@ class Costmap:
         if self._trav is None or self._trav_key != key:
             self._trav_key = key
             self._trav = self._traversal_of(self.costs)
+            self._blocks = None
         return self._trav
 
     def _traversal_of(self, c: np.ndarray) -> np.ndarray:
@@ -123,8 +175,11 @@ class Costmap:
         if self._trav is not None:
             if win is None:
                 self._trav = self._traversal_of(self.costs)
+                self._blocks = None
             else:
                 self._trav[win] = self._traversal_of(self.costs[win])
+                if self._blocks is not None:
+                    update_block_min(self._blocks, self._trav, self._block_k, win)
 
     def _inflate_static(self, static_lethal: np.ndarray, unknown: np.ndarray) -> np.ndarray:
         cost = np.full(self.shape, LETHAL, dtype=np.uint8)
@@ -135,7 +190,7 @@ class Costmap:
             r0, r1 = max(rows[0] - m, 0), min(rows[-1] + m + 1, self.shape[0])
             c0, c1 = max(cols[0] - m, 0), min(cols[-1] + m + 1, self.shape[1])
             cost[r0:r1, c0:c1] = inflate(static_lethal[r0:r1, c0:c1], self.resolution,
-                                         self.params)
+                                         self.params, need=open_[r0:r1, c0:c1])
         cost[unknown] = NO_INFORMATION
         return cost
 
@@ -187,7 +242,7 @@ class Costmap:
             hx = x + np.cos(world_angles[hit]) * ranges[hit]
             hy = y + np.sin(world_angles[hit]) * ranges[hit]
             r, c = self._in_grid(*self.cells(hx, hy))
-            new = ~self.known[r, c] & ~self.obstacles[r, c]
+            new = ~self.known(r, c) & ~self.obstacles[r, c]
             if new.any():
                 self.obstacles[r[new], c[new]] = True
                 changed = True
@@ -215,7 +270,7 @@ class Costmap:
                         keep_within: float = 0.0) -> None:
         """Forget the obstacle layer, all of it or beyond ``keep_within`` m of (x, y)."""
         keep = np.zeros(self.shape, dtype=bool)
-        if x is not None and y is not None and keep_within > 0.0:
+        if x is not None and y is not None and keep_within > 0.0 and self.obstacles.any():
             rr, cc = np.nonzero(self.obstacles)
             pts = self.to_world(rr, cc)
             near = np.hypot(pts[:, 0] - x, pts[:, 1] - y) <= keep_within
@@ -227,6 +282,9 @@ class Costmap:
         self.obstacles = mask.copy()
         self.costs = self.static_cost.copy()
         self._trav = None                            # rebuilt on the next plan
+        self._blocks = None
+        if not self.obstacles.any():
+            return
         rr, cc = np.nonzero(self.obstacles)
         if rr.size:
             m = self._margin
@@ -239,4 +297,4 @@ class Costmap:
 
 
 __all__ = ["FREE_SPACE", "INSCRIBED", "LETHAL", "NO_INFORMATION", "Costmap", "CostmapParams",
-           "inflate"]
+           "block_min", "inflate", "update_block_min"]

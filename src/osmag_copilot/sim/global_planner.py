@@ -16,9 +16,10 @@ import numpy as np
 from scipy.ndimage import binary_dilation
 from skimage.graph import MCP_Geometric
 
-from .costmap import Costmap
+from .costmap import Costmap, update_block_min
 
 Cell = Tuple[int, int]
+Window = Tuple[slice, slice]
 
 
 @dataclass(frozen=True)
@@ -44,9 +45,10 @@ class PlanOutcome:
 
 
 def traversal_costs(costmap: Costmap, start: Cell, radius_cells: int,
-                    p: PlannerParams) -> Tuple[np.ndarray, Callable[[], None]]:
-    """Per-cell cost for the search: inf where the robot cannot stand, and a function
-    that undoes the footprint patch (the array is the costmap's, kept between plans).
+                    p: PlannerParams) -> Tuple[np.ndarray, Callable[[], None], Window]:
+    """Per-cell cost for the search: inf where the robot cannot stand, a function that
+    undoes the footprint patch (the array is the costmap's, kept between plans), and the
+    patched window.
 
     Cells under the robot's own footprint are admitted, as navfn clears the robot cell,
     so a robot pressed against an obstacle can still plan away from it.
@@ -61,7 +63,7 @@ def traversal_costs(costmap: Costmap, start: Cell, radius_cells: int,
 
     def restore() -> None:
         cost[sl] = saved
-    return cost, restore
+    return cost, restore, sl
 
 
 def _search(cost: np.ndarray, start: Cell, goal: Cell) -> Optional[List[Cell]]:
@@ -74,11 +76,12 @@ def _search(cost: np.ndarray, start: Cell, goal: Cell) -> Optional[List[Cell]]:
     return [(int(x[0]), int(x[1])) for x in mcp.traceback(goal)]
 
 
-def _coarse(cost: np.ndarray, k: int) -> np.ndarray:
-    rows, cols = cost.shape
-    pr, pc = (-rows) % k, (-cols) % k
-    padded = np.pad(cost, ((0, pr), (0, pc)), constant_values=np.inf)
-    return padded.reshape(padded.shape[0] // k, k, padded.shape[1] // k, k).min(axis=(1, 3))
+def _coarse(costmap: Costmap, cost: np.ndarray, k: int, patched: Window) -> np.ndarray:
+    """The coarse grid: the costmap's kept block minima, those under the footprint patch
+    recomputed from the patched costs (the same values as a fresh block minimum)."""
+    blocks = costmap.block_minimum(k).copy()
+    update_block_min(blocks, cost, k, patched)
+    return blocks
 
 
 def _best_in_block(cost: np.ndarray, block: Cell, k: int) -> Cell:
@@ -164,17 +167,22 @@ def make_plan(costmap: Costmap, start_xy: Tuple[float, float], goal_xy: Tuple[fl
         if not (0 <= r < rows and 0 <= c < cols):
             return fail(f"the {name} is off the map of level {costmap.level}")
     start, goal0 = (int(sr), int(sc)), (int(gr), int(gc))
-    cost, restore = traversal_costs(costmap, start,
-                                    int(math.ceil(radius / costmap.resolution)), p)
+    if coarse and p.coarse_factor > 1:            # block minima of the unpatched costs
+        costmap.traversal(p.cost_factor, p.allow_unknown)
+        costmap.block_minimum(p.coarse_factor)
+    cost, restore, patched = traversal_costs(costmap, start,
+                                             int(math.ceil(radius / costmap.resolution)), p)
     try:
-        return _plan_on(cost, costmap, start, goal0, start_xy, goal_xy, p, coarse, fail, t0)
+        return _plan_on(cost, costmap, start, goal0, start_xy, goal_xy, p, coarse, fail, t0,
+                        patched)
     finally:
         restore()
 
 
 def _plan_on(cost: np.ndarray, costmap: Costmap, start: Cell, goal0: Cell,
              start_xy: Tuple[float, float], goal_xy: Tuple[float, float], p: PlannerParams,
-             coarse: bool, fail: Callable[[str], PlanOutcome], t0: float) -> PlanOutcome:
+             coarse: bool, fail: Callable[[str], PlanOutcome], t0: float,
+             patched: Window) -> PlanOutcome:
     goal = _nearest_admissible(cost, goal0,
                                int(math.floor(p.default_tolerance / costmap.resolution)))
     if goal is None:
@@ -184,7 +192,7 @@ def _plan_on(cost: np.ndarray, costmap: Costmap, start: Cell, goal0: Cell,
     cells: Optional[List[Cell]] = None
     k = p.coarse_factor
     if coarse and k > 1:
-        ccost = _coarse(cost, k)
+        ccost = _coarse(costmap, cost, k, patched)
         cpath = _search(ccost, (start[0] // k, start[1] // k), (goal[0] // k, goal[1] // k))
         if cpath is None:
             return fail("no path: the goal is not connected to the robot on the costmap")
