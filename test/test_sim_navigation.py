@@ -280,3 +280,23 @@ def test_kept_block_minima_follow_scan_updates(hall_map):
     cm.clear_obstacles()
     cm.traversal(3.0, False)
     assert np.array_equal(cm.block_minimum(4), fresh)
+
+
+def test_successive_restricted_maps_reuse_distances_exactly(demo_map, monkeypatch):
+    """Replans restrict the floor to overlapping sets of areas: the static layer of each
+    must equal a fresh inflation, while the unchanged tiles are copied."""
+    from osmag_copilot.sim import costmap
+    from osmag_copilot.sim.costmap import NO_INFORMATION, inflate
+    monkeypatch.setattr(costmap, "STATIC_TILE", 48)
+    monkeypatch.setattr(costmap, "_MEMORY", costmap.OrderedDict())
+    p = CostmapParams()
+    leaves = demo_map.leaves_on_level("2")
+    routes = [leaves[:6], leaves[:5], leaves[1:7], leaves[:6], leaves[3:9]]
+    for route in routes:
+        g = render_level(demo_map, "2", 0.05, areas=route)
+        lethal, unknown = g.data >= 65, g.data == -1
+        want = inflate(lethal, 0.05, p)
+        want[unknown] = NO_INFORMATION
+        assert np.array_equal(Costmap(g, p).static_cost, want), route
+    mem = next(iter(costmap._MEMORY.values()))
+    assert mem.reused > 0 and mem.computed > 0

@@ -7,6 +7,7 @@ floor that alone passes the simulator's memory budget. Distances up to ``cap`` o
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass
 from typing import Optional, Tuple
 
 import numpy as np
@@ -43,6 +44,68 @@ def clearance(solid: np.ndarray, resolution: float, cap: float, tile: int = 1024
             d *= resolution
             out[r0:r1, c0:c1] = np.minimum(d[r0 - R0:r1 - R0, c0 - C0:c1 - C0], cap)
     return out
+
+
+@dataclass
+class _Previous:
+    lethal: np.ndarray
+    valid: np.ndarray
+    dist: np.ndarray
+
+
+class DistanceMemory:
+    """Capped distances of successive static maps of one frame (a floor's grid), each
+    computed where its mask ``need`` says, re-using the previous map's values in every
+    tile where no solid cell changed within ``cap`` and all needed cells were known.
+
+    A restricted map differs from the one before it (the last replan) by a few areas,
+    so most tiles are copied. The values equal ``clearance(solid, ..., need=need)``.
+    """
+
+    def __init__(self, resolution: float, cap: float, tile: int) -> None:
+        self.resolution, self.cap, self.tile = resolution, cap, tile
+        self.pad = int(math.ceil(cap / resolution)) + 1
+        self.prev: Optional[_Previous] = None
+        self.reused = self.computed = 0             # tiles, for benchmarks and tests
+
+    def distances(self, solid: np.ndarray, need: np.ndarray) -> np.ndarray:
+        prev = self.prev if self.prev is not None and \
+            self.prev.lethal.shape == solid.shape else None
+        changed = solid ^ prev.lethal if prev is not None else None
+        rows, cols = solid.shape
+        out = np.full(solid.shape, self.cap, dtype=np.float32)
+        for t0 in range(0, rows, self.tile):
+            for u0 in range(0, cols, self.tile):
+                box = _needed(need[t0:t0 + self.tile, u0:u0 + self.tile])
+                if box is None:
+                    continue
+                win = (slice(t0 + box[0], t0 + box[1]), slice(u0 + box[2], u0 + box[3]))
+                if prev is not None and self._reusable(prev, changed, need, win):
+                    out[win] = prev.dist[win]
+                    self.reused += 1
+                    continue
+                self.computed += 1
+                out[win] = clearance(solid[self._padded(win, solid.shape)], self.resolution,
+                                     self.cap, tile=1 << 30)[self._inner(win)]
+        self.prev = _Previous(solid, need, out)
+        return out
+
+    def _padded(self, win: Tuple[slice, slice], shape: Tuple[int, ...]) -> Tuple[slice, slice]:
+        p = self.pad
+        return (slice(max(win[0].start - p, 0), min(win[0].stop + p, shape[0])),
+                slice(max(win[1].start - p, 0), min(win[1].stop + p, shape[1])))
+
+    def _inner(self, win: Tuple[slice, slice]) -> Tuple[slice, slice]:
+        r, c = win[0].start - max(win[0].start - self.pad, 0), \
+            win[1].start - max(win[1].start - self.pad, 0)
+        return (slice(r, r + win[0].stop - win[0].start),
+                slice(c, c + win[1].stop - win[1].start))
+
+    def _reusable(self, prev: _Previous, changed: np.ndarray, need: np.ndarray,
+                  win: Tuple[slice, slice]) -> bool:
+        if changed[self._padded(win, changed.shape)].any():
+            return False
+        return bool((prev.valid[win] | ~need[win]).all())
 
 
 def _needed(mask: np.ndarray) -> Optional[Tuple[int, int, int, int]]:

@@ -15,7 +15,7 @@ import numpy as np
 
 from ..planning.d_ij import ROBOT_CLEARANCE
 from ..planning.occupancy_grid import UNKNOWN, OccupancyGrid
-from .clearance import clearance
+from .clearance import DistanceMemory, clearance
 
 FREE_SPACE, INSCRIBED, LETHAL, NO_INFORMATION = 0, 253, 254, 255
 
@@ -47,6 +47,11 @@ def inflate(lethal: np.ndarray, resolution: float, p: CostmapParams,
         return np.zeros(lethal.shape, dtype=np.uint8)
     dist = clearance(lethal, resolution, p.inflation_radius + resolution,
                      tile=STATIC_TILE if need is not None else 1024, need=need)
+    return cost_of(dist, lethal, p)
+
+
+def cost_of(dist: np.ndarray, lethal: np.ndarray, p: CostmapParams) -> np.ndarray:
+    """costmap_2d's inflation of distances to the nearest lethal cell (metres)."""
     cost = np.zeros(lethal.shape, dtype=np.uint8)
     ring = (dist > p.robot_radius) & (dist <= p.inflation_radius)
     cost[ring] = (252.0 * np.exp(-p.cost_scaling_factor * (dist[ring] - p.robot_radius))
@@ -57,6 +62,8 @@ def inflate(lethal: np.ndarray, resolution: float, p: CostmapParams,
 
 
 StaticLayer = Tuple[np.ndarray, np.ndarray, np.ndarray]
+MEMORY_FRAMES = 4            # floors whose last static distances are kept
+_MEMORY: "OrderedDict[tuple, DistanceMemory]" = OrderedDict()
 STATIC_CACHE = 6             # static layers kept (a restricted map recurs every replan)
 _STATIC: "OrderedDict[Tuple[int, CostmapParams], Tuple[np.ndarray, StaticLayer]]" = \
     OrderedDict()
@@ -187,12 +194,24 @@ class Costmap:
         if open_.any():
             rows, cols = np.nonzero(open_.any(axis=1))[0], np.nonzero(open_.any(axis=0))[0]
             m = int(math.ceil(self.params.inflation_radius / self.resolution)) + 2
-            r0, r1 = max(rows[0] - m, 0), min(rows[-1] + m + 1, self.shape[0])
-            c0, c1 = max(cols[0] - m, 0), min(cols[-1] + m + 1, self.shape[1])
-            cost[r0:r1, c0:c1] = inflate(static_lethal[r0:r1, c0:c1], self.resolution,
-                                         self.params, need=open_[r0:r1, c0:c1])
+            win = (slice(max(rows[0] - m, 0), min(rows[-1] + m + 1, self.shape[0])),
+                   slice(max(cols[0] - m, 0), min(cols[-1] + m + 1, self.shape[1])))
+            dist = self._memory().distances(static_lethal, open_)
+            cost[win] = cost_of(dist[win], static_lethal[win], self.params)
         cost[unknown] = NO_INFORMATION
         return cost
+
+    def _memory(self) -> DistanceMemory:
+        """The distance memory of this costmap's frame (the last static map on it)."""
+        cap = self.params.inflation_radius + self.resolution
+        key = (self.shape, self.origin, self.resolution, self.level, cap, STATIC_TILE)
+        mem = _MEMORY.get(key)
+        if mem is None:
+            mem = _MEMORY[key] = DistanceMemory(self.resolution, cap, STATIC_TILE)
+            while len(_MEMORY) > MEMORY_FRAMES:
+                _MEMORY.popitem(last=False)
+        _MEMORY.move_to_end(key)
+        return mem
 
     # --- coordinates --------------------------------------------------------------------
     def cells(self, x: np.ndarray, y: np.ndarray) -> Tuple[np.ndarray, np.ndarray]:
