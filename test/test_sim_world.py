@@ -140,3 +140,42 @@ def test_watchdog_stops_when_commands_stop(box_map):
     x = r.state.x
     sim.run(lambda: False, 1.0)
     assert r.state.x == x
+
+
+def _cast_stepping(level, x, y, yaw, spec):
+    """The ray march as it was before the per-floor step table: each step computed from
+    the clearance at the ray's tip (no noise, no range clipping)."""
+    angles = spec.angles + yaw
+    inv = 1.0 / level.resolution
+    cols = level.solid.shape[1]
+    flat = level.clearance.ravel()
+    fx, fy = (x - level.origin[0]) * inv, (y - level.origin[1]) * inv
+    ddx, ddy = np.cos(angles), np.sin(angles)
+    t, out, idx = np.zeros(len(angles)), np.full(len(angles), np.inf), np.arange(len(angles))
+    while idx.size:
+        cell = (fy + t * ddy).astype(np.intp) * cols + (fx + t * ddx).astype(np.intp)
+        d = flat[cell]
+        hit = d <= 0.0
+        out[idx[hit]] = t[hit] * level.resolution
+        idx, t, ddx, ddy, d = idx[~hit], t[~hit], ddx[~hit], ddy[~hit], d[~hit]
+        d *= inv
+        d -= 1.0
+        t += np.maximum(d, 0.5)
+        live = t <= spec.range_max * inv
+        idx, t, ddx, ddy = idx[live], t[live], ddx[live], ddy[live]
+    return out
+
+
+def test_step_table_gives_the_same_ranges_to_the_bit(demo_map):
+    world = TrueWorld(demo_map, parse_world({}, demo_map))
+    level = world.level("1")
+    spec = LidarSpec(noise_std=0.0, range_min=0.0)
+    free = np.argwhere(level.clearance > 0.3)
+    rng = np.random.default_rng(4)
+    for r, c in free[rng.choice(len(free), 60)]:
+        x = level.origin[0] + (c + 0.5) * level.resolution
+        y = level.origin[1] + (r + 0.5) * level.resolution
+        yaw = rng.uniform(-math.pi, math.pi)
+        want = _cast_stepping(level, x, y, yaw, spec)
+        want[want > spec.range_max] = np.inf
+        assert np.array_equal(cast(level, x, y, yaw, spec), want)

@@ -62,6 +62,7 @@ def cost_of(dist: np.ndarray, lethal: np.ndarray, p: CostmapParams) -> np.ndarra
 
 
 StaticLayer = Tuple[np.ndarray, np.ndarray, np.ndarray]
+Box = Tuple[int, int, int, int]          # rows r0:r1, cols c0:c1
 MEMORY_FRAMES = 4            # floors whose last static distances are kept
 _MEMORY: "OrderedDict[tuple, DistanceMemory]" = OrderedDict()
 STATIC_CACHE = 6             # static layers kept (a restricted map recurs every replan)
@@ -132,6 +133,7 @@ class Costmap:
                                for dc in range(-near, near + 1) if abs(dr) + abs(dc) <= near],
                               dtype=np.intp).reshape(-1, 2)
         self.obstacles = np.zeros(self.shape, dtype=bool)
+        self._obox: Optional[Box] = None             # holds every obstacle cell (or more)
         self.costs = self.static_cost.copy()
         self._trav: Optional[np.ndarray] = None      # search costs (global planner), kept
         self._trav_key: Tuple[float, bool] = (0.0, False)
@@ -264,10 +266,17 @@ class Costmap:
             new = ~self.known(r, c) & ~self.obstacles[r, c]
             if new.any():
                 self.obstacles[r[new], c[new]] = True
+                self._grow_box(r[new], c[new])
                 changed = True
         if changed:
             self._reinflate(win)
         return changed
+
+    def _grow_box(self, r: np.ndarray, c: np.ndarray) -> None:
+        r0, r1, c0, c1 = int(r.min()), int(r.max()) + 1, int(c.min()), int(c.max()) + 1
+        b = self._obox
+        self._obox = (r0, r1, c0, c1) if b is None else \
+            (min(b[0], r0), max(b[1], r1), min(b[2], c0), max(b[3], c1))
 
     def _in_grid(self, r: np.ndarray, c: np.ndarray) -> Tuple[np.ndarray, np.ndarray]:
         ok = (r >= 0) & (r < self.shape[0]) & (c >= 0) & (c < self.shape[1])
@@ -289,23 +298,40 @@ class Costmap:
                         keep_within: float = 0.0) -> None:
         """Forget the obstacle layer, all of it or beyond ``keep_within`` m of (x, y)."""
         keep = np.zeros(self.shape, dtype=bool)
-        if x is not None and y is not None and keep_within > 0.0 and self.obstacles.any():
-            rr, cc = np.nonzero(self.obstacles)
+        box = self._obox
+        if x is not None and y is not None and keep_within > 0.0 and box is not None:
+            rr, cc = np.nonzero(self.obstacles[box[0]:box[1], box[2]:box[3]])
+            rr, cc = rr + box[0], cc + box[2]
             pts = self.to_world(rr, cc)
             near = np.hypot(pts[:, 0] - x, pts[:, 1] - y) <= keep_within
             keep[rr[near], cc[near]] = True
-        self.set_obstacles(keep)
+            if near.any():
+                self._set_obstacles(keep, box)
+                return
+        self._set_obstacles(keep, None)
 
     def set_obstacles(self, mask: np.ndarray) -> None:
         """Replace the obstacle layer (same shape) and re-inflate where it has cells."""
+        rows = np.nonzero(mask.any(axis=1))[0]
+        if rows.size == 0:
+            self._set_obstacles(mask, None)
+            return
+        cols = np.nonzero(mask[rows[0]:rows[-1] + 1].any(axis=0))[0]
+        self._set_obstacles(mask, (int(rows[0]), int(rows[-1]) + 1, int(cols[0]),
+                                   int(cols[-1]) + 1))
+
+    def _set_obstacles(self, mask: np.ndarray, box: Optional[Box]) -> None:
+        """``set_obstacles`` knowing a box that holds every cell of ``mask`` (None: none)."""
         self.obstacles = mask.copy()
         self.costs = self.static_cost.copy()
         self._trav = None                            # rebuilt on the next plan
         self._blocks = None
-        if not self.obstacles.any():
+        self._obox = box
+        if box is None:
             return
-        rr, cc = np.nonzero(self.obstacles)
+        rr, cc = np.nonzero(self.obstacles[box[0]:box[1], box[2]:box[3]])
         if rr.size:
+            rr, cc = rr + box[0], cc + box[2]
             m = self._margin
             self._reinflate((slice(max(rr.min() - m, 0), min(rr.max() + m + 1, self.shape[0])),
                              slice(max(cc.min() - m, 0), min(cc.max() + m + 1, self.shape[1]))))

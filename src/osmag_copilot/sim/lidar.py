@@ -1,7 +1,8 @@
 """LiDAR ray casting against a true floor, by sphere tracing its clearance map.
 
-Each ray jumps by the clearance at its tip (less a cell, so it never skips a wall), all
-rays at once in numpy, until it stands in a solid cell or passes ``range_max``.
+Each ray jumps by the clearance at its tip (less a cell, so it never skips a wall; at
+least half a cell), all rays at once in numpy, until it stands in a solid cell or passes
+``range_max``. The steps are tabulated per floor (``TrueLevel.ray_steps``).
 """
 from __future__ import annotations
 
@@ -18,7 +19,7 @@ def cast(level: TrueLevel, x: float, y: float, yaw: float, spec: LidarSpec,
     angles = spec.angles + yaw
     inv = 1.0 / level.resolution
     rows, cols = level.solid.shape
-    flat = level.clearance.ravel()
+    steps = level.ray_steps()                   # the step at each cell, -1 where solid
     fx, fy = (x - level.origin[0]) * inv, (y - level.origin[1]) * inv
     ddx, ddy = np.cos(angles), np.sin(angles)
     limit = spec.range_max * inv
@@ -34,15 +35,13 @@ def cast(level: TrueLevel, x: float, y: float, yaw: float, spec: LidarSpec,
         cell = (fy + t * ddy).astype(np.intp)
         cell *= cols
         cell += (fx + t * ddx).astype(np.intp)
-        d = flat[cell]
-        hit = d <= 0.0
+        d = steps[cell]
+        hit = d < 0.0
         if hit.any():
             out[idx[hit]] = t[hit] * level.resolution
             keep = ~hit
             idx, t, ddx, ddy, d = idx[keep], t[keep], ddx[keep], ddy[keep], d[keep]
-        d *= inv
-        d -= 1.0
-        t += np.maximum(d, 0.5)
+        t += d
         live = t <= limit
         if not live.all():
             idx, t, ddx, ddy = idx[live], t[live], ddx[live], ddy[live]

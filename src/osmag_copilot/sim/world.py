@@ -243,6 +243,21 @@ class TrueLevel:
     solid: np.ndarray
     clearance: np.ndarray
 
+    _steps: Optional[np.ndarray] = field(default=None, repr=False, compare=False)
+
+    def ray_steps(self) -> np.ndarray:
+        """Per cell (flat), the LiDAR's sphere-tracing step in cells: the clearance less a
+        cell, at least half a cell, as float32; -1 in solid cells (made once per floor)."""
+        if self._steps is None:
+            d = self.clearance.ravel().copy()
+            solid = d <= 0.0
+            d *= 1.0 / self.resolution
+            d -= 1.0
+            steps = np.maximum(d, 0.5)
+            steps[solid] = -1.0
+            self._steps = steps
+        return self._steps
+
     def cell(self, x: float, y: float) -> Tuple[int, int]:
         return (int(math.floor((y - self.origin[1]) / self.resolution)),
                 int(math.floor((x - self.origin[0]) / self.resolution)))
