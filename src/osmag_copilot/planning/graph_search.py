@@ -29,6 +29,8 @@ from scipy.sparse import csr_matrix
 from scipy.sparse.csgraph import dijkstra
 
 from .passage_graph import PassageGraph
+from .region_overlay import (DIRECT, FROM_START, SHORTCUT, TO_GOAL, RegionArcs,
+                             RegionOverlay, regions_of)
 
 APSP_MAX_VERTICES = 3000      # all-pairs tables up to this many vertices (72 MB at 3000)
 APSP_CACHE = 4                # pc vectors whose tables are kept
@@ -130,6 +132,14 @@ class GraphSearch:
         self.edge_base = base
         self._tables: "OrderedDict[bytes, Table]" = OrderedDict()
         self._seen: "OrderedDict[bytes, None]" = OrderedDict()
+        self.g_edge = g_edge
+        self.overlay: Optional[RegionOverlay] = None
+        if n > APSP_MAX_VERTICES:              # too large for a table: shortcuts per region
+            self.overlay = RegionOverlay(
+                n, RegionArcs(self.g_src, self.g_dst, g_edge, self.g_base, self.g_stairs,
+                              self.g_area0, self.g_area1),
+                regions_of(_region_names(graph), graph.area_ids),
+                self.pairs, base)
 
     # --- weights ---------------------------------------------------------------------------
     def pc_vector(self, pc: Mapping[str, float]) -> np.ndarray:
@@ -185,12 +195,72 @@ class GraphSearch:
                   if self.pids[self.vertex_pid[v]] not in q.infeasible]
         goals = [(v, d + pcv[v] + soft_goal) for v, d in q.goal_edges.items()]
         direct = q.direct + soft_start
+        if self.overlay is not None:
+            return self._overlay_search(pcv, starts, goals, direct, q)
         table = self._table(pcv, q.no_stairs)
         if table is not None:
             found = self._from_table(table, starts, goals, direct, q)
             if found is not None:
                 return found
         return self._dijkstra(pcv, starts, goals, direct, q)
+
+    def _overlay_search(self, pcv: np.ndarray, starts: List[Tuple[int, float]],
+                        goals: List[Tuple[int, float]], direct: float, q: SearchRequest
+                        ) -> Tuple[Optional[Chain], float]:
+        """The search on the region overlay: raw arcs where the request changes weights,
+        shortcuts elsewhere (region_overlay.py)."""
+        ov = self.overlay
+        assert ov is not None
+        shortcuts = ov.shortcuts(pcv, q.no_stairs)
+        bad_v = [v for p in q.infeasible for v in self.pid_vertices.get(p, [])]
+        dirty = ov.dirty([q.start_area, q.goal_area, *q.avoid, *q.soft], bad_v)
+        hops, cost = ov.search(self._weights_of(pcv, q), shortcuts, dirty, starts, goals,
+                               direct)
+        if hops is None:
+            return None, INF
+        chain: Chain = []
+        for u, v, kind, ref in hops:
+            if kind == DIRECT:
+                chain.append((-2, -3))
+            elif kind == FROM_START:
+                chain.append((v, -1))
+            elif kind == TO_GOAL:
+                chain.append((-2, -2))
+            elif kind == SHORTCUT:
+                path = ov.expand(shortcuts, ref)
+                chain.extend((b, self.best_edge[(q.no_stairs, a, b)])
+                             for a, b in zip(path, path[1:]))
+            else:
+                chain.append((v, int(self.g_edge[ref])))
+        return chain, cost
+
+    def _weights_of(self, pcv: np.ndarray, q: SearchRequest):
+        """The request's weight of graph arcs ``k`` (as ``_dijkstra`` sets them)."""
+        soft = bad_area = bad_v = None
+        if q.soft:
+            soft = np.zeros(self.n_areas + 1, dtype=bool)
+            soft[list(q.soft)] = True
+        if q.avoid:
+            bad_area = np.zeros(self.n_areas + 1, dtype=bool)
+            bad_area[[a for a in q.avoid if a != q.start_area]] = True
+        if q.infeasible:
+            bad_v = np.zeros(self.n, dtype=bool)
+            for p in q.infeasible:
+                bad_v[self.pid_vertices.get(p, [])] = True
+
+        def weights(k: np.ndarray) -> np.ndarray:
+            a0, a1, s, d = self.g_area0[k], self.g_area1[k], self.g_src[k], self.g_dst[k]
+            w = self.g_base[k] + pcv[s] + pcv[d]
+            if q.no_stairs:
+                w = np.where(self.g_stairs[k], INF, w)
+            if soft is not None:
+                w = w + np.where(soft[a0] | soft[a1], q.d_soft, 0.0)
+            if bad_area is not None:
+                w[bad_area[a0] | bad_area[a1]] = INF
+            if bad_v is not None:
+                w[bad_v[s] | bad_v[d]] = INF
+            return w
+        return weights
 
     def _from_table(self, table: Table,
                     starts: List[Tuple[int, float]], goals: List[Tuple[int, float]],
@@ -292,3 +362,13 @@ class GraphSearch:
         pos = self.parallel[(a, b)]
         return int(self.kind[pos[int(np.argmin(w[pos]))]] if len(pos) > 1 else
                    self.kind[pos[0]])
+
+
+def _region_names(graph: PassageGraph) -> List[Optional[str]]:
+    """Each area's region: its ancestor just below the map's top where all areas share
+    one top (the buildings of a campus), else its top ancestor (None: no parent)."""
+    m = graph.map
+    chains = [m.ancestors(a) for a in graph.area_ids]
+    tops = {c[-1] if c else a for c, a in zip(chains, graph.area_ids)}
+    depth = 2 if len(tops) == 1 else 1
+    return [c[-depth] if len(c) >= depth else (c[-1] if c else None) for c in chains]

@@ -1,0 +1,242 @@
+"""Shortcuts between the entrances of each region (building), for graphs too large for an
+all-pairs table (a campus).
+
+The osmAG hierarchy splits the map into regions: the areas below the top of the tree
+(buildings), each leaf in one. A vertex where arcs of two regions meet is a boundary
+vertex (an entrance). Per pc vector (and stairs choice), each region's boundary vertices
+are joined by shortcut arcs costing the cheapest path inside the region.
+
+A request searches one small graph: the raw arcs of the regions it touches (start, goal,
+areas to avoid or try to avoid, infeasible passages) and of the small regions, the
+shortcuts of every other region, and the start and goal arcs. Any path decomposes into
+pieces inside regions between boundary vertices, and a piece in an untouched region is
+never cheaper than its shortcut, so the search is exact; shortcuts on the result are
+expanded back into passages.
+"""
+from __future__ import annotations
+
+import hashlib
+from collections import OrderedDict
+from dataclasses import dataclass
+from typing import Dict, List, Optional, Sequence, Set, Tuple
+
+import numpy as np
+from scipy.sparse import csr_matrix
+from scipy.sparse.csgraph import dijkstra
+
+INF = np.inf
+MIN_REGION_VERTICES = 24      # smaller regions are always searched raw
+TABLE_CACHE = 4               # pc vectors whose shortcuts are kept
+SHORTCUT, TO_GOAL, FROM_START, DIRECT = -4, -2, -1, -3      # arc kinds (>= 0: a raw arc)
+Hop = Tuple[int, int, int, int]        # (from, to, kind, raw arc or shortcut index)
+
+
+@dataclass(frozen=True)
+class RegionArcs:
+    """The graph's arcs (both directions of every edge) with what a weight needs."""
+
+    src: np.ndarray
+    dst: np.ndarray
+    edge: np.ndarray
+    base: np.ndarray
+    stairs: np.ndarray
+    area0: np.ndarray
+    area1: np.ndarray          # n_areas where the edge runs through one area
+
+
+@dataclass
+class _Region:
+    vertices: np.ndarray       # global vertex ids
+    boundary: np.ndarray       # global ids of its boundary vertices
+    local: Dict[int, int]      # global id -> index in ``vertices``
+
+
+@dataclass
+class _Shortcuts:
+    weight: np.ndarray         # per shortcut arc
+    pred: Dict[int, np.ndarray]    # region -> predecessors (boundary x local vertices)
+
+
+def regions_of(top_levels: Sequence[Optional[str]], area_ids: Sequence[str]) -> np.ndarray:
+    """A region index per area index (areas with no region get their own)."""
+    names: Dict[str, int] = {}
+    out = np.empty(len(area_ids) + 1, dtype=np.int64)
+    for i, (a, top) in enumerate(zip(area_ids, top_levels)):
+        out[i] = names.setdefault(top or a, len(names))
+    out[len(area_ids)] = -1
+    return out
+
+
+class RegionOverlay:
+    """The shortcut graph of one passage graph (see the module's docstring)."""
+
+    def __init__(self, n: int, arcs: RegionArcs, region_of_area: np.ndarray,
+                 pairs: Dict[bool, Tuple[np.ndarray, np.ndarray, np.ndarray]],
+                 edge_base: np.ndarray) -> None:
+        self.n, self.S, self.G = n, n, n + 1
+        self.arcs, self.edge_base, self.pairs = arcs, edge_base, pairs
+        r0, r1 = region_of_area[arcs.area0], region_of_area[arcs.area1]
+        self.arc_region = np.where((r1 == -1) | (r1 == r0), r0, -1)
+        self.region_of_area = region_of_area
+        self.regions: Dict[int, _Region] = {}
+        self.vertex_regions: List[Set[int]] = [set() for _ in range(n)]
+        for s, r in zip(arcs.src.tolist(), self.arc_region.tolist()):
+            self.vertex_regions[s].add(r)
+        boundary = np.array([len(rs) > 1 or -1 in rs for rs in self.vertex_regions])
+        self.edge_region = np.full(len(edge_base), -1, dtype=np.int64)
+        self.edge_region[arcs.edge] = self.arc_region
+        for r in np.unique(self.arc_region):
+            if r < 0:
+                continue
+            verts = np.unique(arcs.src[self.arc_region == r])
+            if len(verts) < MIN_REGION_VERTICES:
+                continue
+            local = {int(v): i for i, v in enumerate(verts)}
+            self.regions[int(r)] = _Region(verts, verts[boundary[verts]], local)
+        self._build_arcs()
+        self._cache: "OrderedDict[bytes, _Shortcuts]" = OrderedDict()
+
+    # --- static arc list ---------------------------------------------------------------
+    def _build_arcs(self) -> None:
+        """Every arc a request may use, sorted by source: raw arcs, shortcuts, S and G."""
+        a, n = self.arcs, self.n
+        sc_src, sc_dst, sc_region, sc_row, sc_col = [], [], [], [], []
+        for r, reg in self.regions.items():
+            for i, u in enumerate(reg.boundary.tolist()):
+                for j, v in enumerate(reg.boundary.tolist()):
+                    if u != v:
+                        sc_src.append(u)
+                        sc_dst.append(v)
+                        sc_region.append(r)
+                        sc_row.append(i)
+                        sc_col.append(reg.local[v])
+        n_raw, n_sc = len(a.src), len(sc_src)
+        verts = np.arange(n, dtype=np.int64)
+        src = np.concatenate([a.src, np.asarray(sc_src, dtype=np.int64), verts,
+                              np.full(n, self.S), [self.S]])
+        dst = np.concatenate([a.dst, np.asarray(sc_dst, dtype=np.int64), np.full(n, self.G),
+                              verts, [self.G]])
+        kind = np.concatenate([np.arange(n_raw), np.full(n_sc, SHORTCUT),
+                               np.full(n, TO_GOAL), np.full(n, FROM_START), [DIRECT]])
+        ref = np.concatenate([np.arange(n_raw), np.arange(n_sc), verts, verts, [0]])
+        order = np.argsort(src, kind="stable")
+        self.src, self.dst, self.kind, self.ref = src[order], dst[order], kind[order], \
+            ref[order]
+        where = np.empty(len(order), dtype=np.int64)
+        where[order] = np.arange(len(order))
+        self.raw_at = where[:n_raw]                     # raw arc k -> position
+        self.sc_at = where[n_raw:n_raw + n_sc]          # shortcut k -> position
+        self.goal_at = where[n_raw + n_sc:n_raw + n_sc + n]
+        self.start_at = where[n_raw + n_sc + n:n_raw + n_sc + 2 * n]
+        self.direct_at = int(where[-1])
+        self.sc_region = np.asarray(sc_region, dtype=np.int64)
+        self.sc_row = np.asarray(sc_row, dtype=np.int64)
+        self.sc_col = np.asarray(sc_col, dtype=np.int64)
+        big = np.isin(self.arc_region, list(self.regions))
+        self.always = np.zeros(len(src), dtype=bool)    # raw arcs of small regions, shortcuts
+        self.always[self.raw_at[~big]] = True
+        self.always[self.sc_at] = True
+        self.region_raw = {r: self.raw_at[self.arc_region == r] for r in self.regions}
+        self.region_sc = {r: self.sc_at[self.sc_region == r] for r in self.regions}
+
+    # --- shortcuts per pc vector ---------------------------------------------------------
+    def shortcuts(self, pcv: np.ndarray, no_stairs: bool) -> _Shortcuts:
+        """Shortcut weights (and paths) of the unmodified graph for one pc vector."""
+        key = hashlib.blake2b(pcv.tobytes() + bytes([no_stairs]), digest_size=16).digest()
+        hit = self._cache.get(key)
+        if hit is not None:
+            self._cache.move_to_end(key)
+            return hit
+        a, b, e = self.pairs[no_stairs]
+        weight = np.full(len(self.sc_region), INF)
+        preds: Dict[int, np.ndarray] = {}
+        for r, reg in self.regions.items():
+            inside = self.edge_region[e] == r
+            la = np.fromiter((reg.local[int(v)] for v in a[inside]), dtype=np.int64)
+            lb = np.fromiter((reg.local[int(v)] for v in b[inside]), dtype=np.int64)
+            w = self.edge_base[e[inside]] + pcv[a[inside]] + pcv[b[inside]]
+            m = csr_matrix((w, (la, lb)), shape=(len(reg.vertices),) * 2)   # one per pair
+            rows = [reg.local[int(v)] for v in reg.boundary]
+            if not rows:
+                continue
+            dist, pred = dijkstra(m, directed=True, indices=rows, return_predecessors=True)
+            preds[r] = pred
+            sel = self.sc_region == r
+            weight[sel] = dist[self.sc_row[sel], self.sc_col[sel]]
+        out = _Shortcuts(weight, preds)
+        self._cache[key] = out
+        while len(self._cache) > TABLE_CACHE:
+            self._cache.popitem(last=False)
+        return out
+
+    # --- one request -------------------------------------------------------------------
+    def dirty(self, areas: Sequence[int], vertices: Sequence[int]) -> Set[int]:
+        """Regions a request changes: those of the given areas and vertices."""
+        out = {int(self.region_of_area[x]) for x in areas}
+        for v in vertices:
+            out |= self.vertex_regions[v]
+        return out & set(self.regions)
+
+    def search(self, raw_weight, shortcuts: _Shortcuts, dirty: Set[int],
+               starts: Sequence[Tuple[int, float]], goals: Sequence[Tuple[int, float]],
+               direct: float) -> Tuple[Optional[List[Hop]], float]:
+        """Dijkstra S -> G on the request's arcs. ``raw_weight(k)``: weights of raw arcs
+        ``k`` (an index array). Returns the hops and the cost."""
+        use = self.always.copy()
+        for r in dirty:
+            use[self.region_raw[r]] = True
+            use[self.region_sc[r]] = False
+        for v, _ in starts:
+            use[self.start_at[v]] = True
+        for v, _ in goals:
+            use[self.goal_at[v]] = True
+        use[self.direct_at] = True
+        sel = np.flatnonzero(use)
+        kind, ref = self.kind[sel], self.ref[sel]
+        w = np.empty(len(sel))
+        raw = kind >= 0
+        w[raw] = raw_weight(ref[raw])
+        sc = kind == SHORTCUT
+        w[sc] = shortcuts.weight[ref[sc]]
+        pos = np.searchsorted(sel, [self.start_at[v] for v, _ in starts])
+        w[pos] = INF
+        for (v, c), p in zip(starts, pos):
+            w[p] = min(c, w[p])
+        pos = np.searchsorted(sel, [self.goal_at[v] for v, _ in goals])
+        w[pos] = [c for _, c in goals]
+        w[np.searchsorted(sel, self.direct_at)] = direct
+        src = self.src[sel]
+        indptr = np.searchsorted(src, np.arange(self.n + 3)).astype(np.int32)
+        m = csr_matrix((w, self.dst[sel].astype(np.int32), indptr),
+                       shape=(self.n + 2, self.n + 2))
+        dist, pred = dijkstra(m, directed=True, indices=self.S, return_predecessors=True)
+        cost = float(dist[self.G])
+        if not np.isfinite(cost):
+            return None, INF
+        return self._hops(pred, sel, w), cost
+
+    def _hops(self, pred: np.ndarray, sel: np.ndarray, w: np.ndarray) -> List[Hop]:
+        path = [self.G]
+        while path[-1] != self.S:
+            path.append(int(pred[path[-1]]))
+        path.reverse()
+        src, dst = self.src[sel], self.dst[sel]
+        hops = []
+        for u, v in zip(path, path[1:]):
+            lo, hi = np.searchsorted(src, [u, u + 1])
+            cand = lo + np.flatnonzero(dst[lo:hi] == v)
+            best = int(cand[np.argmin(w[cand])])
+            hops.append((u, v, int(self.kind[sel[best]]), int(self.ref[sel[best]])))
+        return hops
+
+    def expand(self, shortcuts: _Shortcuts, sc: int) -> List[int]:
+        """The vertices of shortcut ``sc``'s path, first to last."""
+        r = int(self.sc_region[sc])
+        reg = self.regions[r]
+        row, col = int(self.sc_row[sc]), int(self.sc_col[sc])
+        pred = shortcuts.pred[r][row]
+        start = reg.local[int(reg.boundary[row])]
+        path = [col]
+        while path[-1] != start:
+            path.append(int(pred[path[-1]]))
+        return [int(reg.vertices[i]) for i in reversed(path)]
