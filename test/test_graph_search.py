@@ -75,3 +75,30 @@ def campus_planner():
 def test_a_campus_1000_requests(campus_planner):
     found = compare(campus_planner, random_requests(campus_planner.map, 1000, seed=4))
     assert found > 800
+
+
+def test_campus_searches_on_building_shortcuts(campus_planner):
+    """The campus is too large for a table: each building's entrances are joined by
+    shortcuts. A route through a building (on a shortcut) that must avoid an area of it
+    has to search that building raw, and still cost what the A* finds."""
+    ov, m, g = campus_planner.search.overlay, campus_planner.map, campus_planner.graph
+    assert ov is not None and len(ov.regions) == 64            # the buildings
+    sc = ov.shortcuts(campus_planner.search.pc_vector({}), False)
+    rng = random.Random(8)
+    leaves = [a for a in m.leaf_ids if m.passages_of(a)]
+    region = {a: int(ov.region_of_area[g.area_index[a]]) for a in m.leaf_ids}
+    requests = []
+    while len(requests) < 12:
+        s, goal = rng.sample(leaves, 2)
+        route = campus_planner.plan(PlanRequest(goal_area=goal, start_area=s))
+        through = [a for a in route.areas if region[a] in sc.areas and
+                   region[a] not in (region[s], region[goal])]
+        if through:                              # crosses a building on its shortcut
+            avoid = frozenset({rng.choice(through)})
+            assert region[next(iter(avoid))] in ov.dirty(
+                sc, (g.area_index[s], g.area_index[goal]),
+                {g.area_index[a] for a in avoid}, set())
+            requests.append(PlanRequest(goal_area=goal, start_area=s, avoid=avoid))
+    compare(campus_planner, requests)
+    for r in requests:
+        assert not set(campus_planner.plan(r).areas) & r.avoid

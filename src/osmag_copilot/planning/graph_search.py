@@ -212,8 +212,9 @@ class GraphSearch:
         ov = self.overlay
         assert ov is not None
         shortcuts = ov.shortcuts(pcv, q.no_stairs)
-        bad_v = [v for p in q.infeasible for v in self.pid_vertices.get(p, [])]
-        dirty = ov.dirty([q.start_area, q.goal_area, *q.avoid, *q.soft], bad_v)
+        bad_v = {v for p in q.infeasible for v in self.pid_vertices.get(p, [])}
+        dirty = ov.dirty(shortcuts, (q.start_area, q.goal_area), set(q.avoid) | set(q.soft),
+                         bad_v)
         hops, cost = ov.search(self._weights_of(pcv, q), shortcuts, dirty, starts, goals,
                                direct)
         if hops is None:

@@ -25,7 +25,7 @@ from scipy.sparse import csr_matrix
 from scipy.sparse.csgraph import dijkstra
 
 INF = np.inf
-MIN_REGION_VERTICES = 24      # smaller regions are always searched raw
+MIN_REGION_VERTICES = 24      # smaller regions (and open spaces) are always searched raw
 TABLE_CACHE = 4               # pc vectors whose shortcuts are kept
 SHORTCUT, TO_GOAL, FROM_START, DIRECT = -4, -2, -1, -3      # arc kinds (>= 0: a raw arc)
 Hop = Tuple[int, int, int, int]        # (from, to, kind, raw arc or shortcut index)
@@ -55,6 +55,8 @@ class _Region:
 class _Shortcuts:
     weight: np.ndarray         # per shortcut arc
     pred: Dict[int, np.ndarray]    # region -> predecessors (boundary x local vertices)
+    areas: Dict[int, Set[int]]     # region -> areas its shortcuts' paths run through
+    vertices: Dict[int, Set[int]]  # region -> vertices on those paths
 
 
 def regions_of(top_levels: Sequence[Optional[str]], area_ids: Sequence[str]) -> np.ndarray:
@@ -85,16 +87,23 @@ class RegionOverlay:
         boundary = np.array([len(rs) > 1 or -1 in rs for rs in self.vertex_regions])
         self.edge_region = np.full(len(edge_base), -1, dtype=np.int64)
         self.edge_region[arcs.edge] = self.arc_region
+        self.edge_areas = np.empty((len(edge_base), 2), dtype=np.int64)
+        self.edge_areas[arcs.edge, 0], self.edge_areas[arcs.edge, 1] = arcs.area0, arcs.area1
         for r in np.unique(self.arc_region):
             if r < 0:
                 continue
-            verts = np.unique(arcs.src[self.arc_region == r])
-            if len(verts) < MIN_REGION_VERTICES:
+            mine = self.arc_region == r
+            verts = np.unique(arcs.src[mine])
+            b = verts[boundary[verts]]
+            # shortcuts pay where they are fewer than the region's own arcs (a building
+            # with a few entrances), not in the open space joining every entrance
+            if len(verts) < MIN_REGION_VERTICES or len(b) * (len(b) - 1) >= int(mine.sum()):
                 continue
             local = {int(v): i for i, v in enumerate(verts)}
-            self.regions[int(r)] = _Region(verts, verts[boundary[verts]], local)
+            self.regions[int(r)] = _Region(verts, b, local)
         self._build_arcs()
         self._cache: "OrderedDict[bytes, _Shortcuts]" = OrderedDict()
+        self._last: Optional[Tuple[np.ndarray, bool, _Shortcuts]] = None
 
     # --- static arc list ---------------------------------------------------------------
     def _build_arcs(self) -> None:
@@ -142,14 +151,19 @@ class RegionOverlay:
     # --- shortcuts per pc vector ---------------------------------------------------------
     def shortcuts(self, pcv: np.ndarray, no_stairs: bool) -> _Shortcuts:
         """Shortcut weights (and paths) of the unmodified graph for one pc vector."""
+        last = self._last
+        if last is not None and last[0] is pcv and last[1] == no_stairs:
+            return last[2]                  # the approval rounds of a mission share pc_i
         key = hashlib.blake2b(pcv.tobytes() + bytes([no_stairs]), digest_size=16).digest()
         hit = self._cache.get(key)
+        if hit is not None:
+            self._last = (pcv, no_stairs, hit)
         if hit is not None:
             self._cache.move_to_end(key)
             return hit
         a, b, e = self.pairs[no_stairs]
         weight = np.full(len(self.sc_region), INF)
-        preds: Dict[int, np.ndarray] = {}
+        out = _Shortcuts(weight, {}, {}, {})
         for r, reg in self.regions.items():
             inside = self.edge_region[e] == r
             la = np.fromiter((reg.local[int(v)] for v in a[inside]), dtype=np.int64)
@@ -160,22 +174,44 @@ class RegionOverlay:
             if not rows:
                 continue
             dist, pred = dijkstra(m, directed=True, indices=rows, return_predecessors=True)
-            preds[r] = pred
-            sel = self.sc_region == r
+            out.pred[r] = pred
+            sel = np.flatnonzero(self.sc_region == r)
             weight[sel] = dist[self.sc_row[sel], self.sc_col[sel]]
-        out = _Shortcuts(weight, preds)
+            edge_of = dict(zip(zip(a[inside].tolist(), b[inside].tolist()), e[inside].tolist()))
+            self._touched(out, r, sel, edge_of)
         self._cache[key] = out
+        self._last = (pcv, no_stairs, out)
         while len(self._cache) > TABLE_CACHE:
             self._cache.popitem(last=False)
         return out
 
+    def _touched(self, out: _Shortcuts, r: int, sel: np.ndarray,
+                 edge_of: Dict[Tuple[int, int], int]) -> None:
+        """What the paths of region r's shortcuts run through."""
+        areas: Set[int] = set()
+        verts: Set[int] = set()
+        for sc in sel.tolist():
+            if not np.isfinite(out.weight[sc]):
+                continue
+            path = self.expand(out, sc)
+            verts.update(path)
+            for u, v in zip(path, path[1:]):
+                areas.update(self.edge_areas[edge_of[(u, v)]].tolist())
+        out.areas[r], out.vertices[r] = areas, verts
+
     # --- one request -------------------------------------------------------------------
-    def dirty(self, areas: Sequence[int], vertices: Sequence[int]) -> Set[int]:
-        """Regions a request changes: those of the given areas and vertices."""
-        out = {int(self.region_of_area[x]) for x in areas}
-        for v in vertices:
-            out |= self.vertex_regions[v]
-        return out & set(self.regions)
+    def dirty(self, shortcuts: _Shortcuts, ends: Sequence[int], areas: Set[int],
+              vertices: Set[int]) -> Set[int]:
+        """Regions a request must search raw: those of the start and goal areas
+        (``ends``), and those whose shortcuts run through one of ``areas`` (to avoid or
+        try to avoid) or ``vertices`` (infeasible). Elsewhere weights only rise off the
+        shortcuts' paths, so the shortcuts stay exact."""
+        out = {int(self.region_of_area[x]) for x in ends} & set(self.regions)
+        for r in self.regions:
+            if r not in out and (not areas.isdisjoint(shortcuts.areas.get(r, ())) or
+                                 not vertices.isdisjoint(shortcuts.vertices.get(r, ()))):
+                out.add(r)
+        return out
 
     def search(self, raw_weight, shortcuts: _Shortcuts, dirty: Set[int],
                starts: Sequence[Tuple[int, float]], goals: Sequence[Tuple[int, float]],
@@ -186,10 +222,10 @@ class RegionOverlay:
         for r in dirty:
             use[self.region_raw[r]] = True
             use[self.region_sc[r]] = False
-        for v, _ in starts:
-            use[self.start_at[v]] = True
-        for v, _ in goals:
-            use[self.goal_at[v]] = True
+        sv = np.fromiter((v for v, _ in starts), dtype=np.int64, count=len(starts))
+        gv = np.fromiter((v for v, _ in goals), dtype=np.int64, count=len(goals))
+        use[self.start_at[sv]] = True
+        use[self.goal_at[gv]] = True
         use[self.direct_at] = True
         sel = np.flatnonzero(use)
         kind, ref = self.kind[sel], self.ref[sel]
@@ -198,15 +234,16 @@ class RegionOverlay:
         w[raw] = raw_weight(ref[raw])
         sc = kind == SHORTCUT
         w[sc] = shortcuts.weight[ref[sc]]
-        pos = np.searchsorted(sel, [self.start_at[v] for v, _ in starts])
+        pos = np.searchsorted(sel, self.start_at[sv])
         w[pos] = INF
-        for (v, c), p in zip(starts, pos):
-            w[p] = min(c, w[p])
-        pos = np.searchsorted(sel, [self.goal_at[v] for v, _ in goals])
-        w[pos] = [c for _, c in goals]
+        np.minimum.at(w, pos, np.fromiter((c for _, c in starts), dtype=float,
+                                          count=len(starts)))
+        w[np.searchsorted(sel, self.goal_at[gv])] = np.fromiter(
+            (c for _, c in goals), dtype=float, count=len(goals))
         w[np.searchsorted(sel, self.direct_at)] = direct
         src = self.src[sel]
-        indptr = np.searchsorted(src, np.arange(self.n + 3)).astype(np.int32)
+        indptr = np.zeros(self.n + 3, dtype=np.int32)
+        np.cumsum(np.bincount(src, minlength=self.n + 2), out=indptr[1:])
         m = csr_matrix((w, self.dst[sel].astype(np.int32), indptr),
                        shape=(self.n + 2, self.n + 2))
         dist, pred = dijkstra(m, directed=True, indices=self.S, return_predecessors=True)
@@ -221,9 +258,10 @@ class RegionOverlay:
             path.append(int(pred[path[-1]]))
         path.reverse()
         src, dst = self.src[sel], self.dst[sel]
+        us = np.asarray(path[:-1])
+        los, his = np.searchsorted(src, us), np.searchsorted(src, us + 1)
         hops = []
-        for u, v in zip(path, path[1:]):
-            lo, hi = np.searchsorted(src, [u, u + 1])
+        for u, v, lo, hi in zip(path, path[1:], los.tolist(), his.tolist()):
             cand = lo + np.flatnonzero(dst[lo:hi] == v)
             best = int(cand[np.argmin(w[cand])])
             hops.append((u, v, int(self.kind[sel[best]]), int(self.ref[sel[best]])))
