@@ -179,3 +179,23 @@ def test_step_table_gives_the_same_ranges_to_the_bit(demo_map):
         want = _cast_stepping(level, x, y, yaw, spec)
         want[want > spec.range_max] = np.inf
         assert np.array_equal(cast(level, x, y, yaw, spec), want)
+
+
+def test_a_robot_at_rest_scans_as_if_each_scan_were_cast_afresh(box_map):
+    """The simulator keeps the noiseless scan of an unchanged pose: the scans it
+    publishes must equal fresh casts drawing from the same noise stream."""
+    sim = Simulator(box_map, world(box_map))
+    robot = sim.robots["robot0"]
+    rng = np.random.default_rng(robot.spec.lidar.seed)
+    rng.bit_generator.state = robot.rng.bit_generator.state      # the same stream
+    truth = sim.truth.level(robot.state.level)
+    scans = []
+    for _ in range(40):                       # 4 s at rest: 40 scans at 10 Hz and more
+        before = robot.scan_time
+        sim.step()
+        if robot.scan_time != before:
+            s = robot.state
+            want = cast(truth, s.x, s.y, s.yaw, robot.spec.lidar, rng)
+            assert np.array_equal(robot.scan, want, equal_nan=True)
+            scans.append(robot.scan.copy())
+    assert len(scans) >= 3 and not np.array_equal(scans[0], scans[1])   # fresh noise

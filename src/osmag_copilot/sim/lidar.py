@@ -47,11 +47,17 @@ def cast(level: TrueLevel, x: float, y: float, yaw: float, spec: LidarSpec,
             idx, t, ddx, ddy = idx[live], t[live], ddx[live], ddy[live]
     out[out < spec.range_min] = spec.range_min
     out[out > spec.range_max] = np.inf
+    return add_noise(out, spec, rng)
+
+
+def add_noise(ranges: np.ndarray, spec: LidarSpec, rng: Optional[np.random.Generator]
+              ) -> np.ndarray:
+    """Gaussian range noise on the finite beams, in place (none without ``rng``)."""
     if rng is not None and spec.noise_std > 0:
-        finite = np.isfinite(out)
-        out[finite] += rng.normal(0.0, spec.noise_std, int(finite.sum()))
-        np.clip(out, spec.range_min, spec.range_max, out=out, where=finite)
-    return out
+        finite = np.isfinite(ranges)
+        ranges[finite] += rng.normal(0.0, spec.noise_std, int(finite.sum()))
+        np.clip(ranges, spec.range_min, spec.range_max, out=ranges, where=finite)
+    return ranges
 
 
 def cast_marching(level: TrueLevel, x: float, y: float, yaw: float,

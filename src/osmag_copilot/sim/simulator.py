@@ -19,7 +19,7 @@ from ..map.area import VerticalKind
 from ..errors import OsmAgError
 from ..planning.occupancy_grid import OccupancyGrid
 from ..map.osmag_map import OsmAgMap
-from .lidar import cast
+from .lidar import add_noise, cast
 from .move_base import Goal, GoalStatus, MoveBase, MoveBaseParams
 from .robot import RobotState, footprint_free, step
 from .world import RobotSpec, TrueWorld, WorldConfig
@@ -45,6 +45,7 @@ class SimRobot:
     cmd_time: float = -math.inf
     scan: Optional[np.ndarray] = None
     scan_time: float = -math.inf
+    clean_scan: Optional[Tuple[tuple, np.ndarray]] = None   # the last pose's noiseless scan
     next_scan: float = 0.0
     next_control: float = 0.0
     distance: float = 0.0
@@ -224,7 +225,10 @@ class Simulator:
     def _scan(self, robot: SimRobot, truth) -> None:
         s = robot.state
         t0 = time.perf_counter()
-        robot.scan = cast(truth, s.x, s.y, s.yaw, robot.spec.lidar, robot.rng)
+        key = (id(truth), s.x, s.y, s.yaw)
+        if robot.clean_scan is None or robot.clean_scan[0] != key:   # a robot at rest
+            robot.clean_scan = (key, cast(truth, s.x, s.y, s.yaw, robot.spec.lidar))
+        robot.scan = add_noise(robot.clean_scan[1].copy(), robot.spec.lidar, robot.rng)
         robot.scan_ms.append((time.perf_counter() - t0) * 1e3)
         robot.scan_time = self.time
         robot.area = self._area_of(robot)

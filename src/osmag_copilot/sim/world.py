@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
+from functools import cached_property
 from pathlib import Path
 from typing import Any, Dict, List, Mapping, Optional, Tuple
 
@@ -79,15 +80,18 @@ class LidarSpec:
     rate: float = 10.0
     seed: int = 0
 
-    @property
+    @cached_property
     def angles(self) -> np.ndarray:
-        """Beam angles in the laser frame, counter-clockwise, REP-103."""
+        """Beam angles in the laser frame, counter-clockwise, REP-103 (read-only)."""
         fov = math.radians(self.fov_deg)
         if self.fov_deg >= 360.0:
-            return -math.pi + np.arange(self.beams) * (2 * math.pi / self.beams)
-        if self.beams == 1:
-            return np.zeros(1)
-        return np.linspace(-fov / 2, fov / 2, self.beams)
+            out = -math.pi + np.arange(self.beams) * (2 * math.pi / self.beams)
+        elif self.beams == 1:
+            out = np.zeros(1)
+        else:
+            out = np.linspace(-fov / 2, fov / 2, self.beams)
+        out.setflags(write=False)
+        return out
 
 
 @dataclass(frozen=True)
