@@ -175,3 +175,46 @@ def test_point_solver_on_the_paper_buildings_largest_areas(paper_map):
         solver = PointSolver(a.polygon, pts)
         for p in _random_points(a.polygon, 6, rng):
             assert np.array_equal(solver.distances(p), point_distances(a.polygon, p, pts))
+
+
+def test_polygon_mask_is_skimage_polygon_cell_for_cell():
+    """Row-wise crossing counts with skimage's own test near crossings and vertices: the
+    same cells as skimage.draw.polygon, on random, rounded and degenerate outlines."""
+    from skimage.draw import polygon as draw_polygon
+    from osmag_copilot.planning.d_ij import polygon_mask
+    rng = np.random.default_rng(0)
+    for trial in range(300):
+        n = int(rng.integers(3, 30))
+        ang = np.sort(rng.uniform(0, 2 * np.pi, n))
+        rad = rng.uniform(3, 50, n)
+        cx, cy = rng.uniform(-10, 90, 2)
+        r, c = cy + rad * np.sin(ang), cx + rad * np.cos(ang)
+        if trial % 3 == 0:
+            r, c = np.round(r), np.round(c)            # vertices and edges on cell centres
+        elif trial % 3 == 1:
+            r = np.round(r * 2) / 2                    # horizontal edges on rows
+        shape = (80, 90)
+        want = np.zeros(shape, dtype=bool)
+        rr, cc = draw_polygon(r, c, shape)
+        want[rr, cc] = True
+        assert np.array_equal(polygon_mask(r, c, shape), want), trial
+
+
+def test_outdoor_grid_distances_unchanged_by_the_fast_fill(paper_map, monkeypatch):
+    """The outdoor area's grid d_ij with skimage's fill and with polygon_mask."""
+    from skimage.draw import polygon as draw_polygon
+    from osmag_copilot.map.area import AreaType
+    from osmag_copilot.planning import d_ij
+    from osmag_copilot.planning.distance_table import compute_area
+    out = [a for a in paper_map.leaf_ids if paper_map.areas[a].area_type is AreaType.OUTSIDE]
+    assert out
+    fast = compute_area(paper_map, out[0], DijConfig())
+
+    def skimage_mask(r, c, shape):
+        m = np.zeros(shape, dtype=bool)
+        rr, cc = draw_polygon(r, c, shape)
+        m[rr, cc] = True
+        return m
+    monkeypatch.setattr(d_ij, "polygon_mask", skimage_mask)
+    slow = compute_area(paper_map, out[0], DijConfig())
+    assert np.array_equal(fast.lengths, slow.lengths)

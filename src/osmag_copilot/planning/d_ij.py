@@ -262,6 +262,55 @@ def _sight_lines(inside, nodes: Sequence[Point2], only: Optional[int] = None
     return rows, cols, vals
 
 
+def polygon_mask(r: np.ndarray, c: np.ndarray, shape: Tuple[int, ...]) -> np.ndarray:
+    """The cells ``skimage.draw.polygon(r, c, shape)`` gives, as a mask, found row by row.
+
+    skimage tests every cell of the bounding box against every edge (its crossing-number
+    test, edges and vertices inside). Per row this counts the edges' crossings right and
+    left of each cell centre with sorted arrays; cells within a rounding tolerance of a
+    crossing or a vertex are decided by skimage's own test (``points_in_poly``), so the
+    result is the same.
+    """
+    from skimage.measure import points_in_poly
+    r, c = np.asarray(r, dtype=float), np.asarray(c, dtype=float)
+    rows, cols = shape
+    mask = np.zeros(shape, dtype=bool)
+    minr, maxr = int(max(0, r.min())), min(rows - 1, int(math.ceil(r.max())))
+    minc, maxc = int(max(0, c.min())), min(cols - 1, int(math.ceil(c.max())))
+    if maxr < minr or maxc < minc:
+        return mask
+    y0, y1, x0, x1 = r, np.roll(r, 1), c, np.roll(c, 1)      # edge (i - 1, i)
+    xs = np.arange(minc, maxc + 1, dtype=float)
+    unsure: List[Tuple[int, np.ndarray]] = []
+    for row in range(minr, maxr + 1):
+        y = float(row)
+        right, left = (y0 > y) != (y1 > y), (y0 < y) != (y1 < y)
+        near = np.zeros(len(xs), dtype=bool)
+        at_vertex = np.abs(r - y) < 1e-6
+        for vx in c[at_vertex]:
+            near[slice(*np.searchsorted(xs, [vx - 1e-6, vx + 1e-6]))] = True
+        either = right | left
+        if either.any():
+            a0, a1, b0, b1 = y0[either], y1[either], x0[either], x1[either]
+            cross = b0 + (y - a0) * (b1 - b0) / (a1 - a0)
+            tol = 1e-6 + 1e-9 * (np.abs(b0) + np.abs(b1)) * \
+                (1.0 + 1.0 / np.maximum(np.abs(a1 - a0), 1e-300))
+            rx, lx = np.sort(cross[right[either]]), np.sort(cross[left[either]])
+            n_right = len(rx) - np.searchsorted(rx, xs, side="right")
+            n_left = np.searchsorted(lx, xs, side="left")
+            mask[row, minc:maxc + 1] = ((n_right & 1) == 1) | ((n_left & 1) == 1)
+            for lo, hi in zip(np.searchsorted(xs, cross - tol), np.searchsorted(xs, cross + tol)):
+                near[lo:hi] = True
+        if near.any():
+            unsure.append((row, xs[near]))
+    if unsure:
+        ur = np.concatenate([np.full(len(x), float(row)) for row, x in unsure])
+        uc = np.concatenate([x for _, x in unsure])
+        mask[ur.astype(np.intp), uc.astype(np.intp)] = points_in_poly(
+            np.column_stack([uc, ur]), np.column_stack([c, r]))
+    return mask
+
+
 def _is_convex(poly) -> bool:
     return isinstance(poly, Polygon) and not poly.interiors and \
         poly.convex_hull.area - poly.area <= 1e-9 * max(poly.area, 1.0)
@@ -270,7 +319,6 @@ def _is_convex(poly) -> bool:
 def _grid_lengths(free, pts: Sequence[Point2], resolution: float,
                   clearance: float, todo: Optional[np.ndarray] = None) -> np.ndarray:
     """Grid geodesics on a raster of the free space (MCP_Geometric, 8-connected)."""
-    from skimage.draw import polygon as draw_polygon
     from skimage.graph import MCP_Geometric
     from scipy.ndimage import distance_transform_edt
 
@@ -283,14 +331,12 @@ def _grid_lengths(free, pts: Sequence[Point2], resolution: float,
     mask = np.zeros((rows, cols), dtype=bool)
     for comp in _components(free):
         ex = np.asarray(comp.exterior.coords)
-        rr, cc = draw_polygon((ex[:, 1] - oy) / resolution, (ex[:, 0] - ox) / resolution,
-                              mask.shape)
-        mask[rr, cc] = True
+        mask |= polygon_mask((ex[:, 1] - oy) / resolution, (ex[:, 0] - ox) / resolution,
+                             mask.shape)
         for hole in comp.interiors:
             h = np.asarray(hole.coords)
-            rr, cc = draw_polygon((h[:, 1] - oy) / resolution, (h[:, 0] - ox) / resolution,
+            mask &= ~polygon_mask((h[:, 1] - oy) / resolution, (h[:, 0] - ox) / resolution,
                                   mask.shape)
-            mask[rr, cc] = False
     out = np.full((k, k), np.inf)
     if not mask.any():
         return out
