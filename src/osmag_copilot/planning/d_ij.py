@@ -167,12 +167,7 @@ class _Rung:
         return dist + leg + self.legs
 
     def _snap_source(self, source: Point2) -> Tuple[Point2, float]:
-        x, y = source
-        p = Point(x, y)
-        if self.pfree.contains(p):
-            return (x, y), 0.0
-        q = nearest_points(self.free, p)[0]
-        return (q.x, q.y), math.hypot(q.x - x, q.y - y)
+        return _snap_point(self.free, self.pfree, source)
 
 
 # --- geometry helpers -------------------------------------------------------------------
@@ -208,18 +203,19 @@ def _reflex_vertices(free) -> List[Point2]:
 
 def _snap(free, pts: Sequence[Point2]) -> Tuple[List[Point2], np.ndarray]:
     """Each point moved to its nearest point of the free space; the leg lengths."""
-    snapped: List[Point2] = []
-    legs = np.zeros(len(pts))
     pfree = prep(free)
-    for i, (x, y) in enumerate(pts):
-        p = Point(x, y)
-        if pfree.contains(p):
-            snapped.append((x, y))
-            continue
-        q = nearest_points(free, p)[0]
-        snapped.append((q.x, q.y))
-        legs[i] = math.hypot(q.x - x, q.y - y)
-    return snapped, legs
+    both = [_snap_point(free, pfree, pt) for pt in pts]
+    return [pt for pt, _ in both], np.array([leg for _, leg in both], dtype=float)
+
+
+def _snap_point(free, pfree, pt: Point2) -> Tuple[Point2, float]:
+    """A point moved to its nearest point of the free space, and the leg's length."""
+    x, y = pt
+    p = Point(x, y)
+    if pfree.contains(p):
+        return (x, y), 0.0
+    q = nearest_points(free, p)[0]
+    return (q.x, q.y), math.hypot(q.x - x, q.y - y)
 
 
 def _visibility_lengths(free, pts: Sequence[Point2], _resolution: float,

@@ -136,8 +136,7 @@ class GraphSearch:
         self.overlay: Optional[RegionOverlay] = None
         if n > APSP_MAX_VERTICES:              # too large for a table: shortcuts per region
             self.overlay = RegionOverlay(
-                n, RegionArcs(self.g_src, self.g_dst, g_edge, self.g_base, self.g_stairs,
-                              self.g_area0, self.g_area1),
+                n, RegionArcs(self.g_src, self.g_dst, g_edge, self.g_area0, self.g_area1),
                 regions_of(_region_names(graph), graph.area_ids),
                 self.pairs, base)
 
@@ -155,12 +154,6 @@ class GraphSearch:
         vec = per_pid[self.vertex_pid]
         self._last_pc = (pc, vec)
         return vec
-
-    def _graph_weights(self, pcv: np.ndarray, no_stairs: bool) -> np.ndarray:
-        w = self.g_base + pcv[self.g_src] + pcv[self.g_dst]
-        if no_stairs:
-            w = np.where(self.g_stairs, INF, w)
-        return w
 
     def _table(self, pcv: np.ndarray, no_stairs: bool) -> Optional[Table]:
         """All-pairs distances and predecessors of the unmodified graph (cached)."""
@@ -236,7 +229,9 @@ class GraphSearch:
         return chain, cost
 
     def _weights_of(self, pcv: np.ndarray, q: SearchRequest):
-        """The request's weight of graph arcs ``k`` (as ``_dijkstra`` sets them)."""
+        """The request's weights of graph arcs ``k`` (an index array, or ``slice(None)``
+        for all): base + pc_u + pc_v, d_soft through areas to try to avoid, inf for stairs
+        (a wheeled robot), areas to avoid (the start area exempt), infeasible passages."""
         soft = bad_area = bad_v = None
         if q.soft:
             soft = np.zeros(self.n_areas + 1, dtype=bool)
@@ -249,7 +244,7 @@ class GraphSearch:
             for p in q.infeasible:
                 bad_v[self.pid_vertices.get(p, [])] = True
 
-        def weights(k: np.ndarray) -> np.ndarray:
+        def weights(k) -> np.ndarray:
             a0, a1, s, d = self.g_area0[k], self.g_area1[k], self.g_src[k], self.g_dst[k]
             w = self.g_base[k] + pcv[s] + pcv[d]
             if q.no_stairs:
@@ -314,23 +309,7 @@ class GraphSearch:
         """The full search on this request's weights (``bound``: a feasible path's cost,
         so nothing dearer is explored)."""
         w = np.full(len(self.kind), INF)
-        gw = self._graph_weights(pcv, q.no_stairs)
-        if q.soft:
-            soft = np.zeros(self.n_areas + 1, dtype=bool)
-            soft[list(q.soft)] = True
-            gw = gw + np.where(soft[self.g_area0] | soft[self.g_area1], q.d_soft, 0.0)
-        bad = None
-        if q.avoid:
-            bad_area = np.zeros(self.n_areas + 1, dtype=bool)
-            bad_area[[a for a in q.avoid if a != q.start_area]] = True
-            bad = bad_area[self.g_area0] | bad_area[self.g_area1]
-        if q.infeasible:
-            bad_v = np.zeros(self.n, dtype=bool)
-            for p in q.infeasible:
-                bad_v[self.pid_vertices.get(p, [])] = True
-            bad_arc = bad_v[self.g_dst] | bad_v[self.g_src]
-            bad = bad_arc if bad is None else bad | bad_arc
-        w[self.graph_pos] = gw if bad is None else np.where(bad, INF, gw)
+        w[self.graph_pos] = self._weights_of(pcv, q)(slice(None))
         for v, c in starts:
             w[self.start_pos[v]] = min(c, w[self.start_pos[v]])
         for v, c in goals:

@@ -33,13 +33,11 @@ Hop = Tuple[int, int, int, int]        # (from, to, kind, raw arc or shortcut in
 
 @dataclass(frozen=True)
 class RegionArcs:
-    """The graph's arcs (both directions of every edge) with what a weight needs."""
+    """The graph's arcs (both directions of every edge): ends, edge and areas."""
 
     src: np.ndarray
     dst: np.ndarray
     edge: np.ndarray
-    base: np.ndarray
-    stairs: np.ndarray
     area0: np.ndarray
     area1: np.ndarray          # n_areas where the edge runs through one area
 
@@ -158,7 +156,6 @@ class RegionOverlay:
         hit = self._cache.get(key)
         if hit is not None:
             self._last = (pcv, no_stairs, hit)
-        if hit is not None:
             self._cache.move_to_end(key)
             return hit
         a, b, e = self.pairs[no_stairs]
@@ -241,23 +238,23 @@ class RegionOverlay:
         w[np.searchsorted(sel, self.goal_at[gv])] = np.fromiter(
             (c for _, c in goals), dtype=float, count=len(goals))
         w[np.searchsorted(sel, self.direct_at)] = direct
-        src = self.src[sel]
+        src, dst = self.src[sel], self.dst[sel]
         indptr = np.zeros(self.n + 3, dtype=np.int32)
         np.cumsum(np.bincount(src, minlength=self.n + 2), out=indptr[1:])
-        m = csr_matrix((w, self.dst[sel].astype(np.int32), indptr),
-                       shape=(self.n + 2, self.n + 2))
+        m = csr_matrix((w, dst.astype(np.int32), indptr), shape=(self.n + 2, self.n + 2))
         dist, pred = dijkstra(m, directed=True, indices=self.S, return_predecessors=True)
         cost = float(dist[self.G])
         if not np.isfinite(cost):
             return None, INF
-        return self._hops(pred, sel, w), cost
+        return self._hops(pred, sel, src, dst, w), cost
 
-    def _hops(self, pred: np.ndarray, sel: np.ndarray, w: np.ndarray) -> List[Hop]:
+    def _hops(self, pred: np.ndarray, sel: np.ndarray, src: np.ndarray, dst: np.ndarray,
+              w: np.ndarray) -> List[Hop]:
+        """The arcs of the found path: per hop the cheapest selected arc u -> v."""
         path = [self.G]
         while path[-1] != self.S:
             path.append(int(pred[path[-1]]))
         path.reverse()
-        src, dst = self.src[sel], self.dst[sel]
         us = np.asarray(path[:-1])
         los, his = np.searchsorted(src, us), np.searchsorted(src, us + 1)
         hops = []

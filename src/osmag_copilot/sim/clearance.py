@@ -14,31 +14,24 @@ import numpy as np
 from scipy.ndimage import distance_transform_edt
 
 
-def clearance(solid: np.ndarray, resolution: float, cap: float, tile: int = 1024,
-              need: Optional[np.ndarray] = None) -> np.ndarray:
+def clearance(solid: np.ndarray, resolution: float, cap: float, tile: int = 1024
+              ) -> np.ndarray:
     """float32 metres to the nearest True cell of ``solid``, clipped at ``cap``.
 
     Where no solid cell lies within ``cap`` the value is ``cap``. An all-free grid
-    gives ``cap`` everywhere. With ``need`` (a mask of the grid's shape), only the cells
-    it marks are computed (exactly as without it, each tile cropped to its needed cells);
-    the others hold ``cap``.
+    gives ``cap`` everywhere.
     """
     rows, cols = solid.shape
     out = np.empty(solid.shape, dtype=np.float32)
     pad = int(math.ceil(cap / resolution)) + 1
-    for t0 in range(0, rows, tile):
-        for u0 in range(0, cols, tile):
-            r0, c0, r1, c1 = t0, u0, min(t0 + tile, rows), min(u0 + tile, cols)
-            out[r0:r1, c0:c1] = cap
-            if need is not None:
-                box = _needed(need[r0:r1, c0:c1])
-                if box is None:
-                    continue
-                r0, r1, c0, c1 = t0 + box[0], t0 + box[1], u0 + box[2], u0 + box[3]
+    for r0 in range(0, rows, tile):
+        for c0 in range(0, cols, tile):
+            r1, c1 = min(r0 + tile, rows), min(c0 + tile, cols)
             R0, C0 = max(r0 - pad, 0), max(c0 - pad, 0)
             R1, C1 = min(r1 + pad, rows), min(c1 + pad, cols)
             block = solid[R0:R1, C0:C1]
             if not block.any():
+                out[r0:r1, c0:c1] = cap
                 continue
             d = distance_transform_edt(~block).astype(np.float32)
             d *= resolution
@@ -59,7 +52,8 @@ class DistanceMemory:
     tile where no solid cell changed within ``cap`` and all needed cells were known.
 
     A restricted map differs from the one before it (the last replan) by a few areas,
-    so most tiles are copied. The values equal ``clearance(solid, ..., need=need)``.
+    so most tiles are copied. At every needed cell the value equals
+    ``clearance(solid, ...)``; elsewhere it is ``cap``.
     """
 
     def __init__(self, resolution: float, cap: float, tile: int) -> None:

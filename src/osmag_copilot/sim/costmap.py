@@ -20,7 +20,7 @@ from .clearance import DistanceMemory, clearance
 FREE_SPACE, INSCRIBED, LETHAL, NO_INFORMATION = 0, 253, 254, 255
 
 INFLATION_MARGIN = 0.30     # m of decaying cost beyond the robot's radius
-STATIC_TILE = 256           # cells: a restricted map's inflation skips tiles it does not open
+STATIC_TILE = 256           # cells: a static map's distances, tile by tile (DistanceMemory)
 
 
 @dataclass(frozen=True)
@@ -39,15 +39,11 @@ class CostmapParams:
     known_obstacle_margin: float = 0.1
 
 
-def inflate(lethal: np.ndarray, resolution: float, p: CostmapParams,
-            need: Optional[np.ndarray] = None) -> np.ndarray:
-    """Inflated cost of every cell of a lethal mask (uint8, no unknown); with ``need``,
-    only of the cells it marks and the lethal ones (the others read free)."""
+def inflate(lethal: np.ndarray, resolution: float, p: CostmapParams) -> np.ndarray:
+    """Inflated cost of every cell of a lethal mask (uint8, no unknown)."""
     if not lethal.any():
         return np.zeros(lethal.shape, dtype=np.uint8)
-    dist = clearance(lethal, resolution, p.inflation_radius + resolution,
-                     tile=STATIC_TILE if need is not None else 1024, need=need)
-    return cost_of(dist, lethal, p)
+    return cost_of(clearance(lethal, resolution, p.inflation_radius + resolution), lethal, p)
 
 
 def cost_of(dist: np.ndarray, lethal: np.ndarray, p: CostmapParams) -> np.ndarray:
