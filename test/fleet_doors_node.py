@@ -21,11 +21,15 @@ class FleetDoors(unittest.TestCase):
         doors = []
         rospy.Subscriber("/door_states", DoorState, doors.append)
         deadline = time.monotonic() + 90.0
-        while time.monotonic() < deadline and not (
-                states and WEST_DOOR_ID in states[-1].closed_doors):
+        def heard() -> bool:                      # our own subscription may connect later
+            names = {d.door_name for d in list(doors)}
+            return bool(states and WEST_DOOR_ID in states[-1].closed_doors
+                        and WEST_DOOR_ID in names)
+        while time.monotonic() < deadline and not heard():
             time.sleep(0.2)
         self.assertTrue(states and WEST_DOOR_ID in states[-1].closed_doors)
         modes = {d.door_name: d.current_mode for d in list(doors)}
+        self.assertIn(WEST_DOOR_ID, modes, "the door feed never reached this test")
         self.assertEqual(modes[WEST_DOOR_ID], DoorState.MODE_CLOSED)
         self.assertIn(DoorState.MODE_OPEN, modes.values())
         for robot in ("robot0", "robot1"):
