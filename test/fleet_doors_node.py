@@ -21,6 +21,7 @@ class FleetDoors(unittest.TestCase):
         doors = []
         rospy.Subscriber("/door_states", DoorState, doors.append)
         deadline = time.monotonic() + 90.0
+
         def heard() -> bool:                      # our own subscription may connect later
             names = {d.door_name for d in list(doors)}
             return bool(states and WEST_DOOR_ID in states[-1].closed_doors
