@@ -15,14 +15,31 @@ from osmag_copilot.msg import NavigateAction, NavigateGoal, Notification
 from osmag_copilot.srv import GetExperience, ListEvents, PlanRoute, Teleport
 
 
+def wait_for_server(client: actionlib.SimpleActionClient, timeout: float) -> bool:
+    """``client.wait_for_server`` bounded on the wall clock (sim time may run 50x faster,
+    or stand still before the first /clock)."""
+    deadline = time.monotonic() + timeout
+    while not client.wait_for_server(rospy.Duration(0.1)):
+        if time.monotonic() >= deadline:
+            return False
+        time.sleep(0.05)
+    return True
+
+
+def wait_for_result(client: actionlib.SimpleActionClient, timeout: float) -> bool:
+    """``client.wait_for_result`` bounded on the wall clock."""
+    deadline = time.monotonic() + timeout
+    while not client.wait_for_result(rospy.Duration(0.05)):
+        if time.monotonic() >= deadline:
+            return False
+    return True
+
+
 class CopilotClient:
     def __init__(self, map_path: str) -> None:
         self.map = load(map_path)
         self.client = actionlib.SimpleActionClient("/copilot/navigate", NavigateAction)
-        deadline = time.monotonic() + 90.0          # wall clock: sim time runs faster
-        while not self.client.wait_for_server(rospy.Duration(0.1)):
-            assert time.monotonic() < deadline, "no /copilot/navigate"
-            time.sleep(0.1)
+        assert wait_for_server(self.client, 90.0), "no /copilot/navigate"
         for srv in ("/copilot/plan", "/copilot/list_events", "/copilot/get_experience",
                     "/teleport"):
             rospy.wait_for_service(srv, 60.0)

@@ -22,7 +22,7 @@ from move_base_msgs.msg import MoveBaseAction, MoveBaseGoal
 from rosgraph_msgs.msg import Clock, Log
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from copilot_common import CopilotClient  # noqa: E402
+from copilot_common import CopilotClient, wait_for_server  # noqa: E402
 from osmag_copilot.msg import (NavigateGoal, NavigateResult, Notification,  # noqa: E402
                                RideElevatorAction, RideElevatorGoal)
 
@@ -64,7 +64,7 @@ class CopilotFaults(unittest.TestCase):
         rospy.init_node("copilot_faults")
         cls.c = CopilotClient(MAP)
         cls.mb = actionlib.SimpleActionClient("/move_base", MoveBaseAction)
-        assert cls.mb.wait_for_server(rospy.Duration(30.0))
+        assert wait_for_server(cls.mb, 30.0)
         cls.clock = 0.0
         cls.errors = []
         rospy.Subscriber("/clock", Clock, cls._on_clock, queue_size=1)
@@ -119,7 +119,7 @@ class CopilotFaults(unittest.TestCase):
         state, _ = self.move_base("map", 38.0, 6.0, (0, 0, 0.0, 1.02))   # near-unit: ok
         self.assertEqual(state, GoalStatus.SUCCEEDED)
         ride = actionlib.SimpleActionClient("/ride_elevator", RideElevatorAction)
-        self.assertTrue(ride.wait_for_server(rospy.Duration(10.0)))
+        self.assertTrue(wait_for_server(ride, 10.0))
         ride.send_goal(RideElevatorGoal(lift_name="", destination_floor="2"))
         self.assertTrue(wall_wait(lambda: ride.get_state() not in
                                   (GoalStatus.PENDING, GoalStatus.ACTIVE), 20.0))

@@ -1,7 +1,9 @@
 #!/usr/bin/python3
 """rostest node: two namespaced robots navigate at once in one stage_sim."""
+import sys
 import time
 import unittest
+from pathlib import Path
 
 import actionlib
 import rospy
@@ -13,7 +15,9 @@ from nav_msgs.msg import Odometry
 from sensor_msgs.msg import LaserScan
 from tf2_msgs.msg import TFMessage
 
-from osmag_copilot.srv import RestrictMap
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from copilot_common import wait_for_result, wait_for_server  # noqa: E402
+from osmag_copilot.srv import RestrictMap  # noqa: E402
 
 ROBOTS = ("copilot", "baseline")
 
@@ -32,7 +36,7 @@ class TwoRobots(unittest.TestCase):
         clients = {}
         for ns in ROBOTS:
             clients[ns] = actionlib.SimpleActionClient(f"/{ns}/move_base", MoveBaseAction)
-            self.assertTrue(clients[ns].wait_for_server(rospy.Duration(60.0)))
+            self.assertTrue(wait_for_server(clients[ns], 60.0))
             scan = rospy.wait_for_message(f"/{ns}/base_scan", LaserScan, 30.0)
             self.assertEqual(scan.header.frame_id, f"{ns}/base_laser")
             odom = rospy.wait_for_message(f"/{ns}/odom", Odometry, 30.0)
@@ -51,7 +55,7 @@ class TwoRobots(unittest.TestCase):
         for ns in ROBOTS:                       # both at once, before waiting on either
             clients[ns].send_goal(goal(17.0, 8.0))
         for ns in ROBOTS:
-            self.assertTrue(clients[ns].wait_for_result(rospy.Duration(120.0)))
+            self.assertTrue(wait_for_result(clients[ns], 120.0))
             self.assertEqual(clients[ns].get_state(), GoalStatus.SUCCEEDED,
                              f"{ns}: {clients[ns].get_goal_status_text()}")
 
