@@ -1,8 +1,11 @@
 """Parsing osmAG: the shared public maps, hand-made quirks, generated buildings."""
 import glob
 
+import numpy as np
 import pytest
 from conftest import PAPER_MAP, SHARED, build_xml, osm, rect, shared
+
+from shapely.geometry import Point
 
 from osmag_copilot import AreaType, MapLoadError, PassageType, VerticalKind, load, parse
 from osmag_copilot.errors import UnknownNameError
@@ -176,3 +179,17 @@ def test_standard_and_paper_style_floor_links():
     c2l = m.passages[m.resolve_passage("c2l")]
     assert not c2l.inter_floor and c2l.from_level == "2"
     assert m.levels_of(m.resolve_area("L")) == ["1", "2"]
+
+
+def test_point_in_area_is_the_polygon_covering_it(paper_map):
+    """The prepared, bounds-checked point test agrees with ``polygon.covers``, boundary
+    points and points outside every bounding box included."""
+    rng = np.random.default_rng(6)
+    for aid in list(paper_map.areas)[:60]:
+        area = paper_map.areas[aid]
+        x0, y0, x1, y1 = area.polygon.bounds
+        pts = list(zip(rng.uniform(x0 - 2, x1 + 2, 40), rng.uniform(y0 - 2, y1 + 2, 40)))
+        pts += list(area.polygon.exterior.coords)[:10]
+        for x, y in pts:
+            assert area.contains_xy(x, y) == area.polygon.covers(Point(x, y))
+    assert not paper_map.areas[aid].contains_xy(float("nan"), 0.0)

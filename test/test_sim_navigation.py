@@ -10,7 +10,10 @@ from osmag_copilot import parse
 from osmag_copilot.cli import main
 from osmag_copilot.planning.occupancy_grid import render_level
 from osmag_copilot.sim import Goal, GoalStatus, Simulator, load_world, parse_world
-from osmag_copilot.sim.costmap import INSCRIBED, LETHAL, Costmap, CostmapParams
+from osmag_copilot.sim import clearance as clearance_module
+from osmag_copilot.sim.costmap import (INSCRIBED, LETHAL, Costmap, CostmapParams, cost_of,
+                                       inflate)
+from osmag_copilot.sim.local_controller import ControllerParams, LocalController
 from osmag_copilot.sim.global_planner import PlannerParams, make_plan
 
 CLOSED_DOOR_WORLD = str(ROOT / "test" / "worlds" / "closed_door.yaml")
@@ -300,3 +303,59 @@ def test_successive_restricted_maps_reuse_distances_exactly(demo_map, monkeypatc
         assert np.array_equal(Costmap(g, p).static_cost, want), route
     mem = next(iter(costmap._MEMORY.values()))
     assert mem.reused > 0 and mem.computed > 0
+
+
+@pytest.mark.parametrize("seed", range(4))
+def test_stamped_distances_equal_the_transform_to_the_bit(seed):
+    """Few obstacle cells: their distance discs stamped give the EDT's own values."""
+    rng = np.random.default_rng(seed)
+    for _ in range(40):
+        shape = (int(rng.integers(3, 260)), int(rng.integers(3, 260)))
+        solid = np.zeros(shape, dtype=bool)
+        n = int(rng.integers(1, clearance_module.STAMP_MAX + 1))
+        solid[rng.integers(0, shape[0], n), rng.integers(0, shape[1], n)] = True
+        got, box = clearance_module.sparse_clearance(solid, 0.05, 0.6)
+        want = clearance_module.clearance(solid, 0.05, 0.6)
+        assert np.array_equal(got, want)
+        outside = np.ones(shape, dtype=bool)
+        outside[box] = False
+        assert (got[outside] == np.float32(0.6)).all()
+    crowded = rng.random((50, 50)) < 0.5           # too many cells: the transform itself
+    got, box = clearance_module.sparse_clearance(crowded, 0.05, 0.6)
+    assert box is None and np.array_equal(got, clearance_module.clearance(crowded, 0.05, 0.6))
+
+
+def test_inflation_of_few_obstacles_equals_the_full_inflation():
+    p = CostmapParams()
+    rng = np.random.default_rng(3)
+    for _ in range(30):
+        lethal = np.zeros((120, 90), dtype=bool)
+        k = int(rng.integers(1, 60))
+        lethal[rng.integers(0, 120, k), rng.integers(0, 90, k)] = True
+        want = cost_of(clearance_module.clearance(lethal, 0.05, p.inflation_radius + 0.05),
+                       lethal, p)
+        assert np.array_equal(inflate(lethal, 0.05, p), want)
+
+
+def test_controller_path_distance_is_the_minimum_over_the_whole_window():
+    """Plan points the triangle inequality rules out are never the nearest one."""
+    rng = np.random.default_rng(8)
+    ctl = LocalController(ControllerParams())
+    for _ in range(200):
+        steps = rng.normal(0.0, 0.05, (300, 2)) + [0.05, 0.0]
+        ctl.set_plan(np.cumsum(steps, axis=0), None)
+        ctl._index = int(rng.integers(0, 250))
+        x, y = ctl.path[ctl._index] + rng.normal(0.0, 0.1, 2)
+        ex, ey = x + rng.normal(0.0, 0.8, 90), y + rng.normal(0.0, 0.8, 90)
+        seg = ctl.path[ctl._index:ctl._index + 200]
+        want = np.min(np.hypot(ex[:, None] - seg[None, :, 0], ey[:, None] - seg[None, :, 1]),
+                      axis=1)
+        assert np.array_equal(ctl._path_distance(x, y, ex, ey), want)
+
+
+def test_point_cost_is_cost_at(hall_map):
+    cm = Costmap(render_level(hall_map, "1"), CostmapParams())
+    rng = np.random.default_rng(2)
+    xs = rng.uniform(cm.origin[0] - 1, cm.origin[0] + cm.shape[1] * cm.resolution + 1, 500)
+    ys = rng.uniform(cm.origin[1] - 1, cm.origin[1] + cm.shape[0] * cm.resolution + 1, 500)
+    assert [cm.point_cost(x, y) for x, y in zip(xs, ys)] == cm.cost_at(xs, ys).tolist()

@@ -8,6 +8,7 @@ from conftest import build_xml, rect
 from osmag_copilot import parse
 from osmag_copilot.errors import WorldError
 from osmag_copilot.sim import SimError, Simulator, parse_world
+from osmag_copilot.sim import lidar as lidar_module
 from osmag_copilot.sim.lidar import cast, cast_marching
 from osmag_copilot.sim.robot import RobotState, footprint_free, step
 from osmag_copilot.sim.world import LidarSpec, TrueWorld
@@ -166,7 +167,11 @@ def _cast_stepping(level, x, y, yaw, spec):
     return out
 
 
-def test_step_table_gives_the_same_ranges_to_the_bit(demo_map):
+@pytest.mark.parametrize("vector_rays", [0, 64, 10_000])
+def test_step_table_gives_the_same_ranges_to_the_bit(demo_map, monkeypatch, vector_rays):
+    """Whether the rays are traced all in numpy, all one by one, or the mix the
+    simulator uses, the ranges are the old march's to the bit."""
+    monkeypatch.setattr(lidar_module, "VECTOR_RAYS", vector_rays)
     world = TrueWorld(demo_map, parse_world({}, demo_map))
     level = world.level("1")
     spec = LidarSpec(noise_std=0.0, range_min=0.0)

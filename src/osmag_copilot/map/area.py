@@ -7,6 +7,7 @@ from functools import cached_property
 from typing import Mapping, Optional, Tuple
 
 from shapely.geometry import Point, Polygon
+from shapely.prepared import PreparedGeometry, prep
 
 
 class AreaType(str, Enum):
@@ -102,5 +103,13 @@ class Area:
         p = self.polygon.representative_point()
         return (p.x, p.y)
 
+    @cached_property
+    def _prepared(self) -> Tuple[Tuple[float, float, float, float], PreparedGeometry]:
+        return self.polygon.bounds, prep(self.polygon)
+
     def contains_xy(self, x: float, y: float) -> bool:
-        return bool(self.polygon.covers(Point(x, y)))
+        """``polygon.covers`` the point (its boundary included), on a prepared polygon."""
+        (x0, y0, x1, y1), prepared = self._prepared
+        if not (x0 <= x <= x1 and y0 <= y <= y1):
+            return False
+        return bool(prepared.covers(Point(x, y)))

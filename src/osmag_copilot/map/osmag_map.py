@@ -5,7 +5,6 @@ import re
 from collections import Counter, defaultdict
 from typing import Any, Dict, List, Mapping, Optional, Sequence, Set
 
-from shapely.geometry import Point
 
 from .area import Area, AreaType
 from .defects import Defect, Severity
@@ -134,8 +133,7 @@ class OsmAgMap:
 
     def area_at(self, x: float, y: float, level: str) -> Optional[str]:
         """The leaf area on ``level`` that contains (x, y); the smallest if several do."""
-        pt = Point(x, y)
-        hits = [a for a in self.leaves_on_level(level) if self.areas[a].polygon.covers(pt)]
+        hits = [a for a in self.leaves_on_level(level) if self.areas[a].contains_xy(x, y)]
         if not hits:
             return None
         return min(hits, key=lambda a: self.areas[a].polygon.area)

@@ -39,6 +39,47 @@ def clearance(solid: np.ndarray, resolution: float, cap: float, tile: int = 1024
     return out
 
 
+STAMP_MAX = 400        # up to this many solid cells, distances are stamped, not transformed
+_KERNELS: dict = {}
+
+
+def sparse_clearance(solid: np.ndarray, resolution: float, cap: float
+                     ) -> Tuple[np.ndarray, Optional[Tuple[slice, slice]]]:
+    """``clearance(solid, resolution, cap)`` for a mask with few solid cells, and the box
+    outside which every value is ``cap`` (None: anywhere).
+
+    Each solid cell stamps a disc of its cell-centre distances, computed as the EDT
+    computes them (the root of the squared cell offsets, in float32 metres), and the
+    minimum is kept: the same values to the bit, without transforming the whole grid.
+    """
+    rr, cc = np.nonzero(solid)
+    if rr.size == 0 or rr.size > STAMP_MAX or max(solid.shape) > 1024:
+        return clearance(solid, resolution, cap), None
+    kernel = _kernel(resolution, cap)
+    k = kernel.shape[0] // 2
+    rows, cols = solid.shape
+    out = np.full(solid.shape, cap, dtype=np.float32)
+    for r, c in zip(rr.tolist(), cc.tolist()):
+        r0, r1, c0, c1 = max(r - k, 0), min(r + k + 1, rows), max(c - k, 0), min(c + k + 1, cols)
+        view = out[r0:r1, c0:c1]
+        np.minimum(view, kernel[r0 - r + k:r1 - r + k, c0 - c + k:c1 - c + k], out=view)
+    box = (slice(max(int(rr.min()) - k, 0), min(int(rr.max()) + k + 1, rows)),
+           slice(max(int(cc.min()) - k, 0), min(int(cc.max()) + k + 1, cols)))
+    return out, box
+
+
+def _kernel(resolution: float, cap: float) -> np.ndarray:
+    """Capped float32 distances (m) from a centre cell to its neighbours within ``cap``."""
+    key = (resolution, cap)
+    if key not in _KERNELS:
+        k = int(math.ceil(cap / resolution)) + 1
+        off = np.arange(-k, k + 1, dtype=np.float64)
+        d = np.sqrt(off[:, None] ** 2 + off[None, :] ** 2).astype(np.float32)
+        d *= resolution
+        _KERNELS[key] = np.minimum(d, cap)
+    return _KERNELS[key]
+
+
 @dataclass
 class _Previous:
     lethal: np.ndarray

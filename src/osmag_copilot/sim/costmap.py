@@ -15,7 +15,7 @@ import numpy as np
 
 from ..planning.d_ij import ROBOT_CLEARANCE
 from ..planning.occupancy_grid import UNKNOWN, OccupancyGrid
-from .clearance import DistanceMemory, clearance
+from .clearance import DistanceMemory, sparse_clearance
 
 FREE_SPACE, INSCRIBED, LETHAL, NO_INFORMATION = 0, 253, 254, 255
 
@@ -43,7 +43,12 @@ def inflate(lethal: np.ndarray, resolution: float, p: CostmapParams) -> np.ndarr
     """Inflated cost of every cell of a lethal mask (uint8, no unknown)."""
     if not lethal.any():
         return np.zeros(lethal.shape, dtype=np.uint8)
-    return cost_of(clearance(lethal, resolution, p.inflation_radius + resolution), lethal, p)
+    dist, box = sparse_clearance(lethal, resolution, p.inflation_radius + resolution)
+    if box is None:
+        return cost_of(dist, lethal, p)
+    cost = np.zeros(lethal.shape, dtype=np.uint8)      # beyond the box: nothing within cap
+    cost[box] = cost_of(dist[box], lethal[box], p)
+    return cost
 
 
 def cost_of(dist: np.ndarray, lethal: np.ndarray, p: CostmapParams) -> np.ndarray:
@@ -223,6 +228,14 @@ class Costmap:
         out = np.full(r.shape, NO_INFORMATION, dtype=np.uint8)
         out[ok] = self.costs[r[ok], c[ok]]
         return out
+
+    def point_cost(self, x: float, y: float) -> int:
+        """Cost at one point (``cost_at`` without numpy's per-call cost)."""
+        r = math.floor((y - self.origin[1]) / self.resolution)
+        c = math.floor((x - self.origin[0]) / self.resolution)
+        if 0 <= r < self.shape[0] and 0 <= c < self.shape[1]:
+            return int(self.costs[r, c])
+        return NO_INFORMATION
 
     def to_world(self, rows: np.ndarray, cols: np.ndarray) -> np.ndarray:
         """Cell centres as an (N, 2) array of x, y."""

@@ -2,7 +2,9 @@
 
 Each ray jumps by the clearance at its tip (less a cell, so it never skips a wall; at
 least half a cell), all rays at once in numpy, until it stands in a solid cell or passes
-``range_max``. The steps are tabulated per floor (``TrueLevel.ray_steps``).
+``range_max``. The steps are tabulated per floor (``TrueLevel.ray_steps``). The last
+few rays (grazing a wall, they take many short steps) are traced one by one in plain
+Python, with the same arithmetic: numpy's fixed cost per call would dominate them.
 """
 from __future__ import annotations
 
@@ -11,6 +13,8 @@ from typing import Optional
 import numpy as np
 
 from .world import LidarSpec, TrueLevel
+
+VECTOR_RAYS = 64       # fewer live rays than this are traced one by one
 
 
 def cast(level: TrueLevel, x: float, y: float, yaw: float, spec: LidarSpec,
@@ -31,7 +35,7 @@ def cast(level: TrueLevel, x: float, y: float, yaw: float, spec: LidarSpec,
         return np.full(angles.shape[0], np.inf)
     # The grid's margin (1 m) is unknown, hence solid, and a step never overshoots a
     # solid cell by more than one cell: no ray leaves the grid, no index needs clipping.
-    while idx.size:
+    while idx.size > VECTOR_RAYS:
         cell = (fy + t * ddy).astype(np.intp)
         cell *= cols
         cell += (fx + t * ddx).astype(np.intp)
@@ -45,9 +49,28 @@ def cast(level: TrueLevel, x: float, y: float, yaw: float, spec: LidarSpec,
         live = t <= limit
         if not live.all():
             idx, t, ddx, ddy = idx[live], t[live], ddx[live], ddy[live]
+    if idx.size:
+        _trace_each(steps.data, cols, fx, fy, limit, level.resolution,
+                    idx, t, ddx, ddy, out)
     out[out < spec.range_min] = spec.range_min
     out[out > spec.range_max] = np.inf
     return add_noise(out, spec, rng)
+
+
+def _trace_each(steps: memoryview, cols: int, fx: float, fy: float, limit: float,
+                res: float, idx: np.ndarray, t: np.ndarray, ddx: np.ndarray,
+                ddy: np.ndarray, out: np.ndarray) -> None:
+    """Finish rays one by one: the vector loop's steps in Python floats (the same IEEE
+    doubles, ``int`` truncates like ``astype``), hits written into ``out``."""
+    for i, ti, dx, dy in zip(idx.tolist(), t.tolist(), ddx.tolist(), ddy.tolist()):
+        while True:
+            d = steps[int(fy + ti * dy) * cols + int(fx + ti * dx)]
+            if d < 0.0:
+                out[i] = ti * res
+                break
+            ti += d
+            if ti > limit:
+                break
 
 
 def add_noise(ranges: np.ndarray, spec: LidarSpec, rng: Optional[np.random.Generator]

@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from typing import Optional
+from typing import Optional, Tuple
 
 import numpy as np
 
@@ -57,6 +57,8 @@ class LocalController:
         self.path = np.zeros((0, 2))
         self.goal_yaw: Optional[float] = None
         self._index = 0
+        steps = int(round(params.sim_time / params.sim_granularity))
+        self._times = np.arange(1, steps + 1) * params.sim_granularity
 
     def set_plan(self, path: np.ndarray, goal_yaw: Optional[float]) -> None:
         self.path, self.goal_yaw, self._index = np.asarray(path, dtype=float), goal_yaw, 0
@@ -120,30 +122,49 @@ class LocalController:
         vs = np.linspace(lo, hi, p.vx_samples)
         ws = np.linspace(max(-p.max_vel_theta, w - p.acc_lim_theta * window),
                          min(p.max_vel_theta, w + p.acc_lim_theta * window), p.vtheta_samples)
-        V, W = (a.ravel() for a in np.meshgrid(vs, ws))
-        t = np.arange(1, int(round(p.sim_time / p.sim_granularity)) + 1) * p.sim_granularity
-        th = yaw + W[:, None] * t[None, :]
-        straight = np.abs(W) < 1e-6
-        Ws = np.where(straight, 1.0, W)[:, None]
-        px = np.where(straight[:, None], x + V[:, None] * t * math.cos(yaw),
-                      x + V[:, None] / Ws * (np.sin(th) - math.sin(yaw)))
-        py = np.where(straight[:, None], y + V[:, None] * t * math.sin(yaw),
-                      y - V[:, None] / Ws * (np.cos(th) - math.cos(yaw)))
+        V, W = np.tile(vs, ws.size), np.repeat(ws, vs.size)      # every (v, w) pair
+        px, py = self._rollout(x, y, yaw, V, W)
         costs = costmap.cost_at(px.ravel(), py.ravel()).reshape(px.shape)
-        here = int(costmap.cost_at(x, y)[0])
+        here = costmap.point_cost(x, y)
         limit = LETHAL if here >= INSCRIBED else INSCRIBED
         valid = (costs < limit).all(axis=1)
         if not valid.any():
             return self._escape(x, y, yaw, costmap)
-        ex, ey = px[:, -1], py[:, -1]
-        i0 = self._index
-        seg = self.path[i0:i0 + 200]
-        dpath = np.min(np.hypot(ex[:, None] - seg[None, :, 0], ey[:, None] - seg[None, :, 1]),
-                       axis=1)
+        ex, ey = px[valid, -1], py[valid, -1]
         dgoal = np.hypot(ex - target[0], ey - target[1])
-        occ = costs.max(axis=1).astype(float) / 252.0
-        score = p.path_distance_bias * dpath + p.goal_distance_bias * dgoal + \
-            p.occdist_scale * occ
-        score[~valid] = np.inf
-        best = int(np.argmin(score))
+        occ = costs[valid].max(axis=1).astype(float) / 252.0
+        score = p.path_distance_bias * self._path_distance(x, y, ex, ey) + \
+            p.goal_distance_bias * dgoal + p.occdist_scale * occ
+        best = int(np.flatnonzero(valid)[np.argmin(score)])
         return Command(float(V[best]), float(W[best]))
+
+    def _rollout(self, x: float, y: float, yaw: float, V: np.ndarray, W: np.ndarray
+                 ) -> Tuple[np.ndarray, np.ndarray]:
+        """Positions along each (v, w) arc at every ``sim_granularity`` step."""
+        t = self._times
+        straight = np.abs(W) < 1e-6
+        Vt = V[:, None] * t
+        if straight.any():
+            W = np.where(straight, 1.0, W)
+        th = yaw + W[:, None] * t[None, :]
+        r = V[:, None] / W[:, None]
+        px = x + r * (np.sin(th) - math.sin(yaw))
+        py = y - r * (np.cos(th) - math.cos(yaw))
+        if straight.any():
+            px[straight] = x + Vt[straight] * math.cos(yaw)
+            py[straight] = y + Vt[straight] * math.sin(yaw)
+        return px, py
+
+    def _path_distance(self, x: float, y: float, ex: np.ndarray, ey: np.ndarray
+                       ) -> np.ndarray:
+        """Each end point's distance to the plan's next 200 points. Points farther from
+        the robot than any end point's reach plus its distance to the nearest plan point
+        cannot be the nearest (triangle inequality): they are left out, the minimum is
+        the same to the bit."""
+        seg = self.path[self._index:self._index + 200]
+        reach = float(np.hypot(ex - x, ey - y).max())
+        bound = float(np.hypot(ex - seg[0, 0], ey - seg[0, 1]).max())
+        near = np.hypot(seg[:, 0] - x, seg[:, 1] - y) <= reach + bound + 1e-6
+        seg = seg[near]
+        return np.min(np.hypot(ex[:, None] - seg[None, :, 0], ey[:, None] - seg[None, :, 1]),
+                      axis=1)
