@@ -359,3 +359,46 @@ def test_point_cost_is_cost_at(hall_map):
     xs = rng.uniform(cm.origin[0] - 1, cm.origin[0] + cm.shape[1] * cm.resolution + 1, 500)
     ys = rng.uniform(cm.origin[1] - 1, cm.origin[1] + cm.shape[0] * cm.resolution + 1, 500)
     assert [cm.point_cost(x, y) for x, y in zip(xs, ys)] == cm.cost_at(xs, ys).tolist()
+
+
+def _cleared_by_every_beam(cm, x, y, world_angles, ranges):
+    """The obstacle cells the clearing samples of all beams fall in (the march before
+    beams were selected)."""
+    p = cm.params
+    reach = np.minimum(np.where(np.isfinite(ranges), ranges - cm.resolution,
+                                p.raytrace_range), p.raytrace_range)
+    t = np.arange(0.0, p.raytrace_range, 0.5 * cm.resolution)
+    keep = t[None, :] < reach[:, None]
+    px = (x + np.cos(world_angles)[:, None] * t[None, :])[keep]
+    py = (y + np.sin(world_angles)[:, None] * t[None, :])[keep]
+    r, c = cm.cells(px, py)
+    ok = (r >= 0) & (r < cm.shape[0]) & (c >= 0) & (c < cm.shape[1])
+    hit = np.zeros(cm.shape, dtype=bool)
+    hit[r[ok], c[ok]] = True
+    return hit & cm.obstacles
+
+
+@pytest.mark.parametrize("beams", [360, 7, 90])
+def test_clearing_along_the_selected_beams_clears_what_every_beam_clears(hall_map, beams):
+    """Beams that see no obstacle cell are not marched; the cells cleared are the same,
+    obstacles at the sensor, behind it, across the +-pi seam and out of range included."""
+    rng = np.random.default_rng(beams)
+    for trial in range(60):
+        cm = Costmap(render_level(hall_map, "1"), CostmapParams(marking=False))
+        x, y = rng.uniform(1.0, 19.0), rng.uniform(1.0, 7.0)
+        k = int(rng.integers(1, 80))
+        ox = np.concatenate([rng.uniform(0.5, 19.5, k), [x, x - 0.7, x + 0.03]])
+        oy = np.concatenate([rng.uniform(0.5, 7.5, k), [y + 0.02, y, y]])
+        r, c = cm.cells(ox[:k + (trial % 4)], oy[:k + (trial % 4)])
+        mask = np.zeros(cm.shape, dtype=bool)
+        mask[r, c] = True
+        cm.set_obstacles(mask)
+        yaw = rng.uniform(-math.pi, math.pi)
+        angles = np.linspace(-math.pi, math.pi, beams, endpoint=beams == 7)
+        ranges = rng.uniform(0.1, 8.0, beams)
+        ranges[rng.random(beams) < 0.3] = np.inf
+        before = cm.obstacles.copy()
+        want = before & ~_cleared_by_every_beam(cm, x, y, angles + yaw, ranges)
+        changed = cm.update(x, y, yaw, angles, ranges)
+        assert np.array_equal(cm.obstacles, want)
+        assert changed == bool((want != before).any())

@@ -256,13 +256,15 @@ class Costmap:
         world_angles = angles + yaw
         changed = False
         win = self._window(x, y, p.raytrace_range)
-        if p.clearing and self.obstacles[win].any():
-            reach = np.where(np.isfinite(ranges), ranges - self.resolution, p.raytrace_range)
+        beams = self._beams_through(x, y, world_angles, win) if p.clearing else None
+        if beams is not None and beams.any():
+            reach = np.where(np.isfinite(ranges[beams]), ranges[beams] - self.resolution,
+                             p.raytrace_range)
             reach = np.minimum(reach, p.raytrace_range)
             t = np.arange(0.0, p.raytrace_range, 0.5 * self.resolution)
             keep = t[None, :] < reach[:, None]
-            px = (x + np.cos(world_angles)[:, None] * t[None, :])[keep]
-            py = (y + np.sin(world_angles)[:, None] * t[None, :])[keep]
+            px = (x + np.cos(world_angles[beams])[:, None] * t[None, :])[keep]
+            py = (y + np.sin(world_angles[beams])[:, None] * t[None, :])[keep]
             r, c = self._in_grid(*self.cells(px, py))
             if self.obstacles[r, c].any():
                 self.obstacles[r, c] = False
@@ -280,6 +282,52 @@ class Costmap:
         if changed:
             self._reinflate(win)
         return changed
+
+    def _beams_through(self, x: float, y: float, world_angles: np.ndarray,
+                       win: Tuple[slice, slice]) -> Optional[np.ndarray]:
+        """The beams whose clearing samples may fall in an obstacle cell of the window
+        (None: no obstacle there). A cell is seen from (x, y) within the half-angle of its
+        circumscribed circle; beams outside every such interval (1e-6 rad to spare) sample
+        no obstacle, so clearing along the others alone changes the same cells."""
+        box = self._obox                         # every obstacle cell lies in it
+        if box is None:
+            return None
+        r0, r1 = max(win[0].start, box[0]), min(win[0].stop, box[1])
+        c0, c1 = max(win[1].start, box[2]), min(win[1].stop, box[3])
+        if r0 >= r1 or c0 >= c1:
+            return None
+        rr, cc = np.nonzero(self.obstacles[r0:r1, c0:c1])
+        if rr.size == 0:
+            return None
+        res = self.resolution
+        dx = self.origin[0] + (cc + c0 + 0.5) * res - x
+        dy = self.origin[1] + (rr + r0 + 0.5) * res - y
+        dist = np.hypot(dx, dy)
+        half = res * math.sqrt(0.5)
+        near = dist - half <= self.params.raytrace_range
+        dist, dx, dy = dist[near], dx[near], dy[near]
+        if dist.size == 0:
+            return np.zeros(world_angles.shape, dtype=bool)
+        if dist.min() <= 2.0 * half:                 # a cell at the sensor: every beam
+            return np.ones(world_angles.shape, dtype=bool)
+        mid = np.arctan2(dy, dx)
+        spread = np.arcsin(half / dist) + 1e-6
+        beam = np.mod(world_angles + math.pi, 2 * math.pi) - math.pi
+        order = np.argsort(beam, kind="stable")
+        sorted_beams = beam[order]
+        lo = np.mod(mid - spread + math.pi, 2 * math.pi) - math.pi
+        hi = lo + 2.0 * spread
+        wrap = hi > math.pi                           # the interval runs past +pi
+        lo = np.concatenate([lo, np.full(int(wrap.sum()), -math.pi)])
+        hi = np.concatenate([np.minimum(hi, math.pi), hi[wrap] - 2 * math.pi])
+        i0 = np.searchsorted(sorted_beams, lo, side="left")
+        i1 = np.searchsorted(sorted_beams, hi, side="right")
+        mark = np.zeros(beam.size + 1, dtype=np.int64)
+        np.add.at(mark, i0, 1)
+        np.add.at(mark, i1, -1)
+        out = np.zeros(beam.size, dtype=bool)
+        out[order] = np.cumsum(mark[:-1]) > 0
+        return out
 
     def _grow_box(self, r: np.ndarray, c: np.ndarray) -> None:
         r0, r1, c0, c1 = int(r.min()), int(r.max()) + 1, int(c.min()), int(c.max()) + 1
