@@ -1,6 +1,7 @@
 """The compiled search gives exactly the reference A*'s costs, on every kind of request."""
 import random
 
+import numpy as np
 import pytest
 
 from conftest import SHARED, shared
@@ -102,3 +103,25 @@ def test_campus_searches_on_building_shortcuts(campus_planner):
     compare(campus_planner, requests)
     for r in requests:
         assert not set(campus_planner.plan(r).areas) & r.avoid
+
+
+def test_kept_arc_weights_equal_the_weights_of_each_request(monkeypatch):
+    """The full search's weights (a kept base vector per pc vector, the request's areas
+    and passages applied on their own arcs) are ``_weights_of``'s to the bit."""
+    m = load(shared(PAPER))
+    planner = build_planner(m, Settings())
+    gs = type(planner.search)
+    fresh = gs._arc_weights
+    seen = []
+
+    def checked(self, pcv, q):
+        w = fresh(self, pcv, q)
+        want = np.full(len(self.kind), np.inf)
+        want[self.graph_pos] = self._weights_of(pcv, q)(slice(None))
+        assert np.array_equal(w, want)
+        seen.append(bool(q.avoid or q.soft or q.infeasible))
+        return w
+    monkeypatch.setattr(gs, "_arc_weights", checked)
+    for r in random_requests(m, 400, seed=9):
+        planner.plan(r)
+    assert sum(seen) > 50                 # requests with areas and passages were checked

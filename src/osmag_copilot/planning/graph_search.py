@@ -133,6 +133,11 @@ class GraphSearch:
         self._tables: "OrderedDict[bytes, Table]" = OrderedDict()
         self._seen: "OrderedDict[bytes, None]" = OrderedDict()
         self.g_edge = g_edge
+        self.area_pos = _grouped(np.concatenate([self.g_area0, self.g_area1]),
+                                 np.concatenate([self.graph_pos, self.graph_pos]), n_areas + 1)
+        self.vertex_pos = _grouped(np.concatenate([self.g_src, self.g_dst]),
+                                   np.concatenate([self.graph_pos, self.graph_pos]), n)
+        self._arc_base: "OrderedDict[bytes, np.ndarray]" = OrderedDict()
         self.overlay: Optional[RegionOverlay] = None
         if n > APSP_MAX_VERTICES:              # too large for a table: shortcuts per region
             self.overlay = RegionOverlay(
@@ -258,6 +263,29 @@ class GraphSearch:
             return w
         return weights
 
+    def _arc_weights(self, pcv: np.ndarray, q: SearchRequest) -> np.ndarray:
+        """Every arc's weight for a request: ``_weights_of`` on the graph arcs, from a
+        kept vector of base + pc_u + pc_v (stairs inf) per pc vector, the request's areas
+        and passages applied on their own arcs only; S's and G's arcs inf."""
+        key = pcv.tobytes() + bytes([q.no_stairs])
+        base = self._arc_base.get(key)
+        if base is None:
+            base = np.full(len(self.kind), INF)
+            w = self.g_base + pcv[self.g_src] + pcv[self.g_dst]
+            base[self.graph_pos] = np.where(self.g_stairs, INF, w) if q.no_stairs else w
+            self._arc_base[key] = base
+            while len(self._arc_base) > APSP_CACHE:
+                self._arc_base.popitem(last=False)
+        w = base.copy()
+        if q.soft:
+            w[_union(self.area_pos, q.soft)] += q.d_soft
+        if q.avoid:
+            w[_union(self.area_pos, [a for a in q.avoid if a != q.start_area])] = INF
+        if q.infeasible:
+            w[_union(self.vertex_pos, [v for p in q.infeasible
+                                       for v in self.pid_vertices.get(p, [])])] = INF
+        return w
+
     def _from_table(self, table: Table,
                     starts: List[Tuple[int, float]], goals: List[Tuple[int, float]],
                     direct: float, q: SearchRequest) -> Optional[Tuple[Optional[Chain],
@@ -308,8 +336,7 @@ class GraphSearch:
                   bound: float = INF) -> Tuple[Optional[Chain], float]:
         """The full search on this request's weights (``bound``: a feasible path's cost,
         so nothing dearer is explored)."""
-        w = np.full(len(self.kind), INF)
-        w[self.graph_pos] = self._weights_of(pcv, q)(slice(None))
+        w = self._arc_weights(pcv, q)
         for v, c in starts:
             w[self.start_pos[v]] = min(c, w[self.start_pos[v]])
         for v, c in goals:
@@ -342,6 +369,22 @@ class GraphSearch:
         pos = self.parallel[(a, b)]
         return int(self.kind[pos[int(np.argmin(w[pos]))]] if len(pos) > 1 else
                    self.kind[pos[0]])
+
+
+def _grouped(keys: np.ndarray, values: np.ndarray, n: int) -> List[np.ndarray]:
+    """``values`` grouped by ``keys`` in 0..n-1 (each group sorted, without repeats)."""
+    order = np.lexsort((values, keys))
+    keys, values = keys[order], values[order]
+    bounds = np.searchsorted(keys, np.arange(n + 1))
+    return [np.unique(values[bounds[i]:bounds[i + 1]]) for i in range(n)]
+
+
+def _union(groups: List[np.ndarray], members) -> np.ndarray:
+    """The positions of all ``groups[m]`` for ``m`` in members, each once."""
+    parts = [groups[m] for m in members]
+    if not parts:
+        return np.zeros(0, dtype=np.int64)
+    return parts[0] if len(parts) == 1 else np.unique(np.concatenate(parts))
 
 
 def _region_names(graph: PassageGraph) -> List[Optional[str]]:
