@@ -402,3 +402,27 @@ def test_clearing_along_the_selected_beams_clears_what_every_beam_clears(hall_ma
         changed = cm.update(x, y, yaw, angles, ranges)
         assert np.array_equal(cm.obstacles, want)
         assert changed == bool((want != before).any())
+
+
+def test_controller_linspace_is_numpys():
+    from osmag_copilot.sim.local_controller import linspace
+    rng = np.random.default_rng(1)
+    cases = [(0.0, 0.0, 6), (1e-310, 3e-310, 15), (-1.5, 1.5, 15), (0.2, 0.2, 1),
+             (0.3, 0.7, 2), (5e-324, 0.0, 4)]
+    cases += [(float(a), float(b), int(n)) for a, b, n in
+              zip(rng.normal(0, 1, 300), rng.normal(0, 1, 300), rng.integers(1, 30, 300))]
+    for lo, hi, n in cases:
+        assert np.array_equal(linspace(lo, hi, n), np.linspace(lo, hi, n)), (lo, hi, n)
+
+
+def test_controller_target_is_the_first_plan_point_beyond_lookahead():
+    rng = np.random.default_rng(5)
+    ctl = LocalController(ControllerParams())
+    for _ in range(200):
+        n = int(rng.integers(1, 400))
+        ctl.set_plan(np.cumsum(rng.normal(0.0, 0.04, (n, 2)) + [0.03, 0.0], axis=0), None)
+        x, y = ctl.path[int(rng.integers(0, n))] + rng.normal(0.0, 0.3, 2)
+        got = ctl._target(x, y)
+        rest = ctl.path[ctl._index:]                    # from the progress it found
+        far = np.nonzero(np.hypot(rest[:, 0] - x, rest[:, 1] - y) >= ctl.p.lookahead)[0]
+        assert np.array_equal(got, rest[far[0]] if far.size else rest[-1])

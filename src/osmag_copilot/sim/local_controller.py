@@ -17,6 +17,24 @@ from .costmap import INSCRIBED, LETHAL, Costmap
 from .robot import wrap
 
 
+def linspace(lo: float, hi: float, n: int) -> np.ndarray:
+    """``np.linspace(lo, hi, n)`` for floats, by numpy's own steps (the same values to
+    the bit) without its per-call checks, which cost more than the samples."""
+    y = np.arange(float(n))
+    if n < 2:
+        return y * (hi - lo) + lo
+    delta = hi - lo
+    step = delta / (n - 1)
+    if step == 0:
+        y /= n - 1
+        y *= delta
+    else:
+        y *= step
+    y += lo
+    y[-1] = hi
+    return y
+
+
 @dataclass(frozen=True)
 class ControllerParams:
     """Parameters under their base_local_planner / dwa_local_planner names."""
@@ -73,10 +91,13 @@ class LocalController:
 
     def _target(self, x: float, y: float) -> np.ndarray:
         i = self.progress_index(x, y)
-        rest = self.path[i:]
-        d = np.hypot(rest[:, 0] - x, rest[:, 1] - y)
-        ahead = np.nonzero(d >= self.p.lookahead)[0]
-        return rest[ahead[0]] if ahead.size else rest[-1]
+        for j in range(i, len(self.path), 64):         # the first point beyond lookahead
+            rest = self.path[j:j + 64]
+            ahead = np.flatnonzero(np.hypot(rest[:, 0] - x, rest[:, 1] - y) >=
+                                   self.p.lookahead)
+            if ahead.size:
+                return rest[ahead[0]]
+        return self.path[-1]
 
     def compute(self, x: float, y: float, yaw: float, v: float, w: float,
                 costmap: Costmap, dt: float) -> Command:
@@ -119,9 +140,9 @@ class LocalController:
         window = max(dt, 0.1)
         hi = min(p.max_vel_x, v + p.acc_lim_x * window, v_stop)
         lo = min(max(p.min_vel_x, v - p.acc_lim_x * window), hi)
-        vs = np.linspace(lo, hi, p.vx_samples)
-        ws = np.linspace(max(-p.max_vel_theta, w - p.acc_lim_theta * window),
-                         min(p.max_vel_theta, w + p.acc_lim_theta * window), p.vtheta_samples)
+        vs = linspace(lo, hi, p.vx_samples)
+        ws = linspace(max(-p.max_vel_theta, w - p.acc_lim_theta * window),
+                      min(p.max_vel_theta, w + p.acc_lim_theta * window), p.vtheta_samples)
         V, W = np.tile(vs, ws.size), np.repeat(ws, vs.size)      # every (v, w) pair
         px, py = self._rollout(x, y, yaw, V, W)
         costs = costmap.cost_at(px.ravel(), py.ravel()).reshape(px.shape)
