@@ -167,11 +167,15 @@ def _cast_stepping(level, x, y, yaw, spec):
     return out
 
 
-@pytest.mark.parametrize("vector_rays", [0, 64, 10_000])
-def test_step_table_gives_the_same_ranges_to_the_bit(demo_map, monkeypatch, vector_rays):
-    """Whether the rays are traced all in numpy, all one by one, or the mix the
-    simulator uses, the ranges are the old march's to the bit."""
+@pytest.mark.parametrize("vector_rays,sort_every", [(0, 1), (0, 3), (64, 3), (64, 5),
+                                                    (10_000, 1)])
+def test_step_table_gives_the_same_ranges_to_the_bit(demo_map, monkeypatch, vector_rays,
+                                                     sort_every):
+    """Whether the rays are traced all in numpy (done rays sorted out at every step or
+    every few), all one by one, or the mix the simulator uses, the ranges are the old
+    march's to the bit."""
     monkeypatch.setattr(lidar_module, "VECTOR_RAYS", vector_rays)
+    monkeypatch.setattr(lidar_module, "SORT_EVERY", sort_every)
     world = TrueWorld(demo_map, parse_world({}, demo_map))
     level = world.level("1")
     spec = LidarSpec(noise_std=0.0, range_min=0.0)

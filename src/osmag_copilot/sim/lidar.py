@@ -15,6 +15,7 @@ import numpy as np
 from .world import LidarSpec, TrueLevel
 
 VECTOR_RAYS = 64       # fewer live rays than this are traced one by one
+SORT_EVERY = 3         # vector steps between sorting out the rays that are done
 
 
 def cast(level: TrueLevel, x: float, y: float, yaw: float, spec: LidarSpec,
@@ -23,7 +24,7 @@ def cast(level: TrueLevel, x: float, y: float, yaw: float, spec: LidarSpec,
     angles = spec.angles + yaw
     inv = 1.0 / level.resolution
     rows, cols = level.solid.shape
-    steps = level.ray_steps()                   # the step at each cell, -1 where solid
+    steps = level.ray_steps()                   # the step at each cell, 0 where solid
     fx, fy = (x - level.origin[0]) * inv, (y - level.origin[1]) * inv
     ddx, ddy = np.cos(angles), np.sin(angles)
     limit = spec.range_max * inv
@@ -35,20 +36,24 @@ def cast(level: TrueLevel, x: float, y: float, yaw: float, spec: LidarSpec,
         return np.full(angles.shape[0], np.inf)
     # The grid's margin (1 m) is unknown, hence solid, and a step never overshoots a
     # solid cell by more than one cell: no ray leaves the grid, no index needs clipping.
+    # A ray in a solid cell steps by 0, so it stays where it stopped; rays that stopped
+    # or passed range_max are only sorted out every few steps.
+    n = 0
     while idx.size > VECTOR_RAYS:
         cell = (fy + t * ddy).astype(np.intp)
         cell *= cols
         cell += (fx + t * ddx).astype(np.intp)
         d = steps[cell]
-        hit = d < 0.0
-        if hit.any():
-            out[idx[hit]] = t[hit] * level.resolution
-            keep = ~hit
-            idx, t, ddx, ddy, d = idx[keep], t[keep], ddx[keep], ddy[keep], d[keep]
         t += d
-        live = t <= limit
-        if not live.all():
-            idx, t, ddx, ddy = idx[live], t[live], ddx[live], ddy[live]
+        n += 1
+        if n % SORT_EVERY == 0:
+            stopped = d == 0.0
+            done = stopped | (t > limit)
+            if done.any():
+                hit = stopped & (t <= limit)
+                out[idx[hit]] = t[hit] * level.resolution
+                keep = ~done
+                idx, t, ddx, ddy = idx[keep], t[keep], ddx[keep], ddy[keep]
     if idx.size:
         _trace_each(steps.data, cols, fx, fy, limit, level.resolution,
                     idx, t, ddx, ddy, out)
@@ -63,9 +68,11 @@ def _trace_each(steps: memoryview, cols: int, fx: float, fy: float, limit: float
     """Finish rays one by one: the vector loop's steps in Python floats (the same IEEE
     doubles, ``int`` truncates like ``astype``), hits written into ``out``."""
     for i, ti, dx, dy in zip(idx.tolist(), t.tolist(), ddx.tolist(), ddy.tolist()):
+        if ti > limit:
+            continue
         while True:
             d = steps[int(fy + ti * dy) * cols + int(fx + ti * dx)]
-            if d < 0.0:
+            if d <= 0.0:
                 out[i] = ti * res
                 break
             ti += d

@@ -251,14 +251,15 @@ class TrueLevel:
 
     def ray_steps(self) -> np.ndarray:
         """Per cell (flat), the LiDAR's sphere-tracing step in cells: the clearance less a
-        cell, at least half a cell, as float32; -1 in solid cells (made once per floor)."""
+        cell, at least half a cell, as float32; 0 in solid cells, where a ray stops (made
+        once per floor)."""
         if self._steps is None:
             d = self.clearance.ravel().copy()
             solid = d <= 0.0
             d *= 1.0 / self.resolution
             d -= 1.0
             steps = np.maximum(d, 0.5)
-            steps[solid] = -1.0
+            steps[solid] = 0.0
             self._steps = steps
         return self._steps
 
