@@ -80,7 +80,8 @@ def test_passage_costs_choose_the_other_door(demo_planner):
     assert res.passages[0] == doors[0]
 
 
-@pytest.mark.parametrize("kind", ["goal-avoided", "avoid", "infeasible", "stairs"])
+@pytest.mark.parametrize("kind", ["goal-avoided", "avoid", "infeasible", "stairs", "together",
+                                  "avoid-with-a-door-closed"])
 def test_no_path_names_the_constraint(kind, demo_planner, paper_planner):
     dm = demo_planner.map
     if kind == "goal-avoided":
@@ -95,9 +96,20 @@ def test_no_path_names_the_constraint(kind, demo_planner, paper_planner):
         door = dm.passages_of(dm.resolve_area("SBa-F1-02"))
         res = plan(demo_planner, "SBa-F1-02", "SBc-F1-07", infeasible=frozenset(door))
         assert "closed or infeasible passages" in res.reason
-    else:
+    elif kind == "stairs":
         res = plan(paper_planner, "E1c-F1-08", "E1c-F2-08", no_stairs=True)
         assert "exclusion of stairs" in res.reason
+    else:                      # the room's two doors and the corridor both lead out
+        doors = frozenset(dm.passages_of(dm.resolve_area("SBc-F1-02")))
+        corridor = frozenset([dm.resolve_area("SBc-F1-COR")])
+        one = frozenset(sorted(doors)[:1])
+        res = plan(demo_planner, "SBc-F1-02", "SBa-F1-02", avoid=corridor,
+                   infeasible=doors if kind == "together" else one)
+        if kind == "together":
+            assert "together" in res.reason, res.reason
+        else:
+            assert "cut off by the areas to avoid" in res.reason, res.reason
+            assert "closed or infeasible" not in res.reason
     assert not res.found and res.passages == () and math.isinf(res.length_m)
 
 

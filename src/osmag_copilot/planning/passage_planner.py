@@ -423,13 +423,15 @@ class PassagePlanner:
     def _no_path_reason(self, q: _Query, r: PlanRequest) -> str:
         """Which constraint cut the graph: relax each in turn and see if a path appears."""
         m = self.map
+        # (constraint, the request without it, whether the request has it): relaxing one
+        # it does not have gives the same request back, which has no path
         relax = [
-            ("infeasible", replace(r, infeasible=frozenset())),
-            ("avoid", replace(r, avoid=frozenset())),
-            ("stairs", replace(r, no_stairs=False)),
+            ("infeasible", replace(r, infeasible=frozenset()), bool(r.infeasible)),
+            ("avoid", replace(r, avoid=frozenset()), bool(r.avoid)),
+            ("stairs", replace(r, no_stairs=False), r.no_stairs),
         ]
-        cut = [name for name, rr in relax
-               if self.search.search(self._search_request(q, rr))[0] is not None]
+        cut = [name for name, rr, active in relax
+               if active and self.search.search(self._search_request(q, rr))[0] is not None]
         closed = sorted(m.display_passage(p) for p in r.infeasible if p in m.passages)
         names = {
             "infeasible": f"the closed or infeasible passages {closed}",
@@ -439,7 +441,8 @@ class PassagePlanner:
         goal = m.display(r.goal_area)
         if cut:
             return f"no path to {goal}: cut off by " + " or by ".join(names[c] for c in cut)
-        if self.search.search(self._search_request(q, replace(
+        if sum(active for _, _, active in relax) >= 2 and self.search.search(
+                self._search_request(q, replace(
                 r, infeasible=frozenset(), avoid=frozenset(), no_stairs=False)))[0] is not None:
             return (f"no path to {goal}: cut off by the closed passages, areas to avoid and "
                     "stairs exclusion together")
