@@ -359,6 +359,11 @@ def test_point_cost_is_cost_at(hall_map):
     xs = rng.uniform(cm.origin[0] - 1, cm.origin[0] + cm.shape[1] * cm.resolution + 1, 500)
     ys = rng.uniform(cm.origin[1] - 1, cm.origin[1] + cm.shape[0] * cm.resolution + 1, 500)
     assert [cm.point_cost(x, y) for x, y in zip(xs, ys)] == cm.cost_at(xs, ys).tolist()
+    inside = (xs > cm.origin[0]) & (xs < cm.origin[0] + cm.shape[1] * cm.resolution) & \
+        (ys > cm.origin[1]) & (ys < cm.origin[1] + cm.shape[0] * cm.resolution)
+    got = cm.cost_at(xs[inside], ys[inside])              # all on the grid: the short way
+    assert got.dtype == np.uint8
+    assert got.tolist() == [cm.point_cost(x, y) for x, y in zip(xs[inside], ys[inside])]
 
 
 def _cleared_by_every_beam(cm, x, y, world_angles, ranges):

@@ -224,6 +224,9 @@ class Costmap:
     def cost_at(self, x, y) -> np.ndarray:
         """Cost at points (vectorised); NO_INFORMATION outside the grid."""
         r, c = self.cells(np.atleast_1d(x), np.atleast_1d(y))
+        if r.size and r.min() >= 0 and c.min() >= 0 and r.max() < self.shape[0] and \
+                c.max() < self.shape[1]:
+            return self.costs[r, c]                  # all on the grid (a fresh array)
         ok = (r >= 0) & (r < self.shape[0]) & (c >= 0) & (c < self.shape[1])
         out = np.full(r.shape, NO_INFORMATION, dtype=np.uint8)
         out[ok] = self.costs[r[ok], c[ok]]

@@ -28,12 +28,13 @@ def cast(level: TrueLevel, x: float, y: float, yaw: float, spec: LidarSpec,
     fx, fy = (x - level.origin[0]) * inv, (y - level.origin[1]) * inv
     ddx, ddy = np.cos(angles), np.sin(angles)
     limit = spec.range_max * inv
-    t = np.zeros(angles.shape[0])               # distance along each ray, in cells
     out = np.full(angles.shape[0], np.inf)
     idx = np.arange(angles.shape[0])
     r0, c0 = int(fy), int(fx)
     if not (0 <= r0 < rows and 0 <= c0 < cols):
         return np.full(angles.shape[0], np.inf)
+    # Every ray's first step is the sensor cell's (fy + 0 * ddy is fy): taken at once.
+    t = np.full(angles.shape[0], float(steps[r0 * cols + c0]))   # along each ray, cells
     # The grid's margin (1 m) is unknown, hence solid, and a step never overshoots a
     # solid cell by more than one cell: no ray leaves the grid, no index needs clipping.
     # A ray in a solid cell steps by 0, so it stays where it stopped; rays that stopped
