@@ -125,3 +125,30 @@ def test_kept_arc_weights_equal_the_weights_of_each_request(monkeypatch):
     for r in random_requests(m, 400, seed=9):
         planner.plan(r)
     assert sum(seen) > 50                 # requests with areas and passages were checked
+
+
+def test_campus_hops_are_the_cheapest_arc_of_each_step(campus_planner, monkeypatch):
+    """The overlay's path reconstruction picks, per step u -> v, the cheapest selected
+    arc (the first on ties), as a plain loop over the steps does."""
+    from osmag_copilot.planning.region_overlay import RegionOverlay
+    fast = RegionOverlay._hops
+    checked = []
+
+    def both(self, pred, sel, src, dst, w):
+        got = fast(self, pred, sel, src, dst, w)
+        path = [self.G]
+        while path[-1] != self.S:
+            path.append(int(pred[path[-1]]))
+        path.reverse()
+        want = []
+        for u, v in zip(path, path[1:]):
+            cand = np.flatnonzero((src == u) & (dst == v))
+            best = int(cand[np.argmin(w[cand])])
+            want.append((u, v, int(self.kind[sel[best]]), int(self.ref[sel[best]])))
+        assert got == want
+        checked.append(len(got))
+        return got
+    monkeypatch.setattr(RegionOverlay, "_hops", both)
+    for r in random_requests(campus_planner.map, 120, seed=12):
+        campus_planner.plan(r)
+    assert len(checked) > 60 and max(checked) > 5

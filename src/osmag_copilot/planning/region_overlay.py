@@ -255,14 +255,19 @@ class RegionOverlay:
         while path[-1] != self.S:
             path.append(int(pred[path[-1]]))
         path.reverse()
-        us = np.asarray(path[:-1])
+        us, vs = np.asarray(path[:-1]), np.asarray(path[1:])
         los, his = np.searchsorted(src, us), np.searchsorted(src, us + 1)
-        hops = []
-        for u, v, lo, hi in zip(path, path[1:], los.tolist(), his.tolist()):
-            cand = lo + np.flatnonzero(dst[lo:hi] == v)
-            best = int(cand[np.argmin(w[cand])])
-            hops.append((u, v, int(self.kind[sel[best]]), int(self.ref[sel[best]])))
-        return hops
+        lens = his - los                         # each hop's arcs out of u, all at once
+        hop = np.repeat(np.arange(len(us)), lens)
+        arc = np.repeat(los - np.cumsum(lens) + lens, lens) + np.arange(int(lens.sum()))
+        hit = dst[arc] == vs[hop]
+        hop, arc = hop[hit], arc[hit]
+        order = np.lexsort((arc, w[arc], hop))   # per hop the cheapest, the first on ties
+        first = np.ones(len(order), dtype=bool)
+        first[1:] = hop[order][1:] != hop[order][:-1]
+        best = sel[arc[order][first]]
+        return [(u, v, int(k), int(r)) for u, v, k, r in
+                zip(path, path[1:], self.kind[best].tolist(), self.ref[best].tolist())]
 
     def expand(self, shortcuts: _Shortcuts, sc: int) -> List[int]:
         """The vertices of shortcut ``sc``'s path, first to last."""
