@@ -105,9 +105,34 @@ def test_campus_searches_on_building_shortcuts(campus_planner):
         assert not set(campus_planner.plan(r).areas) & r.avoid
 
 
+def _plain_weights(gs, pcv, q):
+    """A request's arc weights by masks over every graph arc (the form before the kept
+    base vectors): base + pc, stairs, soft, avoid (start exempt), infeasible."""
+    a0, a1, s, d = gs.g_area0, gs.g_area1, gs.g_src, gs.g_dst
+    w = gs.g_base + pcv[s] + pcv[d]
+    if q.no_stairs:
+        w = np.where(gs.g_stairs, np.inf, w)
+    if q.soft:
+        soft = np.zeros(gs.n_areas + 1, dtype=bool)
+        soft[list(q.soft)] = True
+        w = w + np.where(soft[a0] | soft[a1], q.d_soft, 0.0)
+    if q.avoid:
+        bad = np.zeros(gs.n_areas + 1, dtype=bool)
+        bad[[a for a in q.avoid if a != q.start_area]] = True
+        w[bad[a0] | bad[a1]] = np.inf
+    if q.infeasible:
+        bad_v = np.zeros(gs.n, dtype=bool)
+        for p in q.infeasible:
+            bad_v[gs.pid_vertices.get(p, [])] = True
+        w[bad_v[s] | bad_v[d]] = np.inf
+    out = np.full(len(gs.kind), np.inf)
+    out[gs.graph_pos] = w
+    return out
+
+
 def test_kept_arc_weights_equal_the_weights_of_each_request(monkeypatch):
-    """The full search's weights (a kept base vector per pc vector, the request's areas
-    and passages applied on their own arcs) are ``_weights_of``'s to the bit."""
+    """The search's weights (a kept base vector per pc vector, the request's areas and
+    passages applied on their own arcs) are the plain masks' to the bit."""
     m = load(shared(PAPER))
     planner = build_planner(m, Settings())
     gs = type(planner.search)
@@ -116,9 +141,7 @@ def test_kept_arc_weights_equal_the_weights_of_each_request(monkeypatch):
 
     def checked(self, pcv, q):
         w = fresh(self, pcv, q)
-        want = np.full(len(self.kind), np.inf)
-        want[self.graph_pos] = self._weights_of(pcv, q)(slice(None))
-        assert np.array_equal(w, want)
+        assert np.array_equal(w, _plain_weights(self, pcv, q))
         seen.append(bool(q.avoid or q.soft or q.infeasible))
         return w
     monkeypatch.setattr(gs, "_arc_weights", checked)

@@ -213,8 +213,9 @@ class GraphSearch:
         bad_v = {v for p in q.infeasible for v in self.pid_vertices.get(p, [])}
         dirty = ov.dirty(shortcuts, (q.start_area, q.goal_area), set(q.avoid) | set(q.soft),
                          bad_v)
-        hops, cost = ov.search(self._weights_of(pcv, q), shortcuts, dirty, starts, goals,
-                               direct)
+        arc_w = self._arc_weights(pcv, q)
+        hops, cost = ov.search(lambda k: arc_w[self.graph_pos[k]], shortcuts, dirty, starts,
+                               goals, direct)
         if hops is None:
             return None, INF
         chain: Chain = []
@@ -233,40 +234,11 @@ class GraphSearch:
                 chain.append((v, int(self.g_edge[ref])))
         return chain, cost
 
-    def _weights_of(self, pcv: np.ndarray, q: SearchRequest):
-        """The request's weights of graph arcs ``k`` (an index array, or ``slice(None)``
-        for all): base + pc_u + pc_v, d_soft through areas to try to avoid, inf for stairs
-        (a wheeled robot), areas to avoid (the start area exempt), infeasible passages."""
-        soft = bad_area = bad_v = None
-        if q.soft:
-            soft = np.zeros(self.n_areas + 1, dtype=bool)
-            soft[list(q.soft)] = True
-        if q.avoid:
-            bad_area = np.zeros(self.n_areas + 1, dtype=bool)
-            bad_area[[a for a in q.avoid if a != q.start_area]] = True
-        if q.infeasible:
-            bad_v = np.zeros(self.n, dtype=bool)
-            for p in q.infeasible:
-                bad_v[self.pid_vertices.get(p, [])] = True
-
-        def weights(k) -> np.ndarray:
-            a0, a1, s, d = self.g_area0[k], self.g_area1[k], self.g_src[k], self.g_dst[k]
-            w = self.g_base[k] + pcv[s] + pcv[d]
-            if q.no_stairs:
-                w = np.where(self.g_stairs[k], INF, w)
-            if soft is not None:
-                w = w + np.where(soft[a0] | soft[a1], q.d_soft, 0.0)
-            if bad_area is not None:
-                w[bad_area[a0] | bad_area[a1]] = INF
-            if bad_v is not None:
-                w[bad_v[s] | bad_v[d]] = INF
-            return w
-        return weights
-
     def _arc_weights(self, pcv: np.ndarray, q: SearchRequest) -> np.ndarray:
-        """Every arc's weight for a request: ``_weights_of`` on the graph arcs, from a
-        kept vector of base + pc_u + pc_v (stairs inf) per pc vector, the request's areas
-        and passages applied on their own arcs only; S's and G's arcs inf."""
+        """Every arc's weight for a request: base + pc_u + pc_v on the graph arcs (kept
+        per pc vector), inf for stairs (a wheeled robot), plus d_soft through areas to try
+        to avoid, inf through areas to avoid (the start area exempt) and at infeasible
+        passages, each applied on its own arcs only; S's and G's arcs inf."""
         key = pcv.tobytes() + bytes([q.no_stairs])
         base = self._arc_base.get(key)
         if base is None:
@@ -371,17 +343,24 @@ class GraphSearch:
                    self.kind[pos[0]])
 
 
-def _grouped(keys: np.ndarray, values: np.ndarray, n: int) -> List[np.ndarray]:
-    """``values`` grouped by ``keys`` in 0..n-1 (each group sorted, without repeats)."""
+Grouped = Tuple[np.ndarray, np.ndarray]   # values sorted by key, each key's start in them
+
+
+def _grouped(keys: np.ndarray, values: np.ndarray, n: int) -> Grouped:
+    """``values`` grouped by ``keys`` in 0..n-1, each group sorted and without repeats:
+    group ``m`` is ``values[bounds[m]:bounds[m + 1]]``."""
     order = np.lexsort((values, keys))
     keys, values = keys[order], values[order]
-    bounds = np.searchsorted(keys, np.arange(n + 1))
-    return [np.unique(values[bounds[i]:bounds[i + 1]]) for i in range(n)]
+    first = np.ones(len(keys), dtype=bool)           # drop repeated (key, value) pairs
+    first[1:] = (keys[1:] != keys[:-1]) | (values[1:] != values[:-1])
+    keys, values = keys[first], values[first]
+    return values, np.searchsorted(keys, np.arange(n + 1))
 
 
-def _union(groups: List[np.ndarray], members) -> np.ndarray:
-    """The positions of all ``groups[m]`` for ``m`` in members, each once."""
-    parts = [groups[m] for m in members]
+def _union(groups: Grouped, members) -> np.ndarray:
+    """The values of every group in ``members``, each once."""
+    values, bounds = groups
+    parts = [values[bounds[m]:bounds[m + 1]] for m in members]
     if not parts:
         return np.zeros(0, dtype=np.int64)
     return parts[0] if len(parts) == 1 else np.unique(np.concatenate(parts))

@@ -53,7 +53,7 @@ def sparse_clearance(solid: np.ndarray, resolution: float, cap: float
     minimum is kept: the same values to the bit, without transforming the whole grid.
     """
     rr, cc = np.nonzero(solid)
-    if rr.size == 0 or rr.size > STAMP_MAX or max(solid.shape) > 1024:
+    if rr.size == 0 or rr.size > STAMP_MAX:
         return clearance(solid, resolution, cap), None
     kernel = _kernel(resolution, cap)
     k = kernel.shape[0] // 2

@@ -164,16 +164,17 @@ class LocalController:
         """Positions along each (v, w) arc at every ``sim_granularity`` step."""
         t = self._times
         straight = np.abs(W) < 1e-6
-        Vt = V[:, None] * t
-        if straight.any():
+        some_straight = bool(straight.any())
+        if some_straight:
             W = np.where(straight, 1.0, W)
         th = yaw + W[:, None] * t[None, :]
         r = V[:, None] / W[:, None]
         px = x + r * (np.sin(th) - math.sin(yaw))
         py = y - r * (np.cos(th) - math.cos(yaw))
-        if straight.any():
-            px[straight] = x + Vt[straight] * math.cos(yaw)
-            py[straight] = y + Vt[straight] * math.sin(yaw)
+        if some_straight:                  # straight arcs: v t along the heading
+            Vt = V[straight, None] * t
+            px[straight] = x + Vt * math.cos(yaw)
+            py[straight] = y + Vt * math.sin(yaw)
         return px, py
 
     def _path_distance(self, x: float, y: float, ex: np.ndarray, ey: np.ndarray
