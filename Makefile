@@ -12,7 +12,7 @@ APT_PACKAGES := catkin ros-message-generation ros-message-runtime ros-std-msgs \
   python3-move-base-msgs python3-actionlib-msgs python3-shapely python3-numpy python3-lxml \
   python3-skimage python3-scipy python3-matplotlib python3-jsonschema python3-dateutil \
   python3-yaml python3-pil python3-tf2-msgs ros-tf2-msgs python3-tf2-ros python3-rosgraph-msgs python3-requests python3-pytest python3-hypothesis python3-tqdm \
-  python3-diagnostic-updater python3-diagnostic-msgs ros-diagnostic-msgs python3-rosbag \
+  python3-diagnostic-updater python3-diagnostic-msgs ros-diagnostic-msgs python3-rosbag python3-numba \
   mypy flake8
 DEMO_OUT ?= $(CURDIR)/demo_out
 DEMO_PORT ?= 11321

@@ -337,20 +337,90 @@ def test_inflation_of_few_obstacles_equals_the_full_inflation():
         assert np.array_equal(inflate(lethal, 0.05, p), want)
 
 
-def test_controller_path_distance_is_the_minimum_over_the_whole_window():
-    """Plan points the triangle inequality rules out are never the nearest one."""
+def _no_jit(monkeypatch):
+    """The numpy forms of the simulator's compiled loops (as without numba)."""
+    from osmag_copilot.sim import lidar, local_controller
+    for module, name in ((lidar, "_SPHERE_TRACE"), (local_controller, "_WORST_COSTS"),
+                         (local_controller, "_NEAR_CANDIDATES")):
+        monkeypatch.setattr(module, name, None)
+
+
+def _jit_or_skip():
+    from osmag_copilot.sim import jit
+    if not jit.enabled():
+        pytest.skip("numba is not installed (or OSMAG_NO_JIT is set)")
+
+
+@pytest.mark.parametrize("compiled", [False, True])
+def test_controller_path_distance_is_the_minimum_over_the_whole_window(monkeypatch,
+                                                                       compiled):
+    """Plan points the triangle inequality rules out are never the nearest one, and the
+    compiled loop's near-ties give numpy's minimum to the bit (ends on plan points and
+    exact ties included)."""
+    if compiled:
+        _jit_or_skip()
+    else:
+        _no_jit(monkeypatch)
     rng = np.random.default_rng(8)
     ctl = LocalController(ControllerParams())
-    for _ in range(200):
+    for trial in range(300):
         steps = rng.normal(0.0, 0.05, (300, 2)) + [0.05, 0.0]
         ctl.set_plan(np.cumsum(steps, axis=0), None)
         ctl._index = int(rng.integers(0, 250))
         x, y = ctl.path[ctl._index] + rng.normal(0.0, 0.1, 2)
         ex, ey = x + rng.normal(0.0, 0.8, 90), y + rng.normal(0.0, 0.8, 90)
         seg = ctl.path[ctl._index:ctl._index + 200]
+        if trial % 3 == 0:                       # ends on plan points, and mirrored pairs
+            pick = rng.integers(0, len(seg), 30)
+            ex[:30], ey[:30] = seg[pick, 0], seg[pick, 1]
+            ex[30:60] = 2 * seg[0, 0] - seg[pick, 0]
+            ey[30:60] = seg[0, 1]
         want = np.min(np.hypot(ex[:, None] - seg[None, :, 0], ey[:, None] - seg[None, :, 1]),
                       axis=1)
         assert np.array_equal(ctl._path_distance(x, y, ex, ey), want)
+
+
+@pytest.mark.parametrize("compiled", [False, True])
+def test_worst_cost_of_each_trajectory_is_cost_ats_maximum(hall_map, monkeypatch, compiled):
+    """Per rollout, the highest cost crossed, off-grid points NO_INFORMATION; rows at or
+    over the limit only need to be known as such."""
+    from osmag_copilot.sim import local_controller
+    if compiled:
+        _jit_or_skip()
+    else:
+        _no_jit(monkeypatch)
+    cm = Costmap(render_level(hall_map, "1"), CostmapParams())
+    rng = np.random.default_rng(6)
+    for _ in range(100):
+        cm.costs = rng.choice(np.array([0, 40, 200, INSCRIBED, LETHAL], dtype=np.uint8),
+                              cm.shape, p=[0.6, 0.2, 0.19, 0.005, 0.005])
+        px = rng.uniform(cm.origin[0] - 0.5, cm.origin[0] + cm.shape[1] * cm.resolution + 0.5,
+                         (90, 15))
+        py = rng.uniform(cm.origin[1] - 0.5, cm.origin[1] + 2.0, (90, 15))
+        limit = int(rng.choice([INSCRIBED, LETHAL]))
+        want = cm.cost_at(px.ravel(), py.ravel()).reshape(px.shape).max(axis=1)
+        got = local_controller._worst_costs(cm, px, py, limit)
+        assert np.array_equal(got < limit, want < limit)
+        assert np.array_equal(got[want < limit], want[want < limit])
+
+
+def test_a_drive_is_the_same_with_and_without_the_compiled_loops(demo_map, monkeypatch):
+    """numba changes the speed, not the run: the same poses, scans and commands."""
+    _jit_or_skip()
+
+    def drive():
+        sim = Simulator(demo_map, load_world(CLOSED_DOOR_WORLD, demo_map))
+        sim.record_trace = True
+        out = sim.drive("robot0", Goal(20.0, 11.5, 0.0, "2"))
+        r = sim.robots["robot0"]
+        return out, r.trace, r.scan.tolist(), (r.state.x, r.state.y, r.state.yaw)
+
+    compiled = drive()
+    _no_jit(monkeypatch)
+    plain = drive()
+    assert compiled[0].reached and compiled[0].length_m > 10.0
+    assert compiled[1:] == plain[1:]
+    assert (compiled[0].length_m, compiled[0].sim_s) == (plain[0].length_m, plain[0].sim_s)
 
 
 def test_point_cost_is_cost_at(hall_map):

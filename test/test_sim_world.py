@@ -1,4 +1,5 @@
 """Simulator world: world files, the true world, LiDAR ray casting, kinematics."""
+import importlib.util
 import math
 
 import numpy as np
@@ -167,13 +168,21 @@ def _cast_stepping(level, x, y, yaw, spec):
     return out
 
 
-@pytest.mark.parametrize("vector_rays,sort_every", [(0, 1), (0, 3), (64, 3), (64, 5),
-                                                    (10_000, 1)])
-def test_step_table_gives_the_same_ranges_to_the_bit(demo_map, monkeypatch, vector_rays,
-                                                     sort_every):
+_TRACERS = {"numpy": None, "python": lidar_module.sphere_trace,
+            "compiled": lidar_module._SPHERE_TRACE}
+
+
+@pytest.mark.parametrize("tracer,vector_rays,sort_every", [
+    ("numpy", 0, 1), ("numpy", 0, 3), ("numpy", 64, 3), ("numpy", 64, 5),
+    ("numpy", 10_000, 1), ("python", 0, 1), ("compiled", 0, 1)])
+def test_step_table_gives_the_same_ranges_to_the_bit(demo_map, monkeypatch, tracer,
+                                                     vector_rays, sort_every):
     """Whether the rays are traced all in numpy (done rays sorted out at every step or
-    every few), all one by one, or the mix the simulator uses, the ranges are the old
-    march's to the bit."""
+    every few), all one by one, the mix the simulator uses without numba, or in numba's
+    compiled loop, the ranges are the old march's to the bit."""
+    if tracer == "compiled" and _TRACERS[tracer] is None:
+        pytest.skip("numba is not installed (or OSMAG_NO_JIT is set)")
+    monkeypatch.setattr(lidar_module, "_SPHERE_TRACE", _TRACERS[tracer])
     monkeypatch.setattr(lidar_module, "VECTOR_RAYS", vector_rays)
     monkeypatch.setattr(lidar_module, "SORT_EVERY", sort_every)
     world = TrueWorld(demo_map, parse_world({}, demo_map))
@@ -208,3 +217,11 @@ def test_a_robot_at_rest_scans_as_if_each_scan_were_cast_afresh(box_map):
             assert np.array_equal(robot.scan, want, equal_nan=True)
             scans.append(robot.scan.copy())
     assert len(scans) >= 3 and not np.array_equal(scans[0], scans[1])   # fresh noise
+
+
+def test_osmag_no_jit_switches_the_compiled_loops_off(monkeypatch):
+    from osmag_copilot.sim import jit
+    monkeypatch.setenv("OSMAG_NO_JIT", "1")
+    assert not jit.enabled() and jit.compiled(lidar_module.sphere_trace) is None
+    monkeypatch.setenv("OSMAG_NO_JIT", "0")
+    assert jit.enabled() == (importlib.util.find_spec("numba") is not None)

@@ -5,6 +5,8 @@ least half a cell), all rays at once in numpy, until it stands in a solid cell o
 ``range_max``. The steps are tabulated per floor (``TrueLevel.ray_steps``). The last
 few rays (grazing a wall, they take many short steps) are traced one by one in plain
 Python, with the same arithmetic: numpy's fixed cost per call would dominate them.
+With numba (``sim/jit.py``) every ray is traced one by one in compiled code, the same
+steps in the same arithmetic, so the ranges are the same to the bit.
 """
 from __future__ import annotations
 
@@ -12,6 +14,7 @@ from typing import Optional
 
 import numpy as np
 
+from .jit import compiled
 from .world import LidarSpec, TrueLevel
 
 VECTOR_RAYS = 64       # fewer live rays than this are traced one by one
@@ -24,21 +27,36 @@ def cast(level: TrueLevel, x: float, y: float, yaw: float, spec: LidarSpec,
     angles = spec.angles + yaw
     inv = 1.0 / level.resolution
     rows, cols = level.solid.shape
-    steps = level.ray_steps()                   # the step at each cell, 0 where solid
     fx, fy = (x - level.origin[0]) * inv, (y - level.origin[1]) * inv
     ddx, ddy = np.cos(angles), np.sin(angles)
     limit = spec.range_max * inv
     out = np.full(angles.shape[0], np.inf)
-    idx = np.arange(angles.shape[0])
     r0, c0 = int(fy), int(fx)
     if not (0 <= r0 < rows and 0 <= c0 < cols):
-        return np.full(angles.shape[0], np.inf)
-    # Every ray's first step is the sensor cell's (fy + 0 * ddy is fy): taken at once.
-    t = np.full(angles.shape[0], float(steps[r0 * cols + c0]))   # along each ray, cells
+        return out
     # The grid's margin (1 m) is unknown, hence solid, and a step never overshoots a
     # solid cell by more than one cell: no ray leaves the grid, no index needs clipping.
-    # A ray in a solid cell steps by 0, so it stays where it stopped; rays that stopped
-    # or passed range_max are only sorted out every few steps.
+    if _SPHERE_TRACE is not None:
+        _SPHERE_TRACE(level.clearance.ravel(), cols, fx, fy, limit, level.resolution,
+                      np.float32(inv), ddx, ddy, out)
+    else:
+        steps = level.ray_steps()                # the step at each cell, 0 where solid
+        # Every ray's first step is the sensor cell's (fy + 0 * ddy is fy): taken at once.
+        _trace_vector(steps, cols, fx, fy, limit, level.resolution,
+                      float(steps[r0 * cols + c0]), ddx, ddy, out)
+    out[out < spec.range_min] = spec.range_min
+    out[out > spec.range_max] = np.inf
+    return add_noise(out, spec, rng)
+
+
+def _trace_vector(steps: np.ndarray, cols: int, fx: float, fy: float, limit: float,
+                  res: float, t0: float, ddx: np.ndarray, ddy: np.ndarray,
+                  out: np.ndarray) -> None:
+    """All rays at once in numpy while many are live, the rest by ``_trace_each``. A ray
+    in a solid cell steps by 0, so it stays where it stopped; rays that stopped or passed
+    range_max are only sorted out every few steps."""
+    idx = np.arange(ddx.shape[0])
+    t = np.full(ddx.shape[0], t0)                   # along each ray, cells
     n = 0
     while idx.size > VECTOR_RAYS:
         cell = (fy + t * ddy).astype(np.intp)
@@ -52,15 +70,33 @@ def cast(level: TrueLevel, x: float, y: float, yaw: float, spec: LidarSpec,
             done = stopped | (t > limit)
             if done.any():
                 hit = stopped & (t <= limit)
-                out[idx[hit]] = t[hit] * level.resolution
+                out[idx[hit]] = t[hit] * res
                 keep = ~done
                 idx, t, ddx, ddy = idx[keep], t[keep], ddx[keep], ddy[keep]
     if idx.size:
-        _trace_each(steps.data, cols, fx, fy, limit, level.resolution,
-                    idx, t, ddx, ddy, out)
-    out[out < spec.range_min] = spec.range_min
-    out[out > spec.range_max] = np.inf
-    return add_noise(out, spec, rng)
+        _trace_each(steps.data, cols, fx, fy, limit, res, idx, t, ddx, ddy, out)
+
+
+def sphere_trace(clearance: np.ndarray, cols: int, fx: float, fy: float, limit: float,
+                 res: float, inv: np.float32, ddx: np.ndarray, ddy: np.ndarray,
+                 out: np.ndarray) -> None:
+    """Every ray one by one from the sensor: the steps of the vector loop, hits written
+    into ``out`` (compiled by numba; plain Python it is the reference).
+    Each step is ``TrueLevel.ray_steps``'s, worked out from the flat float32 clearance in
+    the same float32 operations, so no step table is kept beside it."""
+    one, half = np.float32(1.0), np.float32(0.5)
+    for i in range(ddx.shape[0]):
+        t = 0.0
+        dx, dy = ddx[i], ddy[i]
+        while t <= limit:
+            c = clearance[int(fy + t * dy) * cols + int(fx + t * dx)]
+            if c <= 0.0:
+                out[i] = t * res
+                break
+            t += max(c * inv - one, half)
+
+
+_SPHERE_TRACE = compiled(sphere_trace)
 
 
 def _trace_each(steps: memoryview, cols: int, fx: float, fy: float, limit: float,

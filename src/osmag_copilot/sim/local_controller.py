@@ -4,6 +4,10 @@ Samples (v, w) pairs reachable within the acceleration limits, rolls each out fo
 ``sim_time`` and scores the end against a look-ahead point on the plan, the distance to
 the plan and the costs crossed; trajectories that touch a lethal or inscribed cell are
 dropped. Large heading errors are first turned away on the spot.
+
+With numba (``sim/jit.py``) the costs crossed and the distances to the plan are found in
+compiled loops; the sines, cosines and ``hypot`` that make the scores stay numpy's, so the
+command is the same to the bit.
 """
 from __future__ import annotations
 
@@ -13,8 +17,11 @@ from typing import Optional, Tuple
 
 import numpy as np
 
-from .costmap import INSCRIBED, LETHAL, Costmap
+from .costmap import INSCRIBED, LETHAL, NO_INFORMATION, Costmap
+from .jit import compiled
 from .robot import wrap
+
+NEAR_TIE = 1e-9     # relative margin on squared distances: far beyond hypot's rounding
 
 
 def linspace(lo: float, hi: float, n: int) -> np.ndarray:
@@ -145,15 +152,15 @@ class LocalController:
                       min(p.max_vel_theta, w + p.acc_lim_theta * window), p.vtheta_samples)
         V, W = np.tile(vs, ws.size), np.repeat(ws, vs.size)      # every (v, w) pair
         px, py = self._rollout(x, y, yaw, V, W)
-        costs = costmap.cost_at(px.ravel(), py.ravel()).reshape(px.shape)
         here = costmap.point_cost(x, y)
         limit = LETHAL if here >= INSCRIBED else INSCRIBED
-        valid = (costs < limit).all(axis=1)
+        worst = _worst_costs(costmap, px, py, limit)
+        valid = worst < limit
         if not valid.any():
             return self._escape(x, y, yaw, costmap)
         ex, ey = px[valid, -1], py[valid, -1]
         dgoal = np.hypot(ex - target[0], ey - target[1])
-        occ = costs[valid].max(axis=1).astype(float) / 252.0
+        occ = worst[valid].astype(float) / 252.0
         score = p.path_distance_bias * self._path_distance(x, y, ex, ey) + \
             p.goal_distance_bias * dgoal + p.occdist_scale * occ
         best = int(np.flatnonzero(valid)[np.argmin(score)])
@@ -184,9 +191,87 @@ class LocalController:
         cannot be the nearest (triangle inequality): they are left out, the minimum is
         the same to the bit."""
         seg = self.path[self._index:self._index + 200]
+        if _NEAR_CANDIDATES is not None:
+            dx, dy, starts = _NEAR_CANDIDATES(x, y, ex, ey, seg)
+            return np.minimum.reduceat(np.hypot(dx, dy), starts)
         reach = float(np.hypot(ex - x, ey - y).max())
         bound = float(np.hypot(ex - seg[0, 0], ey - seg[0, 1]).max())
         near = np.hypot(seg[:, 0] - x, seg[:, 1] - y) <= reach + bound + 1e-6
         seg = seg[near]
         return np.min(np.hypot(ex[:, None] - seg[None, :, 0], ey[:, None] - seg[None, :, 1]),
                       axis=1)
+
+
+def _worst_costs(costmap: Costmap, px: np.ndarray, py: np.ndarray, limit: int) -> np.ndarray:
+    """Per trajectory (row), the highest cost its points cross (``NO_INFORMATION`` off the
+    grid); exact where below ``limit``, at least ``limit`` where the row is inadmissible."""
+    if _WORST_COSTS is not None:
+        out = np.empty(px.shape[0], dtype=np.int64)
+        _WORST_COSTS(px, py, costmap.costs, costmap.origin[0], costmap.origin[1],
+                     costmap.resolution, limit, out)
+        return out
+    return costmap.cost_at(px.ravel(), py.ravel()).reshape(px.shape).max(axis=1)
+
+
+def worst_costs(px: np.ndarray, py: np.ndarray, costs: np.ndarray, ox: float, oy: float,
+                res: float, limit: int, out: np.ndarray) -> None:
+    """``_worst_costs``'s loop (compiled by numba): the cells as ``Costmap.cells`` finds
+    them; a row's scan stops once it reaches ``limit``."""
+    rows, cols = costs.shape
+    for i in range(px.shape[0]):
+        worst = 0
+        for j in range(px.shape[1]):
+            r = math.floor((py[i, j] - oy) / res)
+            c = math.floor((px[i, j] - ox) / res)
+            v = NO_INFORMATION
+            if 0 <= r < rows and 0 <= c < cols:
+                v = int(costs[r, c])
+            if v > worst:
+                worst = v
+                if worst >= limit:
+                    break
+        out[i] = worst
+
+
+def near_candidates(x: float, y: float, ex: np.ndarray, ey: np.ndarray, seg: np.ndarray
+                    ) -> Tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """For each end point, the offsets (dx, dy) to the plan points that may be its nearest,
+    grouped by end point (``starts``). A point is kept when its squared distance is within
+    ``NEAR_TIE`` of the least: squared distances carry a few ulps of error, ``hypot`` one,
+    so a point left out has a larger ``hypot`` than the one kept. Plan points farther than
+    reach + bound from the robot are skipped first (the triangle inequality, as in
+    ``_path_distance``). Compiled by numba; the caller takes ``hypot`` and the minima."""
+    n, m = ex.shape[0], seg.shape[0]
+    reach = bound = 0.0
+    for i in range(n):
+        reach = max(reach, math.sqrt((ex[i] - x) ** 2 + (ey[i] - y) ** 2))
+        bound = max(bound, math.sqrt((ex[i] - seg[0, 0]) ** 2 + (ey[i] - seg[0, 1]) ** 2))
+    lim = reach + bound + 1e-6
+    near = np.empty(m, dtype=np.intp)
+    k = 0
+    for j in range(m):
+        if math.sqrt((seg[j, 0] - x) ** 2 + (seg[j, 1] - y) ** 2) <= lim:
+            near[k] = j
+            k += 1
+    sq = np.empty(k)
+    dx_out, dy_out = np.empty(n * k), np.empty(n * k)
+    starts = np.empty(n, dtype=np.intp)
+    count = 0
+    for i in range(n):
+        best = np.inf
+        for q in range(k):
+            dx, dy = ex[i] - seg[near[q], 0], ey[i] - seg[near[q], 1]
+            sq[q] = dx * dx + dy * dy
+            best = min(best, sq[q])
+        cut = best * (1.0 + NEAR_TIE)
+        starts[i] = count
+        for q in range(k):
+            if sq[q] <= cut:
+                dx_out[count] = ex[i] - seg[near[q], 0]
+                dy_out[count] = ey[i] - seg[near[q], 1]
+                count += 1
+    return dx_out[:count], dy_out[:count], starts
+
+
+_WORST_COSTS = compiled(worst_costs)
+_NEAR_CANDIDATES = compiled(near_candidates)
