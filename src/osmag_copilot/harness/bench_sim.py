@@ -2,7 +2,8 @@
 
 - real-time factor: simulated seconds per wall second while one robot drives long routes
   (LiDAR, costmap, controller and replanning all included);
-- LiDAR: sphere tracing against plain ray marching, same poses;
+- LiDAR: sphere tracing against plain ray marching, same poses, and the compiled
+  tracing against its numpy form (``sim/jit.py``);
 - global plan across a floor: coarse-to-fine against the plain fine search, same pairs.
 """
 from __future__ import annotations
@@ -15,7 +16,8 @@ from typing import Dict, List
 from .bench import long_routes, percentile
 from ..map.osmag_map import OsmAgMap
 from ..sim.global_planner import make_plan
-from ..sim.lidar import cast_marching
+from ..sim import jit
+from ..sim.lidar import cast, cast_marching
 from ..sim.move_base import Goal, MoveBaseParams
 from ..sim.simulator import SimError, Simulator
 from ..sim.world import parse_world
@@ -79,6 +81,8 @@ def bench_sim(osm_map: OsmAgMap, seconds: float = 300.0, seed: int = 0,
     peak_rss = _peak_rss_mb()        # before the baselines, which are not the simulator
     truth = sim.truth.level(level)
     scan_base: List[float] = []
+    scan_numpy: List[float] = []
+    scan_same: List[float] = []
     spec = robot.spec.lidar
     if baseline:
         for s, g, _ in routes[:plans]:
@@ -89,6 +93,12 @@ def bench_sim(osm_map: OsmAgMap, seconds: float = 300.0, seed: int = 0,
             t = time.perf_counter()
             cast_marching(truth, x, y, yaw, spec)
             scan_base.append((time.perf_counter() - t) * 1e3)
+            t = time.perf_counter()
+            cast(truth, x, y, yaw, spec, compiled=False)
+            scan_numpy.append((time.perf_counter() - t) * 1e3)
+            t = time.perf_counter()
+            cast(truth, x, y, yaw, spec)
+            scan_same.append((time.perf_counter() - t) * 1e3)
     scan_ms = percentile(robot.scan_ms, 0.5)
     doc: Dict[str, object] = {
         "level": level, "controller_frequency": controller_frequency,
@@ -98,6 +108,8 @@ def bench_sim(osm_map: OsmAgMap, seconds: float = 300.0, seed: int = 0,
         "collisions": robot.collisions,
         "scan_ms_p50": scan_ms, "scan_beams": spec.beams,
         "scan_baseline_ms_p50": percentile(scan_base, 0.5) if scan_base else None,
+        "scan_numpy_ms_p50": percentile(scan_numpy, 0.5) if scan_numpy else None,
+        "compiled_loops": jit.enabled(),
         "global_plan_ms_p50": percentile(plan_ms, 0.5), "global_plan_ms_max": max(plan_ms),
         "global_plan_baseline_ms_p50": percentile(base_ms, 0.5) if base_ms else None,
         "plans_connected": len(connected), "plans": len(plan_ms),
@@ -106,6 +118,9 @@ def bench_sim(osm_map: OsmAgMap, seconds: float = 300.0, seed: int = 0,
     }
     if scan_base and scan_ms:
         doc["scan_speedup"] = doc["scan_baseline_ms_p50"] / scan_ms   # type: ignore
+    if scan_numpy and scan_same:      # the same poses: what the compiled loop gains
+        doc["scan_compiled_speedup"] = percentile(scan_numpy, 0.5) / \
+            percentile(scan_same, 0.5)
     if base_ms:
         doc["global_plan_speedup"] = doc["global_plan_baseline_ms_p50"] / \
             doc["global_plan_ms_p50"]   # type: ignore

@@ -13,8 +13,11 @@ not load it. ``OSMAG_NO_JIT=1`` (or numba not installed) keeps the numpy forms.
 from __future__ import annotations
 
 import importlib.util
+import logging
 import os
 from typing import Any, Callable, Optional
+
+LOG = logging.getLogger(__name__)
 
 
 def enabled() -> bool:
@@ -34,8 +37,20 @@ def compiled(fn: Callable[..., Any]) -> Optional[Callable[..., Any]]:
     def call(*args: Any) -> Any:
         nonlocal jitted
         if jitted is None:
-            import numba
-            jitted = numba.njit(cache=True, nogil=True)(fn)
+            jitted = _jit(fn)
         return jitted(*args)
     call.__doc__, call.__name__ = fn.__doc__, fn.__name__
     return call
+
+
+def _jit(fn: Callable[..., Any]) -> Callable[..., Any]:
+    try:
+        import numba
+    except Exception as err:           # a broken install: the plain loop, same values
+        LOG.warning("numba does not import (%s): %s runs as plain Python, slowly; "
+                    "set OSMAG_NO_JIT=1 for the numpy form", err, fn.__name__)
+        return fn
+    try:
+        return numba.njit(cache=True, nogil=True)(fn)
+    except RuntimeError:               # no writable cache directory: compile per process
+        return numba.njit(nogil=True)(fn)

@@ -22,8 +22,9 @@ SORT_EVERY = 3         # vector steps between sorting out the rays that are done
 
 
 def cast(level: TrueLevel, x: float, y: float, yaw: float, spec: LidarSpec,
-         rng: Optional[np.random.Generator] = None) -> np.ndarray:
-    """Ranges (m) of every beam from (x, y, yaw); ``inf`` where nothing is in range."""
+         rng: Optional[np.random.Generator] = None, compiled: bool = True) -> np.ndarray:
+    """Ranges (m) of every beam from (x, y, yaw); ``inf`` where nothing is in range.
+    ``compiled`` False traces in numpy even with numba (the same ranges; benchmarks)."""
     angles = spec.angles + yaw
     inv = 1.0 / level.resolution
     rows, cols = level.solid.shape
@@ -36,7 +37,7 @@ def cast(level: TrueLevel, x: float, y: float, yaw: float, spec: LidarSpec,
         return out
     # The grid's margin (1 m) is unknown, hence solid, and a step never overshoots a
     # solid cell by more than one cell: no ray leaves the grid, no index needs clipping.
-    if _SPHERE_TRACE is not None:
+    if compiled and _SPHERE_TRACE is not None:
         _SPHERE_TRACE(level.clearance.ravel(), cols, fx, fy, limit, level.resolution,
                       np.float32(inv), ddx, ddy, out)
     else:
