@@ -84,7 +84,9 @@ def test_campus_searches_on_building_shortcuts(campus_planner):
     has to search that building raw, and still cost what the A* finds."""
     ov, m, g = campus_planner.search.overlay, campus_planner.map, campus_planner.graph
     assert ov is not None and len(ov.regions) == 64            # the buildings
-    sc = ov.shortcuts(campus_planner.search.pc_vector({}), False)
+    pcv = campus_planner.search.pc_vector({})
+    sc = ov.shortcuts(pcv, False, lambda: campus_planner.search._base_weights(pcv, False)[
+        campus_planner.search.graph_pos])
     rng = random.Random(8)
     leaves = [a for a in m.leaf_ids if m.passages_of(a)]
     region = {a: int(ov.region_of_area[g.area_index[a]]) for a in m.leaf_ids}

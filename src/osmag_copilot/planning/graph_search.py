@@ -209,13 +209,15 @@ class GraphSearch:
         shortcuts elsewhere (region_overlay.py)."""
         ov = self.overlay
         assert ov is not None
-        shortcuts = ov.shortcuts(pcv, q.no_stairs)
+        base = self._base_weights(pcv, q.no_stairs)
+        shortcuts = ov.shortcuts(pcv, q.no_stairs, lambda: base[self.graph_pos])
         bad_v = {v for p in q.infeasible for v in self.pid_vertices.get(p, [])}
         dirty = ov.dirty(shortcuts, (q.start_area, q.goal_area), set(q.avoid) | set(q.soft),
                          bad_v)
-        arc_w = self._arc_weights(pcv, q)
-        hops, cost = ov.search(lambda k: arc_w[self.graph_pos[k]], shortcuts, dirty, starts,
-                               goals, direct)
+        soft, hard = self._changed_arcs(q)      # graph arc k sits at position graph_pos[k]
+        hops, cost = ov.search((np.searchsorted(self.graph_pos, soft), q.d_soft),
+                               np.searchsorted(self.graph_pos, hard),
+                               shortcuts, dirty, starts, goals, direct)
         if hops is None:
             return None, INF
         chain: Chain = []
@@ -239,24 +241,37 @@ class GraphSearch:
         per pc vector), inf for stairs (a wheeled robot), plus d_soft through areas to try
         to avoid, inf through areas to avoid (the start area exempt) and at infeasible
         passages, each applied on its own arcs only; S's and G's arcs inf."""
-        key = pcv.tobytes() + bytes([q.no_stairs])
+        w = self._base_weights(pcv, q.no_stairs).copy()
+        soft, hard = self._changed_arcs(q)
+        w[soft] += q.d_soft
+        w[hard] = INF
+        return w
+
+    def _base_weights(self, pcv: np.ndarray, no_stairs: bool) -> np.ndarray:
+        """The arc weights of a pc vector before any request's changes (kept, read-only)."""
+        key = pcv.tobytes() + bytes([no_stairs])
         base = self._arc_base.get(key)
         if base is None:
             base = np.full(len(self.kind), INF)
             w = self.g_base + pcv[self.g_src] + pcv[self.g_dst]
-            base[self.graph_pos] = np.where(self.g_stairs, INF, w) if q.no_stairs else w
+            base[self.graph_pos] = np.where(self.g_stairs, INF, w) if no_stairs else w
+            base.setflags(write=False)
             self._arc_base[key] = base
             while len(self._arc_base) > APSP_CACHE:
                 self._arc_base.popitem(last=False)
-        w = base.copy()
-        if q.soft:
-            w[_union(self.area_pos, q.soft)] += q.d_soft
-        if q.avoid:
-            w[_union(self.area_pos, [a for a in q.avoid if a != q.start_area])] = INF
+        return base
+
+    def _changed_arcs(self, q: SearchRequest) -> Tuple[np.ndarray, np.ndarray]:
+        """Arc positions a request changes: through areas to try to avoid (each once), and
+        through areas to avoid (the start area exempt) or at infeasible passages."""
+        none = np.zeros(0, dtype=np.int64)
+        soft = _union(self.area_pos, q.soft) if q.soft else none
+        hard = [_union(self.area_pos, [a for a in q.avoid if a != q.start_area])] \
+            if q.avoid else []
         if q.infeasible:
-            w[_union(self.vertex_pos, [v for p in q.infeasible
-                                       for v in self.pid_vertices.get(p, [])])] = INF
-        return w
+            hard.append(_union(self.vertex_pos, [v for p in q.infeasible
+                                                 for v in self.pid_vertices.get(p, [])]))
+        return soft, (np.concatenate(hard) if hard else none)
 
     def _from_table(self, table: Table,
                     starts: List[Tuple[int, float]], goals: List[Tuple[int, float]],

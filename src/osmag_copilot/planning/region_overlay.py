@@ -18,7 +18,7 @@ from __future__ import annotations
 import hashlib
 from collections import OrderedDict
 from dataclasses import dataclass
-from typing import Dict, List, Optional, Sequence, Set, Tuple
+from typing import Callable, Dict, List, Optional, Sequence, Set, Tuple
 
 import numpy as np
 from scipy.sparse import csr_matrix
@@ -52,6 +52,7 @@ class _Region:
 @dataclass
 class _Shortcuts:
     weight: np.ndarray         # per shortcut arc
+    weight_at: np.ndarray      # per arc position: raw arcs' unchanged weights, shortcuts'
     pred: Dict[int, np.ndarray]    # region -> predecessors (boundary x local vertices)
     areas: Dict[int, Set[int]]     # region -> areas its shortcuts' paths run through
     vertices: Dict[int, Set[int]]  # region -> vertices on those paths
@@ -140,15 +141,18 @@ class RegionOverlay:
         self.sc_row = np.asarray(sc_row, dtype=np.int64)
         self.sc_col = np.asarray(sc_col, dtype=np.int64)
         big = np.isin(self.arc_region, list(self.regions))
-        self.always = np.zeros(len(src), dtype=bool)    # raw arcs of small regions, shortcuts
-        self.always[self.raw_at[~big]] = True
-        self.always[self.sc_at] = True
-        self.region_raw = {r: self.raw_at[self.arc_region == r] for r in self.regions}
-        self.region_sc = {r: self.sc_at[self.sc_region == r] for r in self.regions}
+        self.small_raw = np.sort(self.raw_at[~big])     # always searched raw
+        order = np.argsort(self.sc_at)
+        self.sc_sorted = self.sc_at[order]              # every shortcut, by position
+        self.sc_rank = {r: np.flatnonzero(self.sc_region[order] == r) for r in self.regions}
+        self.region_raw = {r: np.sort(self.raw_at[self.arc_region == r]) for r in self.regions}
+        self.dst32 = self.dst.astype(np.int32)
 
     # --- shortcuts per pc vector ---------------------------------------------------------
-    def shortcuts(self, pcv: np.ndarray, no_stairs: bool) -> _Shortcuts:
-        """Shortcut weights (and paths) of the unmodified graph for one pc vector."""
+    def shortcuts(self, pcv: np.ndarray, no_stairs: bool,
+                  raw_weights: Callable[[], np.ndarray]) -> _Shortcuts:
+        """Shortcut weights (and paths) of the unmodified graph for one pc vector;
+        ``raw_weights()``: the raw arcs' weights under it (asked on a cache miss only)."""
         last = self._last
         if last is not None and last[0] is pcv and last[1] == no_stairs:
             return last[2]                  # the approval rounds of a mission share pc_i
@@ -160,7 +164,9 @@ class RegionOverlay:
             return hit
         a, b, e = self.pairs[no_stairs]
         weight = np.full(len(self.sc_region), INF)
-        out = _Shortcuts(weight, {}, {}, {})
+        weight_at = np.full(len(self.src), INF)
+        weight_at[self.raw_at] = raw_weights()
+        out = _Shortcuts(weight, weight_at, {}, {}, {})
         for r, reg in self.regions.items():
             inside = self.edge_region[e] == r
             la = np.fromiter((reg.local[int(v)] for v in a[inside]), dtype=np.int64)
@@ -176,6 +182,7 @@ class RegionOverlay:
             weight[sel] = dist[self.sc_row[sel], self.sc_col[sel]]
             edge_of = dict(zip(zip(a[inside].tolist(), b[inside].tolist()), e[inside].tolist()))
             self._touched(out, r, sel, edge_of)
+        weight_at[self.sc_at] = weight
         self._cache[key] = out
         self._last = (pcv, no_stairs, out)
         while len(self._cache) > TABLE_CACHE:
@@ -210,27 +217,19 @@ class RegionOverlay:
                 out.add(r)
         return out
 
-    def search(self, raw_weight, shortcuts: _Shortcuts, dirty: Set[int],
-               starts: Sequence[Tuple[int, float]], goals: Sequence[Tuple[int, float]],
-               direct: float) -> Tuple[Optional[List[Hop]], float]:
-        """Dijkstra S -> G on the request's arcs. ``raw_weight(k)``: weights of raw arcs
-        ``k`` (an index array). Returns the hops and the cost."""
-        use = self.always.copy()
-        for r in dirty:
-            use[self.region_raw[r]] = True
-            use[self.region_sc[r]] = False
+    def search(self, soft: Tuple[np.ndarray, float], hard: np.ndarray,
+               shortcuts: _Shortcuts, dirty: Set[int], starts: Sequence[Tuple[int, float]],
+               goals: Sequence[Tuple[int, float]], direct: float
+               ) -> Tuple[Optional[List[Hop]], float]:
+        """Dijkstra S -> G on the request's arcs, the shortcuts' pc vector's weights
+        changed by the request: ``soft`` raw arcs cost ``d_soft`` more, ``hard`` raw arcs
+        are closed. Returns the hops and the cost."""
         sv = np.fromiter((v for v, _ in starts), dtype=np.int64, count=len(starts))
         gv = np.fromiter((v for v, _ in goals), dtype=np.int64, count=len(goals))
-        use[self.start_at[sv]] = True
-        use[self.goal_at[gv]] = True
-        use[self.direct_at] = True
-        sel = np.flatnonzero(use)
-        kind, ref = self.kind[sel], self.ref[sel]
-        w = np.empty(len(sel))
-        raw = kind >= 0
-        w[raw] = raw_weight(ref[raw])
-        sc = kind == SHORTCUT
-        w[sc] = shortcuts.weight[ref[sc]]
+        sel = self._selection(dirty, np.unique(sv), np.unique(gv))
+        w = shortcuts.weight_at[sel]
+        w[self._selected(sel, soft[0])] += soft[1]    # the sums of the whole arc vector
+        w[self._selected(sel, hard)] = INF
         pos = np.searchsorted(sel, self.start_at[sv])
         w[pos] = INF
         np.minimum.at(w, pos, np.fromiter((c for _, c in starts), dtype=float,
@@ -241,12 +240,35 @@ class RegionOverlay:
         src, dst = self.src[sel], self.dst[sel]
         indptr = np.zeros(self.n + 3, dtype=np.int32)
         np.cumsum(np.bincount(src, minlength=self.n + 2), out=indptr[1:])
-        m = csr_matrix((w, dst.astype(np.int32), indptr), shape=(self.n + 2, self.n + 2))
+        m = csr_matrix((w, self.dst32[sel], indptr), shape=(self.n + 2, self.n + 2))
         dist, pred = dijkstra(m, directed=True, indices=self.S, return_predecessors=True)
         cost = float(dist[self.G])
         if not np.isfinite(cost):
             return None, INF
         return self._hops(pred, sel, src, dst, w), cost
+
+    def _selection(self, dirty: Set[int], sv: np.ndarray, gv: np.ndarray) -> np.ndarray:
+        """Sorted positions of a request's arcs: the small regions' raw arcs, every other
+        region's shortcuts or, where dirty, its raw arcs, and the start and goal arcs
+        (``sv``, ``gv`` without repeats). Each part is sorted, so the stable sort (a
+        timsort) only merges runs."""
+        sc = self.sc_sorted
+        if dirty:
+            keep = np.ones(len(sc), dtype=bool)
+            for r in dirty:
+                keep[self.sc_rank[r]] = False
+            sc = sc[keep]
+        parts = [self.small_raw, sc, *(self.region_raw[r] for r in dirty),
+                 self.start_at[sv], self.goal_at[gv], [self.direct_at]]
+        return np.sort(np.concatenate(parts), kind="stable")
+
+    def _selected(self, sel: np.ndarray, raw_arcs: np.ndarray) -> np.ndarray:
+        """Indices into ``sel`` of those raw arcs that are selected."""
+        if raw_arcs.size == 0:
+            return raw_arcs
+        at = self.raw_at[raw_arcs]
+        i = np.minimum(np.searchsorted(sel, at), len(sel) - 1)
+        return i[sel[i] == at]
 
     def _hops(self, pred: np.ndarray, sel: np.ndarray, src: np.ndarray, dst: np.ndarray,
               w: np.ndarray) -> List[Hop]:
