@@ -242,9 +242,10 @@ class GraphSearch:
         to avoid, inf through areas to avoid (the start area exempt) and at infeasible
         passages, each applied on its own arcs only; S's and G's arcs inf."""
         w = self._base_weights(pcv, q.no_stairs).copy()
-        soft, hard = self._changed_arcs(q)
-        w[soft] += q.d_soft
-        w[hard] = INF
+        if q.soft or q.avoid or q.infeasible:
+            soft, hard = self._changed_arcs(q)
+            w[soft] += q.d_soft
+            w[hard] = INF
         return w
 
     def _base_weights(self, pcv: np.ndarray, no_stairs: bool) -> np.ndarray:
