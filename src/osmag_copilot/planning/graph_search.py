@@ -128,6 +128,8 @@ class GraphSearch:
         self._lock = threading.Lock()             # the CSR's weights are per request
         self._zeros = np.zeros(n)
         self._last_pc: Optional[Tuple[Mapping[str, float], np.ndarray]] = None
+        self._pcl: Optional[Tuple[np.ndarray, List[float]]] = None
+        self._last_table: Optional[Tuple[np.ndarray, bool, Table]] = None
         self.edge_areas = [tuple(e.areas) for e in graph.edges]
         self.edge_base = base
         self._tables: "OrderedDict[bytes, Table]" = OrderedDict()
@@ -160,10 +162,27 @@ class GraphSearch:
         self._last_pc = (pc, vec)
         return vec
 
+    def _pc_list(self, pcv: np.ndarray) -> List[float]:
+        """``pcv`` as a list (kept for the last vector)."""
+        last = self._pcl
+        if last is None or last[0] is not pcv:
+            last = self._pcl = (pcv, pcv.tolist())
+        return last[1]
+
     def _table(self, pcv: np.ndarray, no_stairs: bool) -> Optional[Table]:
-        """All-pairs distances and predecessors of the unmodified graph (cached)."""
+        """All-pairs distances and predecessors of the unmodified graph (cached; the last
+        vector's table is found by identity, without hashing it)."""
         if self.n > APSP_MAX_VERTICES:
             return None
+        last = self._last_table
+        if last is not None and last[0] is pcv and last[1] == no_stairs:
+            return last[2]
+        table = self._table_of(pcv, no_stairs)
+        if table is not None:
+            self._last_table = (pcv, no_stairs, table)
+        return table
+
+    def _table_of(self, pcv: np.ndarray, no_stairs: bool) -> Optional[Table]:
         key = hashlib.blake2b(pcv.tobytes() + bytes([no_stairs]), digest_size=16).digest()
         hit = self._tables.get(key)
         if hit is not None:
@@ -187,11 +206,12 @@ class GraphSearch:
     def search(self, q: SearchRequest) -> Tuple[Optional[Chain], float]:
         """The cheapest chain S -> ... -> G and its cost (None, inf without a path)."""
         pcv = self.pc_vector(q.passage_costs)
+        pcl = self._pc_list(pcv)                 # Python floats: the same sums, no numpy
         soft_start = q.d_soft if q.start_area in q.soft else 0.0
         soft_goal = q.d_soft if q.goal_area in q.soft else 0.0
-        starts = [(v, d + soft_start + pcv[v]) for v, d in q.start_edges
+        starts = [(v, d + soft_start + pcl[v]) for v, d in q.start_edges
                   if self.pids[self.vertex_pid[v]] not in q.infeasible]
-        goals = [(v, d + pcv[v] + soft_goal) for v, d in q.goal_edges.items()]
+        goals = [(v, d + pcl[v] + soft_goal) for v, d in q.goal_edges.items()]
         direct = q.direct + soft_start
         if self.overlay is not None:
             return self._overlay_search(pcv, starts, goals, direct, q)
@@ -281,16 +301,18 @@ class GraphSearch:
         """The table's answer if the request changes nothing on its path, else None."""
         dist, pred = table
         best, chain = direct, [(-2, -3)] if np.isfinite(direct) else None
-        if starts and goals:
-            sv = np.fromiter((v for v, _ in starts), dtype=np.int64, count=len(starts))
-            sc = np.fromiter((c for _, c in starts), dtype=float, count=len(starts))
-            gv = np.fromiter((v for v, _ in goals), dtype=np.int64, count=len(goals))
-            gc = np.fromiter((c for _, c in goals), dtype=float, count=len(goals))
-            total = sc[:, None] + dist[sv][:, gv] + gc[None, :]
-            i, j = np.unravel_index(int(np.argmin(total)), total.shape)
-            if total[i, j] < best:
-                best = float(total[i, j])
-                chain = self._table_chain(pred, int(sv[i]), int(gv[j]), q.no_stairs)
+        if starts and goals:           # a few doors each: the first least total, in floats
+            top, at = INF, (0, 0)
+            gvs = [v for v, _ in goals]
+            for s, sc in starts:
+                row = dist[s, gvs].tolist()
+                for (g, gc), d in zip(goals, row):
+                    t = sc + d + gc
+                    if t < top:
+                        top, at = t, (s, g)
+            if top < best:
+                best = float(top)
+                chain = self._table_chain(pred, at[0], at[1], q.no_stairs)
         if chain is None:
             return None, INF           # no path even unmodified: none with restrictions
         if not self._untouched(chain, q):
