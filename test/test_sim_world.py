@@ -1,4 +1,5 @@
 """Simulator world: world files, the true world, LiDAR ray casting, kinematics."""
+import sys
 import importlib.util
 import math
 
@@ -225,3 +226,24 @@ def test_osmag_no_jit_switches_the_compiled_loops_off(monkeypatch):
     assert not jit.enabled() and jit.compiled(lidar_module.sphere_trace) is None
     monkeypatch.setenv("OSMAG_NO_JIT", "0")
     assert jit.enabled() == (importlib.util.find_spec("numba") is not None)
+
+
+def test_a_numba_that_does_not_import_leaves_the_plain_loop(monkeypatch, caplog):
+    """A broken numba install is not a crash: the loop runs as plain Python, with the
+    same values, and says so once."""
+    from osmag_copilot.sim import jit
+    monkeypatch.delenv("OSMAG_NO_JIT", raising=False)
+    monkeypatch.setattr(jit, "enabled", lambda: True)
+    kernel = jit.compiled(lidar_module.sphere_trace)
+    monkeypatch.setitem(sys.modules, "numba", None)          # import numba fails
+    clearance = np.full(100, np.float32(0.2))
+    clearance[:10] = clearance[-10:] = 0.0
+    ddx, ddy = np.ones(2), np.zeros(2)
+    out = np.full(2, np.inf)
+    with caplog.at_level("WARNING"):
+        kernel(clearance, 100, 15.5, 0.5, 200.0, 0.05, np.float32(20.0), ddx, ddy, out)
+    assert "numba does not import" in caplog.text
+    want = np.full(2, np.inf)
+    lidar_module.sphere_trace(clearance, 100, 15.5, 0.5, 200.0, 0.05, np.float32(20.0),
+                              ddx, ddy, want)
+    assert np.array_equal(out, want) and np.isfinite(out).all()
