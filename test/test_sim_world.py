@@ -1,7 +1,7 @@
 """Simulator world: world files, the true world, LiDAR ray casting, kinematics."""
-import sys
 import importlib.util
 import math
+import sys
 
 import numpy as np
 import pytest
