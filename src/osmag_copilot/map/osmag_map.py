@@ -5,7 +5,6 @@ import re
 from collections import Counter, defaultdict
 from typing import Any, Dict, List, Mapping, Optional, Sequence, Set
 
-
 from .area import Area, AreaType
 from .defects import Defect, Severity
 from ..errors import UnknownNameError

@@ -342,10 +342,10 @@ class GraphSearch:
         return True
 
     def _dijkstra(self, pcv: np.ndarray, starts: List[Tuple[int, float]],
-                  goals: List[Tuple[int, float]], direct: float, q: SearchRequest,
-                  bound: float = INF) -> Tuple[Optional[Chain], float]:
-        """The full search on this request's weights (``bound``: a feasible path's cost,
-        so nothing dearer is explored)."""
+                  goals: List[Tuple[int, float]], direct: float, q: SearchRequest
+                  ) -> Tuple[Optional[Chain], float]:
+        """The full search on this request's weights (no ``limit``: a bound would change
+        scipy's heap, and with it which of two equal-cost paths comes back)."""
         w = self._arc_weights(pcv, q)
         for v, c in starts:
             w[self.start_pos[v]] = min(c, w[self.start_pos[v]])
@@ -355,7 +355,7 @@ class GraphSearch:
         with self._lock:
             self._csr.data[:] = w
             dist, pred = dijkstra(self._csr, directed=True, indices=self.S,
-                                  return_predecessors=True, limit=bound * (1 + 1e-9))
+                                  return_predecessors=True)
         cost = float(dist[self.G])
         if not np.isfinite(cost):
             return None, INF
