@@ -2,7 +2,10 @@
 # (Debian packages), build the catkin workspace and run.
 SHELL := /bin/bash
 PY := /usr/bin/python3
-WS ?= $(CURDIR)/.ws
+# The catkin workspace lives beside the clone, never inside it: rosrun searches the
+# package's source folder with `find -L`, and a workspace inside it (which links back to
+# the source) makes every executable non-unique and the search loop.
+WS ?= $(abspath $(CURDIR)/..)/.$(notdir $(CURDIR)).ws
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 APT_PACKAGES := catkin ros-message-generation ros-message-runtime ros-std-msgs \
   ros-geometry-msgs ros-nav-msgs ros-sensor-msgs ros-std-srvs ros-visualization-msgs \
@@ -48,12 +51,18 @@ check: deps
 	mypy
 	flake8 src scripts test tools
 
+# Every test runs cold: a fresh HOME, ROS_HOME and cache directory, removed afterwards,
+# so no d_ij cache, events file, experience or fleet state of an earlier run can help.
 test: build check
-	source $(WS)/devel/setup.bash && $(PY) -m pytest -q test
-	@shopt -s nullglob; for t in test/*.test; do \
-	  source $(WS)/devel/setup.bash && ROS_HOSTNAME=localhost \
-	    ROS_MASTER_URI=http://127.0.0.1:11411 rostest $$t || exit 1; \
-	done
+	@set -e; cold=$$(mktemp -d -t osmag_copilot_test.XXXXXX); trap 'rm -rf "$$cold"' EXIT; \
+	  mkdir -p $$cold/home $$cold/ros $$cold/cache; \
+	  export HOME=$$cold/home ROS_HOME=$$cold/ros XDG_CACHE_HOME=$$cold/cache \
+	    OSMAG_COPILOT_CACHE=$$cold/cache/osmag_copilot ROS_HOSTNAME=localhost \
+	    ROS_MASTER_URI=http://127.0.0.1:11411 MPLCONFIGDIR=$$cold/mpl; \
+	  echo "make test: cold HOME, ROS_HOME and caches in $$cold"; \
+	  source $(WS)/devel/setup.bash; \
+	  $(PY) -m pytest -q -p no:cacheprovider test; \
+	  shopt -s nullglob; for t in test/*.test; do rostest $$t; done
 
 # Optional (not in make test: rviz and its Qt/OGRE stack take minutes to install): the demo
 # with rviz under Xvfb, a screenshot to docs/images/rviz_demo.png.
@@ -69,4 +78,4 @@ bench: build
 	  ../shared/data/shanghaitech/2F_ShanghaiTech_merge.osm --routes 50 --json
 
 clean:
-	rm -rf $(WS) $(DEMO_OUT)
+	rm -rf $(WS) $(DEMO_OUT) .ws

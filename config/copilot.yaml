@@ -35,6 +35,7 @@ failure_validity_s: 0.0       # a failed door is infeasible this long for every 
 # --- experience (Settings) ---
 experience_file: ~/.ros/osmag_copilot/experience.json   # "" keeps it in memory only
 events_file: ~/.ros/osmag_copilot/events.json   # tracked events, reloaded on restart; "": memory
+clear_events: false           # true: set events_file aside at start (kept as FILE.cleared-TIME), none restored
 robot_name: ""                # written into each experience record
 # --- the node's ROS side (NodeSettings) ---
 map_frame: map
@@ -52,6 +53,7 @@ move_base_silence: 10.0       # s (wall) without move_base status: the mission f
 clock_anchor: ""              # under simulated time: the calendar at sim time 0 ("": wall now)
 fleet: ""                     # the fleet node's namespace, e.g. /fleet ("": a lone robot; docs/FLEET.md)
 fleet_timeout: 3.0            # s (wall) without a fleet state: navigate on the local copy, degraded
+startup_timeout: 120.0        # s (wall) a navigate goal or plan waits for a first start's d_ij
 ride_elevator: ride_elevator  # the RideElevator action (stage_sim, or a real elevator bridge)
 set_level_service: set_level  # the map server's floor switch after a ride
 initialpose_topic: initialpose  # where the pose is re-published after a ride (AMCL)

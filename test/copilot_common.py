@@ -3,6 +3,7 @@ import json
 import math
 import threading
 import time
+from pathlib import Path
 
 import actionlib
 import rospy
@@ -13,6 +14,22 @@ from std_msgs.msg import String
 from osmag_copilot import load
 from osmag_copilot.msg import NavigateAction, NavigateGoal, Notification
 from osmag_copilot.srv import GetExperience, ListEvents, PlanRoute, Teleport
+from osmag_copilot.ros.action_client import GoalClient
+
+
+def log_problems(skip: "tuple[str, ...]" = ()) -> "list[str]":
+    """Every ERROR/FATAL line and Traceback that any node of this launch logged so far
+    (the rospy log files of the run: every rosout message of every node, from its start,
+    and the captured output of nodes that log to files); ``skip``: lines to ignore."""
+    import rospkg
+    run = rospy.get_param("/run_id")
+    found = []
+    for path in sorted((Path(rospkg.get_log_dir()) / run).glob("*.log")):
+        for line in path.read_text(encoding="utf-8", errors="replace").splitlines():
+            bad = "][ERROR]" in line or "][FATAL]" in line or line.startswith("Traceback")
+            if bad and not any(s in line for s in skip):
+                found.append(f"{path.name}: {line}")
+    return found
 
 
 def wait_for_server(client: actionlib.SimpleActionClient, timeout: float) -> bool:
@@ -38,7 +55,7 @@ def wait_for_result(client: actionlib.SimpleActionClient, timeout: float) -> boo
 class CopilotClient:
     def __init__(self, map_path: str) -> None:
         self.map = load(map_path)
-        self.client = actionlib.SimpleActionClient("/copilot/navigate", NavigateAction)
+        self.client = GoalClient("/copilot/navigate", NavigateAction)
         assert wait_for_server(self.client, 90.0), "no /copilot/navigate"
         for srv in ("/copilot/plan", "/copilot/list_events", "/copilot/get_experience",
                     "/teleport"):

@@ -10,7 +10,7 @@ import rostest
 from actionlib_msgs.msg import GoalStatus
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from copilot_common import CopilotClient  # noqa: E402
+from copilot_common import CopilotClient, log_problems  # noqa: E402
 from osmag_copilot.map.area import VerticalKind  # noqa: E402
 from osmag_copilot.msg import NavigateResult  # noqa: E402
 
@@ -110,6 +110,11 @@ class CopilotSim(unittest.TestCase):
         self.assertGreater(int(values["experience records"]), 0)
         self.assertIn("experience.json", values["experience store"])
         self.assertEqual(diag.level, 0, diag.message)
+
+    def test_7_no_node_logged_an_error(self):
+        """Normal missions (a replan, a ride, a cancel, hostile notices, a burst): no
+        ERROR line from any node, the copilot's move_base client included."""
+        self.assertEqual(log_problems(), [])
 
 
 if __name__ == "__main__":

@@ -2,11 +2,12 @@
 """rostest node: a fleet of two robots shares what one of them learns, and survives the
 fleet node's death and restart."""
 import json
+import sys
 import threading
 import time
 import unittest
+from pathlib import Path
 
-import actionlib
 import rosnode
 import roslaunch
 import rospy
@@ -14,7 +15,11 @@ import rostest
 from actionlib_msgs.msg import GoalStatus
 
 from osmag_copilot.msg import FleetState, NavigateAction, NavigateGoal, Notification
+from osmag_copilot.ros.action_client import GoalClient
 from osmag_copilot.srv import GetExperience, PlanRoute
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from copilot_common import log_problems  # noqa: E402
 
 WEST_DOOR = "SBa-F2-08_to_SBa-F2-COR"
 WEST_DOOR_ID = "-229"
@@ -32,8 +37,7 @@ def wall_wait(predicate, timeout, what):
 class Robot:
     def __init__(self, name):
         self.name = name
-        self.client = actionlib.SimpleActionClient(f"/{name}/copilot/navigate",
-                                                   NavigateAction)
+        self.client = GoalClient(f"/{name}/copilot/navigate", NavigateAction)
         wall_wait(lambda: self.client.wait_for_server(rospy.Duration(0.1)), 90,
                   f"/{name}/copilot/navigate")
         rospy.wait_for_service(f"/{name}/copilot/plan", 60)
@@ -122,6 +126,8 @@ class FleetSim(unittest.TestCase):
                   "the held notice at the fleet")
         time.sleep(2.0)
         self.assertEqual(self.state.notifications, 1)
+        # a fleet's normal missions, its death and restart included: no ERROR line
+        self.assertEqual(log_problems(), [])
         launch.stop()
 
 

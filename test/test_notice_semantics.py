@@ -10,6 +10,8 @@ from osmag_copilot.copilot.navigation_event_monitor import NavigationEventMonito
 from osmag_copilot.copilot.notice_semantics import read
 from osmag_copilot.harness import judgment_bench as jb
 
+from conftest import PAPER_MAP, shared
+
 ROOT = Path(__file__).resolve().parents[1]
 EVAL = ROOT / "config" / "eval"
 NOW = datetime(2025, 3, 3, 8)
@@ -71,6 +73,7 @@ def test_a_service_sentence_keeps_its_closure_cues():
 
 
 def test_the_evaluation_set_meets_the_offline_targets():
+    shared(PAPER_MAP)                 # the set's paper notices are on the paper's building
     maps = jb.load_maps(str(EVAL / "notices.yaml"))
     notices = jb.judge_notices(maps, jb.load_notices(str(EVAL / "notices.yaml")))
     instructions = jb.judge_instructions(maps, str(EVAL / "instructions.yaml"))

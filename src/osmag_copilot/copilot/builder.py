@@ -12,7 +12,7 @@ from typing import Optional
 from ..map.elevation import floor_height_of
 from ..map.osmag_map import OsmAgMap
 from ..planning.d_ij import DijConfig
-from ..planning.distance_table import DistanceTable
+from ..planning.distance_table import DistanceTable, Progress, load_or_compute
 from ..planning.passage_graph import GraphConfig
 from ..planning.passage_planner import PassagePlanner
 from .clock import Clock
@@ -63,8 +63,12 @@ def build_llm(osm_map: OsmAgMap, settings: Settings) -> Optional[LLMCopilot]:
 
 
 def build_planner(osm_map: OsmAgMap, settings: Settings,
-                  table: Optional[DistanceTable] = None) -> PassagePlanner:
-    """The passage planner with the settings' clearance (d_ij) and floor height."""
+                  table: Optional[DistanceTable] = None,
+                  progress: Optional[Progress] = None) -> PassagePlanner:
+    """The passage planner with the settings' clearance (d_ij) and floor height; without
+    ``table``, the cached d_ij (computed on a first start, ``progress`` told)."""
+    if table is None and progress is not None:
+        table = load_or_compute(osm_map, dij_config(settings), progress=progress)
     return PassagePlanner(osm_map, table, graph_config(osm_map, settings),
                           dij_config(settings))
 
@@ -84,7 +88,8 @@ def build_monitor(osm_map: OsmAgMap, settings: Settings,
         path_judge = LLMPathJudge(llm, offline_path)
     return NavigationEventMonitor(osm_map, judge, path_judge, stairs_ok=settings.stairs_ok,
                                   now=now, clock=clock,
-                                  book=EventBook(settings.events_file))
+                                  book=EventBook(settings.events_file, osm_map=osm_map,
+                                                 clear=settings.clear_events))
 
 
 def build_evaluator(osm_map: OsmAgMap, settings: Settings,

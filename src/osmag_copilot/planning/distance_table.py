@@ -10,10 +10,13 @@ import json
 import math
 import multiprocessing
 import os
+import sys
 import tempfile
+import types
+from contextlib import contextmanager
 from dataclasses import asdict, dataclass
 from pathlib import Path
-from typing import Dict, List, Optional, Tuple
+from typing import Callable, Dict, Iterator, List, Optional, Tuple
 
 import numpy as np
 
@@ -109,12 +112,18 @@ def compute_area(osm_map: OsmAgMap, area_id: str, config: DijConfig) -> AreaDist
 
 
 DIJ_PROCESSES_ENV = "OSMAG_DIJ_PROCESSES"    # worker processes for d_ij (default 2)
+Progress = Callable[[int, int], None]        # (areas done, areas in all)
 _WORK: Optional[Tuple[OsmAgMap, DijConfig]] = None
 
 
-def _work(area_id: str) -> AreaDistances:
+def _init_worker(osm_map: OsmAgMap, config: DijConfig) -> None:
+    global _WORK
+    _WORK = (osm_map, config)
+
+
+def _work(area_id: str) -> Tuple[str, AreaDistances]:
     assert _WORK is not None
-    return compute_area(_WORK[0], area_id, _WORK[1])
+    return area_id, compute_area(_WORK[0], area_id, _WORK[1])
 
 
 def dij_processes() -> int:
@@ -126,23 +135,58 @@ def dij_processes() -> int:
     return max(1, min(n, os.cpu_count() or 1))
 
 
+@contextmanager
+def _core_only_main() -> Iterator[None]:
+    """Hide the running script from ``spawn``: a worker then imports only this module
+    (and the core it needs), never the node script that started it (rospy and all)."""
+    main = sys.modules.get("__main__")
+    sys.modules["__main__"] = types.ModuleType("__main__")
+    try:
+        yield
+    finally:
+        if main is not None:
+            sys.modules["__main__"] = main
+
+
+def _in_workers(osm_map: OsmAgMap, config: DijConfig, ids: List[str], n: int,
+                progress: Progress) -> Dict[str, AreaDistances]:
+    """d_ij of ``ids`` over ``n`` spawned workers. Never ``fork``: a process with threads
+    (rospy's, any library's) may fork a child that blocks forever on a lock another
+    thread held at the fork; ``spawn`` starts a fresh interpreter instead."""
+    ctx = multiprocessing.get_context("spawn")
+    with _core_only_main():
+        pool = ctx.Pool(n, initializer=_init_worker, initargs=(osm_map, config))
+    done: Dict[str, AreaDistances] = {}
+    try:
+        for area_id, dist in pool.imap_unordered(_work, ids, chunksize=1):
+            done[area_id] = dist
+            progress(len(done), len(ids))
+    finally:
+        pool.terminate()
+        pool.join()
+    return done
+
+
+def _no_progress(_done: int, _total: int) -> None:
+    return None
+
+
 def compute_table(osm_map: OsmAgMap, config: DijConfig = DijConfig(),
-                  processes: Optional[int] = None) -> DistanceTable:
+                  processes: Optional[int] = None,
+                  progress: Progress = _no_progress) -> DistanceTable:
     """d_ij for every leaf area (no cache); largest areas first, over ``processes``
-    forked workers (the results do not depend on how many)."""
-    global _WORK
+    spawned workers (the results do not depend on how many); ``progress`` is called
+    first with 0 done, then after each area."""
     n = dij_processes() if processes is None else processes
     ids = sorted(osm_map.leaf_ids, key=lambda a: -osm_map.areas[a].polygon.area)
-    if n <= 1 or len(ids) < 8 or multiprocessing.current_process().daemon or \
-            "fork" not in multiprocessing.get_all_start_methods():      # a pool's worker: here
-        return DistanceTable(osm_map.content_hash, config,
-                             {a: compute_area(osm_map, a, config) for a in osm_map.leaf_ids})
-    _WORK = (osm_map, config)
-    try:
-        with multiprocessing.get_context("fork").Pool(n) as pool:
-            done = dict(zip(ids, pool.map(_work, ids, chunksize=1)))
-    finally:
-        _WORK = None
+    progress(0, len(ids))
+    if n <= 1 or len(ids) < 8 or multiprocessing.current_process().daemon:  # a worker: here
+        done: Dict[str, AreaDistances] = {}
+        for area_id in ids:
+            done[area_id] = compute_area(osm_map, area_id, config)
+            progress(len(done), len(ids))
+    else:
+        done = _in_workers(osm_map, config, ids, min(n, len(ids)), progress)
     return DistanceTable(osm_map.content_hash, config,
                          {a: done[a] for a in osm_map.leaf_ids})
 
@@ -210,17 +254,19 @@ def read_table(path: Path, osm_map: OsmAgMap, config: DijConfig) -> DistanceTabl
 
 
 def load_or_compute(osm_map: OsmAgMap, config: DijConfig = DijConfig(),
-                    cache_dir: Optional[Path] = None, use_cache: bool = True) -> DistanceTable:
-    """The cached table if valid, else compute it (and save it when caching)."""
+                    cache_dir: Optional[Path] = None, use_cache: bool = True,
+                    progress: Progress = _no_progress) -> DistanceTable:
+    """The cached table if valid, else compute it (and save it when caching);
+    ``progress`` is only called when the table is computed (see :func:`compute_table`)."""
     if not use_cache:
-        return compute_table(osm_map, config)
+        return compute_table(osm_map, config, progress=progress)
     path = cache_path(osm_map, config, cache_dir)
     if path.exists():
         try:
             return read_table(path, osm_map, config)
         except CacheError:
             pass                          # stale or damaged: recompute and overwrite
-    table = compute_table(osm_map, config)
+    table = compute_table(osm_map, config, progress=progress)
     try:
         save_table(table, path)
     except OSError:

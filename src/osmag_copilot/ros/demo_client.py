@@ -10,7 +10,6 @@ import sys
 import time
 from pathlib import Path
 
-import actionlib
 import rospy
 from nav_msgs.msg import Odometry
 
@@ -18,6 +17,7 @@ from osmag_copilot.map.loader import load
 from osmag_copilot.harness.figures import areas_named, draw_driven_path, event_areas
 from osmag_copilot.msg import NavigateAction, NavigateGoal, Notification
 from osmag_copilot.srv import ListEvents
+from osmag_copilot.ros.action_client import GoalClient
 
 NOTICE = ("Dear all, the B sector main corridor on the first floor is closed today for "
           "floor painting. Please use the other entrances.")
@@ -35,7 +35,7 @@ def main() -> int:
                      lambda m: level.__setitem__("now", m.data))
     rospy.Subscriber("base_pose_ground_truth", Odometry, lambda m: trace.append(
         (m.pose.pose.position.x, m.pose.pose.position.y, level["now"])))
-    client = actionlib.SimpleActionClient("/copilot/navigate", NavigateAction)
+    client = GoalClient("/copilot/navigate", NavigateAction)
     deadline = time.monotonic() + 120.0               # wall clock: sim time runs faster
     while not client.wait_for_server(rospy.Duration(0.1)):
         if time.monotonic() > deadline or rospy.is_shutdown():

@@ -23,6 +23,7 @@ from ..planning.passage_planner import Waypoint
 from ..map.elevation import elevation
 from ..msg import RideElevatorAction, RideElevatorGoal
 from ..srv import ResetMap, RestrictMap, SetLevel
+from .action_client import GoalClient
 from .convert import pose
 
 
@@ -49,6 +50,7 @@ class NodeSettings:
     clock_anchor: str = ""                  # simulated time's calendar start ("": wall now)
     fleet: str = ""                         # the fleet node's namespace ("": a lone robot)
     fleet_timeout: float = 3.0              # s (wall) without a fleet state: degraded
+    startup_timeout: float = 120.0          # s (wall) a request waits for a first start's d_ij
 
 
 TERMINAL = {actionlib.GoalStatus.SUCCEEDED, actionlib.GoalStatus.ABORTED,
@@ -65,11 +67,11 @@ class RosExecutor:
                  cancel_requested: Callable[[], bool], floor_height: float = 3.0) -> None:
         self.map, self.settings, self.cancel_requested = osm_map, settings, cancel_requested
         self.floor_height = floor_height
-        self.client = actionlib.SimpleActionClient(settings.move_base, MoveBaseAction)
+        self.client = GoalClient(settings.move_base, MoveBaseAction)
         self.restrict_srv = rospy.ServiceProxy(settings.restrict_service, RestrictMap)
         self.reset_srv = rospy.ServiceProxy(settings.reset_service, ResetMap)
         self.level_srv = rospy.ServiceProxy(settings.set_level_service, SetLevel)
-        self.ride = actionlib.SimpleActionClient(settings.ride_elevator, RideElevatorAction)
+        self.ride = GoalClient(settings.ride_elevator, RideElevatorAction)
         self.initialpose = rospy.Publisher(settings.initialpose_topic,
                                            PoseWithCovarianceStamped, queue_size=1,
                                            latch=True)
