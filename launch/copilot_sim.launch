@@ -7,6 +7,8 @@
   <arg name="llm" default="offline"/>
   <arg name="experience_file" default="$(env HOME)/.ros/osmag_copilot/experience.json"/>
   <arg name="events_file" default="$(env HOME)/.ros/osmag_copilot/events.json"/>
+  <!-- clear_events:=true: events_file is set aside at start (FILE.cleared-TIME), not restored -->
+  <arg name="clear_events" default="false"/>
   <arg name="clock_anchor" default=""/>
   <arg name="copilot_respawn" default="false"/>
   <arg name="stage_sim_required" default="true"/>
@@ -32,6 +34,7 @@
     <param name="llm" value="$(arg llm)"/>
     <param name="experience_file" value="$(arg experience_file)"/>
     <param name="events_file" value="$(arg events_file)"/>
+    <param name="clear_events" value="$(arg clear_events)"/>
     <param name="clock_anchor" value="$(arg clock_anchor)"/>
   </node>
   <node if="$(arg record)" pkg="rosbag" type="record" name="recorder"

@@ -12,6 +12,9 @@
   <arg name="failure_validity_s" default="600"/>
   <arg name="clock_anchor" default=""/>
   <arg name="fleet_respawn" default="false"/>
+  <!-- clear_events:=true: the fleet's events and judged notices, and every robot's local
+       events, are set aside at start (renamed FILE.cleared-TIME), not restored -->
+  <arg name="clear_events" default="false"/>
   <arg name="copilot_respawn" default="false"/>
   <arg name="strict" default="true"/>
   <param name="/use_sim_time" value="true"/>
@@ -22,6 +25,7 @@
     <param name="experience_file" value="$(arg state_dir)/fleet_experience.json"/>
     <param name="events_file" value="$(arg state_dir)/fleet_events.json"/>
     <param name="notices_file" value="$(arg state_dir)/fleet_notices.json"/>
+    <param name="clear_events" value="$(arg clear_events)"/>
     <param name="clock_anchor" value="$(arg clock_anchor)"/>
   </node>
   <node pkg="osmag_copilot" type="fleet_robots" name="fleet_robots" output="screen"
@@ -33,6 +37,7 @@
     <param name="strict" value="$(arg strict)"/>
     <param name="state_dir" value="$(arg state_dir)"/>
     <param name="failure_validity_s" value="$(arg failure_validity_s)"/>
+    <param name="clear_events" value="$(arg clear_events)"/>
     <param name="clock_anchor" value="$(arg clock_anchor)"/>
     <param name="copilot_respawn" value="$(arg copilot_respawn)"/>
     <param name="copilot_yaml" value="$(find osmag_copilot)/config/copilot.yaml"/>

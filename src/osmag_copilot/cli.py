@@ -531,8 +531,8 @@ def cmd_experience(args: argparse.Namespace) -> int:
     from .copilot.experience import ExperienceError
     from .copilot.experience_store import ExperienceStore
     m = load(args.map) if args.map else None
-    store = ExperienceStore(args.file, m)
     try:
+        store = ExperienceStore(args.file, m, bind=False)     # inspected as it is
         if args.reset is not None:
             pid = args.reset
             if pid and m is not None:

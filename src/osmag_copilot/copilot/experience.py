@@ -12,6 +12,7 @@ from typing import Dict, List, Optional
 from dateutil import parser as dateparser
 
 from ..errors import OsmAgError
+from .json_file import MAP_KEY
 
 
 class ExperienceError(OsmAgError):
@@ -58,6 +59,8 @@ class Experience:
         exp = Experience()
         try:
             for pid, ts in doc.items():
+                if pid == MAP_KEY:             # the map the file was made on, not a passage
+                    continue
                 for t in ts:
                     exp.record(str(pid), bool(t["success"]), dateparser.isoparse(str(t["time"])),
                                str(t.get("note", "")))

@@ -1,15 +1,17 @@
 """The experience store: per passage, timestamped traversal records with the door type,
 in one JSON file shared by every robot and process that uses it (locked, atomic writes:
-:mod:`.json_file`).
+:mod:`.json_file`). Given the map, the file records its content hash and is used only on
+that map: a file of another map, or an older one naming passages this map lacks, is set
+aside at start (:meth:`.json_file.LockedJsonFile.claim`).
 """
 from __future__ import annotations
 
 from datetime import datetime
-from typing import Any, Dict, FrozenSet, Optional, Protocol
+from typing import Any, Dict, FrozenSet, List, Optional, Protocol
 
 from ..map.osmag_map import OsmAgMap
 from .experience import Experience, ExperienceError
-from .json_file import Doc, LockedJsonFile
+from .json_file import Doc, LockedJsonFile, Restored
 
 
 class ExperienceSource(Protocol):
@@ -17,6 +19,7 @@ class ExperienceSource(Protocol):
     (:class:`ExperienceStore`) or a fleet's (:class:`~.fleet.FleetMember`)."""
 
     path: Any
+    restored: Restored                  # what its file gave back at start
 
     def experience(self) -> Experience: ...
 
@@ -34,10 +37,19 @@ class ExperienceStore:
     """File-backed experience; ``experience()`` is a fresh snapshot. Reading creates
     nothing; the file (and its folder) appear with the first record."""
 
-    def __init__(self, path: str, osm_map: Optional[OsmAgMap] = None) -> None:
-        self.file = LockedJsonFile(path, ExperienceError, "experience")
+    def __init__(self, path: str, osm_map: Optional[OsmAgMap] = None, bind: bool = True
+                 ) -> None:
+        """With ``osm_map`` and ``bind``, the file belongs to that map (checked here); an
+        inspection (the CLI) passes ``bind=False``: the file is read as it is."""
+        bound = osm_map is not None and bind
+        self.file = LockedJsonFile(path, ExperienceError, "experience",
+                                   osm_map.content_hash if bound and osm_map else "",
+                                   osm_map.source if bound and osm_map else "")
         self.path = self.file.path
         self.map = osm_map
+        claim = self.file.claim(lambda doc: _unknown_passages(doc, osm_map))
+        exp = Experience.from_json(claim.doc)
+        self.restored = experience_restored(exp, str(self.path), osm_map, claim.warning)
 
     def experience(self) -> Experience:
         return Experience.from_json(self.file.read())
@@ -86,3 +98,20 @@ class ExperienceStore:
                          "failures": sum(1 for e in entries if not e.get("success")),
                          "last": entries[-1] if entries else None}
         return out
+
+
+def _unknown_passages(doc: Doc, osm_map: Optional[OsmAgMap]) -> List[str]:
+    """The passage ids an unstamped experience file names that ``osm_map`` lacks."""
+    return [] if osm_map is None else sorted(p for p in doc if p not in osm_map.passages)
+
+
+def experience_restored(exp: Experience, path: str, osm_map: Optional[OsmAgMap],
+                        warning: str = "", what: str = "experience records") -> Restored:
+    """``N experience records restored from FILE: PASSAGE (k ok, m failed), ...``."""
+    items = []
+    for pid, ts in sorted(exp.records.items(), key=lambda kv: -len(kv[1])):
+        name = osm_map.display_passage(pid) if osm_map and pid in osm_map.passages else pid
+        ok = sum(t.success for t in ts)
+        items.append(f"{name} ({ok} ok, {len(ts) - ok} failed)")
+    return Restored(what, path, sum(len(ts) for ts in exp.records.values()), tuple(items),
+                    warning)

@@ -10,6 +10,10 @@ unreachable and hands everything over, exactly once, when it is back.
 Record ids are ``ROBOT:SESSION:SERIAL`` (a random session per start, a serial the outbox
 file keeps), unique across restarts, so a record sent twice (a lost acknowledgement, a
 restarted fleet node) is still counted once.
+
+Given the map, every file here records its content hash and is restored only on that map
+(:meth:`.json_file.LockedJsonFile.claim`: a file of another map is set aside, not applied);
+each keeps a :class:`~.json_file.Restored` for the node to log.
 """
 from __future__ import annotations
 
@@ -25,11 +29,27 @@ from dateutil import parser as dateparser
 from ..errors import OsmAgError
 from ..map.osmag_map import OsmAgMap
 from .experience import Experience, ExperienceError
-from .json_file import Doc, LockedJsonFile
+from .experience_store import experience_restored
+from .json_file import Doc, LockedJsonFile, Restored
 
 MAX_NOTICE_KEYS = 10000         # notifications remembered as judged (oldest forgotten)
 DOOR_CLOSED, DOOR_MOVING, DOOR_OPEN = 0, 1, 2     # Open-RMF's DoorMode values
 OUTBOX_KEYS = {"robot", "serial", "pending", "fleet", "closed_doors"}
+
+
+def _bound(path: str, error: Any, what: str, osm_map: Optional[OsmAgMap]) -> LockedJsonFile:
+    """A state file bound to ``osm_map`` (unbound without one)."""
+    return LockedJsonFile(path, error, what, osm_map.content_hash if osm_map else "",
+                          osm_map.source if osm_map else "")
+
+
+def _unknown_passages(records: Iterable[Dict[str, Any]], osm_map: Optional[OsmAgMap],
+                      extra: Iterable[str] = ()) -> List[str]:
+    """The passage ids an unstamped file's records name that ``osm_map`` lacks."""
+    if osm_map is None:
+        return []
+    ids = {str(d.get("passage", "")) for d in records if isinstance(d, dict)} | set(extra)
+    return sorted(p for p in ids if p not in osm_map.passages)
 
 
 class FleetError(OsmAgError):
@@ -97,15 +117,21 @@ class FleetLedger:
     """The fleet's experience: every record once, by id; persisted when given a path."""
 
     def __init__(self, path: str = "", osm_map: Optional[OsmAgMap] = None) -> None:
-        self.file = LockedJsonFile(path, ExperienceError, "fleet experience") if path \
+        self.file = _bound(path, ExperienceError, "fleet experience", osm_map) if path \
             else None
         self.map = osm_map
         self._lock = threading.RLock()
         self._records: Dict[str, TraversalRecord] = {}
+        warning = ""
         if self.file is not None:
-            for d in self.file.read().get("records", []):
+            claim = self.file.claim(lambda doc: _unknown_passages(doc.get("records", []),
+                                                                  osm_map))
+            for d in claim.doc.get("records", []):
                 r = TraversalRecord.from_json(d)
                 self._records[r.id] = r
+            warning = claim.warning
+        self.restored = experience_restored(self.experience(), path, osm_map, warning,
+                                            "fleet records")
 
     def add(self, records: Sequence[TraversalRecord]) -> List[str]:
         """Keep the new records; returns every id now held (the acknowledgement)."""
@@ -152,7 +178,7 @@ class FleetMember:
     def __init__(self, robot: str, outbox: str = "", osm_map: Optional[OsmAgMap] = None
                  ) -> None:
         self.robot, self.map = robot or "robot", osm_map
-        self.file = LockedJsonFile(outbox, ExperienceError, "fleet outbox") if outbox \
+        self.file = _bound(outbox, ExperienceError, "fleet outbox", osm_map) if outbox \
             else None
         self.path = outbox or "memory only"
         self._lock = threading.RLock()
@@ -161,11 +187,16 @@ class FleetMember:
         self._closed: FrozenSet[str] = frozenset()
         self._serial = 0
         self._session = uuid.uuid4().hex[:6]
+        warning = ""
         if self.file is not None:
             doc = self.file.read()
             if doc and not OUTBOX_KEYS >= set(doc):
                 raise FleetError(f"{outbox} is not a fleet outbox (a robot's own experience "
                                  "store?): give the fleet copilot another experience_file")
+            claim = self.file.claim(lambda d: _unknown_passages(
+                list(d.get("pending", [])) + list(d.get("fleet", [])), osm_map,
+                d.get("closed_doors", [])))
+            doc, warning = claim.doc, claim.warning
             self._serial = int(doc.get("serial", 0))
             for d in doc.get("pending", []):
                 r = TraversalRecord.from_json(d)
@@ -174,6 +205,9 @@ class FleetMember:
                 r = TraversalRecord.from_json(d)
                 self._fleet[r.id] = r
             self._closed = frozenset(doc.get("closed_doors", []))
+        self.restored = experience_restored(self.experience(), self.path, osm_map, warning,
+                                            f"records ({len(self._pending)} not yet "
+                                            f"acknowledged by the fleet)")
 
     # --- the experience store's interface ----------------------------------------------
     def record(self, passage_id: str, success: bool, when: datetime, note: str = "",
@@ -274,14 +308,35 @@ def notice_key(subject: str, body: str, send_time: str) -> str:
 
 
 class NoticeLedger:
-    """Which notifications the fleet has judged (bounded, persisted when given a path)."""
+    """Which notifications the fleet has judged (bounded, persisted when given a path), and
+    how many it judged in all (``count``: it goes on across restarts).
 
-    def __init__(self, path: str = "") -> None:
-        self.file = LockedJsonFile(path, FleetError, "fleet notices") if path else None
+    Bound to ``osm_map``, a file of another map is set aside; so is one with no map hash
+    (its keys name no area to check), so a notice is judged again rather than missed."""
+
+    def __init__(self, path: str = "", osm_map: Optional[OsmAgMap] = None,
+                 clear: bool = False) -> None:
+        """``clear``: the judged keys are set aside at start (the count goes on)."""
+        self.file = _bound(path, FleetError, "fleet notices", osm_map) if path else None
         self._lock = threading.Lock()
         self._keys: Dict[str, None] = {}
+        self.count = 0
+        warning = cleared = ""
         if self.file is not None:
-            self._keys = dict.fromkeys(self.file.read().get("keys", []))
+            claim = self.file.claim()          # keys name no area: no id check
+            self._keys = dict.fromkeys(claim.doc.get("keys", []))
+            try:
+                self.count = max(int(claim.doc.get("count", 0)), len(self._keys))
+            except (TypeError, ValueError) as err:
+                raise FleetError(f"fleet notices file {path}: a bad count ({err})") from err
+            warning = claim.warning
+        self.restored = Restored("judged notices", path, len(self._keys),
+                                 (f"{self.count} judged in all",) if self.count else (),
+                                 warning)
+        if clear and self.file is not None:
+            cleared = self.clear() or "(no file)"
+            self.restored = Restored("judged notices", path, self.restored.count,
+                                     warning=warning, cleared=cleared)
 
     def first_time(self, key: str) -> bool:
         """True once per key: the notice is new and should be judged."""
@@ -289,12 +344,26 @@ class NoticeLedger:
             if key in self._keys:
                 return False
             self._keys[key] = None
+            self.count += 1
             while len(self._keys) > MAX_NOTICE_KEYS:
                 self._keys.pop(next(iter(self._keys)))
-            if self.file is not None:
-                doc = {"keys": list(self._keys)}
-                self.file.update(lambda _old: doc)
+            self._save()
             return True
+
+    def clear(self) -> str:
+        """Forget which notices were judged (they are judged again when they come); the
+        file is set aside, the count goes on. Returns where the file went ("": none)."""
+        with self._lock:
+            self._keys = {}
+            aside = self.file.set_aside() if self.file is not None else ""
+            if self.count:
+                self._save()
+            return aside
+
+    def _save(self) -> None:
+        if self.file is not None:
+            doc = {"keys": list(self._keys), "count": self.count}
+            self.file.update(lambda _old: doc)
 
     def __len__(self) -> int:
         return len(self._keys)

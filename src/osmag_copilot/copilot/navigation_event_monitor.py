@@ -27,6 +27,7 @@ from .clock import Clock, ScriptedClock
 from .event_book import EventBook
 from .event_judge import EventJudge
 from .events import Event
+from .json_file import Restored
 from .judges import MessageJudge, PathCheck, PathJudge
 from .mentions import PlaceLexicon
 from .messages import Message
@@ -104,6 +105,16 @@ class NavigationEventMonitor:
         with self._lock:
             return list(self._decisions)
 
+    def restored(self) -> Restored:
+        """What the events file gave back at start (expired ones marked by the clock)."""
+        with self._lock:
+            return self.book.restored(self.clock())
+
+    def clear_events(self) -> str:
+        """Forget every tracked event; the file is set aside (returns where, "" if none)."""
+        with self._lock:
+            return self.book.clear()
+
     def decision_count(self) -> int:
         """Every message received so far."""
         with self._lock:
@@ -126,9 +137,11 @@ class NavigationEventMonitor:
                 if flags:
                     event = replace(event, flags=tuple(dict.fromkeys(event.flags + flags)))
                 kept = self.book.add(event, now)
-                if kept.name != event.name:
+                if kept.name != event.name and kept.count > event.count:
                     reason += f" (the same closure as {kept.name}: merged, {kept.count} " \
                               f"notices)"
+                elif kept.name != event.name:
+                    reason += f" (named {kept.name}: another event has {event.name})"
             else:
                 self.book.prune(now)
             if flags:

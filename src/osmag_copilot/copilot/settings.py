@@ -63,6 +63,7 @@ class Settings:
     # experience
     experience_file: str = DEFAULT_EXPERIENCE_FILE   # "" : kept in memory only
     events_file: str = DEFAULT_EVENTS_FILE           # tracked events; "" : in memory only
+    clear_events: bool = False            # true: set the events file aside at start
     robot_name: str = ""
 
     def __post_init__(self) -> None:

@@ -66,7 +66,7 @@ class CopilotNode:
                                self.node_settings.fleet_timeout) if self.member else None
         self.store = self.copilot.store
         self.floor_height = floor_height(self.map, self.settings)
-        self.counter = 0
+        self.counter = self.monitor.book.last_serial("n")   # ids n{N}: on after a restart
         self.executor = RosExecutor(self.map, self.node_settings, self.cancel_requested,
                                     self.floor_height)
         self.path_pub = rospy.Publisher("~planned_path", PathMsg, queue_size=1, latch=True)
@@ -91,6 +91,13 @@ class CopilotNode:
         rospy.loginfo(f"copilot: {len(self.map.areas)} areas, llm {self.settings.llm}, "
                       f"floor height {self.floor_height:g} m, clearance "
                       f"{self.settings.clearance:g} m, experience {where}")
+        restored = [self.monitor.restored()] + ([self.store.restored] if self.store else [])
+        for r in restored:                 # what the files gave back, or why set aside
+            if r.warning:
+                rospy.logwarn(f"copilot: {log_safe(r.warning, 600)}")
+            rospy.loginfo(f"copilot: {log_safe(r.line(), 1000)}")
+        if self.settings.clear_events:     # once: a respawned node restores again
+            rospy.set_param("~clear_events", False)
 
     def _fleet_member(self) -> Optional[FleetMember]:
         """With ``~fleet``: the fleet's experience, a local copy kept in

@@ -4,7 +4,9 @@ Run as ``/fleet`` (launch/fleet_sim.launch). It judges every notification on
 ``/notifications`` once (and those robots forward after an outage, once), keeps every
 robot's traversal records once, reads the building's door feed on ``/door_states``, and
 publishes it all as ``~state`` (latched, every ``~publish_period`` s on the wall clock: the
-robots' heartbeat). Interfaces in docs/FLEET.md.
+robots' heartbeat). At start it logs what its files restored (those of another map are set
+aside); ``~clear_events`` (a parameter at start, a service) sets its events and judged
+notices aside. Interfaces in docs/FLEET.md.
 """
 from __future__ import annotations
 
@@ -19,6 +21,7 @@ from typing import Any, List
 import rospy
 from dateutil import parser as dateparser
 from std_msgs.msg import Header
+from std_srvs.srv import Trigger, TriggerResponse
 
 from ..copilot.builder import build_llm, build_monitor
 from ..copilot.clock import AnchoredClock
@@ -60,9 +63,12 @@ class FleetNode:
                                      clock=AnchoredClock(lambda: rospy.Time.now().to_sec(),
                                                          anchor))
         self.ledger = FleetLedger(_expand(self.settings.experience_file), self.map)
-        self.notices = NoticeLedger(_expand(self.fs.notices_file))
+        self.notices = NoticeLedger(_expand(self.fs.notices_file), self.map,
+                                    clear=self.settings.clear_events)
         self.doors = DoorBoard(self.map)
-        self.counter = 0
+        # message ids f{N}:SOURCE go on after a restart: a new event never takes a restored
+        # event's name (issue 20)
+        self.counter = max(self.notices.count, self.monitor.book.last_serial("f"))
         self._lock = threading.Lock()
         self.pub = rospy.Publisher("~state", FleetState, queue_size=1, latch=True)
         rospy.Subscriber("notifications", Notification, self.on_notification,
@@ -72,9 +78,21 @@ class FleetNode:
         rospy.Service("~forward_notifications", ForwardNotifications, self.on_forward)
         rospy.Service("~get_experience", GetExperience, self.on_get_experience)
         rospy.Service("~reset_experience", ResetExperience, self.on_reset_experience)
+        rospy.Service("~clear_events", Trigger, self.on_clear_events)
+        self._log_restored()
         threading.Thread(target=self._heartbeat, name="fleet-state", daemon=True).start()
         rospy.loginfo(f"fleet: {len(self.map.areas)} areas, {len(self.ledger.records())} "
                       f"records, {len(self.monitor.events)} events, llm {self.settings.llm}")
+
+    def _log_restored(self) -> None:
+        """What the files gave back (or why they were set aside); a start with
+        ``~clear_events`` clears once: a respawn of this node restores again."""
+        for r in (self.monitor.restored(), self.ledger.restored, self.notices.restored):
+            if r.warning:
+                rospy.logwarn(f"fleet: {log_safe(r.warning, 600)}")
+            rospy.loginfo(f"fleet: {log_safe(r.line(), 1000)}")
+        if self.settings.clear_events:
+            rospy.set_param("~clear_events", False)
 
     # --- notifications --------------------------------------------------------------------
     def _judge(self, msg: Notification) -> bool:
@@ -149,6 +167,17 @@ class FleetNode:
         self.publish()
         return ResetExperienceResponse(True, n, f"removed {n} records")
 
+    @guarded(lambda why: TriggerResponse(False, why))
+    def on_clear_events(self, _req: Any) -> TriggerResponse:
+        """Every event and judged notice set aside (files renamed, not deleted)."""
+        n = len(self.monitor.events)
+        events, notices = self.monitor.clear_events(), self.notices.clear()
+        self.publish()
+        moved = ", ".join(f"{p} set aside" for p in (events, notices) if p) or "no file"
+        rospy.loginfo(f"fleet: clear_events: {n} events cleared ({moved})")
+        return TriggerResponse(True, f"{n} events cleared, judged notices forgotten; "
+                                     f"{moved}")
+
     # --- the state ------------------------------------------------------------------------
     def publish(self) -> None:
         self.monitor.expire()
@@ -158,7 +187,7 @@ class FleetNode:
                          events=[event_to_msg(e) for e in events],
                          records=[record_to_msg(r) for r in records],
                          closed_doors=sorted(self.doors.closed()),
-                         notifications=self.monitor.decision_count())
+                         notifications=self.notices.count)     # restored + new
         self.pub.publish(msg)
 
     def _heartbeat(self) -> None:

@@ -70,6 +70,7 @@ class FleetRobots:
                           experience_file=str(state_dir / f"{name}_outbox.json"),
                           events_file=str(state_dir / f"{name}_events.json"),
                           failure_validity_s=float(p("failure_validity_s", 600.0)),
+                          clear_events=bool(p("clear_events", False)),
                           clock_anchor=str(p("clock_anchor", "")))
             _set_params(f"/{name}/copilot", params)
             self._start("copilot_node", "copilot", f"/{name}",
