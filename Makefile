@@ -20,7 +20,7 @@ APT_PACKAGES := catkin ros-message-generation ros-message-runtime ros-std-msgs \
 DEMO_OUT ?= $(CURDIR)/demo_out
 DEMO_PORT ?= 11321
 
-.PHONY: deps build check demo demo-core test bench screenshot clean
+.PHONY: deps build env check demo demo-core test bench screenshot clean
 
 deps:
 	@dpkg -s $(APT_PACKAGES) >/dev/null 2>&1 || { \
@@ -34,6 +34,10 @@ build: deps
 	@echo "catkin_make in $(WS) (log: $(WS)/build.log)"
 	@cd $(WS) && catkin_make -DPYTHON_EXECUTABLE=$(PY) >$(WS)/build.log 2>&1 || \
 	  { tail -40 $(WS)/build.log; exit 1; }
+
+# `eval "$$(make -s env)"`: source the workspace (after `make build`)
+env:
+	@echo "source $(WS)/devel/setup.bash"
 
 demo: build
 	@mkdir -p $(DEMO_OUT)
@@ -71,7 +75,7 @@ screenshot: build
 	@dpkg -s $(SCREENSHOT_PACKAGES) >/dev/null 2>&1 || { $(SUDO) apt-get update && \
 	  DEBIAN_FRONTEND=noninteractive $(SUDO) apt-get install -y --no-install-recommends \
 	    $(SCREENSHOT_PACKAGES); }
-	tools/rviz_screenshot.sh
+	WS=$(WS) tools/rviz_screenshot.sh
 
 bench: build
 	source $(WS)/devel/setup.bash && $(PY) -m osmag_copilot bench-plan \
