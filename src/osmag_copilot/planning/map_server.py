@@ -6,6 +6,7 @@ passages (the paper's restricted map); a reset returns to the full map.
 """
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 from enum import Enum
 from typing import Dict, Iterable, List, Optional, Sequence, Tuple
@@ -32,7 +33,14 @@ COLOURS: Dict[str, Tuple[float, float, float, float]] = {
     "area": (0.6, 0.6, 0.6, 0.8),
     "area_chosen": (0.3, 0.6, 1.0, 1.0),
     "label": (1.0, 1.0, 1.0, 0.9),
+    "robot": (1.0, 0.0, 1.0, 1.0),              # magenta: no route, area or passage has it
+    "robot_heading": (1.0, 0.0, 1.0, 0.55),
 }
+
+LABEL_MIN_HEIGHT = 0.5     # m: area labels never smaller (a small room's may overflow)
+LABEL_MAX_HEIGHT = 1.5     # m: nor larger (a wide hall's)
+LABEL_CHAR_WIDTH = 0.48    # m of rviz text width per character and m of height (measured)
+ROBOT_MARKER_SIZE = 2.5    # m: length of the robot's heading pointer
 
 
 @dataclass(frozen=True)
@@ -41,7 +49,7 @@ class MarkerSpec:
 
     ns: str
     id: int
-    kind: str                          # "line_strip", "line_list" or "text"
+    kind: str                          # "line_strip", "line_list", "triangle_list", "text"
     points: Tuple[Tuple[float, float], ...]
     colour: Tuple[float, float, float, float]
     z: float = 0.0
@@ -60,8 +68,12 @@ class MapServerCore:
 
     def __init__(self, osm_map: OsmAgMap, level: Optional[str] = None,
                  resolution: float = 0.05, floor_height: float = DEFAULT_FLOOR_HEIGHT,
-                 closed: Sequence[str] = ()) -> None:
+                 closed: Sequence[str] = (), label_height: float = 0.0) -> None:
         self.map, self.resolution, self.floor_height = osm_map, resolution, floor_height
+        if not math.isfinite(label_height) or label_height < 0.0:
+            raise ValueError(f"label_height {label_height!r}: a height in m, or 0 for one "
+                             f"from each area's size")
+        self.label_height = float(label_height)
         self.level = self._check_level(level if level is not None else osm_map.levels[0])
         self.restriction: Optional[Restriction] = None
         self.closed = frozenset(osm_map.resolve_passage(p) for p in closed)
@@ -145,8 +157,11 @@ class MapServerCore:
             colour = COLOURS["area_chosen" if aid in chosen else "area"]
             out.append(MarkerSpec("areas", i, "line_strip", ring, colour, z))
             cx, cy = area.anchor()
+            text = self.map.display(aid)
+            x0, y0, x1, y1 = area.polygon.bounds
+            height = self.label_height or label_height(text, x1 - x0, y1 - y0)
             out.append(MarkerSpec("labels", i, "text", ((cx, cy),), COLOURS["label"],
-                                  z + 0.5, text=self.map.display(aid), width=0.4))
+                                  z + 0.5, text=text, width=height))
         for i, p in enumerate(sorted(self.map.passages.values(), key=lambda p: p.id)):
             if self.level not in (p.from_level, p.to_level):
                 continue
@@ -155,6 +170,41 @@ class MapServerCore:
                                   (p.a, p.b), COLOURS[state.value], z + 0.05,
                                   width=0.15))
         return out
+
+
+def label_height(text: str, width: float, depth: float) -> float:
+    """Text height (m) of an area's label: as large as fits the area's bounding box
+    (``width`` x ``depth`` m, the text across at most 90 % of its width and 40 % of its
+    depth), within LABEL_MIN_HEIGHT..LABEL_MAX_HEIGHT."""
+    fit = min(0.9 * width / (LABEL_CHAR_WIDTH * max(len(text), 1)), 0.4 * depth)
+    return max(LABEL_MIN_HEIGHT, min(LABEL_MAX_HEIGHT, fit))
+
+
+def _disc(radius: float, sides: int = 24) -> Tuple[Tuple[float, float], ...]:
+    """A disc as a triangle fan around (0, 0), three points per triangle."""
+    ring = [(radius * math.cos(2 * math.pi * k / sides),
+             radius * math.sin(2 * math.pi * k / sides)) for k in range(sides + 1)]
+    return tuple(p for k in range(sides) for p in ((0.0, 0.0), ring[k], ring[k + 1]))
+
+
+def robot_markers(radius: float, z: float = 0.0, size: float = ROBOT_MARKER_SIZE
+                  ) -> List[MarkerSpec]:
+    """The robot for rviz, in its own frame (``base_link``: x ahead): its footprint, a
+    filled disc of ``radius``, and over it a translucent pointer ``size`` m long whose
+    tip shows the heading, large enough to find the robot in a view of the whole floor
+    (``size`` 0: the footprint only). Magenta, a colour no other marker uses."""
+    if not (math.isfinite(radius) and radius > 0.0):
+        raise ValueError(f"robot radius {radius!r}: a positive number of m")
+    if not (math.isfinite(size) and size >= 0.0):
+        raise ValueError(f"robot marker size {size!r}: a number of m, 0 or more")
+    out = [MarkerSpec("robot", 0, "triangle_list", _disc(radius), COLOURS["robot"], z + 0.02)]
+    if size > 0.0:
+        length = max(size, 3.0 * radius)
+        tip, notch = (0.6 * length, 0.0), (-0.15 * length, 0.0)
+        left, right = (-0.4 * length, 0.4 * length), (-0.4 * length, -0.4 * length)
+        out.append(MarkerSpec("robot", 1, "triangle_list", (tip, left, notch, tip, notch, right),
+                              COLOURS["robot_heading"], z))
+    return out
 
 
 def route_markers(osm_map: OsmAgMap, level: str, route_areas: Iterable[str],

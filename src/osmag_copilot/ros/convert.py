@@ -66,12 +66,13 @@ def path_to_msg(points: np.ndarray, frame_id: str, stamp: rospy.Time) -> Path:
 
 
 _KINDS = {"line_strip": Marker.LINE_STRIP, "line_list": Marker.LINE_LIST,
-          "text": Marker.TEXT_VIEW_FACING}
+          "triangle_list": Marker.TRIANGLE_LIST, "text": Marker.TEXT_VIEW_FACING}
 
 
 def markers_to_msg(specs: Iterable[MarkerSpec], frame_id: str,
-                   stamp: rospy.Time) -> MarkerArray:
-    """A MarkerArray that first deletes the previous markers, then draws these."""
+                   stamp: rospy.Time, frame_locked: bool = False) -> MarkerArray:
+    """A MarkerArray that first deletes the previous markers, then draws these.
+    ``frame_locked``: rviz moves them with their frame (a marker in ``base_link``)."""
     out = MarkerArray()
     clear = Marker()
     clear.header.frame_id, clear.action = frame_id, Marker.DELETEALL
@@ -81,8 +82,12 @@ def markers_to_msg(specs: Iterable[MarkerSpec], frame_id: str,
         m.header.frame_id, m.header.stamp = frame_id, stamp
         m.ns, m.id, m.type, m.action = s.ns, s.id, _KINDS[s.kind], Marker.ADD
         m.pose.orientation.w = 1.0
+        m.frame_locked = frame_locked
         m.scale.x = s.width
-        if s.kind == "text":
+        if s.kind == "triangle_list":
+            m.scale.x = m.scale.y = m.scale.z = 1.0           # the points are in metres
+            m.points = [Point(x, y, s.z) for x, y in s.points]
+        elif s.kind == "text":
             m.scale.z = s.width
             m.text = s.text
             m.pose.position = Point(s.points[0][0], s.points[0][1], s.z)

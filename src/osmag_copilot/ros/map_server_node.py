@@ -29,7 +29,8 @@ class MapServerNode:
                                   float(rospy.get_param("~resolution", 0.05)),
                                   floor_height_of(osm_map, float(rospy.get_param(
                                       "~floor_height", DEFAULT_FLOOR_HEIGHT))),
-                                  closed=rospy.get_param("~closed_passages", []))
+                                  closed=rospy.get_param("~closed_passages", []),
+                                  label_height=float(rospy.get_param("~label_height", 0.0)))
         for d in osm_map.warnings:
             rospy.logdebug("map defect %s %s: %s", d.code, d.name, d.message)
         rospy.loginfo("osmag_map_server: %s, %d areas, %d passages, %d defects, level %s",

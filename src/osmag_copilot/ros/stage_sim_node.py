@@ -24,16 +24,18 @@ from sensor_msgs.msg import LaserScan
 from std_msgs.msg import String
 from std_srvs.srv import Empty, EmptyResponse
 from tf2_msgs.msg import TFMessage
+from visualization_msgs.msg import MarkerArray
 
 from osmag_copilot.map.loader import load
 from osmag_copilot.errors import OsmAgError
-from osmag_copilot.map.elevation import (DEFAULT_FLOOR_HEIGHT, floor_height_of,
+from osmag_copilot.map.elevation import (DEFAULT_FLOOR_HEIGHT, elevation, floor_height_of,
                                          level_at_elevation)
 from osmag_copilot.planning.d_ij import ROBOT_CLEARANCE
+from osmag_copilot.planning.map_server import ROBOT_MARKER_SIZE, robot_markers
 from osmag_copilot.copilot.messages import log_safe
 from osmag_copilot.ros import checks
 from osmag_copilot.ros.checks import guarded
-from osmag_copilot.ros.convert import (grid_from_msg, path_to_msg, pose,
+from osmag_copilot.ros.convert import (grid_from_msg, markers_to_msg, path_to_msg, pose,
                                        quaternion_to_yaw, yaw_to_quaternion)
 from osmag_copilot.sim import Goal, GoalStatus, SimError, Simulator, load_world
 from osmag_copilot.sim.global_planner import PlanOutcome
@@ -71,6 +73,8 @@ class RobotIO:
         self.scan_pub = fast_publisher(prefix + "base_scan", LaserScan)
         self.level_pub = rospy.Publisher(prefix + "level", String, queue_size=1, latch=True)
         self.area_pub = rospy.Publisher(prefix + "area", String, queue_size=1, latch=True)
+        self.marker_pub = rospy.Publisher(prefix + "robot_markers", MarkerArray, queue_size=1,
+                                          latch=True)
         self.cmd_pub = fast_publisher(prefix + "cmd_vel", Twist)
         self.plan_pub = rospy.Publisher(prefix + "move_base/GlobalPlanner/plan",
                                         PathMsg, queue_size=1,
@@ -372,6 +376,7 @@ class RobotIO:
         if s.level != self.last_level:
             self.last_level = s.level
             self.level_pub.publish(String(s.level))
+            self._publish_robot_markers(s.level)
         area = self.node.sim.map.display(r.area) if r.area else ""
         if area != self.last_area:
             self.last_area = area
@@ -387,6 +392,14 @@ class RobotIO:
                 self.cmd_pub.publish(cmd)
         self._report(now, stamp)
         return transforms
+
+    def _publish_robot_markers(self, level: str) -> None:
+        """The robot's footprint and heading (latched, in ``base_link``, frame-locked so
+        rviz moves them with the tf), lifted to the floor's elevation as the map is."""
+        z = elevation(level, self.node.floor_height) + 0.3
+        specs = robot_markers(self.robot.spec.radius, z, self.node.robot_marker_size)
+        self.marker_pub.publish(markers_to_msg(specs, self.frame("base_link"), rospy.Time(0),
+                                               frame_locked=True))
 
     def _report(self, now: float, stamp: rospy.Time) -> None:
         if not self.action_goal:
@@ -448,6 +461,11 @@ class StageSimNode:
         self.floor_height = floor_height_of(
             osm_map, float(rospy.get_param("~floor_height", DEFAULT_FLOOR_HEIGHT)))
         self.strict = bool(rospy.get_param("~strict", False))
+        self.robot_marker_size = float(rospy.get_param("~robot_marker_size",
+                                                       ROBOT_MARKER_SIZE))
+        if not (math.isfinite(self.robot_marker_size) and self.robot_marker_size >= 0.0):
+            raise ValueError(f"~robot_marker_size {self.robot_marker_size!r}: a length in m, "
+                             f"0 or more (0: the footprint only)")
         speedup = str(rospy.get_param("~speedup", "1.0")).strip().lower()
         self.speedup = math.inf if speedup == "max" else float(speedup)
         self.odom_period = 1.0 / float(rospy.get_param("~odom_rate", 20.0))
