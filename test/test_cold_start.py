@@ -127,3 +127,12 @@ def test_build_planner_reports_a_first_start(demo_map):
     seen = []
     planner = build_planner(demo_map, Settings(), progress=lambda d, n: seen.append((d, n)))
     assert seen[0] == (0, len(demo_map.leaf_ids)) and planner.table is not None
+
+
+def test_bench_startup_times_both_starts_from_an_empty_cache():
+    from osmag_copilot.harness.bench_startup import bench_startup
+    doc = bench_startup(str(DEMO_MAP))
+    assert doc["areas"] == len(__import__("osmag_copilot").load(DEMO_MAP).leaf_ids)
+    assert doc["offered_s"] < doc["ready_s"]           # offered before d_ij is done
+    assert doc["warm_ready_s"] < doc["ready_s"]        # the cold start left its cache
+    assert doc["sync_offered_s"] > doc["offered_s"] and doc["offered_speedup"] > 1

@@ -13,7 +13,8 @@ DISP=${DISP:-:97}
 SHOT_AREA=${SHOT_AREA-SBa-F1-COR}
 SHOT_WAIT=${SHOT_WAIT:-60}
 TMP=$(mktemp -d)
-source .ws/devel/setup.bash
+WS=${WS:-$(dirname "$PWD")/.$(basename "$PWD").ws}    # as the Makefile
+source "$WS/devel/setup.bash"
 export ROS_HOSTNAME=localhost ROS_MASTER_URI=http://127.0.0.1:$PORT DISPLAY=$DISP
 Xvfb "$DISP" -screen 0 1400x900x24 >/dev/null 2>&1 &
 XVFB=$!
@@ -28,7 +29,7 @@ roslaunch -p "$PORT" osmag_copilot copilot_sim.launch rviz:=true speedup:=3 \
 LAUNCH=$!
 for _ in $(seq 120); do rosservice list 2>/dev/null | grep -q /copilot/plan && break; sleep 1; done
 sleep 8                                           # rviz up, the map drawn
-.ws/devel/lib/osmag_copilot/copilot_demo _map:="$PWD/maps/demo_building.osm" \
+"$WS/devel/lib/osmag_copilot/copilot_demo" _map:="$PWD/maps/demo_building.osm" \
   _out:="$TMP" >"$TMP/demo.log" 2>&1 &
 DEMO=$!
 PYTHONUNBUFFERED=1 rostopic echo -p /area >"$TMP/area.csv" 2>/dev/null &  # on each change

@@ -24,7 +24,7 @@ import time
 import xmlrpc.client
 from contextlib import contextmanager
 from pathlib import Path
-from typing import Dict, Iterator, Optional
+from typing import Any, Dict, Iterator, Optional
 
 from ..copilot.builder import build_copilot, build_monitor, build_planner, build_store
 from ..copilot.settings import Settings
@@ -74,12 +74,18 @@ def _free_port() -> int:
         return int(s.getsockname()[1])
 
 
-def _navigate_offered(master: str) -> bool:
+def _master(uri: str, method: str) -> Any:
+    """One call of the ROS master's XML-RPC API: its value, or None if it is not up."""
     try:
-        code, _msg, state = xmlrpc.client.ServerProxy(master).getSystemState("/bench")
+        code, _msg, value = getattr(xmlrpc.client.ServerProxy(uri), method)("/bench")
     except (OSError, xmlrpc.client.Error):
-        return False
-    return code == 1 and any(t.endswith("/navigate/status") for t, _ in state[0])
+        return None
+    return value if code == 1 else None
+
+
+def _navigate_offered(master: str) -> bool:
+    state = _master(master, "getSystemState")
+    return state is not None and any(t.endswith("/navigate/status") for t, _ in state[0])
 
 
 def _node_start(map_path: str, env: Dict[str, str], timeout: float) -> Dict[str, float]:
@@ -147,10 +153,7 @@ def _ros(map_path: str, timeout: float) -> Dict[str, float]:
 
 
 def _master_up(uri: str) -> bool:
-    try:
-        return xmlrpc.client.ServerProxy(uri).getPid("/bench")[0] == 1
-    except (OSError, xmlrpc.client.Error):
-        return False
+    return _master(uri, "getPid") is not None
 
 
 def bench_startup(map_path: str, ros: bool = False,
