@@ -136,3 +136,18 @@ def test_bench_startup_times_both_starts_from_an_empty_cache():
     assert doc["offered_s"] < doc["ready_s"]           # offered before d_ij is done
     assert doc["warm_ready_s"] < doc["ready_s"]        # the cold start left its cache
     assert doc["sync_offered_s"] > doc["offered_s"] and doc["offered_speedup"] > 1
+
+
+def test_a_used_map_still_goes_to_spawned_workers(tmp_path):
+    """A map whose areas have answered contains_xy (a prepared polygon cached) pickles."""
+    import pickle
+    from osmag_copilot import load
+    m = load(DEMO_MAP)
+    for a in m.leaf_ids:
+        x, y = m.areas[a].anchor()
+        assert m.areas[a].contains_xy(x, y)
+    back = pickle.loads(pickle.dumps(m))
+    a = m.leaf_ids[0]
+    assert back.areas[a].contains_xy(*m.areas[a].anchor())
+    table = dt.compute_table(m, processes=2)
+    assert len(table.areas) == len(m.leaf_ids)

@@ -4,7 +4,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from enum import Enum
 from functools import cached_property
-from typing import Mapping, Optional, Tuple
+from typing import Any, Dict, Mapping, Optional, Tuple
 
 from shapely.geometry import Point, Polygon
 from shapely.prepared import PreparedGeometry, prep
@@ -106,6 +106,11 @@ class Area:
     @cached_property
     def _prepared(self) -> Tuple[Tuple[float, float, float, float], PreparedGeometry]:
         return self.polygon.bounds, prep(self.polygon)
+
+    def __getstate__(self) -> Dict[str, Any]:
+        """Pickled without the prepared polygon (GEOS cannot pickle it; it is rebuilt on
+        first use), so a map can go to a spawned d_ij worker after it was used."""
+        return {k: v for k, v in self.__dict__.items() if k != "_prepared"}
 
     def contains_xy(self, x: float, y: float) -> bool:
         """``polygon.covers`` the point (its boundary included), on a prepared polygon."""
