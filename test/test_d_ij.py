@@ -150,8 +150,14 @@ NECK = Polygon([(0, 0), (4, 0), (4, 1.8), (5, 1.8), (5, 0), (9, 0), (9, 4), (5, 
     (Polygon([(0, 0), (6, 0), (6, 4), (0, 4)]), [(0, 2), (6, 2)]),   # convex
     (NECK, [(0, 2), (9, 2), (4.5, 4)]),                       # a neck: the ladder's rungs
 ])
-def test_point_solver_gives_point_distances_values_to_the_bit(poly, targets):
+@pytest.mark.parametrize("python_search", [True, False])
+def test_point_solver_gives_point_distances_values_to_the_bit(poly, targets, python_search,
+                                                              monkeypatch):
+    """Both of the solver's searches (Python floats on small graphs, scipy's on large)
+    give point_distances' values to the bit."""
+    from osmag_copilot.planning import d_ij
     from osmag_copilot.planning.d_ij import PointSolver
+    monkeypatch.setattr(d_ij, "_SMALL_GRAPH_EDGES", 10 ** 9 if python_search else -1)
     rng = np.random.default_rng(3)
     solver = PointSolver(poly, targets, DijConfig(clearance=0.25))
     for p in _random_points(poly, 25, rng):
@@ -161,9 +167,13 @@ def test_point_solver_gives_point_distances_values_to_the_bit(poly, targets):
         assert np.array_equal(want[np.isfinite(want)], got[np.isfinite(got)]), (p, want, got)
 
 
-def test_point_solver_on_the_paper_buildings_largest_areas(paper_map):
+@pytest.mark.parametrize("python_search", [True, False])
+def test_point_solver_on_the_paper_buildings_largest_areas(paper_map, python_search,
+                                                           monkeypatch):
+    from osmag_copilot.planning import d_ij
     from osmag_copilot.planning.d_ij import PointSolver
     from osmag_copilot.planning.distance_table import area_points
+    monkeypatch.setattr(d_ij, "_SMALL_GRAPH_EDGES", 10 ** 9 if python_search else -1)
     rng = np.random.default_rng(5)
     leaves = sorted((paper_map.areas[i] for i in paper_map.leaf_ids
                      if paper_map.areas[i].polygon.area < 5000
@@ -175,6 +185,38 @@ def test_point_solver_on_the_paper_buildings_largest_areas(paper_map):
         solver = PointSolver(a.polygon, pts)
         for p in _random_points(a.polygon, 6, rng):
             assert np.array_equal(solver.distances(p), point_distances(a.polygon, p, pts))
+
+
+def test_sight_lines_from_a_point_are_shapely_s(demo_map):
+    """The vectorised sight lines of a new point (walls crossed or cleared beyond
+    rounding, shapely for the rest) name the same nodes with the same lengths as
+    shapely's test of every segment: on every rung of the demo building's areas, from
+    random points, from the nodes themselves and from points on the walls."""
+    from osmag_copilot.planning import d_ij
+    from osmag_copilot.planning.distance_table import area_points
+    rng = np.random.default_rng(11)
+    checked = 0
+    for aid in demo_map.leaf_ids:
+        pts = area_points(demo_map, aid)[1]
+        if not pts:
+            continue
+        solver = d_ij.PointSolver(demo_map.areas[aid].polygon, pts)
+        for c in solver.config.ladder():
+            rung = solver._rung(c)
+            if rung is None or rung.convex:
+                continue
+            x0, y0, x1, y1 = rung.free.bounds
+            sources = [(rng.uniform(x0, x1), rng.uniform(y0, y1)) for _ in range(20)]
+            sources += [tuple(n) for n in rung.nodes[:8]]
+            sources += [tuple(xy) for xy in rung.walls[:8, :2]]
+            for src in sources:
+                (sx, sy), _leg = rung._snap_source(src)
+                _rows, cols, vals = d_ij._sight_lines(rung.inside, [(sx, sy), *rung.nodes],
+                                                      only=0)
+                assert d_ij._sight_lines_from(rung.inside, rung.walls, (sx, sy), rung.nodes,
+                                              rung.node_xy) == (cols, vals), (aid, src)
+                checked += 1
+    assert checked > 100
 
 
 def test_polygon_mask_is_skimage_polygon_cell_for_cell():

@@ -103,12 +103,24 @@ def test_any_goal_pose_is_a_finite_map_goal_or_refused(robot_io, frame, x, y, q)
     ps.pose.position.x, ps.pose.position.y = x, y
     o = ps.pose.orientation
     o.x, o.y, o.z, o.w = q
+    why = _bad_coordinates(x, y)
     try:
         goal = robot_io._goal_from(ps)
-    except checks.InputError:
+    except checks.InputError as err:
+        assert why is None or why in str(err), (x, y, str(err))   # refused, saying why
         return
+    assert why is None, (x, y)                     # a non-finite or far-off goal is refused
     assert math.isfinite(goal.x) and math.isfinite(goal.y) and math.isfinite(goal.yaw)
     assert goal.level is None or isinstance(goal.level, str)
+
+
+def _bad_coordinates(*values):
+    """The word a refusal of these coordinates must carry; None if they are fine."""
+    if not all(map(math.isfinite, values)):
+        return "finite"
+    if any(abs(v) > checks.MAX_COORDINATE for v in values):
+        return "beyond"
+    return None
 
 
 @FAST
@@ -119,8 +131,11 @@ def test_teleport_refuses_what_it_cannot_do(robot_io, x, y, theta, level):
     assert isinstance(resp, TeleportResponse)
     s = robot_io.robot.state
     assert math.isfinite(s.x) and math.isfinite(s.y) and math.isfinite(s.yaw)
-    if not all(map(math.isfinite, (x, y, theta))):
-        assert not resp.success and "finite" in resp.message
+    why = "finite" if not math.isfinite(theta) else _bad_coordinates(x, y)
+    if why is not None:
+        assert not resp.success and "refused" in resp.message and why in resp.message
+    elif not resp.success:
+        assert resp.message                         # any other refusal says why too
 
 
 @FAST
@@ -130,7 +145,22 @@ def test_make_plan_always_answers(robot_io, sx, sy, gx, gy, frame):
     req.start.pose.position.x, req.start.pose.position.y = sx, sy
     req.goal.pose.position.x, req.goal.pose.position.y = gx, gy
     req.goal.header.frame_id = frame
-    assert isinstance(robot_io.on_make_plan(req), GetPlanResponse)
+    warnings.clear()
+    resp = robot_io.on_make_plan(req)
+    assert isinstance(resp, GetPlanResponse)
+    why = _bad_coordinates(sx, sy, gx, gy)
+    if why is not None:               # nav_msgs/GetPlan has no message: the log says why
+        assert not resp.plan.poses
+        assert any("refused" in w and why in w for w in warnings), warnings
+
+
+warnings = []
+
+
+@pytest.fixture(autouse=True)
+def _logged_warnings(monkeypatch):
+    """rospy's warnings of a handler, kept for the test to read."""
+    monkeypatch.setattr(rospy, "logwarn", lambda msg, *a, **k: warnings.append(str(msg)))
 
 
 @given(q=st.tuples(ANY_FLOAT, ANY_FLOAT, ANY_FLOAT, ANY_FLOAT))

@@ -1,5 +1,6 @@
 """The copilot's mission loop in-process: plan → approve → execute → replan, on the
 simulator, with the experience store."""
+import json
 import multiprocessing
 import sys
 from datetime import datetime
@@ -151,8 +152,12 @@ def test_kill_9_during_writes_never_corrupts(tmp_path):
     sys.path.insert(0, str(ROOT / "tools"))
     from kill_writes import run
     doc = run(10, str(tmp_path))
-    assert doc == {"kills": 10, "corrupt": 0, "lost": 0, "records": doc["records"]}
-    assert doc["records"] >= 10
+    assert set(doc) == {"kills", "corrupt", "lost", "records"}
+    assert (doc["kills"], doc["corrupt"], doc["lost"]) == (10, 0, 0)
+    raw = json.loads((tmp_path / "experience.json").read_text(encoding="utf-8"))
+    on_disk = sum(len(v) for v in raw.values()
+                  if isinstance(v, list) and all("success" in t for t in v))
+    assert doc["records"] == on_disk >= 10          # what the file holds, read here
 
 
 def test_notifications_plans_and_a_mission_run_concurrently(demo_map, planner, tmp_path):

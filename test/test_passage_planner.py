@@ -1,13 +1,14 @@
 """The passage planner: routes, constraints, no-path reasons, floors, optimality."""
+import heapq
 import math
 import random
 from dataclasses import replace
 
-import numpy as np
 import pytest
-from scipy.sparse import coo_matrix
-from scipy.sparse.csgraph import dijkstra
 
+from osmag_copilot.map.area import VerticalKind
+from osmag_copilot.map.elevation import DEFAULT_FLOOR_HEIGHT, floor_change
+from osmag_copilot.planning.d_ij import DijConfig
 from osmag_copilot.planning.distance_table import ANCHOR
 from osmag_copilot.planning.passage_graph import GraphConfig
 from osmag_copilot.planning.passage_planner import PassagePlanner, PlanRequest
@@ -159,41 +160,149 @@ def test_start_position_inside_and_outside(demo_planner):
     assert same.found and same.passages == () and same.length_m > 0
 
 
-def _dijkstra_cost(planner, start, goal):
-    """Reference: scipy Dijkstra over the same AG' with virtual start/goal vertices."""
-    g = planner.graph
-    n = len(g.vertices)
-    rows, cols, vals = [], [], []
-    for e in g.edges:
-        rows += [e.u, e.v]
-        cols += [e.v, e.u]
-        vals += [e.length + e.penalty] * 2
-    S, G = n, n + 1
-    sa, ga = g.area_index[start], g.area_index[goal]
-    ds, dg = planner.table.areas[start], planner.table.areas[goal]
-    for v in g.area_vertices[sa]:
-        rows.append(S), cols.append(v), vals.append(ds.length(g.vertices[v][0], ANCHOR))
-    for v in g.area_vertices[ga]:
-        rows.append(v), cols.append(G), vals.append(dg.length(g.vertices[v][0], ANCHOR))
-    mat = coo_matrix((np.maximum(vals, 1e-12), (rows, cols)), shape=(n + 2, n + 2)).tocsr()
-    return dijkstra(mat, indices=S)[G]
+def _dijkstra(adj, sources, goals):
+    """Plain Dijkstra (heapq): least cost from ``sources`` {vertex: cost} to the goal,
+    ``goals`` {vertex: cost of the last leg}."""
+    best = dict(sources)
+    heap = [(c, v) for v, c in sources.items()]
+    heapq.heapify(heap)
+    top = math.inf
+    while heap:
+        c, v = heapq.heappop(heap)
+        if c > best.get(v, math.inf) or c >= top:
+            continue
+        if v in goals:
+            top = min(top, c + goals[v])
+        for w, d in adj.get(v, ()):
+            if c + d < best.get(w, math.inf):
+                best[w] = c + d
+                heapq.heappush(heap, (c + d, w))
+    return top
 
 
-def test_astar_is_optimal_against_dijkstra(paper_planner):
-    m = paper_planner.map
+def _map_graph(m, table, floor_height):
+    """AG' built from the map alone (areas, passages and levels) with the d_ij table's
+    lengths: a vertex per (passage, level), an edge per pair of an area's passages (across
+    floors only in a stair or elevator area, plus the floor change), and the osmAG
+    inter-floor passages; no array or index of the planner."""
+    adj = {}
+
+    def edge(a, b, d):
+        adj.setdefault(a, []).append((b, d))
+        adj.setdefault(b, []).append((a, d))
+    for aid in m.leaf_ids:
+        area, dist = m.areas[aid], table.areas.get(aid)
+        pids = sorted(set(m.passages_of(aid)))
+        for i, p in enumerate(pids):
+            for q in pids[i + 1:]:
+                d = dist.length(p, q) if dist is not None else math.inf
+                lp, lq = m.passages[p].level_in(aid), m.passages[q].level_in(aid)
+                if not math.isfinite(d) or (lp != lq and area.vertical is VerticalKind.NONE):
+                    continue
+                edge((p, lp), (q, lq), d + floor_change(lp, lq, floor_height))
+    for p in m.passages.values():
+        if p.inter_floor and p.from_area in m.areas and p.to_area in m.areas:
+            edge((p.id, p.from_level), (p.id, p.to_level),
+                 floor_change(p.from_level, p.to_level, floor_height))
+    return adj
+
+
+def _ends(m, table, area):
+    """{vertex: d_ij between the area's anchor and the passage} of an area."""
+    out = {}
+    for p in set(m.passages_of(area)):
+        d = table.areas[area].length(p, ANCHOR)
+        if math.isfinite(d):
+            out[(p, m.passages[p].level_in(area))] = d
+    return out
+
+
+def test_reference_a_star_equals_a_dijkstra_on_the_graph_built_from_the_map(paper_planner):
+    """The Python A* (``plan_reference``, scoped and flat) against a plain Dijkstra on AG'
+    built from the map's areas and passages: an error in the planner's graph, its
+    heuristic or its scopes shows as a cost difference."""
+    m, table = paper_planner.map, paper_planner.table
+    adj = _map_graph(m, table, DEFAULT_FLOOR_HEIGHT)
     rng = random.Random(3)
     leaves = [a for a in m.leaf_ids if m.passages_of(a)]
     checked = 0
     for _ in range(60):
         s, g = rng.sample(leaves, 2)
-        res = paper_planner.plan(PlanRequest(goal_area=g, start_area=s, hierarchical=False))
-        ref = _dijkstra_cost(paper_planner, s, g)
-        if math.isinf(ref):
-            assert not res.found
-            continue
-        assert res.cost == pytest.approx(ref, rel=1e-9, abs=1e-9)
-        checked += 1
+        ref = _dijkstra(adj, _ends(m, table, s), _ends(m, table, g))
+        for hierarchical in (True, False):
+            res = paper_planner.plan_reference(PlanRequest(goal_area=g, start_area=s,
+                                                           hierarchical=hierarchical))
+            assert res.found == math.isfinite(ref), (s, g, res.reason)
+            if res.found:
+                assert res.cost == pytest.approx(ref, rel=1e-9, abs=1e-9)
+        checked += math.isfinite(ref)
     assert checked > 40
+
+
+# A floor of convex rooms along a corridor: every d_ij is a straight line between the
+# door midpoints moved CLEARANCE inward, plus the two CLEARANCE legs, so this test
+# computes every edge itself, without the d_ij module.
+CLEARANCE = 0.25
+ROOMS = [("COR", (0, 0, 30, 3)), ("R1", (0, 3, 10, 10)), ("R2", (10, 3, 20, 10)),
+         ("R3", (20, 3, 30, 10)), ("R4", (0, -7, 15, 0)), ("R5", (15, -7, 30, 0))]
+DOORS = [("d1", (4, 3), (5, 3), "R1", "COR"), ("d2", (14, 3), (15, 3), "R2", "COR"),
+         ("d3", (26, 3), (27, 3), "R3", "COR"), ("d4", (2, 0), (3, 0), "R4", "COR"),
+         ("d5", (20, 0), (21, 0), "R5", "COR"), ("d12", (10, 8), (10, 9), "R1", "R2"),
+         ("d23", (20, 5), (20, 6), "R2", "R3"), ("d45", (15, -4), (15, -3), "R4", "R5")]
+
+
+def _inward(point, box):
+    """A door midpoint on a wall of ``box`` moved CLEARANCE into it."""
+    x, y = point
+    x0, y0, x1, y1 = box
+    if x in (x0, x1):
+        return (x + CLEARANCE if x == x0 else x - CLEARANCE, y)
+    return (x, y + CLEARANCE if y == y0 else y - CLEARANCE)
+
+
+def _hand_graph():
+    boxes = dict(ROOMS)
+    mids = {name: ((a[0] + b[0]) / 2, (a[1] + b[1]) / 2) for name, a, b, _, _ in DOORS}
+    inside = {room: {name: _inward(mids[name], boxes[room]) for name, _, _, r1, r2 in DOORS
+                     if room in (r1, r2)} for room in boxes}
+    adj = {}
+    for room, doors in inside.items():
+        for p, pp in doors.items():
+            for q, qq in doors.items():
+                if p != q:
+                    adj.setdefault(p, []).append((q, math.dist(pp, qq) + 2 * CLEARANCE))
+
+    def ends(room):
+        x0, y0, x1, y1 = boxes[room]
+        centre = ((x0 + x1) / 2, (y0 + y1) / 2)
+        return {p: math.dist(centre, pp) + CLEARANCE for p, pp in inside[room].items()}
+    return adj, ends
+
+
+def test_planners_equal_a_dijkstra_on_hand_computed_distances():
+    """Both searches (compiled and A*) on a map whose every d_ij is worked out here: an
+    error in d_ij, the graph or either search shows."""
+    from conftest import build_xml, rect
+    from osmag_copilot import parse
+    m = parse(build_xml([(n, rect(*box), {}) for n, box in ROOMS],
+                        [(n, a, b, r1, r2, {}) for n, a, b, r1, r2 in DOORS]))
+    planner = PassagePlanner(m, dij_config=DijConfig(clearance=CLEARANCE))
+    adj, ends = _hand_graph()
+    name = {pid: p.name for pid, p in m.passages.items()}
+    rooms = [n for n, _ in ROOMS]
+    for s in rooms:
+        for g in rooms:
+            if s == g:
+                continue
+            ref = _dijkstra(adj, ends(s), ends(g))
+            req = PlanRequest(goal_area=m.resolve_area(g), start_area=m.resolve_area(s))
+            for res in (planner.plan(req), planner.plan_reference(req)):
+                assert res.found, (s, g, res.reason)
+                assert res.cost == pytest.approx(ref, rel=1e-9), (s, g)
+                hops = [name[p] for p in res.passages]
+                walked = sum(dict(adj[a])[b] for a, b in zip(hops, hops[1:]))
+                assert ends(s)[hops[0]] + walked + ends(g)[hops[-1]] == \
+                    pytest.approx(ref, rel=1e-9)               # the route is the one costed
 
 
 def test_the_reference_a_star_s_scope_is_reported_and_widened(demo_planner):
@@ -222,3 +331,37 @@ def test_hierarchical_equals_flat_under_constraints(demo_planner):
         assert h.found == f.found
         if f.found:
             assert h.cost == pytest.approx(f.cost)
+
+
+def test_area_lookup_is_the_maps(demo_planner):
+    """The planner's area lookup (bounding boxes first) answers as ``map.area_at``."""
+    m = demo_planner.map
+    rng = random.Random(2)
+    for level in m.levels:
+        x0 = min(m.areas[a].polygon.bounds[0] for a in m.leaves_on_level(level))
+        x1 = max(m.areas[a].polygon.bounds[2] for a in m.leaves_on_level(level))
+        y0 = min(m.areas[a].polygon.bounds[1] for a in m.leaves_on_level(level))
+        y1 = max(m.areas[a].polygon.bounds[3] for a in m.leaves_on_level(level))
+        pts = [(rng.uniform(x0 - 2, x1 + 2), rng.uniform(y0 - 2, y1 + 2)) for _ in range(300)]
+        pts += [m.passages[p].midpoint for p in m.passages]          # on the walls
+        for x, y in pts:
+            assert demo_planner._area_containing(x, y, level) == m.area_at(x, y, level)
+
+
+def test_a_pc_vector_s_table_is_built_once_it_pays(demo_map, demo_planner):
+    """A vector asked for fewer than ``table_after`` times is searched in full each time
+    (one mission's plans build no table); at the table_after-th request its table is
+    built and answers with the same plans."""
+    planner = PassagePlanner(demo_map, demo_planner.table)
+    search = planner.search
+    pc = {p: 10.0 + (i % 3) for i, p in enumerate(sorted(demo_map.passages))}
+    req = PlanRequest(goal_area=demo_map.resolve_area("SBc-F1-07"),
+                      start_area=demo_map.resolve_area("SBa-F1-02"), passage_costs=pc)
+    first = planner.plan(req)
+    for _ in range(search.table_after - 2):
+        assert planner.plan(req).waypoints == first.waypoints
+    assert not search._tables                            # not yet: full searches
+    assert planner.plan(req).waypoints == first.waypoints
+    assert len(search._tables) == 1                      # the table_after-th: built
+    assert planner.plan(req).cost == pytest.approx(first.cost, rel=1e-12)
+    assert 2 <= search.table_after <= search.n

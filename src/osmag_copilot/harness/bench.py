@@ -1,8 +1,15 @@
 """Benchmarks that measure a target against a baseline in the same run.
 
+The timing rule (docs/BENCHMARKS.md): both sides of every ratio are timed the same way
+(the same number of calls per input, the same statistic), on the same inputs, with
+set-up outside both (building a planner, a grid, a table the figure says exists).
+
 - :func:`bench_plan`: the passage planner's compiled search against its reference A*
   (every request kind) and against a compiled grid planner (skimage.graph.MCP_Geometric)
-  on the full rendered floor, same random long routes.
+  on the full rendered floor, same random long routes: ``warm`` (the pc vector's
+  all-pairs table exists), ``cold`` (a pc vector never seen, each call paying what it
+  triggers) and ``mission_stream`` (missions in a row through the mission loop, the
+  experience, and so pc, changing after each).
 - :func:`bench_distances`: d_ij by visibility graph against the grid method, the
   cache load against recomputing.
 """
@@ -13,19 +20,26 @@ import random
 import tempfile
 import time
 from dataclasses import replace
+from datetime import datetime, timedelta
 from pathlib import Path
-from typing import Any, Dict, List, Optional, Tuple
+from typing import Any, Callable, Dict, List, Optional, Set, Tuple, TypeVar
 
 import numpy as np
 
 from ..map.area import VerticalKind
-from ..copilot.builder import build_planner
+from ..copilot.builder import build_copilot, build_planner
+from ..copilot.clock import ScriptedClock
+from ..copilot.mission import Drive
 from ..copilot.settings import Settings
 from ..planning.d_ij import ROBOT_CLEARANCE, DijConfig
 from ..planning.distance_table import cache_path, compute_table, read_table, save_table
 from ..planning.occupancy_grid import FREE, render_level
 from ..map.osmag_map import OsmAgMap
-from ..planning.passage_planner import PlanRequest
+from ..planning.passage_planner import PassagePlanner, PlanRequest, PlanResult, Waypoint
+
+T = TypeVar("T")
+GRID_REPEATS = 3        # calls per input on both sides of every ratio to the grid
+COST_CHOICES = (0.0, 10.0, 10.0, 10.0, 40.0, 100.0)     # pc_i as the cost scheme gives
 
 
 def percentile(values: List[float], q: float) -> float:
@@ -103,6 +117,11 @@ KINDS = ("plain", "hard_avoid", "soft_avoid", "infeasible", "passage_costs",
          "start_point", "multi_floor")
 
 
+def random_costs(osm_map: OsmAgMap, rng: random.Random) -> Dict[str, float]:
+    """A pc_i per passage drawn from the cost scheme's values (a new experience)."""
+    return {p: rng.choice(COST_CHOICES) for p in sorted(osm_map.passages)}
+
+
 def plan_requests(osm_map: OsmAgMap, pairs: List[Tuple[str, str, str]], seed: int
                   ) -> Dict[str, List[PlanRequest]]:
     """Per kind, one request per route: the route alone, with 5 areas to avoid, 8 to try
@@ -111,7 +130,7 @@ def plan_requests(osm_map: OsmAgMap, pairs: List[Tuple[str, str, str]], seed: in
     rng = random.Random(seed + 1)
     leaves = [a for a in osm_map.leaf_ids if osm_map.passages_of(a)]
     pids = sorted(osm_map.passages)
-    pc = {p: rng.choice([0.0, 10.0, 10.0, 10.0, 40.0, 100.0]) for p in pids}
+    pc = random_costs(osm_map, rng)
     other = {lv: [a for a in leaves if osm_map.areas[a].level != lv]
              for lv in osm_map.levels}
     out: Dict[str, List[PlanRequest]] = {k: [] for k in KINDS}
@@ -131,7 +150,8 @@ def plan_requests(osm_map: OsmAgMap, pairs: List[Tuple[str, str, str]], seed: in
     return out
 
 
-def _timed(plan, req: PlanRequest, repeats: int) -> Tuple[float, float, Any]:
+def _timed(plan: Callable[[PlanRequest], T], req: PlanRequest, repeats: int
+           ) -> Tuple[float, float, Optional[T]]:
     """(first call, best of ``repeats``) in ms, and the result."""
     first, best, res = math.inf, math.inf, None
     for i in range(repeats):
@@ -143,32 +163,46 @@ def _timed(plan, req: PlanRequest, repeats: int) -> Tuple[float, float, Any]:
     return first, best, res
 
 
+def _best_ms(calls: List[Callable[[], T]]) -> Tuple[float, Optional[T]]:
+    """The least time of the calls, each timed alone (ms: one call per repeat), and the
+    last call's result."""
+    best, res = math.inf, None
+    for call in calls:
+        t = time.perf_counter()
+        res = call()
+        best = min(best, (time.perf_counter() - t) * 1000)
+    return best, res
+
+
+def _ratio(num: float, den: float) -> Optional[float]:
+    return num / den if den > 0 and math.isfinite(num) and math.isfinite(den) else None
+
+
 def bench_plan(osm_map: OsmAgMap, routes: int = 50, seed: int = 0, grid: bool = True,
-               repeats: int = 5, settings: Settings = Settings()
-               ) -> Dict[str, Any]:
+               repeats: int = 5, settings: Settings = Settings(), missions: int = 30,
+               grid_repeats: int = GRID_REPEATS) -> Dict[str, Any]:
     """The compiled search against the reference A* (every request kind) and the grid
-    planner (plain routes), on the same random long routes."""
+    planner (plain routes, warm and cold; a mission stream), on the same random long
+    routes. Every ratio's two sides are timed alike (see the module's rule)."""
     planner = build_planner(osm_map, settings)
     pairs = long_routes(osm_map, routes, seed)
     requests = plan_requests(osm_map, pairs, seed)
+    for reqs in requests.values():             # set-up: the tables these vectors use
+        for req in reqs[:1]:
+            planner.tabulate(req.passage_costs, req.no_stairs)
     kinds: Dict[str, Dict[str, float]] = {}
-    graph_ms: List[float] = []
-    graph_len: Dict[int, float] = {}
     mismatches = 0
     for kind, reqs in requests.items():
         new_ms, old_ms, cold_ms = [], [], []
-        for i, req in enumerate(reqs):
+        for req in reqs:
             cold, best, res = _timed(planner.plan, req, repeats)
             _cold, ref_best, ref = _timed(planner.plan_reference, req, repeats)
             new_ms.append(best)
             cold_ms.append(cold)
             old_ms.append(ref_best)
+            assert res is not None and ref is not None
             mismatches += int(bool(res.found != ref.found or (
                 res.found and abs(float(res.cost) - float(ref.cost)) > 1e-9)))
-            if kind == "plain":
-                graph_ms.append(best)
-                if res.found:
-                    graph_len[i] = res.length_m
         p50, old50 = percentile(new_ms, 0.5), percentile(old_ms, 0.5)
         kinds[kind] = {"requests": len(reqs), "plan_us_p50": 1000 * p50,
                        "plan_us_p95": 1000 * percentile(new_ms, 0.95),
@@ -177,48 +211,193 @@ def bench_plan(osm_map: OsmAgMap, routes: int = 50, seed: int = 0, grid: bool = 
                        "astar_us_p50": 1000 * old50,
                        "astar_us_p95": 1000 * percentile(old_ms, 0.95),
                        "speedup_vs_astar_p50": old50 / p50 if p50 > 0 else math.nan}
+    grids: Dict[str, GridPlanner] = {}
+
+    def grid_of(level: str) -> GridPlanner:
+        if level not in grids:
+            grids[level] = GridPlanner(osm_map, level, clearance=settings.clearance)
+        return grids[level]
+    figures = _warm_and_cold(osm_map, planner, pairs, requests["plain"], seed,
+                             grid_of if grid else None, grid_repeats)
+    warm = figures["warm"]
     out: Dict[str, Any] = {
         "routes": len(pairs), "seed": seed, "kinds": kinds, "cost_mismatches": mismatches,
-        "graph_plan_ms_p50": percentile(graph_ms, 0.5),
-        "graph_plan_ms_p95": percentile(graph_ms, 0.95), "grid_plan_ms_p50": None,
-        "speedup_p50": None, "length_overhead_p50": None}
-    if not grid:
-        return out
-    grids: Dict[str, GridPlanner] = {}
-    grid_ms: List[float] = []
-    overhead: List[float] = []
-    bound: List[float] = []
-    for i, (s, g, lv) in enumerate(pairs):
-        gp = grids.get(lv) or grids.setdefault(lv, GridPlanner(osm_map, lv,
-                                                               clearance=settings.clearance))
-        t = time.perf_counter()
-        length = gp.plan(osm_map.areas[s].anchor(), osm_map.areas[g].anchor())
-        grid_ms.append((time.perf_counter() - t) * 1000)
-        if i in graph_len and math.isfinite(length) and length > 0:
-            overhead.append(graph_len[i] / length - 1.0)
-            bound.append(graph_len[i] * OCTILE_MAX / length - 1.0)
-    grid_p50, graph_p50 = percentile(grid_ms, 0.5), percentile(graph_ms, 0.5)
-    out["grid_plan_ms_p50"] = grid_p50
-    out["speedup_p50"] = grid_p50 / graph_p50
-    out["length_overhead_p50"] = percentile(overhead, 0.5)
-    out["length_overhead_max"] = max(overhead) if overhead else None
-    out["length_overhead_bound_p50"] = percentile(bound, 0.5)
-    out["grid_routes_compared"] = len(overhead)
+        "graph_plan_ms_p50": warm["plan_us_p50"] / 1000,
+        "graph_plan_ms_p95": warm["plan_us_p95"] / 1000,
+        "grid_plan_ms_p50": warm["grid_ms_p50"],
+        "speedup_p50": warm["speedup_p50"], "length_overhead_p50": None,
+        "timing": {"kinds": f"each request best of {repeats} calls on both sides, the "
+                            "pc vectors' tables built before",
+                   "grid": f"each route best of {grid_repeats} calls on both sides; "
+                           "speedup_p50 is the warm figure"},
+        "warm": warm, "cold": figures["cold"]}
+    out.update(figures["lengths"])
+    out["mission_stream"] = mission_stream(osm_map, settings, planner, missions, seed,
+                                           grid_of if grid else None)
     return out
 
 
-def bench_distances(osm_map: OsmAgMap, clearance: float = ROBOT_CLEARANCE, grid: bool = True
-                    ) -> Dict[str, Optional[float]]:
-    """d_ij: visibility graph vs grid, and the cache against recomputing."""
+def _warm_and_cold(osm_map: OsmAgMap, planner: PassagePlanner,
+                   pairs: List[Tuple[str, str, str]], plain: List[PlanRequest], seed: int,
+                   grid_of: Optional[Callable[[str], GridPlanner]], repeats: int
+                   ) -> Dict[str, Dict[str, Any]]:
+    """Per plain route, ``repeats`` calls of each: warm (the table exists), cold (each
+    call a pc vector never seen) and the grid, interleaved route by route; the best of
+    each side per route, then p50 / p95 over the routes."""
+    rng = random.Random(seed + 2)
+    warm_ms: List[float] = []
+    cold_ms: List[float] = []
+    grid_ms: List[float] = []
+    overhead: List[float] = []
+    bound: List[float] = []
+    for (s, g, lv), req in zip(pairs, plain):
+        planner.tabulate(req.passage_costs, req.no_stairs)
+        res = planner.plan(req)                   # the length; the route's poses cached
+        warm_ms.append(_best_ms([lambda: planner.plan(req)] * repeats)[0])
+        fresh = [replace(req, passage_costs=random_costs(osm_map, rng))
+                 for _ in range(repeats)]
+        cold_ms.append(_best_ms([_plan_call(planner, r) for r in fresh])[0])
+        if grid_of is None:
+            continue
+        gp = grid_of(lv)
+        a, b = osm_map.areas[s].anchor(), osm_map.areas[g].anchor()
+        best, length = _best_ms([lambda: gp.plan(a, b)] * repeats)
+        grid_ms.append(best)
+        assert length is not None
+        if res.found and math.isfinite(length) and length > 0:
+            overhead.append(res.length_m / length - 1.0)
+            bound.append(res.length_m * OCTILE_MAX / length - 1.0)
+    grid50 = percentile(grid_ms, 0.5) if grid_ms else None
+    out: Dict[str, Dict[str, Any]] = {}
+    for name, times in (("warm", warm_ms), ("cold", cold_ms)):
+        p50 = percentile(times, 0.5)
+        out[name] = {"routes": len(times), "repeats": repeats,
+                     "plan_us_p50": 1000 * p50,
+                     "plan_us_p95": 1000 * percentile(times, 0.95),
+                     "grid_ms_p50": grid50,
+                     "speedup_p50": _ratio(grid50, p50) if grid50 is not None else None}
+    out["lengths"] = {
+        "length_overhead_p50": percentile(overhead, 0.5) if overhead else None,
+        "length_overhead_max": max(overhead) if overhead else None,
+        "length_overhead_bound_p50": percentile(bound, 0.5) if bound else None,
+        "grid_routes_compared": len(overhead)} if grid_of is not None else {}
+    return out
+
+
+def _plan_call(planner: PassagePlanner, req: PlanRequest) -> Callable[[], PlanResult]:
+    return lambda: planner.plan(req)
+
+
+class StreamExecutor:
+    """A robot that reaches every waypoint at once, except at closed doors: it stops
+    ``STOP_M`` before one and reports the door failed (the mission loop then records the
+    failure and replans from there). A reached door leaves it at the door's midpoint."""
+
+    STOP_M = 0.5
+
+    def __init__(self, closed: Set[str], x: float, y: float, level: str) -> None:
+        self.closed, self.x, self.y, self.level = closed, x, y, level
+
+    def pose(self) -> Tuple[float, float, str]:
+        return self.x, self.y, self.level
+
+    def restrict(self, areas: Tuple[str, ...], passages: Tuple[str, ...]) -> None:
+        pass
+
+    def go(self, waypoint: Waypoint) -> Drive:
+        x, y = waypoint.x, waypoint.y
+        failed = waypoint.passage is not None and waypoint.passage in self.closed
+        if failed:
+            x -= self.STOP_M * math.cos(waypoint.yaw)
+            y -= self.STOP_M * math.sin(waypoint.yaw)
+        length = math.hypot(x - self.x, y - self.y)
+        self.x, self.y, self.level = x, y, waypoint.level
+        return Drive(not failed, "the door is closed" if failed else "", length)
+
+
+def mission_stream(osm_map: OsmAgMap, settings: Settings, planner: PassagePlanner,
+                   missions: int, seed: int,
+                   grid_of: Optional[Callable[[str], GridPlanner]]) -> Dict[str, Any]:
+    """``missions`` missions in a row through :meth:`Copilot.run` (the offline copilot,
+    the experience in memory, a clock 20 minutes on after each mission), a tenth of the
+    doors closed: the experience changes pc after every mission, as in use. Every
+    ``plan()`` call of a mission is timed once, and the grid once on the same start and
+    goal; the figure is each mission's total."""
+    rng = random.Random(seed + 3)
+    fresh = build_planner(osm_map, settings, table=planner.table)   # no tables yet
+    fresh.prepare_poses()           # set-up: every area's sight lines, as the grid's EDT
+    doors = sorted(p for p, passage in osm_map.passages.items() if not passage.inter_floor)
+    closed = set(rng.sample(doors, max(1, len(doors) // 10))) if doors else set()
+    calls: List[Tuple[float, PlanRequest, PlanResult]] = []
+    plan = fresh.plan
+
+    def timed(req: PlanRequest) -> PlanResult:
+        t = time.perf_counter()
+        res = plan(req)
+        calls.append(((time.perf_counter() - t) * 1000, req, res))
+        return res
+    setattr(fresh, "plan", timed)
+    clock = ScriptedClock(datetime(2026, 1, 5, 8, 0))
+    copilot = build_copilot(osm_map, replace(settings, experience_file="", events_file="",
+                                             llm="offline"),
+                            planner=fresh, clock=clock)
+    per_mission: List[List[Tuple[float, PlanRequest, PlanResult]]] = []
+    succeeded = 0
+    for s, g, lv in long_routes(osm_map, missions, seed + 3):
+        x, y = osm_map.areas[s].anchor()
+        calls.clear()
+        result = copilot.run("", StreamExecutor(closed, x, y, lv), goal_area=g)
+        succeeded += int(result.success)
+        per_mission.append(list(calls))
+        clock.set(clock.now() + timedelta(minutes=20))
+    graph = [sum(ms for ms, _, _ in m) for m in per_mission]
+    out: Dict[str, Any] = {
+        "missions": len(per_mission), "succeeded": succeeded,
+        "doors_closed": len(closed),
+        "plans": sum(len(m) for m in per_mission),
+        "plans_per_mission_max": max((len(m) for m in per_mission), default=0),
+        "repeats": 1,
+        "plan_ms_per_mission_p50": percentile(graph, 0.5),
+        "plan_ms_per_mission_mean": sum(graph) / len(graph) if graph else None,
+        "grid_ms_per_mission_p50": None, "speedup_p50": None, "speedup_total": None}
+    if grid_of is None:
+        return out
+    grid: List[float] = []
+    for m in per_mission:
+        total = 0.0
+        for _ms, req, _res in m:
+            level = req.start_level or osm_map.areas[req.goal_area].level
+            a = req.start_xy or osm_map.areas[str(req.start_area)].anchor()
+            b = osm_map.areas[req.goal_area].anchor()
+            gp = grid_of(level)
+            total += _best_ms([lambda: gp.plan(a, b)])[0]
+        grid.append(total)
+    out["grid_ms_per_mission_p50"] = percentile(grid, 0.5)
+    out["grid_ms_per_mission_mean"] = sum(grid) / len(grid) if grid else None
+    out["speedup_p50"] = _ratio(percentile(grid, 0.5), percentile(graph, 0.5))
+    out["speedup_total"] = _ratio(sum(grid), sum(graph))
+    ratios = [gr / gh for gr, gh in zip(grid, graph) if gh > 0]
+    out["speedup_min"] = min(ratios) if ratios else None
+    return out
+
+
+def bench_distances(osm_map: OsmAgMap, clearance: float = ROBOT_CLEARANCE, grid: bool = True,
+                    repeats: int = 3) -> Dict[str, Optional[float]]:
+    """d_ij: visibility graph vs grid (one computation each), and the cache load against
+    recomputing (best of ``repeats`` of each; writing the cache is outside both)."""
     cfg = DijConfig(clearance=clearance)
-    t = time.perf_counter()
-    table = compute_table(osm_map, cfg)
-    vis_s = time.perf_counter() - t
+    vis: List[float] = []
+    table = None
+    for _ in range(repeats):
+        t = time.perf_counter()
+        table = compute_table(osm_map, cfg)
+        vis.append(time.perf_counter() - t)
+    assert table is not None
     with tempfile.TemporaryDirectory() as tmp:
         path = cache_path(osm_map, cfg, Path(tmp))
         save_table(table, path)
         loads = []
-        for _ in range(5):
+        for _ in range(repeats):
             t = time.perf_counter()
             read_table(path, osm_map, cfg)
             loads.append(time.perf_counter() - t)
@@ -227,12 +406,14 @@ def bench_distances(osm_map: OsmAgMap, clearance: float = ROBOT_CLEARANCE, grid:
     out: Dict[str, Optional[float]] = {
         "areas": len(table.areas), "pairs": pairs,
         "unreachable_pairs": sum(len(v) for v in table.unreachable().values()),
-        "visibility_s": vis_s, "cache_load_ms": load_ms,
-        "cache_speedup": vis_s * 1000 / load_ms}
+        "repeats": repeats, "visibility_s": min(vis), "visibility_first_s": vis[0],
+        "cache_load_ms": load_ms, "cache_speedup": min(vis) * 1000 / load_ms}
     if grid:
         t = time.perf_counter()
         gtable = compute_table(osm_map, DijConfig(clearance=clearance, method="grid"))
-        out["grid_s"] = time.perf_counter() - t
+        grid_s = time.perf_counter() - t
+        out["grid_s"] = grid_s
+        out["grid_vs_visibility"] = grid_s / vis[0]         # one computation each
         errs = []
         for aid, d in table.areas.items():
             gd = gtable.areas[aid]

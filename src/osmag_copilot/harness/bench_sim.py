@@ -1,26 +1,42 @@
 """bench-sim: the simulator's speed against real time, and its parts against baselines.
 
+Each ratio's two sides are timed the same way on the same inputs (docs/BENCHMARKS.md):
+
 - real-time factor: simulated seconds per wall second while one robot drives long routes
   (LiDAR, costmap, controller and replanning all included);
-- LiDAR: sphere tracing against plain ray marching, same poses, and the compiled
-  tracing against its numpy form (``sim/jit.py``);
-- global plan across a floor: coarse-to-fine against the plain fine search, same pairs.
+- LiDAR: on the same sample of the drive's scan poses (the robot moving), one noiseless
+  cast each: sphere tracing against plain ray marching (``scan_speedup``) and the
+  compiled tracing against its numpy form (``scan_compiled_speedup``); the robot-at-rest
+  shortcut (a robot that has not moved keeps its noiseless scan and draws fresh noise)
+  apart, on the drive's at-rest poses (``scan_at_rest_speedup``);
+- global plan across a floor: coarse-to-fine against the plain fine search, same pairs,
+  on the same costmap (the one the drive left), one plan each; the coarse path's length
+  checked against the fine one's (within :data:`COARSE_LENGTH_BOUND`).
 """
 from __future__ import annotations
 
 import math
 import resource
 import time
-from typing import Dict, List
+from typing import Any, Dict, List, Optional, Tuple
+
+import numpy as np
 
 from .bench import long_routes, percentile
 from ..map.osmag_map import OsmAgMap
 from ..sim.global_planner import make_plan
 from ..sim import jit
-from ..sim.lidar import cast, cast_marching
+from ..sim.lidar import add_noise, cast, cast_marching
 from ..sim.move_base import Goal, MoveBaseParams
 from ..sim.simulator import SimError, Simulator
 from ..sim.world import parse_world
+
+
+COARSE_LENGTH_BOUND = 0.03     # |coarse length / fine length - 1| the bench accepts
+SCAN_SAMPLE = 50               # drive poses each LiDAR ratio is timed on
+
+
+Pose = Tuple[float, float, float, str]
 
 
 def _peak_rss_mb() -> float:
@@ -41,6 +57,13 @@ def bench_sim(osm_map: OsmAgMap, seconds: float = 300.0, seed: int = 0,
     sim = Simulator(osm_map, world, MoveBaseParams(controller_frequency=controller_frequency))
     robot = sim.robots["robot0"]
     cm = robot.move_base.costmap(level)
+    scan_poses: List[Pose] = []                    # every scan's pose, in order
+    feed = robot.move_base.on_scan
+
+    def on_scan(x: float, y: float, yaw: float, lv: str, *rest: Any) -> None:
+        scan_poses.append((x, y, yaw, lv))
+        feed(x, y, yaw, lv, *rest)
+    setattr(robot.move_base, "on_scan", on_scan)
     setup_s = time.perf_counter() - t0
     assert cm is not None
     plan_ms: List[float] = []
@@ -55,7 +78,6 @@ def bench_sim(osm_map: OsmAgMap, seconds: float = 300.0, seed: int = 0,
     sim_s = wall_s = 0.0
     reached = goals = 0
     aborted: List[str] = []
-    poses = []
     for s, g in connected * 10:
         if sim_s >= seconds:
             break
@@ -76,29 +98,34 @@ def bench_sim(osm_map: OsmAgMap, seconds: float = 300.0, seed: int = 0,
             aborted.append(drive.reason)
         sim_s += drive.sim_s
         wall_s += drive.wall_s
-        st = robot.state
-        poses.append((st.x, st.y, st.yaw))
     peak_rss = _peak_rss_mb()        # before the baselines, which are not the simulator
+    setattr(robot.move_base, "on_scan", feed)
     truth = sim.truth.level(level)
-    scan_base: List[float] = []
-    scan_numpy: List[float] = []
-    scan_same: List[float] = []
     spec = robot.spec.lidar
+    rest = [i > 0 and scan_poses[i] == scan_poses[i - 1] for i in
+            range(len(scan_poses))]                   # the simulator's own at-rest test
+    moving_ms = [ms for ms, r in zip(robot.scan_ms, rest) if not r]
+    rest_ms = [ms for ms, r in zip(robot.scan_ms, rest) if r]
+    lidar: Dict[str, List[float]] = {k: [] for k in ("march", "numpy", "compiled",
+                                                     "fresh", "kept")}
+    plans_after: List[Dict[str, float]] = []
     if baseline:
-        for s, g, _ in routes[:plans]:
+        on_level = [(p, r) for p, r in zip(scan_poses, rest) if p[3] == level]
+        _time_scans(truth, spec, _sample([p for p, r in on_level if not r]),
+                    _sample([p for p, r in on_level if r]), lidar)
+        for s, g in connected:             # one plan each, timed alike, same costmap
             a, b = osm_map.areas[s].anchor(), osm_map.areas[g].anchor()
-            base_ms.append(make_plan(cm, a, b, robot.spec.radius, robot.move_base.p.planner,
-                                     coarse=False).ms)
-        for x, y, yaw in poses[:50]:
-            t = time.perf_counter()
-            cast_marching(truth, x, y, yaw, spec)
-            scan_base.append((time.perf_counter() - t) * 1e3)
-            t = time.perf_counter()
-            cast(truth, x, y, yaw, spec, compiled=False)
-            scan_numpy.append((time.perf_counter() - t) * 1e3)
-            t = time.perf_counter()
-            cast(truth, x, y, yaw, spec)
-            scan_same.append((time.perf_counter() - t) * 1e3)
+            timed = []
+            for coarse in (True, False):
+                t = time.perf_counter()
+                out = make_plan(cm, a, b, robot.spec.radius, robot.move_base.p.planner,
+                                coarse=coarse)
+                timed.append(((time.perf_counter() - t) * 1e3, out))
+            (co_ms, co), (fi_ms, fi) = timed
+            base_ms.append(fi_ms)
+            if co.ok and fi.ok and fi.length_m > 0:
+                plans_after.append({"coarse_ms": co_ms, "fine_ms": fi_ms,
+                                    "excess": co.length_m / fi.length_m - 1.0})
     scan_ms = percentile(robot.scan_ms, 0.5)
     doc: Dict[str, object] = {
         "level": level, "controller_frequency": controller_frequency,
@@ -107,22 +134,76 @@ def bench_sim(osm_map: OsmAgMap, seconds: float = 300.0, seed: int = 0,
         "goals": goals, "goals_reached": reached, "aborted": aborted,
         "collisions": robot.collisions,
         "scan_ms_p50": scan_ms, "scan_beams": spec.beams,
-        "scan_baseline_ms_p50": percentile(scan_base, 0.5) if scan_base else None,
-        "scan_numpy_ms_p50": percentile(scan_numpy, 0.5) if scan_numpy else None,
+        "scans": len(robot.scan_ms), "scans_at_rest": len(rest_ms),
+        "scan_moving_ms_p50": _p50(moving_ms), "scan_at_rest_ms_p50": _p50(rest_ms),
+        "scan_poses_timed": len(lidar["march"]),
+        "scan_baseline_ms_p50": _p50(lidar["march"]),
+        "scan_numpy_ms_p50": _p50(lidar["numpy"]),
+        "scan_same_poses_ms_p50": _p50(lidar["compiled"]),
         "compiled_loops": jit.enabled(),
         "global_plan_ms_p50": percentile(plan_ms, 0.5), "global_plan_ms_max": max(plan_ms),
-        "global_plan_baseline_ms_p50": percentile(base_ms, 0.5) if base_ms else None,
+        "global_plan_baseline_ms_p50": _p50(base_ms),
+        "global_plan_same_costmap_ms_p50": _p50([p["coarse_ms"] for p in plans_after]),
         "plans_connected": len(connected), "plans": len(plan_ms),
         "grid_cells": cm.shape[0] * cm.shape[1],
         "peak_rss_mb": round(peak_rss, 1),
     }
-    if scan_base and scan_ms:
-        doc["scan_speedup"] = doc["scan_baseline_ms_p50"] / scan_ms   # type: ignore
-    if scan_numpy and scan_same:      # the same poses: what the compiled loop gains
-        doc["scan_compiled_speedup"] = percentile(scan_numpy, 0.5) / \
-            percentile(scan_same, 0.5)
-    if base_ms:
-        doc["global_plan_speedup"] = doc["global_plan_baseline_ms_p50"] / \
-            doc["global_plan_ms_p50"]   # type: ignore
+    if lidar["march"]:               # the same poses, one noiseless cast each
+        doc["scan_speedup"] = _ratio(lidar["march"], lidar["compiled"])
+        doc["scan_compiled_speedup"] = _ratio(lidar["numpy"], lidar["compiled"])
+    if lidar["kept"]:                # the same at-rest poses: a fresh cast and noise, or noise
+        doc["scan_at_rest_speedup"] = _ratio(lidar["fresh"], lidar["kept"])
+        doc["scan_at_rest_poses_timed"] = len(lidar["kept"])
+    if plans_after:                  # the same pairs on the same costmap, one plan each
+        excess = [p["excess"] for p in plans_after]
+        doc["global_plan_speedup"] = _ratio([p["fine_ms"] for p in plans_after],
+                                            [p["coarse_ms"] for p in plans_after])
+        doc["global_plan_length_excess_max"] = max(excess)
+        doc["global_plan_length_excess_min"] = min(excess)
+        doc["global_plan_length_bound"] = COARSE_LENGTH_BOUND
+        doc["global_plan_length_within_bound"] = all(abs(e) <= COARSE_LENGTH_BOUND
+                                                     for e in excess)
     return {k: (None if isinstance(v, float) and not math.isfinite(v) else v)
             for k, v in doc.items()}
+
+
+def _p50(values: List[float]) -> Optional[float]:
+    return percentile(values, 0.5) if values else None
+
+
+def _ratio(baseline: List[float], target: List[float]) -> Optional[float]:
+    """p50 of the baseline's times over p50 of the target's (same inputs, one call each)."""
+    b, t = _p50(baseline), _p50(target)
+    return b / t if b is not None and t else None
+
+
+def _sample(poses: List[Pose], n: int = SCAN_SAMPLE) -> List[Pose]:
+    """``n`` poses spread evenly over the drive, each pose once."""
+    distinct = list(dict.fromkeys(poses))
+    if len(distinct) <= n:
+        return distinct
+    return [distinct[round(i * (len(distinct) - 1) / (n - 1))] for i in range(n)]
+
+
+def _time_scans(truth: Any, spec: Any, moving: List[Pose], at_rest: List[Pose],
+                out: Dict[str, List[float]]) -> None:
+    """One call of each form per pose, interleaved pose by pose, in ms: plain marching,
+    the numpy tracing and the compiled tracing on the moving poses; on the at-rest poses
+    a fresh cast with noise against the kept scan's noise alone (what the simulator
+    does with a robot at rest)."""
+    rng = np.random.default_rng(0)
+    for x, y, yaw, _lv in moving:
+        for key, fn in (("march", lambda: cast_marching(truth, x, y, yaw, spec)),
+                        ("numpy", lambda: cast(truth, x, y, yaw, spec, compiled=False)),
+                        ("compiled", lambda: cast(truth, x, y, yaw, spec))):
+            t = time.perf_counter()
+            fn()
+            out[key].append((time.perf_counter() - t) * 1e3)
+    for x, y, yaw, _lv in at_rest:
+        clean = cast(truth, x, y, yaw, spec)
+        t = time.perf_counter()
+        add_noise(cast(truth, x, y, yaw, spec).copy(), spec, rng)
+        out["fresh"].append((time.perf_counter() - t) * 1e3)
+        t = time.perf_counter()
+        add_noise(clean.copy(), spec, rng)
+        out["kept"].append((time.perf_counter() - t) * 1e3)

@@ -14,13 +14,14 @@ measure against (``bench-distances``); it is slower and less exact.
 """
 from __future__ import annotations
 
+import heapq
 import math
 from dataclasses import dataclass
 from typing import List, Optional, Sequence, Tuple
 
 import numpy as np
-from scipy.sparse import coo_matrix
-from scipy.sparse.csgraph import shortest_path
+from scipy.sparse import coo_matrix, csr_matrix
+from scipy.sparse.csgraph import dijkstra, shortest_path
 from shapely.geometry import LineString, MultiPolygon, Point, Polygon
 from shapely.geometry.polygon import orient
 from shapely.ops import nearest_points
@@ -30,6 +31,7 @@ Point2 = Tuple[float, float]
 _TOL = 1e-4           # metres: segments may graze the eroded boundary by this much
 MIN_CLEARANCE = 0.01
 QUAD_SEGMENTS = 2     # segments per quarter circle of a buffer (positional: 1.8 and 2.x)
+_SMALL_GRAPH_EDGES = 3000  # a point's search below this many arcs: Python beats scipy's call
 # The robot's clearance: the distance d_ij keeps from walls, the radius of the simulated
 # robot and of its costmap's inscribed circle, the clearance of the grid baseline. The
 # one default; Settings.clearance overrides it for a robot.
@@ -144,11 +146,27 @@ class _Rung:
         if self.convex:
             return
         self.nodes = self.snapped + _reflex_vertices(free)
-        self.inside = prep(free.buffer(_TOL, QUAD_SEGMENTS))
+        grown = free.buffer(_TOL, QUAD_SEGMENTS)
+        self.inside = prep(grown)
+        self.walls = _ring_edges(grown)
+        self.node_xy = np.asarray(self.nodes, dtype=float).reshape(-1, 2)
         rows, cols, vals = _sight_lines(self.inside, self.nodes)
-        self.rows = np.asarray(rows, dtype=np.intp) + 1       # the source is node 0
-        self.cols = np.asarray(cols, dtype=np.intp) + 1
-        self.vals = np.asarray(vals, dtype=float)
+        # the sight lines both ways as CSR rows 1..m (the source is node 0, whose row
+        # each point adds): a directed search from the source over the same edges
+        # settles the same distances as the undirected one, to the bit (each is the
+        # least of dist + edge over the same neighbours)
+        m = len(self.nodes)
+        r = np.asarray(rows + cols, dtype=np.intp)
+        order = np.argsort(r, kind="stable")
+        self.data = np.asarray(vals + vals, dtype=float)[order]
+        self.indices = (np.asarray(cols + rows, dtype=np.int32) + 1)[order]
+        self.ends = np.cumsum(np.bincount(r, minlength=m))     # row ends, before node 0's
+        self.adj: Optional[List[List[Tuple[int, float]]]] = None
+        if len(self.data) <= _SMALL_GRAPH_EDGES:      # searched in Python floats instead
+            self.adj = [[] for _ in range(m + 1)]
+            for a, b, w in zip(rows, cols, vals):
+                self.adj[a + 1].append((b + 1, w))
+                self.adj[b + 1].append((a + 1, w))
 
     def from_point(self, source: Point2) -> np.ndarray:
         (sx, sy), leg = self._snap_source(source)
@@ -158,16 +176,48 @@ class _Rung:
             diff = xy[0] - xy[1:]
             return np.hypot(diff[:, 0], diff[:, 1]) + leg + self.legs
         n = len(self.nodes) + 1
-        srow, scol, sval = _sight_lines(self.inside, [(sx, sy), *self.nodes], only=0)
-        graph = coo_matrix((np.concatenate([sval, self.vals]),
-                            (np.concatenate([np.asarray(srow, dtype=np.intp), self.rows]),
-                             np.concatenate([np.asarray(scol, dtype=np.intp), self.cols]))),
-                           shape=(n, n)).tocsr()
-        dist = shortest_path(graph, method="D", directed=False, indices=[0])[0, 1:k + 1]
+        scol, sval = _sight_lines_from(self.inside, self.walls, (sx, sy), self.nodes,
+                                       self.node_xy)
+        if self.adj is not None:
+            return np.array(_settle(self.adj, list(zip(scol, sval)), k)) + leg + self.legs
+        s = len(sval)
+        indptr = np.empty(n + 1, dtype=np.int32)
+        indptr[0], indptr[1] = 0, s
+        indptr[2:] = self.ends + s
+        graph = csr_matrix((np.concatenate([np.asarray(sval, dtype=float), self.data]),
+                            np.concatenate([np.asarray(scol, dtype=np.int32), self.indices]),
+                            indptr), shape=(n, n))
+        dist = dijkstra(graph, directed=True, indices=0)[1:k + 1]
         return dist + leg + self.legs
 
     def _snap_source(self, source: Point2) -> Tuple[Point2, float]:
         return _snap_point(self.free, self.pfree, source)
+
+
+def _settle(adj: List[List[Tuple[int, float]]], first: List[Tuple[int, float]], k: int
+            ) -> List[float]:
+    """Dijkstra from node 0 (its edges ``first``) until nodes 1..k are settled: their
+    distances. Each settled distance is the least ``dist + edge`` over its neighbours,
+    which has one solution, so they are scipy's to the bit (a test compares them)."""
+    n = len(adj)
+    dist = [math.inf] * n
+    dist[0] = 0.0
+    done = bytearray(n)
+    heap: List[Tuple[float, int]] = [(0.0, 0)]
+    left = k
+    while heap and left:
+        d, u = heapq.heappop(heap)
+        if done[u]:
+            continue
+        done[u] = 1
+        if 1 <= u <= k:
+            left -= 1
+        for v, w in (first if u == 0 else adj[u]):
+            nd = d + w
+            if nd < dist[v]:
+                dist[v] = nd
+                heapq.heappush(heap, (nd, v))
+    return dist[1:k + 1]
 
 
 # --- geometry helpers -------------------------------------------------------------------
@@ -256,6 +306,63 @@ def _sight_lines(inside, nodes: Sequence[Point2], only: Optional[int] = None
                 cols.append(j)
                 vals.append(max(math.hypot(xj - xi, yj - yi), 1e-9))
     return rows, cols, vals
+
+
+def _ring_edges(geom) -> np.ndarray:
+    """Every boundary edge of a polygon or multipolygon as rows (x0, y0, x1, y1), edges
+    of length 0 left out."""
+    parts = list(geom.geoms) if isinstance(geom, MultiPolygon) else [geom]
+    rings = [r for p in parts for r in (p.exterior, *p.interiors)]
+    edges = [np.column_stack([xy[:-1], xy[1:]]) for xy in
+             (np.asarray(r.coords, dtype=float)[:, :2] for r in rings) if len(xy) > 1]
+    out = np.concatenate(edges) if edges else np.zeros((0, 4))
+    return out[(out[:, 0] != out[:, 2]) | (out[:, 1] != out[:, 3])]
+
+
+_SURE = 1e-7          # metres: a sign decided this far from 0 cannot be a rounding error
+_SIGHT_CHUNK = 200_000    # node-edge pairs tested at once
+
+
+def _sight_lines_from(inside, walls: np.ndarray, source: Point2, nodes: Sequence[Point2],
+                      node_xy: np.ndarray) -> Tuple[List[int], List[float]]:
+    """``_sight_lines(inside, [source, *nodes], only=0)``'s columns and values, with the
+    same answer for every node: a segment that crosses a wall edge with every sign
+    clear of rounding (by :data:`_SURE`) leaves the polygon; one clear of every edge
+    stays inside (the source is inside); shapely decides the few others."""
+    sx, sy = source
+    m = len(nodes)
+    verdict = np.zeros(m, dtype=np.int8)          # 1 seen, -1 blocked, 0 ask shapely
+    if len(walls) and m:
+        ax, ay, bx, by = walls[:, 0], walls[:, 1], walls[:, 2], walls[:, 3]
+        ex, ey = bx - ax, by - ay
+        elen = np.hypot(ex, ey)
+        d1 = (ex * (sy - ay) - ey * (sx - ax)) / elen            # the source from each wall
+        step = max(1, _SIGHT_CHUNK // len(walls))
+        for lo in range(0, m, step):
+            px, py = node_xy[lo:lo + step, 0:1], node_xy[lo:lo + step, 1:2]
+            d2 = (ex * (py - ay) - ey * (px - ax)) / elen        # each node from each wall
+            dx, dy = px - sx, py - sy
+            slen = np.hypot(dx, dy)
+            slen[slen == 0] = np.nan                              # a point: shapely's call
+            d3 = (dx * (ay - sy) - dy * (ax - sx)) / slen        # the walls' ends from
+            d4 = (dx * (by - sy) - dy * (bx - sx)) / slen        # each sight line
+            sure12 = (np.abs(d1) > _SURE) & (np.abs(d2) > _SURE)
+            sure34 = (np.abs(d3) > _SURE) & (np.abs(d4) > _SURE)
+            apart = (sure12 & ((d1 > 0) == (d2 > 0))) | (sure34 & ((d3 > 0) == (d4 > 0)))
+            cross = sure12 & sure34 & ((d1 > 0) != (d2 > 0)) & ((d3 > 0) != (d4 > 0))
+            v = np.where(cross.any(axis=1), -1, np.where(apart.all(axis=1), 1, 0))
+            v[np.isnan(slen[:, 0])] = 0
+            verdict[lo:lo + step] = v
+    cols: List[int] = []
+    vals: List[float] = []
+    for j, ok in enumerate(verdict.tolist()):
+        xj, yj = nodes[j]
+        if ok == 0:
+            ok = 1 if inside.covers(LineString([(sx, sy), (xj, yj)])) else -1
+        if ok == 1:
+            cols.append(j + 1)
+            vals.append(max(math.hypot(xj - sx, yj - sy), 1e-9))
+    return cols, vals
 
 
 def polygon_mask(r: np.ndarray, c: np.ndarray, shape: Tuple[int, ...]) -> np.ndarray:

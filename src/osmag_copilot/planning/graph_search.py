@@ -34,6 +34,12 @@ from .region_overlay import (DIRECT, FROM_START, SHORTCUT, TO_GOAL, RegionArcs,
 
 APSP_MAX_VERTICES = 3000      # all-pairs tables up to this many vertices (72 MB at 3000)
 APSP_CACHE = 4                # pc vectors whose tables are kept
+# A pc vector's table is built when the vector is asked for the (n / this)-th time (ski
+# rental): a table costs about as much as that many requests' full searches (paper's
+# building, n = 186: 6.6-13 ms against 0.2-0.5 ms more per request than a table lookup),
+# so a vector asked for a few times (one mission's plans) never pays a build, and one
+# asked for often pays at most about twice what knowing the future would have cost.
+TABLE_AFTER_DIVISOR = 6
 INF = np.inf
 
 Chain = List[Tuple[int, int]]          # (vertex, edge into it): -1 start, -2 goal, -3 direct
@@ -133,7 +139,8 @@ class GraphSearch:
         self.edge_areas = [tuple(e.areas) for e in graph.edges]
         self.edge_base = base
         self._tables: "OrderedDict[bytes, Table]" = OrderedDict()
-        self._seen: "OrderedDict[bytes, None]" = OrderedDict()
+        self._seen: "OrderedDict[bytes, int]" = OrderedDict()   # vector -> times asked
+        self.table_after = max(2, n // TABLE_AFTER_DIVISOR)
         self.g_edge = g_edge
         self.area_pos = _grouped(np.concatenate([self.g_area0, self.g_area1]),
                                  np.concatenate([self.graph_pos, self.graph_pos]), n_areas + 1)
@@ -182,17 +189,29 @@ class GraphSearch:
             self._last_table = (pcv, no_stairs, table)
         return table
 
-    def _table_of(self, pcv: np.ndarray, no_stairs: bool) -> Optional[Table]:
+    def tabulate(self, pc: Mapping[str, float], no_stairs: bool) -> bool:
+        """Build (or find) the all-pairs table of a pc vector now, for a caller that
+        knows the vector will be asked for often (benchmarks' set-up); False where the
+        graph is too large for tables."""
+        if self.n > APSP_MAX_VERTICES:
+            return False
+        self._table_of(self.pc_vector(pc), no_stairs, build=True)
+        return True
+
+    def _table_of(self, pcv: np.ndarray, no_stairs: bool, build: bool = False
+                  ) -> Optional[Table]:
         key = hashlib.blake2b(pcv.tobytes() + bytes([no_stairs]), digest_size=16).digest()
         hit = self._tables.get(key)
         if hit is not None:
             self._tables.move_to_end(key)
             return hit
-        if key not in self._seen:          # built for a vector asked for a second time
-            self._seen[key] = None
-            while len(self._seen) > 64:
-                self._seen.popitem(last=False)
-            return None
+        if not build:              # built once the vector's searches cost as much
+            asked = self._seen.pop(key, 0) + 1
+            if asked < self.table_after:
+                self._seen[key] = asked
+                while len(self._seen) > 64:
+                    self._seen.popitem(last=False)
+                return None
         a, b, e = self.pairs[no_stairs]
         w = self.edge_base[e] + pcv[a] + pcv[b]
         m = csr_matrix((w, (a, b)), shape=(self.n, self.n))     # one arc per pair

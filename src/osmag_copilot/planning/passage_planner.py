@@ -19,7 +19,9 @@ from __future__ import annotations
 import heapq
 import math
 from dataclasses import dataclass, field, replace
-from typing import Dict, FrozenSet, List, Mapping, Optional, Sequence, Tuple
+from typing import Dict, FrozenSet, Iterable, List, Mapping, Optional, Sequence, Tuple
+
+import numpy as np
 
 from ..map.area import VerticalKind
 from .d_ij import DijConfig, PointSolver
@@ -113,6 +115,7 @@ class PassagePlanner:
         self.search = GraphSearch(g, self._edge_base, self._edge_stairs)
         self._anchor_cache: Dict[str, List[float]] = {}
         self._area_cache: Dict[Tuple[str, float, float], Optional[str]] = {}
+        self._level_boxes: Dict[str, Tuple[List[str], np.ndarray]] = {}
         self._geometry: Optional[Tuple[List[Tuple[float, float]],
                                        List[Tuple[float, float]]]] = None
 
@@ -127,6 +130,25 @@ class PassagePlanner:
         if chain is None:
             return PlanResult(False, self._no_path_reason(query, request))
         return self._result(query, request, chain, cost, None)
+
+    def tabulate(self, passage_costs: Mapping[str, float], no_stairs: bool = False) -> bool:
+        """Build the all-pairs table of these pc_i now (:meth:`GraphSearch.tabulate`):
+        set-up for a caller that will plan with them often; False on a graph too large
+        for tables."""
+        return self.search.tabulate(passage_costs, no_stairs)
+
+    def prepare_poses(self, areas: Optional[Iterable[str]] = None) -> int:
+        """Build now what the first plan from a pose in each area (default: every leaf
+        with a passage) would build: the area's sight lines among its doors and reflex
+        vertices (up to about 0.8 s in the paper's largest corridors). Later poses in
+        the area pay only their own. Returns the number of areas prepared."""
+        done = 0
+        for area in (self.graph.area_ids if areas is None else areas):
+            g = self.graph
+            if area in g.area_index and g.area_vertices[g.area_index[area]]:
+                self._solver(area, False).distances(self.map.areas[area].anchor())
+                done += 1
+        return done
 
     def _admit(self, request: PlanRequest) -> Tuple[Optional[_Query], PlanResult]:
         """The query of a request, or why it is refused before any search."""
@@ -231,8 +253,22 @@ class PassagePlanner:
         if key not in self._area_cache:
             if len(self._area_cache) > 256:
                 self._area_cache.clear()
-            self._area_cache[key] = self.map.area_at(x, y, level)
+            self._area_cache[key] = self._area_containing(x, y, level)
         return self._area_cache[key]
+
+    def _area_containing(self, x: float, y: float, level: str) -> Optional[str]:
+        """``map.area_at``'s answer, the leaves' bounding boxes tested at once first."""
+        boxes = self._level_boxes.get(level)
+        if boxes is None:
+            ids = self.map.leaves_on_level(level)
+            boxes = self._level_boxes[level] = (ids, np.array(
+                [self.map.areas[a].polygon.bounds for a in ids], dtype=float).reshape(-1, 4))
+        ids, b = boxes
+        near = np.nonzero((b[:, 0] <= x) & (x <= b[:, 2]) & (b[:, 1] <= y) & (y <= b[:, 3]))[0]
+        hits = [ids[i] for i in near.tolist() if self.map.areas[ids[i]].contains_xy(x, y)]
+        if not hits:
+            return None
+        return min(hits, key=lambda a: self.map.areas[a].polygon.area)
 
     def _anchor_lengths(self, area: str) -> List[float]:
         """d_ij from the area's anchor to each of its vertices (kept per area)."""
