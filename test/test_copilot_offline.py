@@ -6,9 +6,9 @@ import pytest
 
 from conftest import SHARED, replay, shared
 from osmag_copilot.copilot.compact_map import compact_map
-from osmag_copilot.copilot.time_window import FURTHER_NOTICE, time_window
+from osmag_copilot.copilot.notices.time_window import FURTHER_NOTICE, time_window
 from osmag_copilot.copilot.experience import Experience, ExperienceError
-from osmag_copilot.copilot.mentions import PlaceLexicon, find_mentions
+from osmag_copilot.copilot.notices.mentions import PlaceLexicon, find_mentions
 from osmag_copilot.copilot.messages import load_messages, parse_message, parse_messages
 from osmag_copilot.copilot.navigation_event_monitor import NavigationEventMonitor
 from osmag_copilot.copilot.passage_cost import (CostParams, GroundingError, ground_goal,

@@ -190,7 +190,7 @@ def test_prompts_delimit_untrusted_text(server, demo_map):
 def test_names_the_paper_lost_all_ground(paper_map):
     """The 14 of 95 answers the paper could not parse named areas like these."""
     from osmag_copilot.copilot.llm_copilot import Grounder
-    from osmag_copilot.copilot.mentions import PlaceLexicon
+    from osmag_copilot.copilot.notices.mentions import PlaceLexicon
     g = Grounder(paper_map, PlaceLexicon(paper_map))
     expect = {"B sector": "E1b-F1-COR-01", "sector b": "E1b-F1-COR-01",
               "1D-104": "E1d-F1-04", "1d104": "E1d-F1-04", "1D 103.A": "E1d-F1-08",

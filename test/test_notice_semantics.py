@@ -7,7 +7,7 @@ import pytest
 from osmag_copilot.copilot.judges import Judgement
 from osmag_copilot.copilot.messages import parse_message
 from osmag_copilot.copilot.navigation_event_monitor import NavigationEventMonitor
-from osmag_copilot.copilot.notice_semantics import read
+from osmag_copilot.copilot.notices.notice_semantics import read
 from osmag_copilot.harness import judgment_bench as jb
 
 from conftest import PAPER_MAP, shared

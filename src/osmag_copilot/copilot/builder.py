@@ -17,14 +17,14 @@ from ..planning.passage_graph import GraphConfig
 from ..planning.passage_planner import PassagePlanner
 from .clock import Clock
 from .event_book import EventBook
-from .event_judge import EventJudge
+from .notices.event_judge import EventJudge
 from .experience import Experience
 from .experience_store import ExperienceSource, ExperienceStore
 from .llm_backend import LLMError, make_backend
 from .llm_copilot import (LLMCopilot, LLMGoalGrounder, LLMMessageJudge, LLMPathJudge,
                           missing_prompts, prompts_dir)
 from .judges import MessageJudge, PathJudge
-from .mentions import PlaceLexicon
+from .notices.mentions import PlaceLexicon
 from .mission import Copilot
 from .navigation_event_monitor import NavigationEventMonitor, RulePathJudge
 from .passage_cost import OfflineGoalGrounder, PassageCostEvaluator

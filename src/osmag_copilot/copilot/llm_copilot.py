@@ -26,12 +26,12 @@ from ..errors import UnknownNameError
 from ..map.osmag_map import OsmAgMap
 from .compact_map import compact_map
 from .events import Event
-from .time_window import time_window
+from .notices.time_window import time_window
 from .experience import Experience
 from .judges import (GoalGrounder, GoalGrounding, Judgement, MessageJudge, PathCheck,
                      PathJudge)
 from .llm_backend import Backend, LLMConfig, LLMError
-from .mentions import Mention, PlaceLexicon, find_mentions
+from .notices.mentions import Mention, PlaceLexicon, find_mentions
 from .messages import Message
 from .passage_cost import choose_goal
 

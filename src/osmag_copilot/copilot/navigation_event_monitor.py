@@ -25,11 +25,11 @@ from ..map.area import VerticalKind
 from ..map.osmag_map import OsmAgMap
 from .clock import Clock, ScriptedClock
 from .event_book import EventBook
-from .event_judge import EventJudge
+from .notices.event_judge import EventJudge
 from .events import Event
 from .json_file import Restored
 from .judges import MessageJudge, PathCheck, PathJudge
-from .mentions import PlaceLexicon
+from .notices.mentions import PlaceLexicon
 from .messages import Message
 
 

@@ -17,7 +17,7 @@ from shapely.errors import ShapelyError
 from ..errors import OsmAgError
 from .experience import Experience
 from .judges import GoalGrounder, GoalGrounding
-from .mentions import Mention, PlaceLexicon, find_mentions, floor_of
+from .notices.mentions import Mention, PlaceLexicon, find_mentions, floor_of
 from ..map.osmag_map import OsmAgMap, level_value
 from ..map.passage import PassageType
 

@@ -11,9 +11,9 @@ import re
 from dataclasses import dataclass
 from typing import Dict, FrozenSet, Iterable, List, Optional, Set, Tuple
 
-from ..map.area import AreaType, VerticalKind
-from ..map.osmag_map import OsmAgMap, level_value
-from ..map.semantic_index import normalize_text, room_key
+from ...map.area import AreaType, VerticalKind
+from ...map.osmag_map import OsmAgMap, level_value
+from ...map.semantic_index import normalize_text, room_key
 
 _VAGUE = {"some", "several", "few", "certain", "many", "your", "my", "our", "their",
           "his", "her", "any", "other", "nearby"}

@@ -16,13 +16,13 @@ import re
 from datetime import datetime
 from typing import FrozenSet, List, Sequence, Set, Tuple
 
-from ..map.area import AreaType, VerticalKind
-from ..map.osmag_map import OsmAgMap
+from ...map.area import AreaType, VerticalKind
+from ...map.osmag_map import OsmAgMap
 from . import notice_semantics as ns
-from .events import Event
-from .judges import Judgement
+from ..events import Event
+from ..judges import Judgement
 from .mentions import Mention, PlaceLexicon, find_mentions
-from .messages import Message
+from ..messages import Message
 from .time_window import time_window
 
 UNIVERSAL = r"\b(?:the )?(?:whole|entire) building\b|\b(?:all|every) (?:areas?|rooms?|" \
