@@ -40,7 +40,8 @@
   <node if="$(arg record)" pkg="rosbag" type="record" name="recorder"
         args="-O $(arg bag) /base_pose_ground_truth /level /copilot/planned_path
               /copilot/markers /notifications /copilot/navigate/goal
-              /copilot/navigate/feedback /copilot/navigate/result /diagnostics"/>
+              /copilot/navigate/feedback /copilot/navigate/result /diagnostics
+              /copilot/instruction"/>
   <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz"
         args="-d $(find osmag_copilot)/config/copilot.rviz"/>
 </launch>

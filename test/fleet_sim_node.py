@@ -101,6 +101,7 @@ class FleetSim(unittest.TestCase):
         state, res1 = self.r1.navigate("go to room 2A-203")
         self.assertEqual(state, GoalStatus.SUCCEEDED, res1.message)
         self.assertTrue(any(f.degraded for f in self.r1.feedback))
+        self.assertTrue(res1.degraded and "degraded: " in res1.message, res1)  # as it said
         self.assertNotIn(WEST_DOOR, res1.passages)
         state, res0 = self.r0.navigate("go to room 2A-201")
         self.assertEqual(state, GoalStatus.SUCCEEDED, res0.message)

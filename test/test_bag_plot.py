@@ -67,3 +67,38 @@ def test_bag_plot_on_a_file_that_is_no_bag(tmp_path, capsys):
     assert main(["bag-plot", str(bad), "--map", MAP, "--out", str(tmp_path / "x.png"),
                  "--json"]) == 1
     assert "cannot read bag" in json.loads(capsys.readouterr().out)["error"]
+
+
+def test_the_instruction_comes_from_the_latched_topic_when_the_goal_was_missed(
+        tmp_path, demo_map, capsys):
+    """The recorder subscribed after the goal went out: the copilot's latched
+    ~instruction still names what was asked."""
+    import rospy
+    bag = tmp_path / "late.bag"
+    with rosbag.Bag(str(bag), "w") as b:
+        b.write("/copilot/instruction", String("bring this to Lena Hoffmann"), rospy.Time(2))
+        o = Odometry()
+        o.pose.pose.position.x, o.pose.pose.position.y = 37.5, 6.0
+        b.write("/base_pose_ground_truth", o, rospy.Time(3))
+    out = tmp_path / "late.png"
+    assert main(["bag-plot", str(bag), "--map", MAP, "--out", str(out), "--json"]) == 0
+    doc = json.loads(capsys.readouterr().out)
+    assert doc["instruction"] == "bring this to Lena Hoffmann"
+
+
+def test_a_long_failure_is_cut_at_an_item_with_an_ellipsis(tmp_path, demo_map, capsys):
+    import rospy
+    areas = [f"SBb-F1-ROOM-{i:02d}" for i in range(60)]
+    bag = tmp_path / "failed.bag"
+    with rosbag.Bag(str(bag), "w") as b:
+        r = NavigateActionResult()
+        r.result.success, r.result.error_code = False, 2
+        r.result.message = f"no path: the monitor had rejected: avoid {', '.join(areas)}"
+        b.write("/copilot/navigate/result", r, rospy.Time(5))
+    out = tmp_path / "failed.png"
+    assert main(["bag-plot", str(bag), "--map", MAP, "--out", str(out), "--json"]) == 0
+    outcome = json.loads(capsys.readouterr().out)["outcome"]
+    assert outcome.startswith("failed (code 2): no path") and "…" in outcome
+    head = outcome.split("…")[0]
+    assert head.rstrip(", ").rsplit(" ", 1)[-1] in areas       # a whole name, then "…"
+    assert outcome.endswith(" m driven") and len(outcome) < 400

@@ -342,6 +342,8 @@ def cmd_simulate(args: argparse.Namespace) -> int:
     from .sim import Goal, Simulator, load_world
     m = load(args.map)
     world = load_world(args.world, m)
+    for warning in world.warnings:                 # a fallback start, a foreign world
+        print(f"warning: {warning}", file=sys.stderr)
     x, y, level, yaw = args.goal
     if level not in m.levels:
         raise UsageError(f"goal level {level!r} is not in the map (levels: {m.levels})")

@@ -116,6 +116,7 @@ class Progress:
     replans: int
     passage: Optional[str] = None            # passage driven to; None: the goal pose
     route: Optional[RouteUpdate] = None
+    degraded: bool = False                   # the goal came from the offline fallback
 
 
 Feedback = Callable[[Progress], None]
@@ -158,8 +159,12 @@ class Copilot:
             now = self.monitor.clock()
             if goal_area:
                 goal = self.map.resolve_area(goal_area)
-                ev = self.evaluator.evaluate(instruction or goal_area, start_area, now)
-                costs, degraded = ev.costs, False
+                try:        # the text's pc_i; the goal stands even if it names no area
+                    costs = self.evaluator.evaluate(instruction or goal_area, start_area,
+                                                    now).costs
+                except GroundingError:
+                    costs = self.evaluator.costs(now)
+                degraded = False
                 why = f"goal given: {self.map.display(goal)}"
             else:
                 ev = self.evaluator.evaluate(instruction, start_area, now)
@@ -264,7 +269,7 @@ class Copilot:
             touched = set(approval.avoid) | set(approval.soft)
             say(Progress("driving", plan.length_m, result.replans, route=RouteUpdate(
                 plan, approval.avoid, approval.soft, tuple(sorted(infeasible)),
-                tuple(self._events_touching(touched)))))
+                tuple(self._events_touching(touched))), degraded=result.degraded))
             failed: Optional[Tuple[str, str]] = None
             replan = False
             for i, wp in enumerate(plan.waypoints):
@@ -278,7 +283,7 @@ class Copilot:
                         replan = True               # a new event closed the route ahead
                         break
                 say(Progress("driving", _remaining(plan.waypoints, i, executor.pose()),
-                             result.replans, passage=wp.passage))
+                             result.replans, passage=wp.passage, degraded=result.degraded))
                 drive = executor.go(wp)
                 result.path_length += drive.length_m
                 if cancelled():

@@ -90,8 +90,9 @@ class NavigationEventMonitor:
 
     @property
     def events(self) -> Dict[str, Event]:
-        """A copy of the tracked events, by name."""
+        """A copy of the tracked events, by name (those expired by now pruned first)."""
         with self._lock:
+            self.book.prune(self.clock())
             return dict(self.book.events)
 
     def set_events(self, events: Sequence[Event]) -> None:
@@ -170,8 +171,10 @@ class NavigationEventMonitor:
         return self.path_judge.check(list(areas), active, now, goal, start)
 
     def events_json(self, limit: Optional[int] = None) -> List[Dict[str, Any]]:
-        """The tracked events by start time (the first ``limit`` of them)."""
+        """The tracked events by start time (the first ``limit`` of them); events whose
+        window has passed are pruned first, so none is listed after its end."""
         with self._lock:
+            self.book.prune(self.clock())
             events = sorted(self.book.events.values(), key=lambda e: e.start)[:limit]
         return [{**e.to_json(), "areas": [self.map.display(a) for a in e.areas],
                  "soft_areas": [self.map.display(a) for a in e.soft_areas]}

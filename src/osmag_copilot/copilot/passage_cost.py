@@ -219,6 +219,10 @@ class PassageCostEvaluator:
         self.experience = experience or Experience()
         self.grounder: GoalGrounder = grounder or OfflineGoalGrounder(osm_map)
 
+    def costs(self, now: Optional[datetime] = None) -> Dict[str, float]:
+        """pc_i of every passage from door types and experience alone (no goal)."""
+        return passage_costs(self.map, self.experience, now or datetime.now(), self.params)
+
     def evaluate(self, instruction: str, current_area: Optional[str] = None,
                  now: Optional[datetime] = None) -> Evaluation:
         now = now or datetime.now()

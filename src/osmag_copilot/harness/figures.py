@@ -3,6 +3,7 @@ metres on the axes, the start and the goal marked, closed and avoided areas shad
 named in a legend outside the map, and a title saying what was asked and what happened."""
 from __future__ import annotations
 
+import textwrap
 from pathlib import Path
 from typing import Any, Dict, Iterable, List, Optional, Sequence, Tuple
 
@@ -12,6 +13,31 @@ from ..planning.occupancy_grid import FREE, render_level
 
 TracePoint = Tuple[float, float, str]          # x, y, level
 CLOSED_COLOUR, SOFT_COLOUR, ROUTE_COLOUR = "#d62728", "#ff7f0e", "#1f77b4"
+TITLE_WIDTH = 110        # characters per title line
+TITLE_LINES = 4          # lines per title paragraph (then cut at a word with "…")
+
+
+def shorten(text: str, width: int) -> str:
+    """``text`` on one line within ``width`` characters, cut at a word or list-item
+    boundary and ended with "…" when it is longer (never in the middle of a name)."""
+    text = " ".join(str(text).split())
+    if len(text) <= width:
+        return text
+    cut = text[:width - 1]
+    space = cut.rfind(" ")
+    if space > width // 2:
+        cut = cut[:space]
+    return cut.rstrip(" ,;:") + "…"
+
+
+def wrap_title(title: str, width: int = TITLE_WIDTH, lines: int = TITLE_LINES) -> str:
+    """Each paragraph of ``title`` wrapped at words, at most ``lines`` lines of it, the
+    last cut with "…" when there is more."""
+    out: List[str] = []
+    for para in title.split("\n"):
+        out += textwrap.wrap(para, width, max_lines=lines, placeholder=" …",
+                             break_long_words=False, break_on_hyphens=False) or [""]
+    return "\n".join(out)
 
 
 def draw_driven_path(osm_map: OsmAgMap, trace: Sequence[TracePoint], out: Path,
@@ -64,8 +90,11 @@ def draw_driven_path(osm_map: OsmAgMap, trace: Sequence[TracePoint], out: Path,
         ax.set_aspect("equal")
         ax.legend(handles=handles, loc="upper left", bbox_to_anchor=(1.01, 1.0),
                   fontsize=8, frameon=False)
+    title = wrap_title(title)
     fig.suptitle(title, fontsize=11)
-    fig.tight_layout(rect=(0, 0, 1, 0.97))
+    height = fig.get_size_inches()[1]                   # room for every title line
+    fig.tight_layout(rect=(0, 0, 1, 1 - min(0.3, (0.1 + 0.2 * (title.count("\n") + 1))
+                                            / height)))
     out.parent.mkdir(parents=True, exist_ok=True)
     fig.savefig(out, dpi=90, bbox_inches="tight")
     plt.close(fig)

@@ -139,20 +139,28 @@ class OsmAgMap:
 
     # --- names ------------------------------------------------------------------------
     def display(self, area_id: str) -> str:
-        """A name that resolves back to this area: 'name', or 'name@level' if needed."""
+        """A name that resolves back to this area: 'name', or 'name@level' if needed,
+        else 'way<id>' (every name it gives, :meth:`resolve_area` takes back)."""
         area = self.areas[area_id]
-        if area.name and self._area_names[area.name] == 1:
+        if area.name and self._area_names[area.name] == 1 and \
+                _plain_name(area.name, self.areas):
             return area.name
-        if area.name and self._area_names_at[(area.name, area.level)] == 1:
-            return f"{area.name}@{area.level}"
+        at = f"{area.name}@{area.level}"
+        if area.name and self._area_names_at[(area.name, area.level)] == 1 and \
+                _plain_name(at, self.areas) and self._area_names[at] == 0:
+            return at
         return f"way{area.id}"
 
     def display_passage(self, passage_id: str) -> str:
+        """Like :meth:`display`, for a passage (its level: the ``from`` side's)."""
         p = self.passages[passage_id]
-        if p.name and self._passage_names[p.name] == 1:
+        if p.name and self._passage_names[p.name] == 1 and \
+                _plain_name(p.name, self.passages):
             return p.name
-        if p.name and self._passage_names_at[(p.name, p.from_level)] == 1:
-            return f"{p.name}@{p.from_level}"
+        at = f"{p.name}@{p.from_level}"
+        if p.name and self._passage_names_at[(p.name, p.from_level)] == 1 and \
+                _plain_name(at, self.passages) and self._passage_names[at] == 0:
+            return at
         return f"way{p.id}"
 
     def resolve_area(self, text: str) -> str:
@@ -161,7 +169,7 @@ class OsmAgMap:
         try:
             return _resolve(text, "area", self.areas,
                             lambda a: a.name, lambda a: {a.level} | set(self.levels_of(a.id)),
-                            self.display)
+                            self.display, lambda a: a.level)
         except UnknownNameError as err:
             if err.candidates:
                 raise
@@ -181,7 +189,7 @@ class OsmAgMap:
     def resolve_passage(self, text: str) -> str:
         return _resolve(text, "passage", self.passages,
                         lambda p: p.name, lambda p: {p.from_level, p.to_level},
-                        self.display_passage)
+                        self.display_passage, lambda p: p.from_level)
 
     def duplicate_names(self) -> Dict[str, List[str]]:
         """Names carried by more than one area, with the way ids carrying them."""
@@ -204,18 +212,39 @@ class OsmAgMap:
                 "passages": len(self.passages), "levels": self.levels}
 
 
-def _resolve(text: str, what: str, items: Mapping[str, object], name_of, levels_of,
-             display) -> str:
-    text = text.strip()
+def _by_id(text: str, items: Mapping[str, object]) -> Optional[str]:
+    """The key ``text`` names as a way id ('-7', 'way-7', 'way 7', 'way/7', 'way#7')."""
     if text in items:
         return text
     m = _WAY_ID_RE.match(text)
     if m and m.group(1) in items:
         return m.group(1)
-    name, _, level = text.rpartition("@") if "@" in text else (text, "", "")
-    hits = [k for k, v in items.items() if name_of(v) == name]
-    if level:
-        hits = [k for k in hits if level in levels_of(items[k])]
+    if text[:3].lower() == "way" and text[3:].strip() in items:
+        return text[3:].strip()
+    return None
+
+
+def _plain_name(name: str, items: Mapping[str, object]) -> bool:
+    """A name that no way id shadows (an area named '12' beside way 12 is shown by id)."""
+    return _by_id(name.strip(), items) is None and name == name.strip()
+
+
+def _resolve(text: str, what: str, items: Mapping[str, object], name_of, levels_of,
+             display, level_of) -> str:
+    """Way id, exact name (even one with '@'), then ``name@level``: the item whose own
+    level it is (``level_of``, as :meth:`OsmAgMap.display` writes it) before one that only
+    serves that level. An ambiguous name lists choices that each resolve."""
+    text = text.strip()
+    key = _by_id(text, items)
+    if key is not None:
+        return key
+    hits = [k for k, v in items.items() if name_of(v) == text]
+    if not hits and "@" in text:
+        name, _, level = text.rpartition("@")
+        named = [k for k, v in items.items() if name_of(v) == name]
+        own = [k for k in named if level_of(items[k]) == level]
+        hits = named if not level else own if len(own) == 1 else \
+            [k for k in named if level in levels_of(items[k])]
     if len(hits) == 1:
         return hits[0]
     if not hits:

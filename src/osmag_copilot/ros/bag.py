@@ -9,12 +9,14 @@ from typing import List, Optional, Set, Tuple
 import rosbag
 from shapely.geometry import Polygon
 
+from ..harness.figures import shorten
 from ..map.elevation import level_at_elevation
 from ..map.osmag_map import OsmAgMap
 
 TOPICS = ("/base_pose_ground_truth", "/level", "/copilot/planned_path", "/copilot/markers",
           "/notifications", "/copilot/navigate/goal", "/copilot/navigate/feedback",
-          "/copilot/navigate/result", "/diagnostics")
+          "/copilot/navigate/result", "/diagnostics", "/copilot/instruction")
+OUTCOME_CHARS = 300      # of the result's message in ``outcome`` (cut at a word, "…")
 
 
 @dataclass
@@ -49,10 +51,13 @@ def read_mission(path: str, osm_map: OsmAgMap, floor_height: float) -> RecordedM
                 out.notices.append(msg.subject or msg.body[:60])
             elif topic == "/copilot/navigate/goal":
                 out.instruction = msg.goal.instruction or msg.goal.goal_area
+            elif topic == "/copilot/instruction":       # latched: also a late recorder's
+                out.instruction = msg.data
             elif topic == "/copilot/navigate/result":
                 r = msg.result
                 out.outcome = (f"arrived in {r.goal_area}" if r.success else
-                               f"failed (code {r.error_code}): {r.message[:80]}") + \
+                               f"failed (code {r.error_code}): "
+                               f"{shorten(r.message, OUTCOME_CHARS)}") + \
                     f", {r.path_length:.0f} m driven"
                 try:
                     out.goal_area = osm_map.resolve_area(r.goal_area) if r.goal_area \

@@ -9,12 +9,16 @@ from __future__ import annotations
 
 import functools
 import math
+import os
+import sys
 import threading
 import time
 import traceback
-from typing import Any, Callable, Optional, Tuple, TypeVar
+import xmlrpc.client
+from typing import Any, Callable, List, Optional, Tuple, TypeVar
 
 import rospy
+import rospy.names
 
 from ..copilot.messages import log_safe
 from ..copilot.settings import SettingsError
@@ -132,10 +136,89 @@ def _forget_old_goals(simple_server: Any) -> None:
             simple_server.next_goal = ServerGoalHandle()
 
 
+REPLACED = "new node registered with same name"     # rospy's reason for the old node
+LOOKUP_TIMEOUT = 2.0        # s (wall) for the master and the running node to answer
+
+
+class _TimeoutTransport(xmlrpc.client.Transport):
+    def make_connection(self, host: Any) -> Any:
+        conn = super().make_connection(host)
+        conn.timeout = LOOKUP_TIMEOUT
+        return conn
+
+
+def node_name(name: str, argv: Optional[List[str]] = None) -> str:
+    """The global name ``rospy.init_node(name)`` will take (``__name``, ``__ns`` and
+    ROS_NAMESPACE applied), found before the node starts."""
+    argv = sys.argv if argv is None else argv
+    base = rospy.names.load_mappings(argv).get("__name", name)
+    return rospy.names.ns_join(rospy.names.get_ros_namespace(argv=argv), base)
+
+
+def running_node(name: str, argv: Optional[List[str]] = None) -> Optional[str]:
+    """``name``'s URI when a live node of that name is registered on the master (it
+    answers, and it is not this process); None otherwise, or without a master."""
+    argv = sys.argv if argv is None else argv
+    caller = f"{node_name(name, argv)}_startup_check"
+    master_uri = rospy.names.load_mappings(argv).get("__master") or \
+        os.environ.get("ROS_MASTER_URI", "")
+    try:
+        master = xmlrpc.client.ServerProxy(master_uri, transport=_TimeoutTransport())
+        found: Any = master.lookupNode(caller, node_name(name, argv))  # [code, msg, uri]
+        code, _msg, uri = found
+        if code != 1:
+            return None
+        answer: Any = xmlrpc.client.ServerProxy(
+            str(uri), transport=_TimeoutTransport()).getPid(caller)        # [code, msg, pid]
+        code, _msg, pid = answer
+    except (OSError, xmlrpc.client.Error, ValueError, TypeError):
+        return None                # no master yet (init_node waits), or a dead node
+    return str(uri) if code == 1 and pid != os.getpid() else None
+
+
+def start_node(name: str, **kwargs: Any) -> bool:
+    """``rospy.init_node`` unless a live node already holds the name: a second launch on
+    the same master would replace the first's nodes (and take its master down with it),
+    so the newcomer refuses, with one fatal line, and returns False. A node that is
+    replaced all the same (``rosrun`` in between, a race) says so in one line as it
+    ends (:func:`note_replacement`)."""
+    uri = running_node(name)
+    if uri is not None:            # not a node yet: rospy's log format, on stderr
+        full = node_name(name)
+        print(f"[FATAL] [{time.time():.6f}]: {name}: a node named {full} is already "
+              f"running on this master ({uri}): this one does not replace it. Stop the "
+              f"other one (rosnode kill {full}, or end its launch), or start this one "
+              f"with another ROS_MASTER_URI", file=sys.stderr, flush=True)
+        return False
+    rospy.init_node(name, **kwargs)
+    note_replacement(name)
+    return True
+
+
+def shutting_down(wait: float = 2.0) -> bool:
+    """True when rospy is shutting down, waiting up to ``wait`` s (wall) for it: rospy
+    closes a replaced node's topics a moment before it raises the shutdown flag, so a
+    publisher may fail first ("publish() to a closed topic")."""
+    deadline = time.monotonic() + wait
+    while not rospy.is_shutdown() and time.monotonic() < deadline:
+        time.sleep(0.02)
+    return rospy.is_shutdown()
+
+
+def note_replacement(name: str) -> None:
+    """When ROS shuts this node down because another took its name, log one line."""
+    def hook(reason: str) -> None:
+        if REPLACED in str(reason):
+            rospy.logwarn(f"{name}: another node took the name {rospy.get_name()} on this "
+                          f"master ({REPLACED}); this one ends")
+    rospy.core.add_preshutdown_hook(hook)
+
+
 def run_node(name: str, build: Callable[[], object]) -> int:
     """Start a node: ``build`` it (a bad map or setting is one fatal line and exit 1),
-    then spin until shutdown."""
-    rospy.init_node(name)
+    then spin until shutdown. A live node of the same name: exit 1 (:func:`start_node`)."""
+    if not start_node(name):
+        return 1
     try:
         build()
     except (OsmAgError, SettingsError, KeyError, ValueError) as err:

@@ -5,7 +5,7 @@ that drives the map server (restrict_map) and move_base. Interfaces in docs/ROS.
 """
 import json
 from pathlib import Path
-from typing import Any, List, Optional
+from typing import Any, Dict, List, Optional
 
 import actionlib
 from dateutil import parser as dateparser
@@ -13,6 +13,7 @@ import rospy
 import tf2_ros
 from geometry_msgs.msg import PoseStamped
 from nav_msgs.msg import Path as PathMsg
+from std_msgs.msg import String
 from visualization_msgs.msg import MarkerArray
 
 from ..map.loader import load
@@ -37,6 +38,7 @@ from .fleet_link import FleetLink
 
 MAX_LISTED = 100            # events in one list_events reply (the JSON says how many more)
 MAX_FEEDBACK_EVENTS = 20    # event names in one feedback
+LLM_DEGRADED = "the LLM was unavailable: the offline copilot answered"
 
 
 def read_params() -> "tuple[Settings, NodeSettings]":
@@ -206,6 +208,7 @@ class CopilotNode:
         return "cancelled by the navigate action client"
 
     def on_navigate(self, goal) -> None:
+        self._route_shown = False          # set when this mission publishes a route
         try:
             self._navigate(goal)
         except Exception as err:           # noqa: BLE001 - the action must end, not hang
@@ -217,9 +220,18 @@ class CopilotNode:
             problem = self.executor.release()          # the full map back for move_base
             if problem:
                 rospy.logwarn(f"copilot: {log_safe(problem)}")
+            if not self._route_shown:      # refused, or failed before a route: no stale one
+                self._clear_route()
 
     def _navigate(self, goal) -> None:
         events: List[str] = []
+        degraded: Dict[str, None] = {}    # why the mission ran degraded, at any point
+        self._announce(goal)
+
+        def degraded_now(llm: bool) -> str:
+            reasons = [r for r in (LLM_DEGRADED if llm else "", self.fleet_degraded()) if r]
+            degraded.update(dict.fromkeys(reasons))
+            return "; ".join(reasons)
 
         def feedback(progress: Progress) -> None:
             fb = NavigateFeedback()
@@ -237,7 +249,7 @@ class CopilotNode:
                     if len(names) > MAX_FEEDBACK_EVENTS else [])
                 self._publish_route(progress.route)
             fb.events = list(events)
-            fb.degraded_reason = self.fleet_degraded()
+            fb.degraded_reason = degraded_now(progress.degraded)
             fb.degraded = bool(fb.degraded_reason)
             self.server.publish_feedback(fb)
 
@@ -262,8 +274,11 @@ class CopilotNode:
             return
         if res.error_code == NavigateResult.PREEMPTED:
             res.message = self.preempt_reason()
+        degraded_now(res.degraded)
+        if degraded:                       # as the feedback said, at any point
+            res.message += f" [degraded: {'; '.join(degraded)}]"
         result = NavigateResult(success=res.success, error_code=int(res.error_code),
-                                degraded=res.degraded,
+                                degraded=bool(degraded),
                                 goal_area=self.map.display(res.goal_area)
                                 if res.goal_area else "",
                                 passages=[self.map.display_passage(p) for p in res.passages],
@@ -290,6 +305,28 @@ class CopilotNode:
         specs = route_markers(self.map, self.executor.level, plan.areas, route.avoid,
                               route.soft, route.infeasible, self.floor_height)
         self.marker_pub.publish(markers_to_msg(specs, frame, rospy.Time.now()))
+        self._route_shown = True
+
+    def _clear_route(self) -> None:
+        """An empty ``~planned_path`` and no ``~markers``: rviz shows no route of an
+        earlier mission after a refused goal or a mission that failed before a route."""
+        frame, stamp = self.node_settings.map_frame, rospy.Time.now()
+        path = PathMsg()
+        path.header.frame_id, path.header.stamp = frame, stamp
+        self.path_pub.publish(path)
+        self.marker_pub.publish(markers_to_msg([], frame, stamp))
+
+    def _announce(self, goal) -> None:
+        """The mission's instruction on the latched ``~instruction`` (its goal area when it
+        has none), so a recorder that subscribes after the goal still learns it."""
+        text = checks.text("instruction", goal.instruction) if isinstance(
+            goal.instruction, str) else ""
+        if not text and isinstance(goal.goal_area, str) and goal.goal_area:
+            text = f"goal_area: {checks.text('goal_area', goal.goal_area, 200)}"
+        if getattr(self, "_instruction_pub", None) is None:
+            self._instruction_pub = rospy.Publisher("~instruction", String, queue_size=1,
+                                                    latch=True)
+        self._instruction_pub.publish(String(text))
 
 
 def main() -> int:

@@ -27,7 +27,7 @@ from tf2_msgs.msg import TFMessage
 from visualization_msgs.msg import MarkerArray
 
 from osmag_copilot.map.loader import load
-from osmag_copilot.errors import OsmAgError
+from osmag_copilot.errors import OsmAgError, WorldError
 from osmag_copilot.map.elevation import (DEFAULT_FLOOR_HEIGHT, elevation, floor_height_of,
                                          level_at_elevation)
 from osmag_copilot.planning.d_ij import ROBOT_CLEARANCE
@@ -456,8 +456,13 @@ class RobotIO:
 class StageSimNode:
     def __init__(self) -> None:
         osm_map = load(rospy.get_param("~map"))
-        world = load_world(rospy.get_param("~world", None) or None, osm_map,
+        world_file: Optional[str] = str(rospy.get_param("~world", "") or "").strip()
+        if str(world_file).lower() in ("", "none"):   # roslaunch drops an empty world:=
+            world_file = None
+        world = load_world(world_file, osm_map,
                            float(rospy.get_param("~clearance", ROBOT_CLEARANCE)))
+        for warning in world.warnings:       # a fallback start, a world of another map
+            rospy.logwarn(f"stage_sim: world {world_file or '(none)'}: {warning}")
         self.floor_height = floor_height_of(
             osm_map, float(rospy.get_param("~floor_height", DEFAULT_FLOOR_HEIGHT)))
         self.strict = bool(rospy.get_param("~strict", False))
@@ -505,14 +510,28 @@ class StageSimNode:
         def loop() -> None:
             while not rospy.is_shutdown():
                 stamp = self.stamp()
-                for pid in doors:
-                    pub.publish(DoorState(door_time=stamp, door_name=pid,
-                                          current_mode=DoorState.MODE_CLOSED if pid in shut
-                                          else DoorState.MODE_OPEN))
+                try:
+                    for pid in doors:
+                        pub.publish(DoorState(door_time=stamp, door_name=pid,
+                                              current_mode=DoorState.MODE_CLOSED
+                                              if pid in shut else DoorState.MODE_OPEN))
+                except rospy.ROSException:
+                    if checks.shutting_down():
+                        return             # closed by the shutdown
+                    raise
                 time.sleep(period)
         threading.Thread(target=loop, name="door-feed", daemon=True).start()
 
     def spin(self) -> None:
+        """Step and publish until shutdown; a publisher closed by the shutdown itself (the
+        node replaced by another of its name, Ctrl-C) ends the loop quietly."""
+        try:
+            self._spin()
+        except rospy.ROSException:
+            if not checks.shutting_down():
+                raise
+
+    def _spin(self) -> None:
         wall0, sim0 = time.monotonic(), self.sim.time
         next_odom = next_clock = 0.0
         steps = 0
@@ -549,12 +568,17 @@ class StageSimNode:
             steps += 1
 
 
+WORLD_HINT = ("; pass world:=<a world file of this map> (docs/SIMULATOR.md), or "
+              "world:=none for one robot at a navigable area of the map, every door open")
+
+
 def main() -> int:
-    rospy.init_node("stage_sim")
+    if not checks.start_node("stage_sim"):     # its name is taken by a live node
+        return 1
     try:
         node = StageSimNode()
     except (OsmAgError, ValueError, KeyError, OSError) as err:
-        rospy.logfatal(f"stage_sim: {err}")
+        rospy.logfatal(f"stage_sim: {err}{WORLD_HINT if isinstance(err, WorldError) else ''}")
         return 1
     node.spin()
     return 0

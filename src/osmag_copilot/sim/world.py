@@ -15,15 +15,19 @@ from typing import Any, Dict, List, Mapping, Optional, Tuple
 import jsonschema
 import numpy as np
 import yaml
+from shapely.geometry import Point
+from shapely.ops import polylabel
 from skimage.draw import polygon as draw_polygon
 
 from ..errors import OsmAgError, UnknownNameError, WorldError
-from ..map.osmag_map import OsmAgMap
+from ..map.area import AreaType, VerticalKind
+from ..map.osmag_map import OsmAgMap, level_value
 from ..planning.d_ij import ROBOT_CLEARANCE
 from ..planning.occupancy_grid import FREE, LevelRaster
 from .clearance import clearance as clearance_map
 
 CLEARANCE_CAP = 3.0     # m; ray steps and collision checks never need more
+_OTHER_MAP = " (is the world file one of another map? give a world file of this map)"
 
 _NUM = {"type": "number"}
 _POSE = {"type": "object", "additionalProperties": False,
@@ -146,6 +150,7 @@ class WorldConfig:
     elevator_ride_time: float = 10.0
     cmd_vel_timeout: float = 0.5
     physics_rate: float = 50.0
+    warnings: Tuple[str, ...] = ()   # fallbacks taken (a start the map lacks), to be shown
 
 
 def _pose(data: Mapping[str, Any], osm_map: OsmAgMap, where: str) -> Pose2D:
@@ -181,16 +186,23 @@ def parse_world(data: Optional[Mapping[str, Any]], osm_map: OsmAgMap,
     if not robot_docs:
         robot_docs = [{}]
     robots: List[RobotSpec] = []
+    warnings: List[str] = []
+    foreign = _names_of_another_map(data, robot_docs, osm_map)
+    if foreign:
+        warnings.append(f"the world names nothing of this map ({', '.join(foreign)}): read "
+                        f"as a world of another map, its start areas, closed passages and "
+                        f"obstacles are not used; give a world file of this map")
+        data = {k: v for k, v in data.items() if k not in ("closed_passages", "obstacles")}
     for i, doc in enumerate(robot_docs):
         name = doc.get("name", "robot0" if i == 0 else f"robot{i}")
-        start_doc = doc.get("start") or {"area": _default_start(osm_map)}
-        start = _pose(start_doc, osm_map, f"robot {name} start")
-        if start.level not in osm_map.levels:
-            raise WorldError(f"robot {name} start: no level {start.level!r} in the map")
         lidar = LidarSpec(**{**lidar_default, **doc.get("lidar", {})})
         limits = {k: float(doc[k]) for k in ("radius", "max_vel_x", "max_vel_theta",
                                              "acc_lim_x", "acc_lim_theta") if k in doc}
         limits.setdefault("radius", float(clearance))
+        start = _start_of(doc.get("start"), osm_map, name, i, limits["radius"], warnings,
+                          "" if foreign else _OTHER_MAP)
+        if start.level not in osm_map.levels:
+            raise WorldError(f"robot {name} start: no level {start.level!r} in the map")
         robots.append(RobotSpec(name=name, start=start, lidar=lidar, **limits))
     names = [r.name for r in robots]
     if len(set(names)) != len(names):
@@ -200,7 +212,7 @@ def parse_world(data: Optional[Mapping[str, Any]], osm_map: OsmAgMap,
         try:
             closed.append(osm_map.resolve_passage(str(ref)))
         except UnknownNameError as err:
-            raise WorldError(f"closed_passages: {err}") from err
+            raise WorldError(f"closed_passages: {err}{_OTHER_MAP}") from err
     boxes = tuple(Box(level=str(b["level"]), x=float(b["x"]), y=float(b["y"]),
                       width=float(b.get("width", 0.5)), depth=float(b.get("depth", 0.5)),
                       yaw=float(b.get("yaw", 0.0))) for b in data.get("obstacles", []))
@@ -209,7 +221,8 @@ def parse_world(data: Optional[Mapping[str, Any]], osm_map: OsmAgMap,
                        resolution=float(data.get("resolution", 0.05)),
                        elevator_ride_time=float(data.get("elevator_ride_time", 10.0)),
                        cmd_vel_timeout=float(data.get("cmd_vel_timeout", 0.5)),
-                       physics_rate=float(data.get("physics_rate", 50.0)))
+                       physics_rate=float(data.get("physics_rate", 50.0)),
+                       warnings=tuple(warnings))
 
 
 def load_world(path: Optional[str], osm_map: OsmAgMap,
@@ -230,11 +243,82 @@ def load_world(path: Optional[str], osm_map: OsmAgMap,
     return parse_world(data, osm_map, clearance)
 
 
+def _start_of(doc: Optional[Mapping[str, Any]], osm_map: OsmAgMap, name: str, index: int,
+              radius: float, warnings: List[str], hint: str = _OTHER_MAP) -> Pose2D:
+    """The robot's start pose. No start, or a start ``area`` the map does not have (a
+    world of another map): the ``index``-th of :func:`default_start_areas`, warned."""
+    where = f"robot {name} start"
+    if doc:
+        try:
+            return _pose(doc, osm_map, where)
+        except WorldError as err:
+            cause = err.__cause__
+            if not isinstance(cause, UnknownNameError) or cause.candidates:
+                raise                      # a bad pose, or an ambiguous name: say so
+            why = f"{where}: {cause}{hint}"
+    else:
+        why = f"robot {name}: the world names no start"
+    areas = default_start_areas(osm_map)
+    if not areas:
+        raise WorldError(f"{why}; and the map has no area with a passage to start in")
+    aid = areas[index % len(areas)]
+    x, y = start_point(osm_map, aid, radius)
+    area = osm_map.areas[aid]
+    warnings.append(f"{why}; it starts in {osm_map.display(aid)} (level {area.level}, "
+                    f"x {x:.2f}, y {y:.2f}), start area {index % len(areas) + 1} of the "
+                    f"map (corridors first, the lowest floor, the most passages)")
+    return Pose2D(x, y, float((doc or {}).get("yaw", 0.0)), area.level)
+
+
+def _names_of_another_map(data: Mapping[str, Any], robot_docs: List[Mapping[str, Any]],
+                          osm_map: OsmAgMap) -> List[str]:
+    """The world's names (start areas, closed passages) when it names a start area and
+    the map knows none of them (an ambiguous name is known); else [] (a world of this
+    map, whose bad names are errors)."""
+    def known(resolve, ref: str) -> bool:
+        try:
+            resolve(ref)
+        except UnknownNameError as err:
+            return bool(err.candidates)
+        return True
+    starts = [str(d["start"]["area"]) for d in robot_docs
+              if isinstance(d.get("start"), Mapping) and "area" in d["start"]]
+    closed = [str(ref) for ref in data.get("closed_passages", [])]
+    if not starts or any(known(osm_map.resolve_area, a) for a in starts) or \
+            any(known(osm_map.resolve_passage, c) for c in closed):
+        return []
+    return [f"start area {a!r}" for a in starts] + [f"closed passage {c!r}" for c in closed]
+
+
+def default_start_areas(osm_map: OsmAgMap) -> List[str]:
+    """Where a robot starts when its world names no start, best first (deterministic):
+    navigable leaf areas with a passage, not an elevator or stairs; corridors before other
+    areas and the outside last, then the lowest floor, the most passages (the hub), the
+    larger area, the way id."""
+    def key(aid: str) -> Tuple[Any, ...]:
+        a = osm_map.areas[aid]
+        return (a.area_type is not AreaType.CORRIDOR, a.area_type is AreaType.OUTSIDE,
+                level_value(a.level), -len(osm_map.passages_of(aid)), -a.polygon.area, aid)
+    return sorted((aid for aid in osm_map.leaf_ids if osm_map.passages_of(aid) and
+                   osm_map.areas[aid].vertical is VerticalKind.NONE), key=key)
+
+
+def start_point(osm_map: OsmAgMap, area_id: str, radius: float) -> Tuple[float, float]:
+    """The area's anchor, or where it is widest when the anchor lies within ``radius``
+    (and 0.1 m) of its outline."""
+    poly = osm_map.areas[area_id].polygon
+    x, y = osm_map.areas[area_id].anchor()
+    if poly.exterior.distance(Point(x, y)) >= radius + 0.1:
+        return x, y
+    p = polylabel(poly.buffer(0), tolerance=0.05)
+    return float(p.x), float(p.y)
+
+
 def _default_start(osm_map: OsmAgMap) -> str:
-    for aid in osm_map.leaf_ids:
-        if osm_map.passages_of(aid) and osm_map.areas[aid].name:
-            return osm_map.display(aid)
-    raise WorldError("the map has no area with a passage to start in")
+    areas = default_start_areas(osm_map)
+    if not areas:
+        raise WorldError("the map has no area with a passage to start in")
+    return osm_map.display(areas[0])
 
 
 @dataclass
