@@ -382,6 +382,14 @@ def cmd_bench_sim(args: argparse.Namespace) -> int:
     return EXIT_OK
 
 
+def cmd_bench_startup(args: argparse.Namespace) -> int:
+    from .harness.bench_startup import bench_startup
+    load(args.map)                                   # a broken map: one clear error first
+    doc = bench_startup(args.map, ros=args.ros, timeout=args.timeout)
+    _emit(args, doc, "\n".join(f"{k}: {v}" for k, v in doc.items()))
+    return EXIT_OK
+
+
 def _now(text: Optional[str]):
     from datetime import datetime
 
@@ -735,6 +743,12 @@ def build_parser() -> argparse.ArgumentParser:
     sp.add_argument("--seed", type=SEED, default=0)
     sp.add_argument("--no-baseline", action="store_true", help="skip the baselines")
     sp.add_argument("--controller-frequency", type=POSITIVE, default=10.0, help="Hz")
+    sp = add("bench-startup", "a first start on a map: navigate offered, planner ready, "
+             "against the synchronous start", cmd_bench_startup)
+    sp.add_argument("map")
+    sp.add_argument("--ros", action="store_true",
+                    help="also time rosrun copilot_node under a private roscore")
+    sp.add_argument("--timeout", type=POSITIVE, default=120.0, help="wall s per node start")
     sp = add("goal", "ground an instruction to its goal area (PassageCostEvaluator)",
              cmd_goal)
     sp.add_argument("map")

@@ -4,8 +4,9 @@ Notifications in, a `navigate` action out: a thin shell over osmag_copilot.copil
 that drives the map server (restrict_map) and move_base. Interfaces in docs/ROS.md.
 """
 import json
+import time
 from pathlib import Path
-from typing import Any, Dict, List, Optional
+from typing import Any, Callable, Dict, List, Optional
 
 import actionlib
 from dateutil import parser as dateparser
@@ -17,11 +18,15 @@ from std_msgs.msg import String
 from visualization_msgs.msg import MarkerArray
 
 from ..map.loader import load
-from ..copilot.builder import build_copilot, build_llm, floor_height
+from ..copilot.builder import (build_copilot, build_llm, build_monitor, build_planner,
+                               build_store, floor_height)
 from ..copilot.clock import AnchoredClock
 from ..copilot.fleet import FleetMember
 from ..copilot.messages import MAX_MESSAGE_CHARS, log_safe, parse_message
-from ..copilot.mission import Progress, RouteUpdate
+from ..copilot.experience_store import ExperienceSource
+from ..copilot.mission import Copilot, Progress, RouteUpdate
+from ..copilot.startup import Startup, StartupError, StartupState
+from ..planning.distance_table import Progress as DijProgress
 from ..copilot.settings import DEFAULT_EXPERIENCE_FILE, Settings, settings_from
 from ..errors import OsmAgError
 from ..msg import NavigateAction, NavigateFeedback, NavigateResult, Notification
@@ -53,6 +58,7 @@ def read_params() -> "tuple[Settings, NodeSettings]":
 class CopilotNode:
     def __init__(self) -> None:
         self.map = load(rospy.get_param("~map"))
+        self.map_name = Path(str(rospy.get_param("~map"))).name
         self.settings, self.node_settings = read_params()
         # ROS time (simulated time under /use_sim_time) on a calendar; no message moves it
         anchor = None
@@ -60,13 +66,16 @@ class CopilotNode:
             anchor = dateparser.parse(self.node_settings.clock_anchor)
         self.llm = build_llm(self.map, self.settings)
         self.member = self._fleet_member()
-        self.copilot = build_copilot(self.map, self.settings, llm=self.llm, store=self.member,
-                                     clock=AnchoredClock(lambda: rospy.Time.now().to_sec(),
-                                                         anchor))
-        self.monitor = self.copilot.monitor
+        clock = AnchoredClock(lambda: rospy.Time.now().to_sec(), anchor)
+        self.monitor = build_monitor(self.map, self.settings, self.llm, clock=clock)
+        self.store: Optional[ExperienceSource] = self.member if self.member is not None \
+            else build_store(self.map, self.settings)
         self.fleet = FleetLink(self.node_settings.fleet, self.member, self.monitor,
                                self.node_settings.fleet_timeout) if self.member else None
-        self.store = self.copilot.store
+        # the planner (and a first start's d_ij) in the background: every service and the
+        # action are offered at once, and a request that needs the planner waits for it
+        self._progress_logged = -1.0
+        self.startup: Startup[Copilot] = Startup(self._build_copilot, self._log_progress)
         self.floor_height = floor_height(self.map, self.settings)
         self.counter = self.monitor.book.last_serial("n")   # ids n{N}: on after a restart
         self.executor = RosExecutor(self.map, self.node_settings, self.cancel_requested,
@@ -100,6 +109,42 @@ class CopilotNode:
             rospy.loginfo(f"copilot: {log_safe(r.line(), 1000)}")
         if self.settings.clear_events:     # once: a respawned node restores again
             rospy.set_param("~clear_events", False)
+
+    def _build_copilot(self, progress: DijProgress) -> Copilot:
+        copilot = build_copilot(self.map, self.settings, llm=self.llm, monitor=self.monitor,
+                                store=self.store, planner=build_planner(
+                                    self.map, self.settings, progress=progress))
+        state = self.startup.state if hasattr(self, "startup") else StartupState()
+        how = "computed" if state.computing else "from the cache"
+        rospy.loginfo(f"copilot: planner ready, d_ij {how} "
+                      f"({time.monotonic() - state.started:.1f} s)")
+        return copilot
+
+    def _log_progress(self, state: StartupState) -> None:
+        """The first start on a map: say what is computed, then every ~2 s of wall time."""
+        if state.done == 0:
+            rospy.loginfo(f"copilot: computing d_ij for {state.total} areas of "
+                          f"{self.map_name} (first start on this map; cached for the next)")
+        elif state.done == state.total or time.monotonic() - self._progress_logged >= 2.0:
+            rospy.loginfo(f"copilot: d_ij {state.done}/{state.total} areas "
+                          f"({time.monotonic() - state.started:.1f} s)")
+        else:
+            return
+        self._progress_logged = time.monotonic()
+
+    def planner_ready(self, feedback: Optional[Callable[[str], None]] = None) -> Copilot:
+        """The copilot once built; waits (wall clock, ``~startup_timeout``) on a first
+        start, telling ``feedback`` how far d_ij is every second."""
+        deadline = time.monotonic() + self.node_settings.startup_timeout
+        while not self.startup.ready and feedback is not None and \
+                time.monotonic() < deadline and not rospy.is_shutdown():
+            feedback(f"starting: {self.startup.state.describe()}")
+            try:
+                return self.startup.wait(min(1.0, deadline - time.monotonic()))
+            except StartupError:
+                if self.startup.state.finished is not None:
+                    raise
+        return self.startup.wait(max(0.0, deadline - time.monotonic()))
 
     def _fleet_member(self) -> Optional[FleetMember]:
         """With ``~fleet``: the fleet's experience, a local copy kept in
@@ -139,8 +184,9 @@ class CopilotNode:
                                            GOAL_NOT_UNDERSTOOD, message=why))
     def on_plan(self, req) -> PlanRouteResponse:
         try:
+            copilot = self.planner_ready()
             pose_now = self.executor.pose()
-            approval, goal, degraded, why = self.copilot.plan(
+            approval, goal, degraded, why = copilot.plan(
                 checks.text("instruction", req.instruction),
                 pose_now, checks.text("goal_area", req.goal_area, 200))
         except (OsmAgError, ValueError, tf2_ros.TransformException) as err:
@@ -253,6 +299,11 @@ class CopilotNode:
             fb.degraded = bool(fb.degraded_reason)
             self.server.publish_feedback(fb)
 
+        def starting(state: str) -> None:
+            fb = NavigateFeedback()
+            fb.state = state
+            self.server.publish_feedback(fb)
+
         if not self.executor.wait_ready(30.0):
             self.server.set_aborted(NavigateResult(success=False, error_code=NavigateResult.
                                                    MOVE_BASE_FAILURE,
@@ -266,8 +317,9 @@ class CopilotNode:
                                                    GOAL_NOT_UNDERSTOOD, message=str(err)))
             return
         try:
-            res = self.copilot.run(instruction, self.executor, goal_area, feedback,
-                                   self.cancel_requested)
+            copilot = self.planner_ready(starting)
+            res = copilot.run(instruction, self.executor, goal_area, feedback,
+                              self.cancel_requested)
         except (OsmAgError, tf2_ros.TransformException, rospy.ServiceException) as err:
             self.server.set_aborted(NavigateResult(success=False, error_code=NavigateResult.
                                                    MOVE_BASE_FAILURE, message=str(err)))
