@@ -21,9 +21,10 @@ from ...map.osmag_map import OsmAgMap
 from . import notice_semantics as ns
 from ..events import Event
 from ..judges import Judgement
-from .mentions import Mention, PlaceLexicon, find_mentions
+from .mentions import Mention, PlaceLexicon, canonical, find_mentions
 from ..messages import Message
-from .time_window import time_window
+from .segment import clauses, sentences
+from .time_window import has_time, time_window
 
 UNIVERSAL = r"\b(?:the )?(?:whole|entire) building\b|\b(?:all|every) (?:areas?|rooms?|" \
             r"places?|floors?)\b"
@@ -36,18 +37,14 @@ def _body(text: str) -> str:
 
 
 def _sentences(text: str) -> List[str]:
-    text = _body(text)
-    parts = re.split(r"(?<=[.!?;])\s+|\n\s*\n|\n(?=\s*\d+\s*[.)])|\s+-\s+", text)
-    return [p.strip() for p in parts if p.strip()]
+    return sentences(_body(text))
 
 
-def _clauses(sentence: str) -> List[str]:
-    return [c for c in re.split(r",|\band\b|\bbut\b|\bwhile\b|\bwhereas\b", sentence)
-            if c.strip()]
+_clauses = clauses
 
 
 def _norm(text: str) -> str:
-    return " ".join(re.sub(r"[^0-9a-z]+", " ", text.lower()).split())
+    return canonical(text)
 
 
 def _narrow(m: Mention, specific: List[Mention]) -> Mention:
@@ -113,6 +110,7 @@ class EventJudge:
         named: List[str] = []
         cues: List[str] = []
         seen: List[str] = []                  # why named places were not restricted
+        restricting: List[str] = []            # sentences that restricted a place
         for sentence in _sentences(msg.subject + "\n\n" + msg.text):
             places = self._places(sentence, specific)
             reading = ns.read(_norm(sentence), _blank(sentence, places))
@@ -127,12 +125,13 @@ class EventJudge:
                 continue
             for target, areas, why in self._restrictions(sentence, places, reading):
                 (hard if target == ns.HARD else soft).update(areas)
+                restricting.append(sentence)
                 named += [p.phrase for p in places] if areas is not self.outdoor else \
                     ["the outdoor areas"]
                 cues.append(why)
         soft -= hard
         lifted -= hard | soft
-        return self._verdict(msg, now, (hard, soft, lifted), named, cues, seen)
+        return self._verdict(msg, now, (hard, soft, lifted), named, cues, seen, restricting)
 
     # --- the parts of a reading --------------------------------------------------------
     def _places(self, sentence: str, specific: List[Mention]) -> List[Mention]:
@@ -142,7 +141,7 @@ class EventJudge:
         for clause in _clauses(sentence):
             found = find_mentions(self.lexicon, clause)
             low = _norm(clause)
-            if ns.available(low) or ns.foreign(_blank(clause, found)):
+            if ns.role(low) or ns.foreign(_blank(clause, found)):
                 continue
             out += [_narrow(p, specific) for p in found if not p.vague]
         if re.search(UNIVERSAL, _norm(sentence)):
@@ -175,7 +174,8 @@ class EventJudge:
 
     def _verdict(self, msg: Message, now: datetime,
                  areas: Tuple[Set[str], Set[str], Set[str]], named: List[str],
-                 cues: List[str], seen: List[str]) -> Judgement:
+                 cues: List[str], seen: List[str], restricting: Sequence[str] = ()
+                 ) -> Judgement:
         hard, soft, lifted = areas
         where = ", ".join(dict.fromkeys(named))
         what = "; ".join(dict.fromkeys(cues))
@@ -187,13 +187,23 @@ class EventJudge:
                   "passage"
             return Judgement(False, why + (f" ({'; '.join(dict.fromkeys(seen))})"
                                            if seen else ""))
-        start, end, how = time_window(_body(msg.subject + "\n" + msg.text), msg.send_time, now)
+        start, end, how = self._window(msg, now, restricting)
         reason = f"{what} at {where}; window {how}"
         summary = msg.subject or (_sentences(msg.text)[0][:160] if msg.text.strip() else msg.id)
         event = Event(msg.id, summary, start, end, tuple(sorted(hard)), tuple(sorted(soft)),
                       msg.id, reason)
         return Judgement(True, reason, event, named=tuple(dict.fromkeys(named)),
                          lifts=tuple(sorted(lifted)))
+
+    @staticmethod
+    def _window(msg: Message, now: datetime, restricting: Sequence[str]
+                ) -> Tuple[datetime, datetime, str]:
+        """The window of the restricting sentences when they carry a date or time of
+        their own, else of the subject and the first dated sentence, else the send day."""
+        own = " ".join(dict.fromkeys(restricting))
+        if own and has_time(own):
+            return time_window(own, msg.send_time, now)
+        return time_window(_body(msg.subject + "\n" + msg.text), msg.send_time, now)
 
     def _time_update(self, msg: Message) -> Judgement:
         """A time update's weather limits the outdoor areas (soft: it tells no one to

@@ -13,12 +13,50 @@ from typing import Dict, FrozenSet, Iterable, List, Optional, Set, Tuple
 
 from ...map.area import AreaType, VerticalKind
 from ...map.osmag_map import OsmAgMap, level_value
-from ...map.semantic_index import normalize_text, room_key
+from ...map.semantic_index import room_key
+from .segment import CJK, add_words, fold, words as normalize_text
+
+# usage words of one kind of place in each language a map may use (en, de, zh); a map
+# naming a kind in one language is found by the others
+USAGE_WORDS: Tuple[Tuple[str, ...], ...] = (
+    ("elevator", "elevators", "lift", "lifts", "电梯", "客梯", "货梯", "aufzug", "aufzuege",
+     "fahrstuhl"),
+    ("stairs", "staircase", "stairwell", "楼梯", "楼梯间", "treppe", "treppen", "treppenhaus"),
+    ("toilet", "toilets", "restroom", "restrooms", "卫生间", "厕所", "洗手间", "toilette",
+     "toiletten", "wc"),
+    ("lobby", "foyer", "entrance hall", "大厅", "门厅", "eingangshalle"),
+    ("corridor", "corridors", "hallway", "走廊", "通道", "过道", "flur", "korridor"),
+    ("kitchen", "pantry", "tea room", "开水间", "茶水间", "kueche", "teekueche"),
+    ("laboratory", "lab", "labs", "实验室", "labor", "labore"),
+    ("office", "offices", "办公室", "buero", "bueros"),
+    ("balcony", "balconies", "阳台", "balkon", "balkone"),
+    ("meeting room", "conference room", "会议室", "besprechungsraum", "konferenzraum"),
+    ("classroom", "classrooms", "教室", "seminarraum"),
+)
+_CN_NUM = {"一": 1, "二": 2, "两": 2, "三": 3, "四": 4, "五": 5, "六": 6, "首": 1}
+_DE_ORD = {"erste": 1, "zweite": 2, "dritte": 3, "vierte": 4}
+
+
+def canonical(text: str) -> str:
+    """Words of ``text`` with floors and sectors of other languages in English form:
+    '二楼', '2层', 'F2', '2. OG', 'Erdgeschoss' -> 'floor N'; 'B区', 'Sektor B' ->
+    'sector b'."""
+    w = " " + normalize_text(text) + " "
+    w = re.sub(r" ([a-z]) ?区 ", r" sector \1 ", w)
+    w = re.sub(r" (?:sektor|bereich|trakt) ([a-z]) ", r" sector \1 ", w)
+    w = re.sub(rf" ?([一二两三四五六首]|\d) ?(?:楼|层)(?= |[{CJK}])",
+               lambda m: f" floor {_CN_NUM.get(m.group(1)) or m.group(1)} ", w)
+    w = re.sub(r"(?<!\d[a-z] )(?<!\d )(?<= )f(\d)(?= )(?! \d)", r"floor \1", w)
+    w = re.sub(r" (\d) (?:og|obergeschoss) ", lambda m: f" floor {int(m.group(1)) + 1} ", w)
+    w = re.sub(r" (erste|zweite|dritte|vierte)[nrs]? (?:og|obergeschoss|stock) ",
+               lambda m: f" floor {_DE_ORD[m.group(1)] + 1} ", w)
+    w = re.sub(r" (?:erdgeschoss|eg) ", " floor 1 ", w)
+    return " ".join(w.split())
+
 
 _VAGUE = {"some", "several", "few", "certain", "many", "your", "my", "our", "their",
           "his", "her", "any", "other", "nearby"}
 _NUMBER_WORDS = {"two", "three", "four", "five", "six", "seven", "eight", "nine", "ten"}
-_CJK_PUNCT = re.compile(r"[\u3000-\u303f\uff00-\uff0f\uff1a-\uff20]")
 _ORDINALS = {"first": 1, "ground": 1, "second": 2, "third": 3, "fourth": 4, "fifth": 5,
              "sixth": 6, "1st": 1, "2nd": 2, "3rd": 3, "4th": 4, "5th": 5, "6th": 6}
 _FLOOR_RE = re.compile(r"\b(?:(?P<ord>first|ground|second|third|fourth|fifth|sixth|"
@@ -50,6 +88,8 @@ class PlaceLexicon:
         self.phrases: Dict[Tuple[str, ...], Tuple[str, Set[str]]] = {}
         self.rooms: Dict[str, Set[str]] = {}
         self.people: Dict[str, Set[str]] = {}
+        add_words(a.name or "" for a in osm_map.areas.values())
+        add_words(w for group in USAGE_WORDS for w in group)
         for area in osm_map.areas.values():
             leaves = set(osm_map.leaves_under(area.id)) or {area.id}
             for kind, text in (("name", area.name), ("usage", area.usage),
@@ -62,6 +102,8 @@ class PlaceLexicon:
                 words = tuple(normalize_text(text).split())
                 if words:
                     self.phrases.setdefault(words, (kind, set()))[1].update(leaves)
+                if kind == "name":
+                    self._add_name_parts(text, leaves)
             if area.room_number:
                 self.rooms.setdefault(room_key(area.room_number), set()).update(leaves)
             if area.occupant and _looks_like_person(area.occupant):
@@ -69,12 +111,50 @@ class PlaceLexicon:
                     if len(part) > 2:
                         self.people.setdefault(part, set()).update(leaves)
         self._add_vertical_words(osm_map)
+        self._add_usage_words()
         self.sectors: Dict[str, Set[str]] = {}
         for match in osm_map.index.keys("sector"):
             letter = match.split()[-1]
             ids = {m.area_id for m in osm_map.index.exact(match, ("sector",))}
             self.sectors[letter] = {leaf for s in ids for leaf in osm_map.leaves_under(s)}
         self.max_len = max((len(k) for k in self.phrases), default=1)
+
+    def _add_name_parts(self, name: str, leaves: Set[str]) -> None:
+        """A compound name's parts ('测试实验研究室（湿） E1d-F1-14'): its room number
+        and its Chinese part, each a name of its own."""
+        folded = fold(name)
+        numbers = re.findall(r"[a-z]+\d*[a-z]?(?:-[a-z]*\d+[a-z]?)+|\b\d+[a-z]-?\d+\b", folded)
+        for n in numbers:
+            if re.search(r"\d", n) and re.search(r"[a-z]", n):
+                self.rooms.setdefault(room_key(n), set()).update(leaves)
+        rest = folded
+        for n in numbers:
+            rest = rest.replace(n, " ")
+        if re.search(f"[{CJK}]", rest) and numbers:
+            words = tuple(normalize_text(rest).split())
+            if words and words not in self.phrases:
+                self.phrases[words] = ("name", set(leaves))
+            elif words:
+                self.phrases[words][1].update(leaves)
+        for run in re.findall(f"[{CJK}]+", rest):
+            for kind_words in USAGE_WORDS:
+                for w in kind_words:
+                    if re.search(f"[{CJK}]", w) and w in run and (w,) != (run,):
+                        self.phrases.setdefault((w,), ("usage", set()))[1].update(leaves)
+
+    def _add_usage_words(self) -> None:
+        """Each kind's words in every language stand for the places any of them names."""
+        for group in USAGE_WORDS:
+            keys = [tuple(normalize_text(w).split()) for w in group]
+            areas: Set[str] = set()
+            for k in keys:
+                if k in self.phrases and self.phrases[k][0] in ("usage", "alias"):
+                    areas |= self.phrases[k][1]
+            if not areas:
+                continue
+            for k in keys:
+                if k not in self.phrases:
+                    self.phrases[k] = ("usage", set(areas))
 
     def _add_vertical_words(self, osm_map: OsmAgMap) -> None:
         """'lift'/'staircase' for the map's elevators/stairs, and a vertical area's short
@@ -115,9 +195,8 @@ def _looks_like_person(text: str) -> bool:
 
 def find_mentions(lexicon: PlaceLexicon, text: str) -> List[Mention]:
     """Places named in ``text``, longest phrase first, no two overlapping."""
-    text = _CJK_PUNCT.sub(" ", text)
-    norm = normalize_text(_OF_SECTOR_RE.sub(lambda m: f"{m.group(2)} sector {m.group(1)}",
-                                            normalize_text(text)))
+    norm = canonical(text)
+    norm = _OF_SECTOR_RE.sub(lambda m: f"{m.group(2)} sector {m.group(1)}", norm)
     words = norm.split()
     taken = [False] * len(words)
     out: List[Mention] = []

@@ -35,6 +35,8 @@ import re
 from dataclasses import dataclass
 from typing import Dict, Optional, Tuple
 
+from .segment import CJK, compact
+
 HARD, SOFT = "hard", "soft"
 
 
@@ -86,42 +88,116 @@ WEATHER = Category("weather", SOFT, (
     r"snow\w*", r"ic[ey]", r"hail\w*", r"blizzards?", r"gales?", r"strong winds?",
     r"fog\w*", r"heat(?:wave)?", r"heat wave", r"cold", r"freez\w*", r"frost\w*", r"smog",
     r"haze", r"air quality", r"pollution", r"(?:high|low|extreme) temperatures?"))
-STAY_IN = (r"stay (?:indoors|inside)", r"remain (?:indoors|inside)",
-           r"not (?:to )?go (?:out|outside|outdoors)", r"don t go (?:out|outside|outdoors)",
-           r"no outdoor")
-END = (r"re ?open(?:s|ed|ing)?", r"(?:is|are) open again", r"open again",
-       r"back (?:in|into|to) (?:service|operation|use|normal)",
-       r"(?:has|have) been (?:cancel+ed|called off|lifted|completed|finished|repaired|"
-       r"fixed|restored)", r"cancel+ed", r"called off",
-       r"(?:is|are|was|were) (?:now )?(?:complete|completed|finished|over|lifted|restored)",
-       r"no longer (?:closed|restricted|in effect)", r"resumed")
+_STAY_IN_EN = (r"stay (?:indoors|inside)", r"remain (?:indoors|inside)",
+               r"not (?:to )?go (?:out|outside|outdoors)", r"don t go (?:out|outside|outdoors)",
+               r"no outdoor")
+_END_EN = (r"re ?open(?:s|ed|ing)?", r"(?:is|are) open again", r"open again",
+           r"back (?:in|into|to) (?:service|operation|use|normal)",
+           r"(?:has|have) been (?:cancel+ed|called off|lifted|completed|finished|repaired|"
+           r"fixed|restored)", r"cancel+ed", r"called off",
+           r"(?:is|are|was|were) (?:now )?(?:complete|completed|finished|over|lifted|restored)",
+           r"no longer (?:closed|restricted|in effect)", r"resumed")
 FUTURE = r"\b(?:will|shall|going to)\b"
-AVAILABLE = (r"can (?:still )?be (?:accessed|used|reached|entered)", r"remains? open",
-             r"will (?:still )?be open", r"(?:is|are) (?:still )?open(?! again)",
-             r"(?:is|are|remains?|still) available", r"not (?:be )?affected", r"unaffected",
-             r"(?:is|are|remains?) accessible", r"as usual", r"normally")
-SERVICES = (r"wi ?fi", r"wireless", r"network\w*", r"internet", r"e ?mails?", r"printers?",
-            r"printing", r"copiers?", r"payroll", r"telephones?", r"phones?", r"hot water",
-            r"water supply", r"boilers?", r"software", r"systems?", r"servers?",
-            r"websites?", r"portal", r"vpn", r"accounts?", r"projectors?", r"databases?")
-FOREIGN = (r"canteens?", r"cafeterias?", r"dining halls?", r"restaurants?",
-           r"dormitor(?:y|ies)", r"dorms?", r"residence halls?", r"residences?",
-           r"student (?:centre|center)s?", r"gym(?:nasium)?s?", r"stadiums?",
-           r"sports? (?:centre|center|field|hall|ground)s?", r"athletic (?:centre|center)s?",
-           r"swimming pools?", r"(?:badminton|tennis|basketball) courts?",
-           r"(?:university )?librar(?:y|ies)", r"clinics?", r"hospitals?", r"car parks?",
-           r"parking (?:lot|area|garage)s?", r"administration building", r"other campus\w*",
-           r"\w+ campus", r"buildings? (?:no )?\d+", r"(?:no|number) \d+ building")
+_AVAILABLE_EN = (r"can (?:still )?be (?:accessed|used|reached|entered)", r"remains? open",
+                 r"will (?:still )?be open", r"(?:is|are) (?:still )?open(?! again)",
+                 r"(?:is|are|remains?|still) available", r"not (?:be )?affected", r"unaffected",
+                 r"(?:is|are|remains?) accessible", r"as usual", r"normally")
+_SERVICES_EN = (r"wi ?fi", r"wireless", r"network\w*", r"internet", r"e ?mails?", r"printers?",
+                r"printing", r"copiers?", r"payroll", r"telephones?", r"phones?", r"hot water",
+                r"water supply", r"boilers?", r"software", r"systems?", r"servers?",
+                r"websites?", r"portal", r"vpn", r"accounts?", r"projectors?", r"databases?")
+_FOREIGN_EN = (r"canteens?", r"cafeterias?", r"dining halls?", r"restaurants?",
+               r"dormitor(?:y|ies)", r"dorms?", r"residence halls?", r"residences?",
+               r"student (?:centre|center)s?", r"gym(?:nasium)?s?", r"stadiums?",
+               r"sports? (?:centre|center|field|hall|ground)s?", r"athletic (?:centre|center)s?",
+               r"swimming pools?", r"(?:badminton|tennis|basketball) courts?",
+               r"(?:university )?librar(?:y|ies)", r"clinics?", r"hospitals?", r"car parks?",
+               r"parking (?:lot|area|garage)s?", r"administration building", r"other campus\w*",
+               r"\w+ campus", r"buildings? (?:no )?\d+", r"(?:no|number) \d+ building")
+
+# the same categories in German (folded: umlauts as oe/ae/ue) and Chinese: general words
+# of each category, never a phrase of one notice
+_DE_ZH: Dict[str, Tuple[str, ...]] = {
+    "closure": (r"geschlossen", r"schliess\w*", r"gesperrt", r"sperrung\w*", r"abgesperrt",
+                r"kein zutritt", r"zutritt verboten", r"nicht zugaenglich", r"verschlossen",
+                "关闭", "封闭", "封锁", "锁闭", "停止开放", "暂停开放", "不开放", "禁止通行",
+                "禁止进入", "禁止入内", "围挡", "隔离", "闭馆", "无法通行", "不能通行"),
+    "renovation": (r"renovier\w*", r"umbau\w*", r"bauarbeiten", r"baustelle\w*",
+                   r"sanier\w*", "装修", "翻新", "施工", "改造", "拆除", "改建", "扩建"),
+    "safety": (r"uebung", r"evakuier\w*", r"brand\w*", r"feueralarm", r"wasserschaden",
+               r"gefahr\w*", r"notfall", "演练", "疏散", "火灾", "火警", "漏水", "泄漏",
+               "渗水", "积水", "危险", "应急", "有毒", "熏蒸", "消杀", "灭虫", "漏电"),
+    "prohibition": (r"nicht betreten", r"betreten verboten", r"nicht (?:benutzen|benutzt)",
+                    r"verboten", r"untersagt", "禁止", "请勿进入", "请勿通行", "不得进入",
+                    "不得通行", "严禁", "勿入", "不要进入", "不要通行", "请勿使用", "不得使用"),
+    "outage": (r"ausser betrieb", r"defekt", r"gestoert", r"nicht in betrieb", r"ausfall\w*",
+               "停用", "停运", "暂停使用", "故障", "停止运行", "无法使用", "不能使用",
+               "停止使用", "暂停运行"),
+    "crowd": (r"feier\w*", r"veranstaltung\w*", r"empfang", r"besucher\w*", r"gaeste\w*",
+              r"ausstellung\w*", r"fuehrung\w*", r"andrang", "聚会", "典礼", "仪式", "展览",
+              "参观", "访客", "来宾", "嘉宾", "人多", "拥挤", "招聘会", "开放日", "讲座",
+              "晚会", "庆祝", "人流", "排队", "活动"),
+    "works": (r"wartung\w*", r"reparatur\w*", r"handwerker\w*", r"techniker\w*",
+              r"geruest\w*", r"malerarbeiten", r"laerm\w*", r"arbeiten", "维修", "检修",
+              "维护", "保养", "维保", "工人", "梯子", "脚手架", "粉刷", "油漆", "噪音", "作业",
+              "安装", "布线"),
+    "cleaning": (r"reinigung\w*", r"gereinigt", r"gewachst", r"nass", r"rutschig",
+                 "清洁", "保洁", "打蜡", "拖地", "清洗", "湿滑", "地滑", "消毒", "地面湿"),
+    "avoidance": (r"meiden", r"vermeiden", r"umgehen", "绕行", "避开", "尽量不要", "尽量避免",
+                  "避免", "减少通行"),
+}
+for _cat in (CLOSURE, RENOVATION, SAFETY, PROHIBITION, OUTAGE, CROWD, WORKS, CLEANING,
+             AVOIDANCE):
+    object.__setattr__(_cat, "cues", _cat.cues + _DE_ZH[_cat.name])
+WEATHER = Category("weather", SOFT, WEATHER.cues + (
+    r"regen\w*", r"sturm\w*", r"gewitter\w*", r"unwetter\w*", r"schnee\w*", r"glatteis",
+    r"hitze\w*", r"nebel", "暴雨", "大雨", "台风", "雷电", "雷雨", "降雪", "冰冻", "结冰",
+    "高温", "寒潮", "大风", "雾霾", "大雾", "下雨", "降雨", "冰雹"))
+STAY_IN: Tuple[str, ...] = _STAY_IN_EN + (
+    r"drinnen bleiben", r"nicht ins freie", "留在室内", "不要外出", "避免外出", "减少外出",
+    "请勿外出", "暂停户外", "停止户外")
+END: Tuple[str, ...] = _END_EN + (
+    r"wieder (?:geoeffnet|offen|in betrieb|freigegeben)", r"aufgehoben", r"abgesagt",
+    r"beendet", r"abgeschlossen", "恢复开放", "重新开放", "恢复使用", "恢复正常", "已修复",
+    "已完成", "已结束", "已取消", "取消", "解除", "恢复运行", "恢复通行", "已恢复")
+FUTURE = r"\b(?:will|shall|going to|wird|werden)\b|将|预计"
+AVAILABLE: Tuple[str, ...] = _AVAILABLE_EN + (
+    r"nicht betroffen", r"wie gewohnt", r"(?:bleibt|bleiben|weiterhin) (?:offen|geoeffnet|"
+    r"nutzbar)", r"normal geoeffnet", "不受影响", "照常", "正常开放", "正常使用", "正常运行",
+    "仍可", "仍然开放", "如常", "不影响")
+SERVICES: Tuple[str, ...] = _SERVICES_EN + (
+    r"netzwerk\w*", r"wlan", r"drucker\w*", "网络", "无线", "断网", "邮件", "打印", "电话",
+    "系统", "服务器", "网速")
+FOREIGN: Tuple[str, ...] = _FOREIGN_EN + (
+    r"mensa", r"wohnheim\w*", r"bibliothek", r"turnhalle", r"parkplatz", "食堂", "宿舍",
+    "体育馆", "图书馆", "医院", "停车场", "校医院", "其他校区")
+# roles of a clause's places besides "restricted"
+ALTERNATIVE = (r"instead", r"please use", r"detour", r"alternative\w*",
+               r"divert\w*", r"reroute\w*", r"stattdessen", r"ausweich\w*", r"umleitung",
+               r"bitte (?:den|die|das) \w+ (?:benutzen|nutzen)", "请走", "改走", "绕行至",
+               "绕道", "请使用", "改用", "可使用", "可走", "改道", "请从", "经由", "请改")
+LOCATION = (r"collect\w*", r"pick(?:ed)? up", r"hand(?:ed)? out", r"sign in",
+            r"register\w*", r"abhol\w*", r"abgeholt", r"ausgegeben", "领取", "取件",
+            "签到", "报名", "取回", "登记", "集合")
 
 RESTRICTING = (CLOSURE, RENOVATION, SAFETY, PROHIBITION, OUTAGE, CROWD, WORKS, CLEANING,
                AVOIDANCE)
 KEPT_WITH_SERVICE = (CLOSURE, RENOVATION, SAFETY, PROHIBITION)
 
 
+_CJK_CUE = re.compile(f"[{CJK}]")
+
+
 def find(patterns: Tuple[str, ...], text: str) -> Optional[str]:
-    """The first cue of ``patterns`` in normalised ``text`` (whole words)."""
+    """The first cue of ``patterns`` in normalised ``text`` (whole words; a Chinese cue
+    anywhere in the text with its Chinese words joined)."""
+    joined = None
     for p in patterns:
-        m = re.search(rf"\b(?:{p})\b", text)
+        if _CJK_CUE.search(p):
+            joined = compact(text) if joined is None else joined
+            m = re.search(p, joined)
+        else:
+            m = re.search(rf"\b(?:{p})\b", text)
         if m:
             return m.group(0)
     return None
@@ -167,7 +243,7 @@ def read(text: str, blanked: str = "") -> Reading:
         cue = find(cat.cues, text)
         if cue is not None:
             cues[cat.name] = cue
-    end = find(END, text) if not re.search(FUTURE, text) else None
+    end = find(END, text) if not re.search(FUTURE, compact(text)) else None
     return Reading(cues, service, end, find(STAY_IN, text), find(WEATHER.cues, text))
 
 
@@ -176,9 +252,22 @@ def available(text: str) -> bool:
     return find(AVAILABLE, text) is not None
 
 
+def role(text: str) -> Optional[str]:
+    """A clause's role for its places when not restricted: 'unaffected', 'alternative'
+    (use X instead) or 'location' (where something is collected), else None."""
+    if find(AVAILABLE, text):
+        return "unaffected"
+    if find(ALTERNATIVE, text):
+        return "alternative"
+    if find(LOCATION, text):
+        return "location"
+    return None
+
+
 def foreign(text: str) -> Optional[str]:
     """A facility the notice names outside this map (in text with its map places blanked)."""
     return find(FOREIGN, text)
 
 
-__all__ = ["Category", "Reading", "read", "available", "foreign", "find", "HARD", "SOFT"]
+__all__ = ["Category", "Reading", "read", "available", "role", "foreign", "find", "HARD",
+           "SOFT"]

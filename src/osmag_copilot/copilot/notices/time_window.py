@@ -16,6 +16,7 @@ Relative to the send time (or now):
 from __future__ import annotations
 
 import re
+import unicodedata
 from datetime import datetime, time, timedelta
 from typing import List, Optional, Tuple
 
@@ -136,10 +137,109 @@ def _clock_range(text: str, day: datetime) -> Optional[Tuple[datetime, datetime]
     return None
 
 
+_EN_MONTHS = ("January", "February", "March", "April", "May", "June", "July", "August",
+              "September", "October", "November", "December")
+_DE_MONTHS = {"januar": 1, "jaenner": 1, "februar": 2, "maerz": 3, "april": 4, "mai": 5,
+              "juni": 6, "juli": 7, "august": 8, "september": 9, "oktober": 10,
+              "november": 11, "dezember": 12}
+_ZH_WEEKDAY = {"一": "monday", "二": "tuesday", "三": "wednesday", "四": "thursday",
+               "五": "friday", "六": "saturday", "日": "sunday", "天": "sunday"}
+_DE_WEEKDAY = {"montag": "monday", "dienstag": "tuesday", "mittwoch": "wednesday",
+               "donnerstag": "thursday", "freitag": "friday", "samstag": "saturday",
+               "sonntag": "sunday"}
+_ZH_NUM = {"零": 0, "一": 1, "二": 2, "两": 2, "三": 3, "四": 4, "五": 5, "六": 6, "七": 7,
+           "八": 8, "九": 9, "十": 10}
+
+
+def _zh_number(text: str) -> int:
+    """'8', '十二', '二十' as a number."""
+    if text.isdigit():
+        return int(text)
+    if "十" in text:
+        a, _, b = text.partition("十")
+        return (_ZH_NUM.get(a, 1) if a else 1) * 10 + (_ZH_NUM.get(b, 0) if b else 0)
+    return _ZH_NUM.get(text, 0)
+
+
+def _zh_clock(m: "re.Match[str]") -> str:
+    part, hour, half = m.group("part") or "", _zh_number(m.group("h")), m.group("mm")
+    minute = 30 if half == "半" else (int(half) if half and half.isdigit() else 0)
+    if part in ("下午", "晚上", "傍晚", "晚") and hour < 12:
+        hour += 12
+    if part == "中午" and hour < 11:
+        hour += 12
+    return f" {hour:02d}:{minute:02d} "
+
+
+def english(text: str) -> str:
+    """Chinese and German date and time forms rewritten in the English forms read below:
+    '7月8日' -> 'July 8', '周一至周五' -> 'monday to friday', '下午3点半' -> '15:30',
+    '至'/'bis' -> 'to'/'until', '8. Juli' -> 'July 8', 'ab 8 Uhr' -> 'from 08:00',
+    '直至另行通知'/'bis auf Weiteres' -> 'until further notice'."""
+    t = unicodedata.normalize("NFKC", text)
+    t = re.sub(r"(?:(\d{4})\s*年\s*)?(\d{1,2})\s*月\s*(\d{1,2})\s*[日号]?",
+               lambda m: f" {_EN_MONTHS[int(m.group(2)) - 1]} {int(m.group(3))}"
+               f"{', ' + m.group(1) if m.group(1) else ''} "
+               if 1 <= int(m.group(2)) <= 12 else m.group(0), t)
+    t = re.sub(r"(?:周|星期|礼拜)([一二三四五六日天])", lambda m: f" {_ZH_WEEKDAY[m.group(1)]} ", t)
+    t = re.sub(r"(?P<part>上午|下午|晚上|傍晚|中午|早上|凌晨|晚)?\s*(?P<h>\d{1,2}|[一二两三四五六七八九十]+)"
+               r"\s*[点點时](?P<mm>半|\d{1,2}分?)?", _zh_clock, t)
+    t = re.sub(r"(上午|早上|凌晨)\s*(\d{1,2}:\d{2})", r" \2 ", t)
+    t = re.sub(r"(下午|晚上|傍晚)\s*(\d{1,2}):(\d{2})",
+               lambda m: f" {int(m.group(2)) + (12 if int(m.group(2)) < 12 else 0)}:"
+               f"{m.group(3)} ", t)
+    t = re.sub(r"直至另行通知|另行通知|另行通知为止|恢复时间另行通知|暂定无限期|bis auf weiteres",
+               " until further notice ", t, flags=re.IGNORECASE)
+    t = re.sub(r"今天|今日|今晚", " today ", t)
+    t = re.sub(r"明天|明日|次日", " tomorrow ", t)
+    t = re.sub(r"下周", " next week ", t)
+    t = re.sub(r"(?<=\d)\s*[日号]", " ", t)
+    t = re.sub(r"至|到|~|～|—|–", " to ", t)
+    t = re.sub(r"(\d{1,2})\.\s*(" + "|".join(_DE_MONTHS) + r")\b",
+               lambda m: f" {_EN_MONTHS[_DE_MONTHS[m.group(2).lower()] - 1]} {m.group(1)} ",
+               t.replace("ä", "ae"), flags=re.IGNORECASE)
+    t = re.sub(r"\b(" + "|".join(_DE_WEEKDAY) + r")s?\b",
+               lambda m: f" {_DE_WEEKDAY[m.group(1).lower()]} ", t, flags=re.IGNORECASE)
+    t = re.sub(r"\b(\d{1,2})\s+(until|bis|to|-)\s+(\d{1,2})\s*uhr\b",
+               lambda m: f" {int(m.group(1)):02d}:00 to {int(m.group(3)):02d}:00 ", t,
+               flags=re.IGNORECASE)
+    t = re.sub(r"\b(\d{1,2})(?::(\d{2}))?\s*uhr\b",
+               lambda m: f" {int(m.group(1)):02d}:{m.group(2) or '00'} ", t, flags=re.IGNORECASE)
+    t = re.sub(r"\bab\b", " from ", t, flags=re.IGNORECASE)
+    t = re.sub(r"\bbis\b", " until ", t, flags=re.IGNORECASE)
+    t = re.sub(r"\bvon\b", " from ", t, flags=re.IGNORECASE)
+    t = re.sub(r"\bheute\b", " today ", t, flags=re.IGNORECASE)
+    t = re.sub(r"\bmorgen\b", " tomorrow ", t, flags=re.IGNORECASE)
+    return t
+
+
+def _dated_clocks(text: str, base: datetime) -> List[Tuple[datetime, datetime]]:
+    """(date, date at its clock time) of each date followed closely by a clock time."""
+    out = []
+    for m in _DATE_RE.finditer(text):
+        d = _date_of(m, base)
+        c = re.match(r"[^0-9:]{0,24}?(\d{1,2}:\d{2})", text[m.end():])
+        if d is not None and c:
+            hh, mm = (int(x) for x in c.group(1).split(":"))
+            if hh < 24 and mm < 60:
+                out.append((d, d.replace(hour=hh, minute=mm)))
+    return out
+
+
+def has_time(text: str) -> bool:
+    """Whether a text names a date, weekday or clock time of its own (a relative day,
+    'today', does not count: a notice's dated subject says which day it means)."""
+    t = english(text)
+    return bool(_DATE_RE.search(t) or _WEEKDAY_RE.search(t) or _CLOCK_RANGE_RE.search(t) and
+                re.search(r":\d\d|am|pm", t, re.IGNORECASE) or _CLOCK_FROM_RE.search(t) or
+                _FURTHER_RE.search(t))
+
+
 def time_window(text: str, sent: Optional[datetime], now: datetime
                 ) -> Tuple[datetime, datetime, str]:
     """(start, end, how it was read) of what a notification announces."""
     base = sent or now
+    text = english(text)
     dates, until = _dates(text, base)
     duration = _duration(text)
     if _FURTHER_RE.search(text):
@@ -156,6 +256,11 @@ def time_window(text: str, sent: Optional[datetime], now: datetime
             if rng:
                 return rng[0], rng[1], f"{first:%b %d} {rng[0]:%H:%M}-{rng[1]:%H:%M}"
         end = datetime.combine((until or last).date(), END_OF_DAY)
+        timed = _dated_clocks(text, base)
+        if len(timed) >= 2 and timed[0][0].date() == first.date() and until is None:
+            start_at, end_at = timed[0][1], timed[-1][1]
+            if end_at > start_at:
+                return start_at, end_at, f"{start_at:%Y-%m-%d %H:%M} to {end_at:%Y-%m-%d %H:%M}"
         if len(dates) == 1 and duration is not None and duration > timedelta(days=1):
             end = first + duration
         return first, end, f"{first:%Y-%m-%d} to {end:%Y-%m-%d %H:%M}"

@@ -1,0 +1,110 @@
+"""Stage 1 of reading a notice: normalising and segmenting text in English, German, Chinese.
+
+- :func:`fold`: full-width forms to ASCII (NFKC), case folding, German umlauts and ß to
+  ``oe``/``ae``/``ue``/``ss`` (:func:`fold_plain` gives ``o``/``a``/``u``);
+- :func:`words`: the text as space-separated words; runs of Chinese characters are cut
+  into words by jieba (loaded lazily, once per process; :func:`add_words` adds a map's
+  Chinese names to its dictionary), and Chinese is set apart from Latin letters and digits;
+- :func:`sentences` and :func:`clauses`: sentence ends (``.!?;`` and ``。！？；``), blank
+  lines and newline bullets; clauses at commas (``,，、``), en/de conjunctions and the
+  Chinese ``但/而/并/且``.
+"""
+from __future__ import annotations
+
+import re
+import threading
+import unicodedata
+from typing import Any, Iterable, List, Optional
+
+_UMLAUTS = str.maketrans({"ä": "ae", "ö": "oe", "ü": "ue", "ß": "ss"})
+_PLAIN = str.maketrans({"ä": "a", "ö": "o", "ü": "u", "ß": "ss"})
+CJK = "\u3400-\u4dbf\u4e00-\u9fff\uf900-\ufaff"
+_CJK_RUN = re.compile(f"[{CJK}]+")
+_HAS_CJK = re.compile(f"[{CJK}]")
+_JIEBA: Optional[Any] = None
+_LOCK = threading.Lock()
+_ADDED: set = set()
+
+
+def fold(text: str) -> str:
+    """Full-width to ASCII, lower case, umlauts to ``oe``/``ae``/``ue``/``ss``."""
+    return unicodedata.normalize("NFKC", text).casefold().translate(_UMLAUTS)
+
+
+def fold_plain(text: str) -> str:
+    """Like :func:`fold` with umlauts to their base letter (``Küche`` -> ``kuche``)."""
+    return unicodedata.normalize("NFKC", text).casefold().translate(_PLAIN)
+
+
+def has_cjk(text: str) -> bool:
+    return bool(_HAS_CJK.search(text))
+
+
+def _jieba() -> Any:
+    """jieba, imported and initialised once per process."""
+    global _JIEBA
+    if _JIEBA is None:
+        with _LOCK:
+            if _JIEBA is None:
+                import logging
+                import jieba  # type: ignore[import]  # python3-jieba
+                jieba.setLogLevel(logging.WARNING)
+                jieba.initialize()
+                _JIEBA = jieba
+    return _JIEBA
+
+
+def add_words(names: Iterable[str]) -> None:
+    """Chinese names of a map as words of jieba's dictionary (each run kept whole)."""
+    runs = {r for n in names for r in _CJK_RUN.findall(fold(n)) if len(r) >= 2}
+    new = runs - _ADDED
+    if not new:
+        return
+    jb = _jieba()
+    for r in sorted(new):
+        jb.add_word(r, freq=100000)
+    _ADDED.update(new)
+
+
+def cut_cjk(run: str) -> List[str]:
+    """Words of a run of Chinese characters."""
+    if len(run) <= 1:
+        return [run]
+    return [w for w in _jieba().cut(run, HMM=False) if w.strip()]
+
+
+def words(text: str) -> str:
+    """Folded text as single-spaced words: punctuation to spaces (CJK kept), Chinese
+    runs cut by jieba and set apart from Latin letters and digits."""
+    low = fold(text)
+    low = re.sub(rf"[^0-9a-z{CJK}]+", " ", low)
+    if _HAS_CJK.search(low):
+        low = _CJK_RUN.sub(lambda m: " " + " ".join(cut_cjk(m.group(0))) + " ", low)
+    return " ".join(low.split())
+
+
+def compact(text: str) -> str:
+    """Words with the spaces between Chinese characters removed (for cue matching)."""
+    return re.sub(f"(?<=[{CJK}]) (?=[{CJK}])", "", text)
+
+
+_SENTENCE_RE = re.compile(r"(?<=[.!?;])\s+|(?<=[。！？；!?;])|\n\s*\n|"
+                          r"\n(?=\s*(?:\d+\s*[.)、]|[-*•·]\s|[（(]?\d+[)）]))|\s+-\s+|"
+                          r"\n(?=\s*[【\[])")
+_CLAUSE_RE = re.compile(r"[,，、：]|:(?=\s)|\b(?:and|but|while|whereas|und|aber|sondern|"
+                        r"während|jedoch)\b|(?<=[" + CJK + r"])(?:但|而且|而|并且|并|且|"
+                        r"另外|此外)", re.IGNORECASE)
+
+
+def sentences(text: str) -> List[str]:
+    """The sentences of a text (kept as written)."""
+    return [p.strip() for p in _SENTENCE_RE.split(text) if p and p.strip()]
+
+
+def clauses(sentence: str) -> List[str]:
+    """The clauses of a sentence."""
+    return [c for c in _CLAUSE_RE.split(sentence) if c and c.strip()]
+
+
+__all__ = ["fold", "fold_plain", "has_cjk", "add_words", "cut_cjk", "words", "compact",
+           "sentences", "clauses", "CJK"]
