@@ -61,6 +61,56 @@ def _narrow(m: Mention, specific: List[Mention]) -> Mention:
                    m.level)
 
 
+# words that make the next place a landmark locating another ('the corridor by the
+# stairs', '通往楼梯的走廊', 'neben dem Aufzug'), and Chinese words after a landmark
+_LANDMARK_BEFORE = {"by", "near", "beside", "towards", "toward", "opposite", "behind",
+                    "past", "neben", "bei", "gegenueber", "zum", "zur", "通往", "靠近",
+                    "对面", "前往", "通向", "连接"}
+_LANDMARK_AFTER = {"旁", "旁边", "附近", "门口", "对面", "前", "外", "一侧", "方向", "那一段",
+                   "那段", "之间"}
+_LANDMARK_PAIRS = {("next", "to"), ("leading", "to"), ("close", "to"), ("in", "front"),
+                   ("exit", "to"), ("the", "exit"), ("with", "the")}
+
+
+def _without_landmarks(words_text: str, found: List[Mention]) -> List[Mention]:
+    """The clause's places without those only named to locate another place (kept
+    when every place of the clause is one)."""
+    words = words_text.split()
+
+    def landmark(m: Mention) -> bool:
+        before = words[max(0, m.start - 2):m.start]
+        after = words[m.end:m.end + 1]
+        return bool(before and before[-1] in _LANDMARK_BEFORE or
+                    len(before) == 2 and tuple(before) in _LANDMARK_PAIRS or
+                    before[-1:] == ["the"] and len(before) == 2 and
+                    before[0] in _LANDMARK_BEFORE or
+                    after and after[0] in _LANDMARK_AFTER)
+
+    places = [m for m in found if m.kind != "floor"]
+    kept = [m for m in places if not landmark(m)]
+    if not kept or len(kept) == len(places):
+        return found
+    return [m for m in found if m.kind == "floor" or m in kept]
+
+
+def _by_sector(found: List[Mention]) -> List[Mention]:
+    """'the B sector corridor', 'B区走廊': a sector narrows the other places of its clause
+    to those inside it, and then names no place of its own."""
+    sectors = [m for m in found if m.kind == "sector"]
+    others = [m for m in found if m.kind not in ("sector", "floor")]
+    if not sectors or not others:
+        return found
+    inside = frozenset().union(*(s.areas for s in sectors))
+    out = []
+    for m in found:
+        if m.kind == "sector":
+            continue
+        if m.kind != "floor" and m.areas & inside:
+            m = Mention(m.phrase, m.kind, m.areas & inside, m.vague, m.start, m.end, m.level)
+        out.append(m)
+    return out
+
+
 def _qualify_floors(places: List[Mention], osm_map: OsmAgMap) -> List[Mention]:
     """'the B sector corridor on the second floor': the floor narrows the other places;
     a floor alone ('the second floor is closed') stands for the whole floor."""
@@ -143,7 +193,8 @@ class EventJudge:
             low = _norm(clause)
             if ns.role(low) or ns.foreign(_blank(clause, found)):
                 continue
-            out += [_narrow(p, specific) for p in found if not p.vague]
+            found = _by_sector(_without_landmarks(low, [p for p in found if not p.vague]))
+            out += [_narrow(p, specific) for p in found]
         if re.search(UNIVERSAL, _norm(sentence)):
             out.append(Mention("the whole building", "universal", self.all_leaves))
         return _qualify_floors(out, self.lexicon.map)

@@ -56,7 +56,6 @@ def canonical(text: str) -> str:
 
 _VAGUE = {"some", "several", "few", "certain", "many", "your", "my", "our", "their",
           "his", "her", "any", "other", "nearby"}
-_NUMBER_WORDS = {"two", "three", "four", "five", "six", "seven", "eight", "nine", "ten"}
 _ORDINALS = {"first": 1, "ground": 1, "second": 2, "third": 3, "fourth": 4, "fifth": 5,
              "sixth": 6, "1st": 1, "2nd": 2, "3rd": 3, "4th": 4, "5th": 5, "6th": 6}
 _FLOOR_RE = re.compile(r"\b(?:(?P<ord>first|ground|second|third|fourth|fifth|sixth|"
@@ -215,8 +214,7 @@ def find_mentions(lexicon: PlaceLexicon, text: str) -> List[Mention]:
                 (lexicon.phrases[k] for k in _singulars(key) if k in lexicon.phrases), None)
             if hit:
                 vague = i > 0 and hit[0] in ("usage", "alias") and \
-                    (words[i - 1] in _VAGUE or words[i - 1].isdigit() or
-                     words[i - 1] in _NUMBER_WORDS)
+                    (words[i - 1] in _VAGUE or _counted(words, i))
                 claim(i, i + n, hit[0], hit[1], vague)
     for i in range(len(words)):                       # room numbers in any spelling
         for n in (3, 2, 1):
@@ -259,6 +257,21 @@ def _drop_qualifiers(ms: List[Mention]) -> List[Mention]:
         else:
             out.append(m)
     return out
+
+
+_NUMBER_WORDS = {"two", "three", "four", "five", "six", "seven", "eight", "nine", "ten",
+                 "zwei", "drei", "vier", "fuenf", "beide", "both"}
+_CN_COUNT = re.compile(r"^[一二两三四五六七八九十\d]+[间个座部台处套]$")
+
+
+def _counted(words: List[str], i: int) -> bool:
+    """'4 classrooms', 'two offices', '两间办公室': a counted category stands for the
+    places the notice names one by one, not for every place of its kind ('floor 2
+    offices' is a floor, not a count)."""
+    prev = words[i - 1]
+    if prev.isdigit():
+        return i < 2 or words[i - 2] not in ("floor", "sector", "level")
+    return prev in _NUMBER_WORDS or bool(_CN_COUNT.match(prev))
 
 
 def _singulars(words: Tuple[str, ...]) -> List[Tuple[str, ...]]:
