@@ -19,6 +19,10 @@ clearance: 0.25               # m kept from walls: d_ij, rendered grids, simulat
 floor_height: 3.0             # m per floor where the map has no height tags
 elevator_penalty: 0.0         # cost added per elevator ride
 stairs_ok: false              # a wheeled robot: never stairs
+# --- the robot profile, for reading notices (Settings; docs/COPILOT.md) ---
+networked: true               # needs the network: network/Wi-Fi works in named areas are soft
+wheeled: true                 # on wheels: wet or slippery floors are soft
+carries_payload: true         # carries things: crowds in named areas are soft
 # --- passage costs pc_i and d_soft (Settings) ---
 d_soft: 10.0                  # m added to edges in areas to try to avoid
 cost_base: 10.0               # pc_i of a door with no experience

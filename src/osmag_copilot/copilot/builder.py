@@ -79,7 +79,7 @@ def build_monitor(osm_map: OsmAgMap, settings: Settings,
     """The NavigationEventMonitor: offline rules, wrapped by the LLM when there is one;
     its clock is ``clock`` (else a scripted clock at ``now``); its events are kept in
     ``events_file`` (reloaded here)."""
-    offline_judge = EventJudge(PlaceLexicon(osm_map))
+    offline_judge = EventJudge(PlaceLexicon(osm_map), settings.robot_profile())
     offline_path = RulePathJudge(osm_map, settings.stairs_ok)
     judge: MessageJudge = offline_judge
     path_judge: PathJudge = offline_path

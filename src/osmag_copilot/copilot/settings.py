@@ -19,6 +19,7 @@ from ..planning.passage_graph import GraphConfig
 from ..planning.passage_planner import D_SOFT
 from .llm_backend import LLMConfig
 from .mission import MissionConfig
+from .notices.profile import RobotProfile
 from .passage_cost import CostParams
 
 DEFAULT_EXPERIENCE_FILE = "~/.ros/osmag_copilot/experience.json"
@@ -47,6 +48,10 @@ class Settings:
     floor_height: float = DEFAULT_FLOOR_HEIGHT   # m per floor unless the map's tags say
     elevator_penalty: float = GraphConfig.elevator_penalty
     stairs_ok: bool = False               # a wheeled robot never takes stairs
+    # the robot profile: what the robot needs, for reading notices (docs/COPILOT.md)
+    networked: bool = True                # needs the network: Wi-Fi works there are soft
+    wheeled: bool = True                  # on wheels: wet or slippery floors are soft
+    carries_payload: bool = True          # carries things: crowds are soft
     # passage costs pc_i and d_soft
     d_soft: float = D_SOFT
     cost_base: float = CostParams.base
@@ -107,6 +112,10 @@ class Settings:
         return CostParams(base=self.cost_base, likely_open=self.cost_likely_open,
                           failure=self.cost_failure, max_cost=self.cost_max,
                           half_life_h=self.failure_half_life_h)
+
+    def robot_profile(self) -> RobotProfile:
+        return RobotProfile(networked=self.networked, wheeled=self.wheeled,
+                            carries_payload=self.carries_payload)
 
     def mission_config(self) -> MissionConfig:
         return MissionConfig(approval_rounds=self.approval_rounds,

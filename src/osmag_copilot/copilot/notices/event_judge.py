@@ -23,6 +23,7 @@ from ..events import Event
 from ..judges import Judgement
 from .mentions import Mention, PlaceLexicon, canonical, find_mentions
 from ..messages import Message
+from .profile import RobotProfile
 from .segment import clauses, sentences
 from .time_window import has_time, time_window
 
@@ -137,8 +138,10 @@ def _blank(text: str, places: Sequence[Mention]) -> str:
 class EventJudge:
     """Rules over one map's place lexicon; deterministic and explainable."""
 
-    def __init__(self, lexicon: PlaceLexicon) -> None:
+    def __init__(self, lexicon: PlaceLexicon, profile: RobotProfile = RobotProfile()
+                 ) -> None:
         self.lexicon = lexicon
+        self.profile = profile
         m = lexicon.map
         self.all_leaves = frozenset(m.leaf_ids)
         self.outdoor = frozenset(a for a in m.leaf_ids
@@ -213,9 +216,20 @@ class EventJudge:
             if not group:
                 continue
             effect, why = reading.effect_of(only_vertical)
+            if effect == ns.SOFT and not self._needs(why):
+                effect = None
+            if effect is None and not only_vertical and self.profile.networked and \
+                    reading.service and ns.find(ns.NETWORK, reading.service):
+                effect, why = ns.SOFT, f"network: {reading.service} (a networked robot)"
             if effect is not None:
                 out.append((effect, frozenset().union(*(p.areas for p in group)), why))
         return out
+
+    def _needs(self, why: str) -> bool:
+        """Whether a soft cue matters to this robot (its profile)."""
+        kind = why.split(":")[0]
+        return not (kind == "cleaning" and not self.profile.wheeled or
+                    kind == "crowd" and not self.profile.carries_payload)
 
     def _ended(self, places: List[Mention]) -> Set[str]:
         """Areas an end sentence lifts: the places it names, never the whole building.

@@ -171,6 +171,8 @@ SERVICES: Tuple[str, ...] = _SERVICES_EN + (
 FOREIGN: Tuple[str, ...] = _FOREIGN_EN + (
     r"mensa", r"wohnheim\w*", r"bibliothek", r"turnhalle", r"parkplatz", "食堂", "宿舍",
     "体育馆", "图书馆", "医院", "停车场", "校医院", "其他校区")
+NETWORK = (r"wi ?fi", r"wireless", r"network\w*", r"internet", r"wlan", r"netzwerk\w*",
+           "网络", "无线", "断网", "网速")
 # roles of a clause's places besides "restricted"
 ALTERNATIVE = (r"instead", r"please use", r"detour", r"alternative\w*",
                r"divert\w*", r"reroute\w*", r"stattdessen", r"ausweich\w*", r"umleitung",
