@@ -69,6 +69,7 @@ _LANDMARK_BEFORE = {"by", "near", "beside", "towards", "toward", "opposite", "be
                     "对面", "前往", "通向", "连接"}
 _LANDMARK_AFTER = {"旁", "旁边", "附近", "门口", "对面", "前", "外", "一侧", "方向", "那一段",
                    "那段", "之间"}
+_FILLERS = {"the", "a", "an", "main", "der", "die", "dem", "den", "das", "des"}
 _LANDMARK_PAIRS = {("next", "to"), ("leading", "to"), ("close", "to"), ("in", "front"),
                    ("exit", "to"), ("the", "exit"), ("with", "the")}
 
@@ -79,12 +80,13 @@ def _without_landmarks(words_text: str, found: List[Mention]) -> List[Mention]:
     words = words_text.split()
 
     def landmark(m: Mention) -> bool:
-        before = words[max(0, m.start - 2):m.start]
+        i = m.start
+        while i > 0 and words[i - 1] in _FILLERS:
+            i -= 1
+        before = words[max(0, i - 2):i]
         after = words[m.end:m.end + 1]
         return bool(before and before[-1] in _LANDMARK_BEFORE or
                     len(before) == 2 and tuple(before) in _LANDMARK_PAIRS or
-                    before[-1:] == ["the"] and len(before) == 2 and
-                    before[0] in _LANDMARK_BEFORE or
                     after and after[0] in _LANDMARK_AFTER)
 
     places = [m for m in found if m.kind != "floor"]

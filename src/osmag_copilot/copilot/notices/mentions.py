@@ -55,7 +55,9 @@ def canonical(text: str) -> str:
 
 
 _VAGUE = {"some", "several", "few", "certain", "many", "your", "my", "our", "their",
-          "his", "her", "any", "other", "nearby"}
+          "his", "her", "any", "other", "nearby", "these", "those", "andere", "anderen",
+          "diese", "dieser", "diesen", "该", "上述", "此", "这", "这些", "那些", "其他", "其它",
+          "各", "别的"}
 _ORDINALS = {"first": 1, "ground": 1, "second": 2, "third": 3, "fourth": 4, "fifth": 5,
              "sixth": 6, "1st": 1, "2nd": 2, "3rd": 3, "4th": 4, "5th": 5, "6th": 6}
 _FLOOR_RE = re.compile(r"\b(?:(?P<ord>first|ground|second|third|fourth|fifth|sixth|"
@@ -132,7 +134,7 @@ class PlaceLexicon:
         if re.search(f"[{CJK}]", rest) and numbers:
             words = tuple(normalize_text(rest).split())
             if words and words not in self.phrases:
-                self.phrases[words] = ("name", set(leaves))
+                self.phrases[words] = ("usage", set(leaves))      # a kind shared by many
             elif words:
                 self.phrases[words][1].update(leaves)
         for run in re.findall(f"[{CJK}]+", rest):
@@ -173,6 +175,13 @@ class PlaceLexicon:
                 if len(tokens) >= 2 and re.search(r"[a-z]", tokens[-1]):
                     short.setdefault(tokens, set()).add(a)
                     short.setdefault(tokens[-1:], set()).add(a)
+        lift_words = [tuple(normalize_text(w).split()) for w in USAGE_WORDS[0]]
+        for words, areas in list(short.items()):
+            number = re.sub(r"^[a-z]+", "", words[-1])
+            if len(words) == 1 and number.isdigit() and number != words[-1]:
+                if all(osm_map.areas[a].vertical is VerticalKind.ELEVATOR for a in areas):
+                    for w in lift_words:          # 'Aufzug 2', 'elevator 2', '电梯 2'
+                        short.setdefault(w + (number,), set()).update(areas)
         for words, areas in short.items():
             if words not in self.phrases:
                 self.phrases[words] = ("name", areas)
@@ -241,7 +250,51 @@ def find_mentions(lexicon: PlaceLexicon, text: str) -> List[Mention]:
     for i, w in enumerate(words):                     # "Soeren's office": one name of a person
         if not taken[i] and w in lexicon.people:
             claim(i, i + 1, "occupant", lexicon.people[w])
-    return _drop_qualifiers(sorted(out, key=lambda m: m.start))
+    out = _ranges(lexicon, words, sorted(out, key=lambda m: m.start))
+    return _drop_qualifiers(out)
+
+
+_RANGE_WORDS = {"to", "through", "thru", "until", "bis", "至", "到", "till"}
+_EVEN = {"even", "gerade", "双号", "双数"}
+_ODD = {"odd", "ungerade", "单号", "单数"}
+
+
+def _ranges(lexicon: PlaceLexicon, words: List[str], ms: List[Mention]) -> List[Mention]:
+    """'1B-101 to 1B-105', '1B-101至105' (even/odd, 双号/单号, gerade/ungerade): every
+    room numbered in the range, not just its ends."""
+    rooms = [m for m in ms if m.kind in ("room_number", "name") and
+             words[m.end - 1].isdigit() and m.end - m.start >= 2]
+    if not rooms:
+        return ms
+    parity = 0 if _EVEN & set(words) else 1 if _ODD & set(words) else None
+    out = list(ms)
+    for a in rooms:
+        nxt = words[a.end:a.end + 1]
+        if not nxt or nxt[0] not in _RANGE_WORDS:
+            continue
+        prefix, last = "".join(words[a.start:a.end - 1]), words[a.end - 1]
+        b = next((r for r in rooms if r.start == a.end + 1), None)
+        if b is not None and "".join(words[b.start:b.end - 1]) == prefix:
+            hi, end = int(words[b.end - 1]), b.end
+        elif a.end + 1 < len(words) and words[a.end + 1].isdigit():
+            hi, end = int(words[a.end + 1]), a.end + 2
+        else:
+            continue
+        lo = int(last)
+        if not lo < hi <= lo + 200:
+            continue
+        areas: Set[str] = set(a.areas)
+        for n in range(lo, hi + 1):
+            if parity is not None and n % 2 != parity:
+                continue
+            for key in {prefix + str(n).zfill(len(last)), prefix + str(n)}:
+                areas |= lexicon.rooms.get(key, set()) | lexicon.phrases.get(
+                    tuple(words[a.start:a.end - 1]) + (str(n).zfill(len(last)),),
+                    ("", set()))[1]
+        out = [m for m in out if m is not a and m is not b]
+        out.append(Mention(" ".join(words[a.start:end]), "room_number", frozenset(areas),
+                           False, a.start, end))
+    return sorted(out, key=lambda m: m.start)
 
 
 def _drop_qualifiers(ms: List[Mention]) -> List[Mention]:
