@@ -91,8 +91,10 @@ def test_offline_monitor_finds_each_case_s_restricted_areas(paper_map):
         if path.stem == "case1":          # a party: crowds are soft, not a closure
             assert not any(e.areas for e in mon.active())
     # case 3 lists two D-sector rooms (1D-107, 1D-108) its fire-drill notice never names;
-    # case 4's notice upgrades the wireless network: a service, it blocks no passage
-    assert recall == {"case1": 1.0, "case2": 1.0, "case3": 7 / 9, "case4": 0.0}
+    # case 4's notice upgrades the wireless network with crews in B sector and the lobby:
+    # for a networked robot (the default profile) those areas are soft (issue 22: the
+    # paper's ground truth keeps the robot out of them; this test expected 0.0 before)
+    assert recall == {"case1": 1.0, "case2": 1.0, "case3": 7 / 9, "case4": 1.0}
 
 
 def test_irrelevant_notices_are_rejected_and_relevant_ones_explained(paper_map):

@@ -38,7 +38,9 @@ def restricted(mon):
     ("Elevator E1 is out of service today.", {"SB-E1-F1", "SB-E1-F2"}, set()),
     ("The lifts are out of service today.", {"SB-E1-F1", "SB-E1-F2", "SB-E2-F1",
                                              "SB-E2-F2"}, set()),
-    ("The Wi-Fi in the kitchen will be unavailable today.", set(), set()),
+    # issue 22: network works in a named area are soft for a networked robot (the default
+    # profile); this case expected no restriction before
+    ("The Wi-Fi in the kitchen will be unavailable today.", set(), {"SBc-F1-08"}),
     ("The canteen on the first floor is closed today.", set(), set()),
     ("The kitchen has a new coffee machine.", set(), set()),
 ])

@@ -21,7 +21,7 @@ from ...map.osmag_map import OsmAgMap
 from . import notice_semantics as ns
 from ..events import Event
 from ..judges import Judgement
-from .mentions import Mention, PlaceLexicon, canonical, find_mentions
+from .mentions import USAGE_WORDS, Mention, PlaceLexicon, canonical, find_mentions
 from ..messages import Message
 from .profile import RobotProfile
 from .segment import clauses, sentences
@@ -114,6 +114,40 @@ def _by_sector(found: List[Mention]) -> List[Mention]:
     return out
 
 
+_PLACE_NOUNS = {w for group in USAGE_WORDS for w in group} | {
+    "hall", "halls", "room", "rooms", "area", "areas", "door", "doors", "entrance", "exit",
+    "wing", "门", "侧门", "大门", "入口", "出口", "区域", "房间", "halle", "raum", "raeume",
+    "eingang", "ausgang", "bereich"}
+
+
+def _floor_qualifiers(words_text: str, found: List[Mention]) -> List[Mention]:
+    """'一楼大厅', 'the ground floor hall': a floor right before a place noun qualifies
+    that place; when the place is not in this map, the floor names nothing."""
+    words = words_text.split()
+    out = []
+    for m in found:
+        if m.kind == "floor" and m.end < len(words) and words[m.end] in _PLACE_NOUNS and \
+                not any(o.start == m.end for o in found):
+            continue
+        out.append(m)
+    return out
+
+
+def _floors_in_context(read: List[Tuple[str, List[Mention]]]
+                       ) -> List[Tuple[str, List[Mention]]]:
+    """A sentence naming only a floor (a subject line: 'works, ground floor') while
+    other sentences name places on that floor: the floor only says where those are."""
+    named = frozenset().union(*(p.areas for _, ps in read for p in ps
+                                if p.kind not in ("floor", "universal")))
+    out = []
+    for sentence, places in read:
+        if places and all(p.kind == "floor" for p in places) and \
+                all(p.areas & named for p in places):
+            places = []
+        out.append((sentence, places))
+    return out
+
+
 def _qualify_floors(places: List[Mention], osm_map: OsmAgMap) -> List[Mention]:
     """'the B sector corridor on the second floor': the floor narrows the other places;
     a floor alone ('the second floor is closed') stands for the whole floor."""
@@ -166,8 +200,9 @@ class EventJudge:
         cues: List[str] = []
         seen: List[str] = []                  # why named places were not restricted
         restricting: List[str] = []            # sentences that restricted a place
-        for sentence in _sentences(msg.subject + "\n\n" + msg.text):
-            places = self._places(sentence, specific)
+        read = [(s, self._places(s, specific))
+                for s in _sentences(msg.subject + "\n\n" + msg.text)]
+        for sentence, places in _floors_in_context(read):
             reading = ns.read(_norm(sentence), _blank(sentence, places))
             if places and reading.service:
                 seen.append(f"{reading.service} is a service")
@@ -199,6 +234,7 @@ class EventJudge:
             if ns.role(low) or ns.foreign(_blank(clause, found)):
                 continue
             found = _by_sector(_without_landmarks(low, [p for p in found if not p.vague]))
+            found = _floor_qualifiers(low, found)
             out += [_narrow(p, specific) for p in found]
         if re.search(UNIVERSAL, _norm(sentence)):
             out.append(Mention("the whole building", "universal", self.all_leaves))

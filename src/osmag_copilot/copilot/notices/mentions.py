@@ -101,6 +101,8 @@ class PlaceLexicon:
                         re.search(r"\bsector\b", text, re.IGNORECASE):
                     continue                   # sectors are matched by _SECTOR_RE
                 words = tuple(normalize_text(text).split())
+                if words and _FLOOR_RE.fullmatch(" ".join(words)):
+                    continue                   # floors are matched by _FLOOR_RE
                 if words:
                     self.phrases.setdefault(words, (kind, set()))[1].update(leaves)
                 if kind == "name":
