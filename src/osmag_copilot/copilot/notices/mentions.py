@@ -177,13 +177,13 @@ class PlaceLexicon:
                 if len(tokens) >= 2 and re.search(r"[a-z]", tokens[-1]):
                     short.setdefault(tokens, set()).add(a)
                     short.setdefault(tokens[-1:], set()).add(a)
-        lift_words = [tuple(normalize_text(w).split()) for w in USAGE_WORDS[0]]
+        lift_words = [tuple(normalize_text(word).split()) for word in USAGE_WORDS[0]]
         for words, areas in list(short.items()):
             number = re.sub(r"^[a-z]+", "", words[-1])
             if len(words) == 1 and number.isdigit() and number != words[-1]:
                 if all(osm_map.areas[a].vertical is VerticalKind.ELEVATOR for a in areas):
-                    for w in lift_words:          # 'Aufzug 2', 'elevator 2', '电梯 2'
-                        short.setdefault(w + (number,), set()).update(areas)
+                    for lift in lift_words:       # 'Aufzug 2', 'elevator 2', '电梯 2'
+                        short.setdefault(lift + (number,), set()).update(areas)
         for words, areas in short.items():
             if words not in self.phrases:
                 self.phrases[words] = ("name", areas)
@@ -268,7 +268,9 @@ def _ranges(lexicon: PlaceLexicon, words: List[str], ms: List[Mention]) -> List[
              words[m.end - 1].isdigit() and m.end - m.start >= 2]
     if not rooms:
         return ms
-    parity = 0 if _EVEN & set(words) else 1 if _ODD & set(words) else None
+    joined = " ".join(words) + " " + "".join(words)
+    parity = 1 if any(w in joined for w in _ODD) else 0 if any(
+        w in joined for w in _EVEN) else None
     out = list(ms)
     for a in rooms:
         nxt = words[a.end:a.end + 1]
@@ -285,7 +287,7 @@ def _ranges(lexicon: PlaceLexicon, words: List[str], ms: List[Mention]) -> List[
         lo = int(last)
         if not lo < hi <= lo + 200:
             continue
-        areas: Set[str] = set(a.areas)
+        areas: Set[str] = set()
         for n in range(lo, hi + 1):
             if parity is not None and n % 2 != parity:
                 continue

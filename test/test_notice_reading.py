@@ -1,0 +1,193 @@
+"""Reading a notice, stage by stage (issue 22): segmenting, place mentions, roles,
+categories and the robot profile, windows; made-up examples in English, German, Chinese."""
+import time
+from datetime import datetime
+
+import pytest
+
+from osmag_copilot.copilot.messages import parse_message
+from osmag_copilot.copilot.navigation_event_monitor import NavigationEventMonitor
+from osmag_copilot.copilot.notices import segment
+from osmag_copilot.copilot.notices.event_judge import EventJudge
+from osmag_copilot.copilot.notices.mentions import PlaceLexicon, canonical, find_mentions
+from osmag_copilot.copilot.notices.notice_semantics import role
+from osmag_copilot.copilot.notices.profile import RobotProfile
+from osmag_copilot.copilot.notices.time_window import english, time_window
+from osmag_copilot.copilot.settings import Settings
+
+SENT = datetime(2025, 3, 3, 8)          # a Monday
+
+
+@pytest.fixture(scope="module")
+def lexicon(demo_map):
+    return PlaceLexicon(demo_map)
+
+
+def judged(demo_map, text, profile=RobotProfile()):
+    judge = EventJudge(PlaceLexicon(demo_map), profile)
+    mon = NavigationEventMonitor(demo_map, judge, now=SENT)
+    decision = mon.receive(parse_message("n", text, "2025-03-03 08:00"))
+    hard = {demo_map.display(a) for e in mon.events.values() for a in e.areas}
+    soft = {demo_map.display(a) for e in mon.events.values() for a in e.soft_areas}
+    return decision, hard, soft - hard, list(mon.events.values())
+
+
+# --- 1. segment -------------------------------------------------------------------------
+def test_fold_full_width_case_and_umlauts():
+    assert segment.fold("ＡＢ１２：００ Küche STRASSE Größe") == "ab12:00 kueche strasse groesse"
+    assert segment.fold_plain("Küche Flur Büro") == "kuche flur buro"
+
+
+def test_words_set_chinese_apart_and_cut_it():
+    segment.add_words(["茶水间"])                # a map's names join jieba's dictionary
+    w = segment.words("3号楼A区二楼的茶水间关闭")
+    assert "茶水间" in w.split() and "a" in w.split() and "3" in w.split()
+    assert segment.compact("禁止 进入 now") == "禁止进入 now"
+
+
+def test_jieba_is_loaded_once_per_process():
+    segment.words("会议室今天关闭")
+    first = segment._JIEBA
+    segment.words("电梯明天停用")
+    assert first is not None and segment._JIEBA is first
+
+
+def test_sentences_and_clauses_in_three_languages():
+    assert len(segment.sentences("会议室关闭。电梯正常运行！Flur gesperrt. Lift ok")) == 4
+    assert len(segment.clauses("茶水间关闭，但电梯照常运行")) == 2
+    assert len(segment.clauses("Die Küche ist zu, aber der Aufzug läuft")) == 2
+    assert len(segment.clauses("the kitchen is closed while the lift runs")) == 2
+
+
+# --- 2. place mentions ------------------------------------------------------------------
+@pytest.mark.parametrize("text,level", [
+    ("二楼", 2), ("2层", 2), ("F2", 2), ("2F", 2), ("second floor", 2), ("1. OG", 2),
+    ("Erdgeschoss", 1), ("一楼", 1)])
+def test_floors_in_any_spelling(lexicon, text, level):
+    (m,) = [m for m in find_mentions(lexicon, text) if m.kind == "floor"]
+    assert m.level == lexicon.map.levels[level - 1]
+
+
+def test_sectors_and_room_numbers(lexicon, demo_map):
+    assert "sector b" in canonical("B区") and "sector b" in canonical("Sektor B")
+    (m,) = find_mentions(lexicon, "房间1A101")
+    assert {demo_map.display(a) for a in m.areas} == {"SBa-F1-01"}
+
+
+@pytest.mark.parametrize("word", ["茶水间", "Küche", "Teeküche", "kitchen"])
+def test_usage_words_in_every_language(lexicon, demo_map, word):
+    found = [m for m in find_mentions(lexicon, f"{word}") if m.kind in ("usage", "name")]
+    assert found and {demo_map.display(a) for a in found[0].areas} == {"SBc-F1-08"}
+
+
+def test_numbered_ranges_with_parity(lexicon, demo_map):
+    def rooms(text):
+        return {demo_map.display(a) for m in find_mentions(lexicon, text) for a in m.areas
+                if m.kind == "room_number"}
+    assert rooms("1A-102 to 1A-105") == {"SBa-F1-02", "SBa-F1-03", "SBa-F1-04", "SBa-F1-05"}
+    assert rooms("1A-101至105 双号") == {"SBa-F1-02", "SBa-F1-04"}
+    odd = {"SBa-F1-01", "SBa-F1-03", "SBa-F1-05"}
+    assert rooms("Räume 1A-101 bis 1A-105, ungerade") == odd
+
+
+def test_an_elevator_by_its_number_in_german(lexicon, demo_map):
+    found = [m for m in find_mentions(lexicon, "Aufzug 2") if m.kind == "name"]
+    assert {demo_map.display(a) for a in found[0].areas} == {"SB-E2-F1", "SB-E2-F2"}
+
+
+# --- 3. roles ---------------------------------------------------------------------------
+@pytest.mark.parametrize("clause,expected", [
+    ("please use the main hall instead", "alternative"), ("请走大厅", "alternative"),
+    ("stattdessen den Flur benutzen", "alternative"), ("the lift is not affected", "unaffected"),
+    ("电梯照常运行", "unaffected"), ("der Aufzug ist nicht betroffen", "unaffected"),
+    ("collect your badge at the lobby", "location"), ("在大厅领取", "location"),
+    ("the kitchen is closed", None)])
+def test_roles_of_a_clause(clause, expected):
+    assert role(canonical(clause)) == expected
+
+
+def test_alternative_and_unaffected_places_stay_open(demo_map):
+    _, hard, soft, _ = judged(demo_map, "The kitchen 1C-108 is closed today, please use the "
+                                        "main hall instead. Elevator E1 is not affected.")
+    assert hard == {"SBc-F1-08"} and soft == set()
+    _, hard, soft, _ = judged(demo_map, "茶水间今天关闭，请走大厅。电梯照常运行。")
+    assert hard == {"SBc-F1-08"} and soft == set()
+    _, hard, _, _ = judged(demo_map, "Die Küche ist heute gesperrt. Aufzug 1 ist nicht "
+                                     "betroffen.")
+    assert hard == {"SBc-F1-08"}
+
+
+# --- 4. categories, strength and the robot profile --------------------------------------
+@pytest.mark.parametrize("text,hard,soft", [
+    ("会议室 1A-103 今天关闭。", {"SBa-F1-03"}, set()),
+    ("茶水间今天拖地，地面湿滑。", set(), {"SBc-F1-08"}),
+    ("Der Aufzug 2 ist heute außer Betrieb.", {"SB-E2-F1", "SB-E2-F2"}, set()),
+    ("Heute Feier in der Eingangshalle.", set(), {"SB-F1-LOBBY"}),
+])
+def test_categories_in_chinese_and_german(demo_map, text, hard, soft):
+    d, got_hard, got_soft, _ = judged(demo_map, text)
+    assert (got_hard, got_soft) == (hard, soft), d.reason
+
+
+def test_network_works_depend_on_the_robot_profile(demo_map):
+    text = "Network works in the kitchen 1C-108 today: the Wi-Fi is down there."
+    _, hard, soft, _ = judged(demo_map, text)
+    assert hard == set() and soft == {"SBc-F1-08"}
+    d, hard, soft, _ = judged(demo_map, text, RobotProfile(networked=False))
+    assert hard == set() and soft == set() and not d.relevant
+    _, _, soft, _ = judged(demo_map, "The kitchen floor is wet today.",
+                           RobotProfile(wheeled=False))
+    assert soft == set()
+
+
+def test_the_profile_comes_from_settings():
+    s = Settings.from_mapping({"networked": "false", "carries_payload": False})
+    assert s.robot_profile() == RobotProfile(networked=False, wheeled=True,
+                                             carries_payload=False)
+
+
+def test_weather_in_an_unrelated_clause_restricts_nothing_indoors(demo_map):
+    _, hard, soft, _ = judged(demo_map, "Despite the rain, the kitchen 1C-108 is closed today.")
+    assert hard == {"SBc-F1-08"}
+
+
+# --- 5. windows -------------------------------------------------------------------------
+@pytest.mark.parametrize("text,start,end", [
+    ("3月5日 08:00 至 3月6日 18:00", datetime(2025, 3, 5, 8), datetime(2025, 3, 6, 18)),
+    ("明天下午3点半到5点", datetime(2025, 3, 4, 15, 30), datetime(2025, 3, 4, 17)),
+    ("am 5. März von 8 bis 17 Uhr", datetime(2025, 3, 5, 8), datetime(2025, 3, 5, 17)),
+    ("on March 5 from 9:00 to 11:00", datetime(2025, 3, 5, 9), datetime(2025, 3, 5, 11)),
+])
+def test_windows_in_three_languages(text, start, end):
+    s, e, _ = time_window(text, SENT, SENT)
+    assert (s, e) == (start, end), english(text)
+
+
+@pytest.mark.parametrize("text", ["关闭，直至另行通知", "bis auf Weiteres gesperrt",
+                                  "closed until further notice"])
+def test_open_ends(text):
+    s, e, how = time_window(text, SENT, SENT)
+    assert e - s > (datetime(2025, 6, 1) - SENT) and "further notice" in how
+
+
+def test_each_restriction_keeps_its_own_date(demo_map):
+    text = ("Newsletter.\nThe kitchen 1C-108 is closed on March 6 from 9:00 to 11:00.\n\n"
+            "Last week's party on February 20 was a success.")
+    _, hard, _, events = judged(demo_map, text)
+    assert hard == {"SBc-F1-08"}
+    assert events[0].start == datetime(2025, 3, 6, 9) and events[0].end == datetime(
+        2025, 3, 6, 11)
+
+
+# --- speed ------------------------------------------------------------------------------
+def test_one_notice_is_judged_fast(demo_map):
+    judge = EventJudge(PlaceLexicon(demo_map))
+    msg = parse_message("n", "茶水间 1C-108 今天关闭，请走大厅。The kitchen is closed today.",
+                        "2025-03-03 08:00")
+    judge.judge(msg, SENT)                        # jieba loaded once before
+    times = []
+    for _ in range(20):
+        t = time.perf_counter()
+        judge.judge(msg, SENT)
+        times.append(time.perf_counter() - t)
+    assert sorted(times)[10] < 0.02
