@@ -41,6 +41,7 @@
   <exec_depend>python3-requests</exec_depend>
   <exec_depend>python3-jsonschema</exec_depend>
   <exec_depend>python3-dateutil</exec_depend>
+  <exec_depend>python3-jieba</exec_depend>
   <exec_depend>python3-matplotlib</exec_depend>
   <exec_depend>python3-pil</exec_depend>
   <exec_depend>python3-numba</exec_depend>
