@@ -148,6 +148,18 @@ def _floors_in_context(read: List[Tuple[str, List[Mention]]]
     return out
 
 
+def _weather_restricts(sentence: str) -> bool:
+    """Weather restricts the outdoor areas only when a clause naming it also says so
+    (a warning, a closure, a request to avoid); a weather word in an unrelated clause
+    ('despite the rain, ...') restricts nothing."""
+    for clause in clauses(sentence):
+        low = _norm(clause)
+        if ns.find(ns.WEATHER.cues, low) and (
+                ns.find(ns.WARNING, low) or any(ns.find(c.cues, low) for c in ns.RESTRICTING)):
+            return True
+    return False
+
+
 def _qualify_floors(places: List[Mention], osm_map: OsmAgMap) -> List[Mention]:
     """'the B sector corridor on the second floor': the floor narrows the other places;
     a floor alone ('the second floor is closed') stands for the whole floor."""
@@ -246,7 +258,7 @@ class EventJudge:
         out: List[Tuple[str, FrozenSet[str], str]] = []
         if reading.stay_in and self.outdoor:
             out.append((ns.HARD, self.outdoor, f"stay in: {reading.stay_in}"))
-        elif reading.weather and self.outdoor:
+        elif reading.weather and self.outdoor and _weather_restricts(sentence):
             out.append((ns.SOFT, self.outdoor, f"weather: {reading.weather}"))
         vertical = [p for p in places if p.areas and p.areas <= self.vertical]
         for group, only_vertical in ((vertical, True),

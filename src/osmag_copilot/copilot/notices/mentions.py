@@ -33,6 +33,8 @@ USAGE_WORDS: Tuple[Tuple[str, ...], ...] = (
     ("meeting room", "conference room", "会议室", "besprechungsraum", "konferenzraum"),
     ("classroom", "classrooms", "教室", "seminarraum"),
 )
+OUTDOOR_WORDS = ("outdoor area", "outdoor areas", "outdoors", "室外", "室外区域", "户外",
+                 "楼外", "aussengelaende", "aussenbereich", "im freien")
 _CN_NUM = {"一": 1, "二": 2, "两": 2, "三": 3, "四": 4, "五": 5, "六": 6, "首": 1}
 _DE_ORD = {"erste": 1, "zweite": 2, "dritte": 3, "vierte": 4}
 
@@ -115,6 +117,10 @@ class PlaceLexicon:
                         self.people.setdefault(part, set()).update(leaves)
         self._add_vertical_words(osm_map)
         self._add_usage_words()
+        outdoor = {a for a in osm_map.leaf_ids if osm_map.areas[a].area_type is AreaType.OUTSIDE}
+        for word in OUTDOOR_WORDS if outdoor else ():
+            key = tuple(normalize_text(word).split())
+            self.phrases.setdefault(key, ("usage", set()))[1].update(outdoor)
         self.sectors: Dict[str, Set[str]] = {}
         for match in osm_map.index.keys("sector"):
             letter = match.split()[-1]

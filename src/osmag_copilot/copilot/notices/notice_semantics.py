@@ -171,6 +171,8 @@ SERVICES: Tuple[str, ...] = _SERVICES_EN + (
 FOREIGN: Tuple[str, ...] = _FOREIGN_EN + (
     r"mensa", r"wohnheim\w*", r"bibliothek", r"turnhalle", r"parkplatz", "食堂", "宿舍",
     "体育馆", "图书馆", "医院", "停车场", "校医院", "其他校区")
+WARNING = (r"warn\w*", r"alert\w*", r"expected", r"forecast\w*", r"advisory", r"warnung\w*",
+           r"erwartet", "预警", "警报", "预报", "警告")
 NETWORK = (r"wi ?fi", r"wireless", r"network\w*", r"internet", r"wlan", r"netzwerk\w*",
            "网络", "无线", "断网", "网速")
 # roles of a clause's places besides "restricted"
