@@ -140,8 +140,12 @@ class PassagePlanner:
     def prepare_poses(self, areas: Optional[Iterable[str]] = None) -> int:
         """Build now what the first plan from a pose in each area (default: every leaf
         with a passage) would build: the area's sight lines among its doors and reflex
-        vertices (up to about 0.8 s in the paper's largest corridors). Later poses in
-        the area pay only their own. Returns the number of areas prepared."""
+        vertices (up to about 0.8 s in the paper's largest corridors), and once per
+        planner the floors' area boxes and the doors' geometry. Later poses in the area
+        pay only their own. Returns the number of areas prepared."""
+        self._vertex_geometry()
+        for level in self.map.levels:
+            self._area_containing(0.0, 0.0, level)
         done = 0
         for area in (self.graph.area_ids if areas is None else areas):
             g = self.graph
