@@ -4,7 +4,10 @@ An instruction → the PassageCostEvaluator's goal and pc_i → the passage plan
 NavigationEventMonitor approves, or names areas to avoid and to try to avoid → replan
 until approved (bounded) → drive passage by passage through an :class:`Executor` → each
 passage's outcome goes to the experience store; a failed passage is infeasible for the
-rest of the mission and the route is replanned from where the robot is.
+rest of the mission (with or without the cost evaluator, as move_base's obstacle layer
+keeps a closed door it met) and the route is replanned from where the robot is. A replan
+that follows a newly failed door has learned something and does not count against
+``max_replans`` (the map's doors bound those); the others do.
 """
 from __future__ import annotations
 
@@ -41,7 +44,7 @@ class ErrorCode(IntEnum):
 @dataclass(frozen=True)
 class MissionConfig:
     approval_rounds: int = 6         # plans offered to the monitor per route
-    max_replans: int = 12            # route replans after failed passages
+    max_replans: int = 12            # replans that learn no new failed door (see run)
     use_monitor: bool = True         # ablation: without NavigationEventMonitor
     use_cost_evaluator: bool = True  # ablation: distance-only costs
     no_stairs: bool = True
@@ -253,7 +256,8 @@ class Copilot:
             return MissionResult(False, ErrorCode.GOAL_NOT_UNDERSTOOD, message=str(err))
         result = MissionResult(False, ErrorCode.SUCCESS, goal, degraded=degraded,
                                message=why)
-        infeasible: Set[str] = set()
+        infeasible: Set[str] = set()          # doors failed in this mission: never retried
+        fruitless = 0                         # replans that learned no new failed door
         seen_decisions = self.monitor.decision_count()
         while True:
             if cancelled():
@@ -310,11 +314,15 @@ class Copilot:
                 if failed[0] == "goal":
                     return self._end(result, ErrorCode.MOVE_BASE_FAILURE,
                                      f"move_base could not reach the goal pose: {failed[1]}")
+            learned = failed is not None and failed[0] not in infeasible
+            if failed is not None:
                 infeasible.add(failed[0])
             result.replans += 1
-            if result.replans > self.config.max_replans:
+            fruitless += not learned
+            if fruitless > self.config.max_replans or \
+                    result.replans > self.config.max_replans + len(self.map.passages):
                 return self._end(result, ErrorCode.ALL_ROUTES_BLOCKED,
-                                 f"gave up after {self.config.max_replans} replans")
+                                 f"gave up after {result.replans} replans")
 
     def _where(self, passage: Optional[str]) -> str:
         return self.map.display_passage(passage) if passage else "the goal pose"
