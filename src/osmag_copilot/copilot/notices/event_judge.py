@@ -100,10 +100,13 @@ def _by_sector(found: List[Mention]) -> List[Mention]:
     """'the B sector corridor', 'B区走廊': a sector narrows the other places of its clause
     to those inside it, and then names no place of its own."""
     sectors = [m for m in found if m.kind == "sector"]
-    others = [m for m in found if m.kind not in ("sector", "floor")]
+    inside = frozenset().union(*(s.areas for s in sectors)) if sectors else frozenset()
+    others = [m for m in found if m.kind not in ("sector", "floor") and m.areas & inside]
+    precise = [m for m in found if m.kind in ("name", "room_number", "occupant")]
+    if sectors and precise and not others:
+        return [m for m in found if m.kind != "sector"]     # 'D区 1D-201': a qualifier
     if not sectors or not others:
         return found
-    inside = frozenset().union(*(s.areas for s in sectors))
     out = []
     for m in found:
         if m.kind == "sector":
@@ -145,6 +148,32 @@ def _floors_in_context(read: List[Tuple[str, List[Mention]]]
                 all(p.areas & named for p in places):
             places = []
         out.append((sentence, places))
+    return out
+
+
+# words that refer back to the places of the sentence before ('Both rooms are closed',
+# 'Die Räume sind gesperrt', '上述房间禁止进入')
+_ANAPHORA = {"both", "these", "those", "they", "them", "it", "rooms", "room", "area",
+             "areas", "beide", "beiden", "diese", "dieser", "diesen", "sie", "raeume", "raum",
+             "bereich", "该", "上述", "这些", "此", "两间", "该区域", "房间", "期间", "dort", "there"}
+
+
+def _anaphora(read: List[Tuple[str, List[Mention]]], text: str
+              ) -> List[Tuple[str, List[Mention]]]:
+    """A sentence naming no place that refers back ('Both rooms are closed that day.')
+    stands for the places of the sentence before it in the same paragraph or item."""
+    out: List[Tuple[str, List[Mention]]] = []
+    last: List[Mention] = []
+    for sentence, places in read:
+        if places:
+            last = places
+        elif last and _ANAPHORA & set(_norm(sentence).split()) and \
+                not re.search(r"\n\s*\n|\n\s*\d+\s*[.)、]", sentence):
+            precise = [p for p in last if p.kind in ("name", "room_number", "occupant")]
+            places = precise or list(last)
+        out.append((sentence, places))
+        if re.search(r"\n\s*$", sentence):
+            last = []
     return out
 
 
@@ -214,7 +243,7 @@ class EventJudge:
         restricting: List[str] = []            # sentences that restricted a place
         read = [(s, self._places(s, specific))
                 for s in _sentences(msg.subject + "\n\n" + msg.text)]
-        for sentence, places in _floors_in_context(read):
+        for sentence, places in _anaphora(_floors_in_context(read), msg.text):
             reading = ns.read(_norm(sentence), _blank(sentence, places))
             if places and reading.service:
                 seen.append(f"{reading.service} is a service")

@@ -134,7 +134,8 @@ _DE_ZH: Dict[str, Tuple[str, ...]] = {
                "停用", "停运", "暂停使用", "故障", "停止运行", "无法使用", "不能使用",
                "停止使用", "暂停运行"),
     "crowd": (r"feier\w*", r"veranstaltung\w*", r"empfang", r"besucher\w*", r"gaeste\w*",
-              r"ausstellung\w*", r"fuehrung\w*", r"andrang", "聚会", "典礼", "仪式", "展览",
+              r"ausstellung\w*", r"fuehrung\w*", r"andrang", r"(?:sehr |ueber)voll",
+              r"packed", r"full of people", "人很多", "人员密集", "聚会", "典礼", "仪式", "展览",
               "参观", "访客", "来宾", "嘉宾", "人多", "拥挤", "招聘会", "开放日", "讲座",
               "晚会", "庆祝", "人流", "排队", "活动"),
     "works": (r"wartung\w*", r"reparatur\w*", r"handwerker\w*", r"techniker\w*",
@@ -146,9 +147,17 @@ _DE_ZH: Dict[str, Tuple[str, ...]] = {
     "avoidance": (r"meiden", r"vermeiden", r"umgehen", "绕行", "避开", "尽量不要", "尽量避免",
                   "避免", "减少通行"),
 }
+_GERMAN_COMPOUND = re.compile(r"^[a-z]")      # German cues also end a compound word
+
+
+def _compound(cue: str) -> str:
+    """'reinigung\\w*' also in 'Grundreinigung', 'wartung' in 'Lüftungswartung'."""
+    return r"\w*" + cue if _GERMAN_COMPOUND.match(cue) and " " not in cue else cue
+
+
 for _cat in (CLOSURE, RENOVATION, SAFETY, PROHIBITION, OUTAGE, CROWD, WORKS, CLEANING,
              AVOIDANCE):
-    object.__setattr__(_cat, "cues", _cat.cues + _DE_ZH[_cat.name])
+    object.__setattr__(_cat, "cues", _cat.cues + tuple(_compound(c) for c in _DE_ZH[_cat.name]))
 WEATHER = Category("weather", SOFT, WEATHER.cues + (
     r"regen\w*", r"sturm\w*", r"gewitter\w*", r"unwetter\w*", r"schnee\w*", r"glatteis",
     r"hitze\w*", r"nebel", "暴雨", "大雨", "台风", "雷电", "雷雨", "降雪", "冰冻", "结冰",
@@ -197,14 +206,27 @@ def find(patterns: Tuple[str, ...], text: str) -> Optional[str]:
     anywhere in the text with its Chinese words joined)."""
     joined = None
     for p in patterns:
-        if _CJK_CUE.search(p):
+        rx, cjk = _compiled(p)
+        if cjk:
             joined = compact(text) if joined is None else joined
-            m = re.search(p, joined)
+            m = rx.search(joined)
         else:
-            m = re.search(rf"\b(?:{p})\b", text)
+            m = rx.search(text)
         if m:
             return m.group(0)
     return None
+
+
+_COMPILED: Dict[str, Tuple["re.Pattern[str]", bool]] = {}
+
+
+def _compiled(p: str) -> Tuple["re.Pattern[str]", bool]:
+    """A cue's compiled pattern (whole words unless Chinese), compiled once."""
+    hit = _COMPILED.get(p)
+    if hit is None:
+        cjk = bool(_CJK_CUE.search(p))
+        hit = _COMPILED[p] = (re.compile(p if cjk else rf"\b(?:{p})\b"), cjk)
+    return hit
 
 
 @dataclass(frozen=True)

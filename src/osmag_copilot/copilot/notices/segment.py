@@ -88,7 +88,7 @@ def compact(text: str) -> str:
     return re.sub(f"(?<=[{CJK}]) (?=[{CJK}])", "", text)
 
 
-_SENTENCE_RE = re.compile(r"(?<=[.!?;])\s+|(?<=[。！？；!?;])|\n\s*\n|"
+_SENTENCE_RE = re.compile(r"(?<=[.!?;])(?<!\D\d\.)(?<!\D\d\d\.)\s+|(?<=[。！？；!?;])|\n\s*\n|"
                           r"\n(?=\s*(?:\d+\s*[.)、]|[-*•·]\s|[（(]?\d+[)）]))|\s+-\s+|"
                           r"\n(?=\s*[【\[])|(?<=[】\]])\s*\n")
 _CLAUSE_RE = re.compile(r"[,，、：]|:(?=\s)|\b(?:and|but|while|whereas|und|aber|sondern|"

@@ -200,11 +200,12 @@ def english(text: str) -> str:
                t.replace("ä", "ae"), flags=re.IGNORECASE)
     t = re.sub(r"\b(" + "|".join(_DE_WEEKDAY) + r")s?\b",
                lambda m: f" {_DE_WEEKDAY[m.group(1).lower()]} ", t, flags=re.IGNORECASE)
-    t = re.sub(r"\b(\d{1,2})\s+(until|bis|to|-)\s+(\d{1,2})\s*uhr\b",
+    t = re.sub(r"\b(\d{1,2})\s+(until|bis|to|-|und)\s+(\d{1,2})\s*uhr\b",
                lambda m: f" {int(m.group(1)):02d}:00 to {int(m.group(3)):02d}:00 ", t,
                flags=re.IGNORECASE)
     t = re.sub(r"\b(\d{1,2})(?::(\d{2}))?\s*uhr\b",
                lambda m: f" {int(m.group(1)):02d}:{m.group(2) or '00'} ", t, flags=re.IGNORECASE)
+    t = re.sub(r"\bzwischen\b", " between ", t, flags=re.IGNORECASE)
     t = re.sub(r"\bab\b", " from ", t, flags=re.IGNORECASE)
     t = re.sub(r"\bbis\b", " until ", t, flags=re.IGNORECASE)
     t = re.sub(r"\bvon\b", " from ", t, flags=re.IGNORECASE)
