@@ -120,6 +120,8 @@ def wall_status_timer(action_server: Any, hz: float = 5.0,
                 last = now
                 action_server.publish_status_async(None)
             except Exception as err:       # noqa: BLE001 - keep publishing
+                if closed_by_shutdown(err):
+                    return
                 rospy.logwarn_throttle(10.0, f"status timer: {log_safe(repr(err))}")
     thread = threading.Thread(target=loop, name="wall_status_timer", daemon=True)
     thread.start()
@@ -203,6 +205,12 @@ def shutting_down(wait: float = 2.0) -> bool:
     while not rospy.is_shutdown() and time.monotonic() < deadline:
         time.sleep(0.02)
     return rospy.is_shutdown()
+
+
+def closed_by_shutdown(err: BaseException) -> bool:
+    """A publish that failed because this node is shutting down (replaced, Ctrl-C): a
+    background loop then ends quietly instead of logging it."""
+    return isinstance(err, rospy.ROSException) and "closed" in str(err) and shutting_down()
 
 
 def note_replacement(name: str) -> None:

@@ -13,6 +13,7 @@ import rospy
 from diagnostic_msgs.msg import DiagnosticStatus
 
 from ..copilot.messages import log_safe
+from . import checks
 
 DEGRADED_WINDOW_S = 60.0     # an LLM fallback within this long (wall) makes it degraded
 
@@ -37,6 +38,8 @@ class CopilotDiagnostics:
             try:
                 self.updater.force_update()
             except Exception as err:            # noqa: BLE001 - health must not kill the node
+                if checks.closed_by_shutdown(err):
+                    return
                 rospy.logwarn_throttle(30.0, f"diagnostics: {log_safe(repr(err))}")
 
     def degraded(self) -> bool:

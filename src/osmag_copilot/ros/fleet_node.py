@@ -195,6 +195,8 @@ class FleetNode:
             try:
                 self.publish()
             except Exception as err:            # noqa: BLE001 - the heartbeat must go on
+                if checks.closed_by_shutdown(err):
+                    return
                 rospy.logwarn_throttle(30.0, f"fleet: state not published: "
                                              f"{log_safe(repr(err))}")
             time.sleep(self.fs.publish_period)

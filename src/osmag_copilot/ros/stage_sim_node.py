@@ -549,6 +549,8 @@ class StageSimNode:
                     try:
                         io.ride_progress()
                     except Exception as err:   # noqa: BLE001 - the simulator goes on
+                        if checks.closed_by_shutdown(err):
+                            return
                         io.ride_target = None
                         rospy.logerr(f"stage_sim {io.name}: ride: {log_safe(repr(err))}")
                     transforms += io.publish(now, stamp, odom_due)
