@@ -17,7 +17,6 @@ from datetime import datetime
 from typing import FrozenSet, List, Sequence, Set, Tuple
 
 from ...map.area import AreaType, VerticalKind
-from ...map.osmag_map import OsmAgMap
 from . import notice_semantics as ns
 from ..events import Event
 from ..judges import Judgement
@@ -69,14 +68,15 @@ _LANDMARK_BEFORE = {"by", "near", "beside", "towards", "toward", "opposite", "be
                     "对面", "前往", "通向", "连接"}
 _LANDMARK_AFTER = {"旁", "旁边", "附近", "门口", "对面", "前", "外", "一侧", "方向", "那一段",
                    "那段", "之间"}
-_FILLERS = {"the", "a", "an", "main", "der", "die", "dem", "den", "das", "des"}
+_FILLERS = {"the", "a", "an", "main", "der", "die", "dem", "den", "das", "des", "west",
+            "east", "north", "south", "small", "side", "big", "old", "new", "front", "back"}
 _LANDMARK_PAIRS = {("next", "to"), ("leading", "to"), ("close", "to"), ("in", "front"),
                    ("exit", "to"), ("the", "exit"), ("with", "the")}
 
 
-def _without_landmarks(words_text: str, found: List[Mention]) -> List[Mention]:
-    """The clause's places without those only named to locate another place (kept
-    when every place of the clause is one)."""
+def _landmarks(words_text: str, found: List[Mention]) -> List[Mention]:
+    """The places of a clause only named to locate another place (dropped when the
+    sentence names some other place)."""
     words = words_text.split()
 
     def landmark(m: Mention) -> bool:
@@ -89,11 +89,15 @@ def _without_landmarks(words_text: str, found: List[Mention]) -> List[Mention]:
                     len(before) == 2 and tuple(before) in _LANDMARK_PAIRS or
                     after and after[0] in _LANDMARK_AFTER)
 
-    places = [m for m in found if m.kind != "floor"]
-    kept = [m for m in places if not landmark(m)]
-    if not kept or len(kept) == len(places):
-        return found
-    return [m for m in found if m.kind == "floor" or m in kept]
+    return [m for m in found if m.kind != "floor" and landmark(m)]
+
+
+def _sector_qualifies(places: List[Mention]) -> List[Mention]:
+    """'rooms 1D-104 and 1D-106 (ground floor, D sector)': beside precise places a
+    sector only says where they are."""
+    if any(p.kind in ("name", "room_number", "occupant") for p in places):
+        return [p for p in places if p.kind != "sector"]
+    return places
 
 
 def _by_sector(found: List[Mention]) -> List[Mention]:
@@ -177,6 +181,32 @@ def _anaphora(read: List[Tuple[str, List[Mention]]], text: str
     return out
 
 
+def _narrowed_in_notice(read: List[Tuple[str, List[Mention]]]
+                        ) -> List[Tuple[str, List[Mention]]]:
+    """'the corridor' after 'the A sector corridor on the ground floor': a kind word
+    stands for the narrowest set of its places the notice names with it."""
+    narrowest: dict = {}
+    named = [p for _, places in read for p in places if p.areas]
+    for p in named:
+        if p.kind in ("usage", "alias"):
+            for q in named:                  # 'the corridor' after 'the D sector corridor'
+                if q.areas <= p.areas and (q.phrase == p.phrase or q.kind in (
+                        "usage", "alias") and q.phrase.endswith(" " + p.phrase)):
+                    best = narrowest.get(p.phrase)
+                    if best is None or len(q.areas) < len(best):
+                        narrowest[p.phrase] = q.areas
+    out = []
+    for sentence, places in read:
+        fixed = []
+        for p in places:
+            best = narrowest.get(p.phrase)
+            if p.kind in ("usage", "alias") and best is not None and best < p.areas:
+                p = Mention(p.phrase, p.kind, best, p.vague, p.start, p.end, p.level)
+            fixed.append(p)
+        out.append((sentence, fixed))
+    return out
+
+
 def _weather_restricts(sentence: str) -> bool:
     """Weather restricts the outdoor areas only when a clause naming it also says so
     (a warning, a closure, a request to avoid); a weather word in an unrelated clause
@@ -189,7 +219,7 @@ def _weather_restricts(sentence: str) -> bool:
     return False
 
 
-def _qualify_floors(places: List[Mention], osm_map: OsmAgMap) -> List[Mention]:
+def _qualify_floors(places: List[Mention], lexicon: PlaceLexicon) -> List[Mention]:
     """'the B sector corridor on the second floor': the floor narrows the other places;
     a floor alone ('the second floor is closed') stands for the whole floor."""
     floors = {p.level for p in places if p.kind == "floor"}
@@ -197,8 +227,13 @@ def _qualify_floors(places: List[Mention], osm_map: OsmAgMap) -> List[Mention]:
     if not floors or not others:
         return places
     out = []
+    osm_map = lexicon.map
     for p in others:
-        narrowed = frozenset(a for a in p.areas if floors & set(osm_map.levels_of(a)))
+        areas = p.areas
+        if p.kind == "sector":               # 'D区二楼': the sector's part on that floor
+            areas = frozenset(lexicon.sector_floors.get(p.phrase.replace("sector", "")
+                                                        .strip(), set())) or areas
+        narrowed = frozenset(a for a in areas if floors & set(osm_map.levels_of(a)))
         out.append(Mention(p.phrase, p.kind, narrowed or p.areas, p.vague, p.start, p.end))
     return out
 
@@ -243,7 +278,8 @@ class EventJudge:
         restricting: List[str] = []            # sentences that restricted a place
         read = [(s, self._places(s, specific))
                 for s in _sentences(msg.subject + "\n\n" + msg.text)]
-        for sentence, places in _anaphora(_floors_in_context(read), msg.text):
+        for sentence, places in _anaphora(_narrowed_in_notice(_floors_in_context(read)),
+                                          msg.text):
             reading = ns.read(_norm(sentence), _blank(sentence, places))
             if places and reading.service:
                 seen.append(f"{reading.service} is a service")
@@ -269,17 +305,29 @@ class EventJudge:
         """The places a sentence names: not vague, not in a clause about a place that
         stays available or about a facility outside this map."""
         out: List[Mention] = []
-        for clause in _clauses(sentence):
+        parts = _clauses(sentence)
+        lows = [_norm(c) for c in parts]
+        roles = [ns.role(low) for low in lows]
+        for i in range(len(parts) - 2, -1, -1):      # 'X and Y are not affected'
+            if roles[i] is None and roles[i + 1] and not ns.restricting_cue(lows[i]):
+                roles[i] = roles[i + 1]
+        marks: List[bool] = []
+        for clause, low, why in zip(parts, lows, roles):
             found = find_mentions(self.lexicon, clause)
-            low = _norm(clause)
-            if ns.role(low) or ns.foreign(_blank(clause, found)):
+            if why or ns.foreign(_blank(clause, found)):
                 continue
-            found = _by_sector(_without_landmarks(low, [p for p in found if not p.vague]))
+            found = _by_sector([p for p in found if not p.vague])
             found = _floor_qualifiers(low, found)
-            out += [_narrow(p, specific) for p in found]
+            landmarks = _landmarks(low, found)
+            for p in found:
+                out.append(_narrow(p, specific))
+                marks.append(p in landmarks)
+        if any(marks) and not all(m for m, p in zip(marks, out) if p.kind != "floor"):
+            out = [p for p, m in zip(out, marks) if not m]     # landmarks locate others
+        out = _sector_qualifies(out)
         if re.search(UNIVERSAL, _norm(sentence)):
             out.append(Mention("the whole building", "universal", self.all_leaves))
-        return _qualify_floors(out, self.lexicon.map)
+        return _qualify_floors(out, self.lexicon)
 
     def _restrictions(self, sentence: str, places: List[Mention], reading: ns.Reading
                       ) -> List[Tuple[str, FrozenSet[str], str]]:

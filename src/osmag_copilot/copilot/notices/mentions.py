@@ -43,10 +43,11 @@ def canonical(text: str) -> str:
     """Words of ``text`` with floors and sectors of other languages in English form:
     '二楼', '2层', 'F2', '2. OG', 'Erdgeschoss' -> 'floor N'; 'B区', 'Sektor B' ->
     'sector b'."""
+    text = re.sub(r"(?<=\d)\s*[~～–—]\s*(?=\d|[A-Za-z]\w*\d)", " to ", text)
     w = " " + normalize_text(text) + " "
     w = re.sub(r" ([a-z]) ?区 ", r" sector \1 ", w)
     w = re.sub(r" (?:sektor|bereich|trakt) ([a-z]) ", r" sector \1 ", w)
-    w = re.sub(r" ([a-z]) (?:sektor|bereich|trakt) ", r" sector \1 ", w)
+    w = re.sub(r" ([a-z]) (?:sektor|bereich|trakt|wing|fluegel) ", r" sector \1 ", w)
     w = re.sub(rf" ?([一二两三四五六首]|\d) ?(?:楼|层)(?= |[{CJK}])",
                lambda m: f" floor {_CN_NUM.get(m.group(1)) or m.group(1)} ", w)
     w = re.sub(r"(?<!\d[a-z] )(?<!\d )(?<= )f(\d)(?= )(?! \d)", r"floor \1", w)
@@ -110,6 +111,11 @@ class PlaceLexicon:
                     self.phrases.setdefault(words, (kind, set()))[1].update(leaves)
                 if kind == "name":
                     self._add_name_parts(text, leaves)
+                if kind == "usage" and words and _SECTOR_RE.search(" ".join(words)):
+                    rest = tuple(_SECTOR_RE.sub(" ", " ".join(words)).split())
+                    for key in (rest, rest[-1:]):  # 'A sector main corridor': a corridor
+                        if key and key[-1] in _HEADS:
+                            self.phrases.setdefault(key, ("usage", set()))[1].update(leaves)
             if area.room_number:
                 self.rooms.setdefault(room_key(area.room_number), set()).update(leaves)
             if area.occupant and _looks_like_person(area.occupant):
@@ -123,10 +129,14 @@ class PlaceLexicon:
             key = tuple(normalize_text(word).split())
             self.phrases.setdefault(key, ("usage", set()))[1].update(outdoor)
         self.sectors: Dict[str, Set[str]] = {}
+        self.sector_floors: Dict[str, Set[str]] = {}   # with its part on other floors
         for match in osm_map.index.keys("sector"):
             letter = match.split()[-1]
             ids = {m.area_id for m in osm_map.index.exact(match, ("sector",))}
             self.sectors[letter] = {leaf for s in ids for leaf in osm_map.leaves_under(s)}
+            self.sector_floors[letter] = self.sectors[letter] | {
+                leaf for s in _same_on_other_floors(osm_map, ids)
+                for leaf in osm_map.leaves_under(s)}
         self.max_len = max((len(k) for k in self.phrases), default=1)
 
     def _add_name_parts(self, name: str, leaves: Set[str]) -> None:
@@ -204,6 +214,25 @@ class PlaceLexicon:
         return level, (set(self.map.leaves_on_level(level)) if level else set())
 
 
+_HEADS = {"corridor", "corridors", "hallway", "hall", "lobby", "stairs", "staircase",
+          "elevator", "elevators", "toilet", "toilets", "kitchen", "balcony", "entrance"}
+
+
+def _same_on_other_floors(osm_map: OsmAgMap, ids: Set[str]) -> Set[str]:
+    """A sector's structure on the other floors: the areas named like it with another
+    floor part ('E1d-F1' tagged 'D Sector': 'E1d-F2' too)."""
+    out: Set[str] = set()
+    for i in ids:
+        name = osm_map.areas[i].name or ""
+        if not re.search(r"f\d+", name, re.IGNORECASE):
+            continue
+        pattern = re.compile("^" + re.sub(r"(?i)f\d+", "F\\\\d+", re.escape(name)) + "$",
+                             re.IGNORECASE)
+        out |= {a.id for a in osm_map.areas.values()
+                if a.id not in ids and a.name and pattern.match(a.name)}
+    return out
+
+
 def _looks_like_person(text: str) -> bool:
     words = text.split()
     return len(words) >= 2 and not re.search(r"\b(lab|laboratory|room|office|center|"
@@ -243,10 +272,11 @@ def find_mentions(lexicon: PlaceLexicon, text: str) -> List[Mention]:
                     re.search(r"[a-z]", joined):
                 claim(i, i + n, "room_number", lexicon.rooms[joined])
                 break
-    for m in _SECTOR_RE.finditer(" ".join(w if not t else "_" for w, t in zip(words, taken))):
+    free = " ".join(w if not t else "_" for w, t in zip(words, taken))
+    for m in _SECTOR_RE.finditer(free):
         letter = m.group("a") or m.group("b")
         if letter in lexicon.sectors:
-            i = len(" ".join(words)[:m.start()].split())
+            i = len(free[:m.start()].split())
             claim(i, i + 2, "sector", lexicon.sectors[letter])
     for m in _FLOOR_RE.finditer(norm):
         raw = m.group("ord") or m.group("num") or m.group("f")

@@ -173,7 +173,8 @@ FUTURE = r"\b(?:will|shall|going to|wird|werden)\b|将|预计"
 AVAILABLE: Tuple[str, ...] = _AVAILABLE_EN + (
     r"nicht betroffen", r"wie gewohnt", r"(?:bleibt|bleiben|weiterhin) (?:offen|geoeffnet|"
     r"nutzbar)", r"normal geoeffnet", "不受影响", "照常", "正常开放", "正常使用", "正常运行",
-    "仍可", "仍然开放", "如常", "不影响")
+    "仍可", "仍然开放", "如常", "不影响", "不封闭", "不关闭", "正常通行", "可正常", r"nicht gesperrt",
+    r"not (?:be )?closed", r"(?:remains?|stays?) (?:passable|accessible|usable)")
 SERVICES: Tuple[str, ...] = _SERVICES_EN + (
     r"netzwerk\w*", r"wlan", r"drucker\w*", "网络", "无线", "断网", "邮件", "打印", "电话",
     "系统", "服务器", "网速")
@@ -276,6 +277,15 @@ def read(text: str, blanked: str = "") -> Reading:
 def available(text: str) -> bool:
     """A clause saying a place stays usable ("remains open", "works normally")."""
     return find(AVAILABLE, text) is not None
+
+
+def restricting_cue(text: str) -> Optional[str]:
+    """The first restricting cue of any category in ``text``."""
+    for cat in RESTRICTING:
+        cue = find(cat.cues, text)
+        if cue:
+            return cue
+    return None
 
 
 def role(text: str) -> Optional[str]:
