@@ -74,8 +74,10 @@ def test_a_service_sentence_keeps_its_closure_cues():
     assert r.service and r.effect_of(False) == (None, "")
 
 
-def test_the_evaluation_set_meets_the_offline_targets():
-    shared(PAPER_MAP)                 # the set's paper notices are on the paper's building
+def test_the_own_set_meets_issue_22s_targets():
+    """The own set (config/eval, part of the dev split) at every goal of issue 22's
+    table; its paper notices need the paper's building in ../shared (else skipped)."""
+    shared(PAPER_MAP)
     maps = jb.load_maps(str(EVAL / "notices.yaml"))
     notices = jb.judge_notices(maps, jb.load_notices(str(EVAL / "notices.yaml")))
     instructions = jb.judge_instructions(maps, str(EVAL / "instructions.yaml"))
@@ -83,8 +85,36 @@ def test_the_evaluation_set_meets_the_offline_targets():
     cats = set(notices["per_category"])
     assert {"closure", "renovation", "crowd", "maintenance", "cleaning", "weather",
             "vertical", "foreign", "service", "negative", "end", "time"} <= cats
+    assert set(notices["per_language"]) == {"en"}          # the old files name none
     met = jb.targets_met(notices, instructions)
-    assert met and all(met.values()), (met, notices["misses"], instructions["misses"])
+    assert set(met) >= set(jb.TARGETS) - {"zh_or_mixed_relevant_recall"}
+    assert all(met.values()), (met, notices["misses"], instructions["misses"])
+
+
+def test_a_lifted_area_never_restricted_is_not_asked_for(demo_map):
+    """An end notice labelled to lift an area no notice restricted: not a miss."""
+    close = jb.NoticeCase("c", "demo", "closure", parse_message(
+        "c", "The kitchen 1C-108 is closed until further notice.", "2025-03-03 08:00"),
+        True, hard=("SBc-F1-08",))
+    end = jb.NoticeCase("e", "demo", "end", parse_message(
+        "e", "The kitchen 1C-108 has reopened.", "2025-03-03 10:00"), True,
+        before=("c",), lifted=("SBc-F1-08", "SB-F1-LOBBY"))
+    doc = jb.judge_notices({"demo": demo_map}, [close, end])
+    assert doc["lifted_recall"] == 1.0 and doc["lifted_accuracy"] == 1.0, doc["misses"]
+    assert not any("not lifted" in x for x in doc["misses"])
+
+
+def test_a_right_refusal_counts_and_a_missing_map_skips(demo_map, tmp_path):
+    f = tmp_path / "i.yaml"
+    f.write_text("maps: {demo: %s, gone: missing.osm}\ninstructions:\n"
+                 "- {map: demo, language: zh, text: '送到游泳池', goal: []}\n"
+                 "- {map: demo, text: 'Go to the swimming pool', goal: [SBc-F1-08]}\n"
+                 "- {map: gone, text: 'Go to X', goal: [X]}\n" % ROOT.joinpath(
+                     "maps", "demo_building.osm"), encoding="utf-8")
+    doc = jb.judge_files(instructions=[str(f)])["instructions"]
+    assert doc["instructions"] == 2 and doc["instruction_accuracy"] == 0.5
+    assert doc["refusals_right"] == 1 and doc["per_language"]["zh"]["instruction_accuracy"] == 1
+    assert any("missing" in x for x in doc["skipped"])
 
 
 def test_the_scores_can_fail(demo_map, monkeypatch):
@@ -102,3 +132,4 @@ def test_the_scores_can_fail(demo_map, monkeypatch):
     cases = [c for c in jb.load_notices(str(EVAL / "notices.yaml")) if c.map == "demo"]
     met = jb.targets_met(jb.judge_notices({"demo": demo_map}, cases), None)
     assert not met["relevance_accuracy"] and not met["area_recall"]
+    assert not met["window_accuracy"]

@@ -467,10 +467,10 @@ def cmd_check_path(args: argparse.Namespace) -> int:
 
 
 def cmd_bench_copilot(args: argparse.Namespace) -> int:
-    if not (args.notices or args.instructions):
+    if not (args.notices or args.instructions or args.split):
         if not (args.map and args.cases and args.messages):
             raise UsageError("bench-copilot needs MAP --cases DIR --messages FILE, or "
-                             "--notices FILE / --instructions FILE")
+                             "--notices FILE... / --instructions FILE... / --split dev|test")
         from .harness.copilot_bench import bench_copilot
         m = load(args.map)
         doc = bench_copilot(m, args.cases, args.messages, _settings(args), _llm(args, m))
@@ -485,21 +485,14 @@ def cmd_bench_copilot(args: argparse.Namespace) -> int:
 def _bench_judgment(args: argparse.Namespace) -> Dict[str, Any]:
     from .harness import judgment_bench as jb
     overrides = dict(_key_path(t) for t in args.eval_map or ())
-    doc: Dict[str, Any] = {}
     try:
-        for key, path in (("notices", args.notices), ("instructions", args.instructions)):
-            if not path:
-                continue
-            maps = jb.load_maps(path, overrides)
-            llms = {k: _llm(args, m) for k, m in maps.items()}
-            doc[key] = jb.judge_notices(maps, jb.load_notices(path), _settings(args), llms) \
-                if key == "notices" else \
-                jb.judge_instructions(maps, path, _settings(args), llms)
+        notices, instructions = jb.split_files(args.split) if args.split else ((), ())
+        notices += tuple(args.notices or ())
+        instructions += tuple(args.instructions or ())
+        return jb.judge_files(notices, instructions, _settings(args), overrides,
+                              lambda m: _llm(args, m))
     except jb.EvalSetError as err:
         raise UsageError(str(err)) from err
-    doc["targets"] = jb.TARGETS
-    doc["targets_met"] = jb.targets_met(doc.get("notices"), doc.get("instructions"))
-    return doc
 
 
 def _key_path(text: str) -> Tuple[str, str]:
@@ -513,24 +506,45 @@ def _pct(v: Optional[float]) -> str:
     return "-" if v is None else f"{100 * v:.1f}%"
 
 
+_JUDGMENT_COLS = (("rel acc", "relevance_accuracy"), ("rel rec", "relevance_recall"),
+                  ("area rec", "area_recall"), ("hard prec", "hard_precision"),
+                  ("false hard", "false_hard_rate"), ("windows", "window_accuracy"),
+                  ("lifted", "lifted_accuracy"))
+
+
+def _judgment_rows(title: str, rows: List[Tuple[str, Dict[str, Any]]]) -> List[str]:
+    lines = [f"{title:<12} {'n':>3} " + " ".join(f"{h:>10}" for h, _ in _JUDGMENT_COLS)]
+    for name, f in rows:
+        lines.append(f"{name:<12} {f['notices']:>3} " +
+                     " ".join(f"{_pct(f[c]):>10}" for _, c in _JUDGMENT_COLS))
+    return lines
+
+
 def _judgment_text(doc: Dict[str, Any]) -> str:
-    lines = []
-    cols = ("relevance_precision", "relevance_recall", "hard_precision", "hard_recall",
-            "soft_precision", "soft_recall", "lifted_recall", "window_accuracy")
+    lines: List[str] = []
     n = doc.get("notices")
     if n:
-        lines.append(f"{'category':<12} {'n':>3} " + " ".join(f"{c[:14]:>14}" for c in cols))
-        for cat, f in list(n["per_category"].items()) + [("ALL", n)]:
-            lines.append(f"{cat:<12} {f['notices']:>3} " +
-                         " ".join(f"{_pct(f[c]):>14}" for c in cols))
-        lines.append(f"relevance accuracy {_pct(n['relevance_accuracy'])}, area recall "
-                     f"{_pct(n['area_recall'])}, false hard closures "
-                     f"{_pct(n['false_hard_rate'])}")
+        lines += _judgment_rows("category", list(n["per_category"].items()) + [("ALL", n)])
+        lines += _judgment_rows("language", list(n["per_language"].items()))
+        lines.append(f"relevance accuracy {_pct(n['relevance_accuracy'])} (recall "
+                     f"{_pct(n['relevance_recall'])}), area recall "
+                     f"{_pct(n['area_recall'])}, hard-area precision "
+                     f"{_pct(n['hard_precision'])}, notices with a false hard closure "
+                     f"{_pct(n['false_hard_rate'])}, windows right "
+                     f"{_pct(n['window_accuracy'])} of {n['windows']}, lifted areas right "
+                     f"{_pct(n['lifted_accuracy'])} of {n['lifted_notices']}, Chinese or "
+                     f"mixed relevant notices judged relevant "
+                     f"{n['zh_or_mixed_relevant_judged']} of {n['zh_or_mixed_relevant']}")
+        lines += [f"  skipped: {x}" for x in n["skipped"]]
         lines += [f"  miss: {x}" for x in n["misses"]]
     i = doc.get("instructions")
     if i:
-        lines.append(f"instructions {i['instructions']}: accuracy "
-                     f"{_pct(i['instruction_accuracy'])}")
+        lines.append(f"instructions {i['instructions']}: grounded "
+                     f"{_pct(i['instruction_accuracy'])} (refusals right "
+                     f"{i['refusals_right']} of {i['refusals']}); " +
+                     ", ".join(f"{k} {_pct(v['instruction_accuracy'])} of "
+                               f"{v['instructions']}" for k, v in i["per_language"].items()))
+        lines += [f"  skipped: {x}" for x in i["skipped"]]
         lines += [f"  miss: {x}" for x in i["misses"]]
     lines.append("targets: " + ", ".join(f"{k} {'met' if v else 'MISSED'}"
                                          for k, v in doc["targets_met"].items()))
@@ -776,10 +790,14 @@ def build_parser() -> argparse.ArgumentParser:
     sp.add_argument("map", nargs="?", help="the paper's map (with --cases/--messages)")
     sp.add_argument("--cases", metavar="DIR", help="case*.json directory")
     sp.add_argument("--messages", metavar="FILE", help="notifications.md")
-    sp.add_argument("--notices", metavar="FILE",
-                    help="labelled notices (config/eval/notices.yaml)")
-    sp.add_argument("--instructions", metavar="FILE",
-                    help="labelled instructions (config/eval/instructions.yaml)")
+    sp.add_argument("--notices", metavar="FILE", nargs="+",
+                    help="labelled notices (config/eval/notices.yaml), several as one set")
+    sp.add_argument("--instructions", metavar="FILE", nargs="+",
+                    help="labelled instructions (config/eval/instructions.yaml), several "
+                         "as one set")
+    sp.add_argument("--split", choices=("dev", "test"),
+                    help="the evaluation split's files (config/eval: dev = the own set and "
+                         "dev/, test = test/)")
     sp.add_argument("--eval-map", action="append", metavar="KEY=PATH",
                     help="override a map the evaluation file names")
     llm_opts(sp)

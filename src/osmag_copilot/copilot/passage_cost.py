@@ -16,6 +16,7 @@ from shapely.errors import ShapelyError
 
 from ..errors import OsmAgError
 from .experience import Experience
+from .grounding_words import LabelMatch, asks_for_person, label_match, relative_step
 from .judges import GoalGrounder, GoalGrounding
 from .notices.mentions import Mention, PlaceLexicon, find_mentions, floor_of
 from ..map.osmag_map import OsmAgMap, level_value
@@ -23,8 +24,6 @@ from ..map.passage import PassageType
 
 _SPECIFIC = {"occupant": 0, "room_number": 0, "name": 0, "alias": 1, "usage": 2,
              "sector": 3, "floor": 4}
-_UP = re.compile(r"\bupstairs\b|\b(?:one )?floor (?:up|above)\b", re.IGNORECASE)
-_DOWN = re.compile(r"\bdownstairs\b|\b(?:one )?floor (?:down|below)\b", re.IGNORECASE)
 _SAME = re.compile(r"\bsame (?:room|place|area|office|lab)\b", re.IGNORECASE)
 
 
@@ -69,9 +68,26 @@ def ground_goal(osm_map: OsmAgMap, instruction: str, current_area: Optional[str]
         return _same_room(osm_map, current_area, level)
     places = [m for m in mentions if m.kind != "floor" and not m.vague] or \
         [m for m in mentions if m.kind != "floor"]
+    step = relative_step(instruction) if not floor_of(mentions) else 0
+    labelled = label_match(osm_map, instruction)
     if not places:
+        if labelled is not None:
+            return _labelled_goal(osm_map, labelled, current_area, level, step)
         return _fuzzy_goal(osm_map, instruction, current_area, level)
     best = min(places, key=lambda m: (_SPECIFIC.get(m.kind, 5), len(m.areas)))
+    if labelled is not None and _SPECIFIC.get(best.kind, 5) >= 1 and \
+            labelled.matched > len(best.phrase.split()) and \
+            (labelled.areas & best.areas or best.kind in ("usage", "alias")):
+        # 'VIP会议室', 'computer vision lab': a label covers more than the generic word
+        if labelled.exact < labelled.matched or not places[1:]:
+            return _labelled_goal(osm_map, labelled, current_area, level, step)
+        best = Mention(labelled.label, labelled.kind, labelled.areas)
+    if best.kind in ("usage", "alias") and asks_for_person(instruction):
+        try:        # "王磊老师办公室": a person's office, not any office
+            return _fuzzy_goal(osm_map, instruction, current_area, level, strict=True)
+        except GroundingError:
+            raise GroundingError(f"no occupant of the map is the person named in "
+                                 f"{instruction!r}") from None
     best = _within(osm_map, best, places, level)
     if _SPECIFIC.get(best.kind, 5) >= 1 and len(best.areas) > 1:
         # "the computer vison lab": a generic word matched, a misspelt name may be meant
@@ -81,12 +97,22 @@ def ground_goal(osm_map: OsmAgMap, instruction: str, current_area: Optional[str]
             fuzzy = None
         if fuzzy is not None:
             return fuzzy
-    return choose_goal(osm_map, best, current_area, level)
+    return choose_goal(osm_map, best, current_area, level, step)
+
+
+def _labelled_goal(osm_map: OsmAgMap, lm: LabelMatch, current: Optional[str],
+                   level: Optional[str], step: int) -> GoalGrounding:
+    """The goal a covered label names (:func:`label_match`), its spelling explained."""
+    g = choose_goal(osm_map, Mention(lm.label, lm.kind, lm.areas), current, level, step)
+    if lm.exact == lm.matched:
+        return g
+    return GoalGrounding(g.goal_area, g.explanation + f" (close spelling: {lm.exact} of "
+                         f"{lm.matched} words as in the map)", g.alternatives)
 
 
 def relative_level(osm_map: OsmAgMap, text: str, current: Optional[str]) -> Optional[str]:
     """'upstairs' / 'downstairs': the level above / below the robot's area."""
-    step = 1 if _UP.search(text) else -1 if _DOWN.search(text) else 0
+    step = relative_step(text)
     if not step or not current or current not in osm_map.areas:
         return None
     levels = sorted(osm_map.levels, key=level_value)
@@ -113,11 +139,19 @@ def _within(osm_map: OsmAgMap, best: Mention, places: List[Mention],
 
 
 def choose_goal(osm_map: OsmAgMap, m: Mention, current: Optional[str],
-                level: Optional[str]) -> GoalGrounding:
+                level: Optional[str], step: int = 0) -> GoalGrounding:
+    """The candidate on ``level``; else, with a relative ``step`` (+1 up, -1 down) and
+    the robot's area, the nearest floor that way holding one; else the robot's floor,
+    then the lowest."""
     cands = sorted(m.areas)
-    if level:
-        on = [a for a in cands if level in osm_map.levels_of(a)]
-        cands = on or cands
+    on = [a for a in cands if level and level in osm_map.levels_of(a)]
+    if not on and step and current in osm_map.areas:
+        at = level_value(osm_map.areas[current].level)
+        way = [a for a in cands if (level_value(osm_map.areas[a].level) - at) * step > 0]
+        if way:
+            near = min(abs(level_value(osm_map.areas[a].level) - at) for a in way)
+            on = [a for a in way if abs(level_value(osm_map.areas[a].level) - at) == near]
+    cands = on or cands
     if len(cands) > 1:
         here = osm_map.areas[current].level if current else None
         same = [a for a in cands if here and here in osm_map.levels_of(a)]

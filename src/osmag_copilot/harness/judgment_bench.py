@@ -3,15 +3,21 @@
 A notices file labels each notice with its relevance, the areas to avoid (hard) and to try
 to avoid (soft), its window and, for the end of an event, the areas it lifts (after the
 notices named in ``before``). An instructions file labels each instruction with the areas
-that are a correct goal. Labels name areas by id or name; a parent stands for its leaves,
-and ``elevators``, ``stairs`` and ``outdoor`` for every such leaf. Each notice is judged
-by a fresh monitor whose clock is the notice's send time, so no notice sees another
-(except its ``before``).
+that are a correct goal (``goal: []``: nothing in the map matches, the grounder must
+refuse). Each case may name its ``language`` (en, zh, mixed, de, ...; en without one).
+Labels name areas by id or name; a parent stands for its leaves, and ``elevators``,
+``stairs`` and ``outdoor`` for every such leaf. Each notice is judged by a fresh monitor
+whose clock is the notice's send time, so no notice sees another (except its ``before``).
 
-Scores per category: relevance precision/recall, area precision/recall of hard and of soft
-areas (an area counts once per notice), window accuracy; over the whole set the false
-hard closures (notices where an area is made hard that its label does not make hard) and
-instruction accuracy. :data:`TARGETS` are the offline targets.
+Figures (overall, per category and per language): relevance accuracy, precision and
+recall; area recall (hard + soft + lifted), precision and recall of hard and of soft areas
+(an area counts once per notice); the share of notices with a false hard closure (an area
+made hard that the label does not make hard); windows right; lifted areas right (the end
+notices whose lifted areas are exactly the labelled ones that were restricted before: an
+area labelled lifted that was never restricted is not asked for); Chinese-or-mixed
+relevant notices judged relevant (k of n); instructions grounded (a right refusal counts).
+A case whose map file is missing is skipped with a note. :data:`TARGETS` are issue 22's
+goals.
 """
 from __future__ import annotations
 
@@ -33,10 +39,18 @@ from ..map.area import AreaType, VerticalKind
 from ..map.loader import load
 from ..map.osmag_map import OsmAgMap
 
-TARGETS = {"relevance_accuracy": 0.95, "area_recall": 0.90, "false_hard_rate": 0.02,
-           "instruction_accuracy": 0.95}
+TARGETS = {"relevance_accuracy": 0.90, "area_recall": 0.80, "hard_precision": 0.80,
+           "false_hard_rate": 0.05, "window_accuracy": 0.80, "lifted_accuracy": 0.80,
+           "instruction_accuracy": 0.90, "zh_or_mixed_relevant_recall": 0.90}
+AT_MOST = frozenset({"false_hard_rate"})            # targets that are upper bounds
 WINDOW_TOLERANCE = timedelta(minutes=1)
 OPEN_END = timedelta(days=30)        # "until further notice": at least this long
+CJK_LANGUAGES = frozenset({"zh", "mixed"})
+EVAL_DIR = Path(__file__).resolve().parents[3] / "config" / "eval"
+SPLITS = {"dev": ((EVAL_DIR / "notices.yaml", EVAL_DIR / "dev" / "notices.yaml"),
+                  (EVAL_DIR / "instructions.yaml", EVAL_DIR / "dev" / "instructions.yaml")),
+          "test": ((EVAL_DIR / "test" / "notices.yaml",),
+                   (EVAL_DIR / "test" / "instructions.yaml",))}
 
 
 class EvalSetError(OsmAgError):
@@ -57,11 +71,24 @@ class NoticeCase:
     window: Optional[Tuple[str, str]] = None
     before: Tuple[str, ...] = ()
     lifted: Tuple[str, ...] = ()
+    language: str = "en"
+
+
+@dataclass(frozen=True)
+class InstructionCase:
+    """One labelled instruction (``goal`` empty: the right answer is a refusal)."""
+
+    map: str
+    text: str
+    goal: Tuple[str, ...]
+    start: str = ""
+    language: str = "en"
+    category: str = ""
 
 
 @dataclass
 class Tally:
-    """Counts of one category."""
+    """Counts of one category (or language)."""
 
     notices: int = 0
     relevance_right: int = 0
@@ -72,6 +99,15 @@ class Tally:
 
     def add(self, key: str, n: int = 1) -> None:
         self.counts[key] = self.counts.get(key, 0) + n
+
+    def merge(self, other: "Tally") -> None:
+        self.notices += other.notices
+        self.relevance_right += other.relevance_right
+        self.tp_relevant += other.tp_relevant
+        self.fp_relevant += other.fp_relevant
+        self.fn_relevant += other.fn_relevant
+        for k, v in other.counts.items():
+            self.add(k, v)
 
 
 def _read(path: str) -> Dict[str, Any]:
@@ -84,14 +120,32 @@ def _read(path: str) -> Dict[str, Any]:
     return doc
 
 
-def load_maps(path: str, overrides: Optional[Dict[str, str]] = None
-              ) -> Dict[str, OsmAgMap]:
-    """The maps an evaluation file names (paths relative to the file)."""
+def map_paths(path: str, overrides: Optional[Dict[str, str]] = None) -> Dict[str, Path]:
+    """The map files an evaluation file names (relative to the file), by key."""
     base = Path(path).resolve().parent
     maps = dict(_read(path).get("maps") or {})
     maps.update(overrides or {})
-    return {key: load(str(base / p) if not Path(p).is_absolute() else p)
+    return {str(key): Path(p) if Path(p).is_absolute() else (base / p).resolve()
             for key, p in maps.items()}
+
+
+def load_maps(path: str, overrides: Optional[Dict[str, str]] = None,
+              skipped: Optional[List[str]] = None) -> Dict[str, OsmAgMap]:
+    """The maps an evaluation file names. With ``skipped`` a missing map file is left
+    out with a note there (its cases are then skipped); without, it is an error."""
+    out: Dict[str, OsmAgMap] = {}
+    for key, p in map_paths(path, overrides).items():
+        if skipped is not None and not p.exists():
+            skipped.append(f"{path}: map {key!r} ({p}) is missing: its cases are skipped"
+                           + (" (tools/fetch_eval_maps.sh fetches it)"
+                              if "eval_maps" in str(p) else ""))
+            continue
+        out[key] = load(str(p))
+    return out
+
+
+def _language(item: Dict[str, Any]) -> str:
+    return str(item.get("language") or "en")
 
 
 def load_notices(path: str) -> List[NoticeCase]:
@@ -106,9 +160,26 @@ def load_notices(path: str) -> List[NoticeCase]:
                 bool(item["relevant"]), tuple(item.get("hard") or ()),
                 tuple(item.get("soft") or ()),
                 (str(window[0]), str(window[1])) if window else None,
-                tuple(item.get("before") or ()), tuple(item.get("lifted") or ())))
-        except (KeyError, TypeError, IndexError) as err:
+                tuple(item.get("before") or ()), tuple(item.get("lifted") or ()),
+                _language(item)))
+        except (KeyError, TypeError, IndexError, AttributeError) as err:
             raise EvalSetError(f"{path}: a bad notice {item!r:.80} ({err})") from err
+    return out
+
+
+def load_instructions(path: str) -> List[InstructionCase]:
+    out = []
+    for item in _read(path).get("instructions") or []:
+        try:
+            goal = item["goal"]
+            if not isinstance(goal, list):
+                raise TypeError("goal must be a list")
+            out.append(InstructionCase(str(item["map"]), str(item["text"]),
+                                       tuple(str(g) for g in goal),
+                                       str(item.get("from") or ""), _language(item),
+                                       str(item.get("category") or "")))
+        except (KeyError, TypeError, AttributeError) as err:
+            raise EvalSetError(f"{path}: a bad instruction {item!r:.80} ({err})") from err
     return out
 
 
@@ -150,27 +221,41 @@ def _window_ok(case: NoticeCase, copilot) -> Optional[bool]:
 
 def judge_notices(maps: Dict[str, OsmAgMap], cases: List[NoticeCase],
                   settings: Settings = Settings(), llms: Optional[Dict[str, LLMCopilot]]
-                  = None) -> Dict[str, Any]:
-    """Scores of the monitor's readings of every notice (per category and overall)."""
+                  = None, skipped: Optional[List[str]] = None) -> Dict[str, Any]:
+    """Scores of the monitor's readings of every notice (overall, per category and per
+    language). A case on a map not in ``maps`` is skipped (noted in ``skipped``)."""
     settings = replace(settings, experience_file="", events_file="")
     by_id = {c.id: c for c in cases}
     tallies: Dict[str, Tally] = {}
+    languages: Dict[str, Tally] = {}
     misses: List[str] = []
+    notes = list(skipped or [])
+    left_out = 0
     for case in cases:
+        if case.map not in maps:
+            left_out += 1
+            continue
         m = maps[case.map]
         clock = ScriptedClock()
         copilot = build_copilot(m, settings, llm=(llms or {}).get(case.map), clock=clock)
         for prior in case.before:
+            if prior not in by_id:
+                raise EvalSetError(f"notice {case.id}: before names an unknown notice "
+                                   f"{prior!r}")
             clock.set(by_id[prior].message.send_time or datetime.now())
             copilot.monitor.receive(by_id[prior].message)
         before_hard, before_soft = _restrictions(copilot)
         clock.set(case.message.send_time or datetime.now())
         decision = copilot.monitor.receive(case.message)
         hard, soft = _restrictions(copilot)
-        t = tallies.setdefault(case.category, Tally())
+        t = Tally()
         _score(t, case, m, decision.relevant, (hard, soft), (before_hard, before_soft),
                _window_ok(case, copilot), misses)
-    return _summary(tallies, misses)
+        for key, book in ((case.category, tallies), (case.language, languages)):
+            book.setdefault(key, Tally()).merge(t)
+    if left_out:
+        notes.append(f"{left_out} notices skipped: their map is missing")
+    return _summary(tallies, languages, misses, notes)
 
 
 def _score(t: Tally, case: NoticeCase, m: OsmAgMap, relevant: bool,
@@ -181,16 +266,13 @@ def _score(t: Tally, case: NoticeCase, m: OsmAgMap, relevant: bool,
     t.tp_relevant += relevant and case.relevant
     t.fp_relevant += relevant and not case.relevant
     t.fn_relevant += case.relevant and not relevant
+    if case.relevant and case.language in CJK_LANGUAGES:
+        t.add("zh_or_mixed_relevant")
+        t.add("zh_or_mixed_relevant_judged", int(relevant))
     if relevant != case.relevant:
         misses.append(f"{case.id}: relevance {relevant}, label {case.relevant}")
     if case.before:
-        lifted = (before[0] | before[1]) - (now[0] | now[1])
-        want = expand(m, case.lifted)
-        t.add("lifted_labelled", len(want))
-        t.add("lifted_found", len(want & lifted))
-        t.add("lifted_extra", len(lifted - want))
-        if want - lifted:
-            misses.append(f"{case.id}: not lifted {sorted(m.display(a) for a in want - lifted)}")
+        _score_lifted(t, case, m, now, before, misses)
         return
     hard, soft = now
     want_hard, want_soft = expand(m, case.hard), expand(m, case.soft) - expand(m, case.hard)
@@ -210,25 +292,39 @@ def _score(t: Tally, case: NoticeCase, m: OsmAgMap, relevant: bool,
             misses.append(f"{case.id}: window wrong")
 
 
+def _score_lifted(t: Tally, case: NoticeCase, m: OsmAgMap, now: Tuple[Set[str], Set[str]],
+                  before: Tuple[Set[str], Set[str]], misses: List[str]) -> None:
+    """An end notice: what it lifted of what was restricted before it. A labelled area
+    that was never restricted cannot be lifted and is not asked for."""
+    was = before[0] | before[1]
+    lifted = was - (now[0] | now[1])
+    want = expand(m, case.lifted) & was
+    t.add("lifted_labelled", len(want))
+    t.add("lifted_found", len(want & lifted))
+    t.add("lifted_extra", len(lifted - want))
+    t.add("lifted_notices")
+    t.add("lifted_right", int(lifted == want))
+    if now[0] - before[0]:
+        t.add("false_hard")             # an end notice that closes something new
+    if want - lifted:
+        misses.append(f"{case.id}: not lifted {sorted(m.display(a) for a in want - lifted)}")
+    if lifted - want:
+        misses.append(f"{case.id}: lifted too {sorted(m.display(a) for a in lifted - want)}")
+
+
 def _ratio(a: int, b: int) -> Optional[float]:
     return a / b if b else None
 
 
-def _summary(tallies: Dict[str, Tally], misses: List[str]) -> Dict[str, Any]:
-    per: Dict[str, Any] = {}
+def _summary(tallies: Dict[str, Tally], languages: Dict[str, Tally], misses: List[str],
+             skipped: List[str]) -> Dict[str, Any]:
     total = Tally()
-    for cat, t in sorted(tallies.items()):
-        per[cat] = _figures(t)
-        total.notices += t.notices
-        total.relevance_right += t.relevance_right
-        total.tp_relevant += t.tp_relevant
-        total.fp_relevant += t.fp_relevant
-        total.fn_relevant += t.fn_relevant
-        for k, v in t.counts.items():
-            total.add(k, v)
-    doc = {"notices": total.notices, **_figures(total), "per_category": per,
-           "misses": misses}
-    return doc
+    for t in tallies.values():
+        total.merge(t)
+    return {"notices": total.notices, **_figures(total),
+            "per_category": {k: _figures(t) for k, t in sorted(tallies.items())},
+            "per_language": {k: _figures(t) for k, t in sorted(languages.items())},
+            "misses": misses, "skipped": skipped}
 
 
 def _figures(t: Tally) -> Dict[str, Any]:
@@ -245,51 +341,132 @@ def _figures(t: Tally) -> Dict[str, Any]:
         "soft_precision": _ratio(c("soft_found", 0), c("soft_judged", 0)),
         "soft_recall": _ratio(c("soft_found", 0), c("soft_labelled", 0)),
         "lifted_recall": _ratio(c("lifted_found", 0), c("lifted_labelled", 0)),
+        "lifted_precision": _ratio(c("lifted_found", 0),
+                                   c("lifted_found", 0) + c("lifted_extra", 0)),
+        "lifted_accuracy": _ratio(c("lifted_right", 0), c("lifted_notices", 0)),
         "area_recall": _ratio(found, labelled),
         "false_hard_rate": _ratio(c("false_hard", 0), t.notices),
         "window_accuracy": _ratio(c("windows_right", 0), c("windows", 0)),
+        "windows": c("windows", 0),
+        "lifted_notices": c("lifted_notices", 0),
+        "zh_or_mixed_relevant": c("zh_or_mixed_relevant", 0),
+        "zh_or_mixed_relevant_judged": c("zh_or_mixed_relevant_judged", 0),
+        "zh_or_mixed_relevant_recall": _ratio(c("zh_or_mixed_relevant_judged", 0),
+                                              c("zh_or_mixed_relevant", 0)),
     }
 
 
-def judge_instructions(maps: Dict[str, OsmAgMap], path: str,
+def judge_instructions(maps: Dict[str, OsmAgMap], path: Any,
                        settings: Settings = Settings(),
-                       llms: Optional[Dict[str, LLMCopilot]] = None) -> Dict[str, Any]:
-    """Accuracy of the goal grounding over an instructions file."""
+                       llms: Optional[Dict[str, LLMCopilot]] = None,
+                       skipped: Optional[List[str]] = None) -> Dict[str, Any]:
+    """Accuracy of the goal grounding over an instructions file (or a list of
+    :class:`InstructionCase`): a goal among the labelled ones is right, and so is a
+    refusal where the label is ``goal: []``."""
+    cases = load_instructions(str(path)) if isinstance(path, (str, Path)) else list(path)
     settings = replace(settings, experience_file="", events_file="")
-    right, rows, misses = 0, 0, []
     copilots = {key: build_copilot(m, settings, llm=(llms or {}).get(key))
                 for key, m in maps.items()}
-    for item in _read(path).get("instructions") or []:
-        try:
-            key, text = str(item["map"]), str(item["text"])
-            m, copilot = maps[key], copilots[key]
-            start = m.resolve_area(str(item["from"])) if item.get("from") else None
-            want = expand(m, [str(g) for g in item["goal"]])
-        except (KeyError, TypeError) as err:
-            raise EvalSetError(f"{path}: a bad instruction {item!r:.80} ({err})") from err
-        rows += 1
-        try:
-            goal = copilot.ground(text, "", start)[0]
-        except OsmAgError as err:
-            misses.append(f"{text!r}: {err}")
+    rows: Dict[str, List[int]] = {}
+    refusals = [0, 0]
+    misses: List[str] = []
+    notes = list(skipped or [])
+    left_out = 0
+    for case in cases:
+        if case.map not in maps:
+            left_out += 1
             continue
-        if goal in want:
-            right += 1
-        else:
-            misses.append(f"{text!r}: {m.display(goal)}, want "
-                          f"{sorted(m.display(a) for a in want)}")
-    return {"instructions": rows, "instruction_accuracy": _ratio(right, rows),
-            "misses": misses}
+        m, copilot = maps[case.map], copilots[case.map]
+        try:
+            start = m.resolve_area(case.start) if case.start else None
+            want = expand(m, case.goal)
+        except OsmAgError as err:
+            raise EvalSetError(f"instruction {case.text!r}: a bad label ({err})") from err
+        ok = _ground_right(m, copilot, case, start, want, misses)
+        if not case.goal:
+            refusals[0] += 1
+            refusals[1] += ok
+        rows.setdefault(case.language, [0, 0])
+        rows[case.language][0] += 1
+        rows[case.language][1] += ok
+    if left_out:
+        notes.append(f"{left_out} instructions skipped: their map is missing")
+    n, right = sum(r[0] for r in rows.values()), sum(r[1] for r in rows.values())
+    return {"instructions": n, "instruction_accuracy": _ratio(right, n),
+            "refusals": refusals[0], "refusals_right": refusals[1],
+            "per_language": {k: {"instructions": v[0], "instruction_accuracy":
+                                 _ratio(v[1], v[0])} for k, v in sorted(rows.items())},
+            "misses": misses, "skipped": notes}
+
+
+def _ground_right(m: OsmAgMap, copilot, case: InstructionCase, start: Optional[str],
+                  want: FrozenSet[str], misses: List[str]) -> bool:
+    try:
+        goal = copilot.ground(case.text, "", start)[0]
+    except OsmAgError as err:
+        if case.goal:
+            misses.append(f"{case.text!r}: {err}")
+        return not case.goal
+    if goal in want:
+        return True
+    misses.append(f"{case.text!r}: {m.display(goal)}, want "
+                  f"{sorted(m.display(a) for a in want) or 'a refusal'}")
+    return False
+
+
+def judge_files(notices: Sequence[str] = (), instructions: Sequence[str] = (),
+                settings: Settings = Settings(), overrides: Optional[Dict[str, str]] = None,
+                llm=None) -> Dict[str, Any]:
+    """Several notices and instructions files scored as one set (maps keyed by their
+    file, so two files may use one key for different maps); ``llm(map)`` builds a
+    map's LLM (None: offline)."""
+    doc: Dict[str, Any] = {}
+    for key, paths in (("notices", notices), ("instructions", instructions)):
+        if not paths:
+            continue
+        maps: Dict[str, OsmAgMap] = {}
+        skipped: List[str] = []
+        cases: List[Any] = []
+        seen: Set[str] = set()
+        for path in paths:
+            files = map_paths(str(path), overrides)
+            for k, m in load_maps(str(path), overrides, skipped).items():
+                maps[str(files[k])] = m
+            loaded: List[Any] = list(load_notices(str(path))) if key == "notices" \
+                else list(load_instructions(str(path)))
+            for c in loaded:
+                if key == "notices":
+                    if c.id in seen:
+                        raise EvalSetError(f"{path}: notice id {c.id!r} is used twice")
+                    seen.add(c.id)
+                cases.append(replace(c, map=str(files.get(c.map, f"{path}:{c.map}"))))
+        llms = {k: llm(m) for k, m in maps.items()} if llm else None
+        doc[key] = judge_notices(maps, cases, settings, llms, skipped) \
+            if key == "notices" else judge_instructions(maps, cases, settings, llms, skipped)
+    doc["targets"] = TARGETS
+    doc["targets_met"] = targets_met(doc.get("notices"), doc.get("instructions"))
+    return doc
+
+
+def split_files(name: str) -> Tuple[Tuple[str, ...], Tuple[str, ...]]:
+    """The notices and instructions files of a split ('dev' or 'test')."""
+    if name not in SPLITS:
+        raise EvalSetError(f"unknown split {name!r} (dev or test)")
+    notices, instructions = SPLITS[name]
+    missing = [str(p) for p in notices + instructions if not p.exists()]
+    if missing:
+        raise EvalSetError(f"split {name}: missing {', '.join(missing)}")
+    return tuple(map(str, notices)), tuple(map(str, instructions))
 
 
 def targets_met(notices: Optional[Dict[str, Any]], instructions: Optional[Dict[str, Any]]
                 ) -> Dict[str, bool]:
-    """Each offline target against the figures (missing figures: not checked)."""
+    """Each target against the figures (missing figures: not checked)."""
     out: Dict[str, bool] = {}
     for doc in (notices or {}), (instructions or {}):
         for key, target in TARGETS.items():
             value = doc.get(key)
             if value is None:
                 continue
-            out[key] = value <= target if key == "false_hard_rate" else value >= target
+            out[key] = value <= target if key in AT_MOST else value >= target
     return out
