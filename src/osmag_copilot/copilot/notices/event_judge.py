@@ -67,10 +67,11 @@ _LANDMARK_BEFORE = {"by", "near", "beside", "towards", "toward", "opposite", "be
                     "past", "neben", "bei", "gegenueber", "zum", "zur", "通往", "靠近",
                     "对面", "前往", "通向", "连接"}
 _LANDMARK_AFTER = {"旁", "旁边", "附近", "门口", "对面", "前", "外", "一侧", "方向", "那一段",
-                   "那段", "之间"}
+                   "那段", "之间", "尽头", "边"}
 _FILLERS = {"the", "a", "an", "main", "der", "die", "dem", "den", "das", "des", "west",
             "east", "north", "south", "small", "side", "big", "old", "new", "front", "back"}
-_LANDMARK_PAIRS = {("next", "to"), ("leading", "to"), ("close", "to"), ("in", "front"),
+_LANDMARK_PAIRS = {("end", "of"), ("next", "to"),
+                   ("leading", "to"), ("close", "to"), ("in", "front"),
                    ("exit", "to"), ("the", "exit"), ("with", "the")}
 
 

@@ -48,7 +48,7 @@ def canonical(text: str) -> str:
     w = re.sub(r" ([a-z]) ?区 ", r" sector \1 ", w)
     w = re.sub(r" (?:sektor|bereich|trakt) ([a-z]) ", r" sector \1 ", w)
     w = re.sub(r" ([a-z]) (?:sektor|bereich|trakt|wing|fluegel) ", r" sector \1 ", w)
-    w = re.sub(rf" ?([一二两三四五六首]|\d) ?(?:楼|层)(?= |[{CJK}])",
+    w = re.sub(rf"(?<![a-z0-9]) ?([一二两三四五六首]|\d) ?(?:楼|层)(?= |[{CJK}])",
                lambda m: f" floor {_CN_NUM.get(m.group(1)) or m.group(1)} ", w)
     w = re.sub(r"(?<!\d[a-z] )(?<!\d )(?<= )f(\d)(?= )(?! \d)", r"floor \1", w)
     w = re.sub(r" (\d) (?:og|obergeschoss) ", lambda m: f" floor {int(m.group(1)) + 1} ", w)

@@ -73,7 +73,7 @@ OUTAGE = Category("outage", HARD, (
 CROWD = Category("crowd", SOFT, (
     r"part(?:y|ies)", r"celebrat\w*", r"ceremon\w*", r"reception(?!\s+desk)",
     r"gathering\w*", r"crowd\w*", r"exhibition\w*", r"fairs?", r"festival\w*",
-    r"concerts?", r"tours?", r"touring", r"visitors?", r"open day", r"guests?",
+    r"concerts?", r"tours?", r"touring", r"visitors", r"open day", r"guests",
     r"queue\w*", r"busy"))
 WORKS = Category("works", SOFT, (
     r"maintenance", r"maintain\w*", r"repair\w*", r"technicians?", r"electricians?",
