@@ -69,7 +69,8 @@ _LANDMARK_BEFORE = {"by", "near", "beside", "towards", "toward", "opposite", "be
 _LANDMARK_AFTER = {"旁", "旁边", "附近", "门口", "对面", "前", "外", "一侧", "方向", "那一段",
                    "那段", "之间", "尽头", "边"}
 _FILLERS = {"the", "a", "an", "main", "der", "die", "dem", "den", "das", "des", "west",
-            "east", "north", "south", "small", "side", "big", "old", "new", "front", "back"}
+            "east", "north", "south", "small", "side", "big", "old", "new", "front", "back",
+            "号"}
 _LANDMARK_PAIRS = {("end", "of"), ("next", "to"),
                    ("leading", "to"), ("close", "to"), ("in", "front"),
                    ("exit", "to"), ("the", "exit"), ("with", "the")}
@@ -82,7 +83,7 @@ def _landmarks(words_text: str, found: List[Mention]) -> List[Mention]:
 
     def landmark(m: Mention) -> bool:
         i = m.start
-        while i > 0 and words[i - 1] in _FILLERS:
+        while i > 0 and (words[i - 1] in _FILLERS or words[i - 1].isdigit()):
             i -= 1
         before = words[max(0, i - 2):i]
         after = words[m.end:m.end + 1]
@@ -174,7 +175,8 @@ def _anaphora(read: List[Tuple[str, List[Mention]]], text: str
             last = places
         elif last and _ANAPHORA & set(_norm(sentence).split()) and \
                 not re.search(r"\n\s*\n|\n\s*\d+\s*[.)、]", sentence):
-            precise = [p for p in last if p.kind in ("name", "room_number", "occupant")]
+            precise = [p for p in last if p.kind in ("name", "room_number", "occupant") or
+                       p.kind in ("usage", "alias") and len(p.areas) <= 2]
             places = precise or list(last)
         out.append((sentence, places))
         if re.search(r"\n\s*$", sentence):
@@ -191,8 +193,9 @@ def _narrowed_in_notice(read: List[Tuple[str, List[Mention]]]
     for p in named:
         if p.kind in ("usage", "alias"):
             for q in named:                  # 'the corridor' after 'the D sector corridor'
-                if q.areas <= p.areas and (q.phrase == p.phrase or q.kind in (
-                        "usage", "alias") and q.phrase.endswith(" " + p.phrase)):
+                if q.areas <= p.areas and (q.phrase.rstrip("s") == p.phrase.rstrip("s") or
+                                           q.kind in ("usage", "alias") and
+                                           q.phrase.endswith(" " + p.phrase)):
                     best = narrowest.get(p.phrase)
                     if best is None or len(q.areas) < len(best):
                         narrowest[p.phrase] = q.areas

@@ -48,6 +48,8 @@ def canonical(text: str) -> str:
     w = re.sub(r" ([a-z]) ?区 ", r" sector \1 ", w)
     w = re.sub(r" (?:sektor|bereich|trakt) ([a-z]) ", r" sector \1 ", w)
     w = re.sub(r" ([a-z]) (?:sektor|bereich|trakt|wing|fluegel) ", r" sector \1 ", w)
+    w = re.sub(r" ([a-z]) (flur|flurs|korridor|走廊) ", r" sector \1 \2 ", w)
+    w = re.sub(r" (corridor|flur|korridor) ([a-z]) (?!sector)", r" sector \2 \1 ", w)
     w = re.sub(rf"(?<![a-z0-9]) ?([一二两三四五六首]|\d) ?(?:楼|层)(?= |[{CJK}])",
                lambda m: f" floor {_CN_NUM.get(m.group(1)) or m.group(1)} ", w)
     w = re.sub(r"(?<!\d[a-z] )(?<!\d )(?<= )f(\d)(?= )(?! \d)", r"floor \1", w)
@@ -61,7 +63,7 @@ def canonical(text: str) -> str:
 _VAGUE = {"some", "several", "few", "certain", "many", "your", "my", "our", "their",
           "his", "her", "any", "other", "nearby", "these", "those", "andere", "anderen",
           "diese", "dieser", "diesen", "该", "上述", "此", "这", "这些", "那些", "其他", "其它",
-          "各", "别的"}
+          "各", "别的", "该段", "该处", "此处"}
 _ORDINALS = {"first": 1, "ground": 1, "second": 2, "third": 3, "fourth": 4, "fifth": 5,
              "sixth": 6, "1st": 1, "2nd": 2, "3rd": 3, "4th": 4, "5th": 5, "6th": 6}
 _FLOOR_RE = re.compile(r"\b(?:(?P<ord>first|ground|second|third|fourth|fifth|sixth|"
