@@ -151,3 +151,29 @@ def test_a_used_map_still_goes_to_spawned_workers(tmp_path):
     assert back.areas[a].contains_xy(*m.areas[a].anchor())
     table = dt.compute_table(m, processes=2)
     assert len(table.areas) == len(m.leaf_ids)
+
+
+def _explode():
+    raise RuntimeError("this worker cannot start")
+
+
+class _Unloadable(dt.DijConfig):
+    """A config a spawned worker cannot unpickle: its initializer never runs."""
+
+    def __reduce__(self):
+        return (_explode, ())
+
+
+def test_workers_that_cannot_start_fall_back_instead_of_hanging(demo_map):
+    import signal
+    signal.signal(signal.SIGALRM, lambda *_: (_ for _ in ()).throw(TimeoutError("hung")))
+    signal.alarm(120)
+    try:
+        ids = sorted(demo_map.leaf_ids)
+        with pytest.warns(RuntimeWarning, match="d_ij workers failed"):
+            done = dt._in_workers(demo_map, _Unloadable(), ids, 2, lambda d, n: None)
+    finally:
+        signal.alarm(0)
+    assert set(done) == set(ids)
+    ref = dt.compute_table(demo_map, processes=1)
+    assert all((done[a].lengths == ref.areas[a].lengths).all() for a in ids)

@@ -10,9 +10,13 @@ import json
 import math
 import multiprocessing
 import os
+import pickle
 import sys
 import tempfile
 import types
+import warnings
+from concurrent.futures import ProcessPoolExecutor, as_completed
+from concurrent.futures.process import BrokenProcessPool
 from contextlib import contextmanager
 from dataclasses import asdict, dataclass
 from pathlib import Path
@@ -152,18 +156,27 @@ def _in_workers(osm_map: OsmAgMap, config: DijConfig, ids: List[str], n: int,
                 progress: Progress) -> Dict[str, AreaDistances]:
     """d_ij of ``ids`` over ``n`` spawned workers. Never ``fork``: a process with threads
     (rospy's, any library's) may fork a child that blocks forever on a lock another
-    thread held at the fork; ``spawn`` starts a fresh interpreter instead."""
-    ctx = multiprocessing.get_context("spawn")
-    with _core_only_main():
-        pool = ctx.Pool(n, initializer=_init_worker, initargs=(osm_map, config))
+    thread held at the fork; ``spawn`` starts a fresh interpreter instead. A worker that
+    cannot start or dies (a broken install, a crash in GEOS) ends the pool instead of
+    hanging it: the areas left are computed here, with a warning."""
     done: Dict[str, AreaDistances] = {}
+    ctx = multiprocessing.get_context("spawn")
     try:
-        for area_id, dist in pool.imap_unordered(_work, ids, chunksize=1):
-            done[area_id] = dist
-            progress(len(done), len(ids))
-    finally:
-        pool.terminate()
-        pool.join()
+        with ProcessPoolExecutor(n, mp_context=ctx, initializer=_init_worker,
+                                 initargs=(osm_map, config)) as pool:
+            with _core_only_main():         # the workers start at the first submit
+                futures = [pool.submit(_work, a) for a in ids]
+            for future in as_completed(futures):
+                area_id, dist = future.result()
+                done[area_id] = dist
+                progress(len(done), len(ids))
+    except (BrokenProcessPool, OSError, pickle.PicklingError) as err:
+        warnings.warn(f"d_ij workers failed ({type(err).__name__}: {err}); computing the "
+                      f"{len(ids) - len(done)} areas left in this process", RuntimeWarning)
+        for area_id in ids:
+            if area_id not in done:
+                done[area_id] = compute_area(osm_map, area_id, config)
+                progress(len(done), len(ids))
     return done
 
 
