@@ -24,7 +24,7 @@ from .mentions import USAGE_WORDS, Mention, PlaceLexicon, canonical, find_mentio
 from ..messages import Message
 from .profile import RobotProfile
 from .segment import clauses, sentences
-from .time_window import has_time, time_window
+from .time_window import first_day, has_time, time_window
 
 UNIVERSAL = r"\b(?:the )?(?:whole|entire) building\b|\b(?:all|every) (?:areas?|rooms?|" \
             r"places?|floors?)\b"
@@ -398,6 +398,8 @@ class EventJudge:
         their own, else of the subject and the first dated sentence, else the send day."""
         own = " ".join(dict.fromkeys(restricting))
         if own and has_time(own):
+            if not first_day(own):              # a clock time; the day is the notice's
+                own = first_day(_body(msg.subject + "\n" + msg.text)) + " " + own
             return time_window(own, msg.send_time, now)
         return time_window(_body(msg.subject + "\n" + msg.text), msg.send_time, now)
 

@@ -47,6 +47,13 @@ _DURATION_RE = re.compile(r"\b(?:about|around|approximately|roughly|for|last(?:s
 _UNTIL_RE = re.compile(r"\b(?:until|till|through|up to)\s*$", re.IGNORECASE)
 _DEADLINE_RE = re.compile(r"\b(?:before|by)\s*$", re.IGNORECASE)
 _FURTHER_RE = re.compile(r"\buntil (?:further|next) notice\b|\bindefinitely\b", re.IGNORECASE)
+# an open end tied to a condition: 'until the repair is done', '待修复后', 'bis zur Reparatur'
+_CONDITION_RE = re.compile(
+    r"\b(?:until|till)\b(?![^.\n]*\d)[^.\n]{0,50}?\b(?:done|complete|completed|finished|"
+    r"repaired|cleared|fixed|resolved|restored|over|all[- ]clear)\b|"
+    r"\bbis zur (?:reparatur|behebung|freigabe|klaerung)\b|"
+    r"待.{0,12}(?:修复|处理完毕|完成|合格|解除)|(?:修复|处理完毕)(?:前|为止)",
+    re.IGNORECASE)
 _WORDS = {"one": 1, "a": 1, "two": 2, "three": 3, "four": 4, "five": 5, "six": 6,
           "seven": 7, "eight": 8, "nine": 9, "ten": 10, "half a": 0.5}
 _UNITS = {"minute": 60, "hour": 3600, "day": 86400, "week": 604800}
@@ -127,8 +134,8 @@ def _clock_range(text: str, day: datetime) -> Optional[Tuple[datetime, datetime]
         ta, tb = _clock(m.group("a"), day), _clock(m.group("b"), day)
         if ta is None or tb is None:
             continue
-        if tb <= ta:
-            tb += timedelta(hours=12) if tb.hour < 12 else timedelta(days=1)
+        if tb <= ta:                            # '2 to 4 pm'; '22:00-02:00' ends next day
+            tb += timedelta(hours=12) if tb.hour < 12 and ta.hour < 12 else timedelta(days=1)
         return ta, tb
     for m in _CLOCK_FROM_RE.finditer(text):
         ta = _clock(m.group("a"), day)
@@ -161,13 +168,18 @@ def _zh_number(text: str) -> int:
     return _ZH_NUM.get(text, 0)
 
 
-def _zh_clock(m: "re.Match[str]") -> str:
+def _zh_clock(m: "re.Match[str]", last: List[int]) -> str:
+    """'下午3点半' -> 15:30; a time without 上午/下午 right after one in the afternoon
+    ('下午3点到5点') is in the afternoon too (``last``: the previous hour)."""
     part, hour, half = m.group("part") or "", _zh_number(m.group("h")), m.group("mm")
-    minute = 30 if half == "半" else (int(half) if half and half.isdigit() else 0)
+    minute = 30 if half == "半" else (int(half.rstrip("分")) if half and half != "半" else 0)
     if part in ("下午", "晚上", "傍晚", "晚") and hour < 12:
         hour += 12
     if part == "中午" and hour < 11:
         hour += 12
+    if not part and last and last[-1] >= 12 and hour < 12 and hour + 12 > last[-1]:
+        hour += 12
+    last.append(hour)
     return f" {hour:02d}:{minute:02d} "
 
 
@@ -177,13 +189,14 @@ def english(text: str) -> str:
     '至'/'bis' -> 'to'/'until', '8. Juli' -> 'July 8', 'ab 8 Uhr' -> 'from 08:00',
     '直至另行通知'/'bis auf Weiteres' -> 'until further notice'."""
     t = unicodedata.normalize("NFKC", text)
+    hours: List[int] = []
     t = re.sub(r"(?:(\d{4})\s*年\s*)?(\d{1,2})\s*月\s*(\d{1,2})\s*[日号]?",
                lambda m: f" {_EN_MONTHS[int(m.group(2)) - 1]} {int(m.group(3))}"
                f"{', ' + m.group(1) if m.group(1) else ''} "
                if 1 <= int(m.group(2)) <= 12 else m.group(0), t)
     t = re.sub(r"(?:周|星期|礼拜)([一二三四五六日天])", lambda m: f" {_ZH_WEEKDAY[m.group(1)]} ", t)
     t = re.sub(r"(?P<part>上午|下午|晚上|傍晚|中午|早上|凌晨|晚)?\s*(?P<h>\d{1,2}|[一二两三四五六七八九十]+)"
-               r"\s*[点點时](?P<mm>半|\d{1,2}分?)?", _zh_clock, t)
+               r"\s*[点點时](?P<mm>半|\d{1,2}分?)?", lambda m: _zh_clock(m, hours), t)
     t = re.sub(r"(上午|早上|凌晨)\s*(\d{1,2}:\d{2})", r" \2 ", t)
     t = re.sub(r"(下午|晚上|傍晚)\s*(\d{1,2}):(\d{2})",
                lambda m: f" {int(m.group(2)) + (12 if int(m.group(2)) < 12 else 0)}:"
@@ -191,7 +204,9 @@ def english(text: str) -> str:
     t = re.sub(r"直至另行通知|另行通知|另行通知为止|恢复时间另行通知|暂定无限期|bis auf weiteres",
                " until further notice ", t, flags=re.IGNORECASE)
     t = re.sub(r"今天|今日|今晚", " today ", t)
-    t = re.sub(r"明天|明日|次日", " tomorrow ", t)
+    t = re.sub(r"次日", " the next day ", t)
+    t = re.sub(r"明天|明日", " tomorrow ", t)
+    t = re.sub(r"即日起|即日|自即日起", " from now ", t)
     t = re.sub(r"下周", " next week ", t)
     t = re.sub(r"(?<=\d)\s*[日号]", " ", t)
     t = re.sub(r"至|到|~|～|—|–", " to ", t)
@@ -214,17 +229,55 @@ def english(text: str) -> str:
     return t
 
 
+_ANCHOR_RE = re.compile(rf"{_DATE_RE.pattern}|\b(?P<wd>{'|'.join(_WEEKDAYS)})\b|"
+                        r"\b(?P<rel>today|tonight|tomorrow|the next day)\b", re.IGNORECASE)
+
+
 def _dated_clocks(text: str, base: datetime) -> List[Tuple[datetime, datetime]]:
-    """(date, date at its clock time) of each date followed closely by a clock time."""
-    out = []
-    for m in _DATE_RE.finditer(text):
-        d = _date_of(m, base)
+    """(day, day at its clock time) of each day (a date, a weekday, today, tomorrow,
+    the next day) followed closely by a clock time, in text order."""
+    out: List[Tuple[datetime, datetime]] = []
+    day0 = datetime.combine(base.date(), time())
+    date_end = -10
+    for m in _ANCHOR_RE.finditer(text):
+        if m.group("wd") and m.start() - date_end <= 4:
+            continue                            # 'July 25 (Friday)': the same day
+        if not (m.group("wd") or m.group("rel")):
+            date_end = m.end()
+        if m.group("wd"):
+            wd = _WEEKDAYS.index(m.group("wd").lower())
+            d: Optional[datetime] = day0 + timedelta(days=(wd - base.weekday()) % 7)
+        elif m.group("rel"):
+            rel = m.group("rel").lower()
+            d = day0 + timedelta(days=1) if rel == "tomorrow" else \
+                (out[-1][0] + timedelta(days=1) if out else day0 + timedelta(days=1)) \
+                if rel == "the next day" else day0
+        else:
+            d = _date_of(m, base)
         c = re.match(r"[^0-9:]{0,24}?(\d{1,2}:\d{2})", text[m.end():])
         if d is not None and c:
             hh, mm = (int(x) for x in c.group(1).split(":"))
             if hh < 24 and mm < 60:
                 out.append((d, d.replace(hour=hh, minute=mm)))
     return out
+
+
+def _timed_range(text: str, base: datetime) -> Optional[Tuple[datetime, datetime]]:
+    """'July 8 22:00 to the next day 02:00', 'Thursday 14:00 until Friday 08:00': a
+    start and an end each with its own day and clock time."""
+    timed = _dated_clocks(text, base)
+    days = {d.date() for d, _ in timed}
+    if len(timed) < 2 or len(days) < 2:
+        return None
+    start, end = timed[0][1], timed[-1][1]
+    return (start, end) if end > start else None
+
+
+def first_day(text: str) -> str:
+    """The first day a text names (a date, weekday, today, tomorrow), as written in
+    English form, or ''."""
+    m = _ANCHOR_RE.search(english(text))
+    return m.group(0) if m else ""
 
 
 def has_time(text: str) -> bool:
@@ -247,6 +300,16 @@ def time_window(text: str, sent: Optional[datetime], now: datetime
         start = dates[0] if dates else base
         return start, start + FURTHER_NOTICE, f"from {start:%Y-%m-%d %H:%M} until further " \
                                               f"notice"
+    if _CONDITION_RE.search(text):
+        return base, base + FURTHER_NOTICE, "until a condition is met (open)"
+    if re.search(r"\bfrom now\b", text, re.IGNORECASE) and dates:
+        clocks = _dated_clocks(text, base)
+        end = clocks[-1][1] if clocks else datetime.combine(dates[-1].date(), END_OF_DAY)
+        if end > base:
+            return base, end, f"from now to {end:%Y-%m-%d %H:%M}"
+    timed = _timed_range(text, base)
+    if timed:
+        return timed[0], timed[1], f"{timed[0]:%Y-%m-%d %H:%M} to {timed[1]:%Y-%m-%d %H:%M}"
     if until is not None and not dates:
         end = datetime.combine(until.date(), END_OF_DAY)
         return base, end, f"until {end:%Y-%m-%d}"
@@ -257,11 +320,6 @@ def time_window(text: str, sent: Optional[datetime], now: datetime
             if rng:
                 return rng[0], rng[1], f"{first:%b %d} {rng[0]:%H:%M}-{rng[1]:%H:%M}"
         end = datetime.combine((until or last).date(), END_OF_DAY)
-        timed = _dated_clocks(text, base)
-        if len(timed) >= 2 and timed[0][0].date() == first.date() and until is None:
-            start_at, end_at = timed[0][1], timed[-1][1]
-            if end_at > start_at:
-                return start_at, end_at, f"{start_at:%Y-%m-%d %H:%M} to {end_at:%Y-%m-%d %H:%M}"
         if len(dates) == 1 and duration is not None and duration > timedelta(days=1):
             end = first + duration
         return first, end, f"{first:%Y-%m-%d} to {end:%Y-%m-%d %H:%M}"
