@@ -20,7 +20,8 @@ from ...map.area import AreaType, VerticalKind
 from . import notice_semantics as ns
 from ..events import Event
 from ..judges import Judgement
-from .mentions import USAGE_WORDS, Mention, PlaceLexicon, canonical, find_mentions
+from .mentions import (USAGE_WORDS, Mention, PlaceLexicon, canonical, find_mentions,
+                       same_on_other_floors)
 from ..messages import Message
 from .profile import RobotProfile
 from .segment import clauses, sentences
@@ -238,6 +239,11 @@ def _qualify_floors(places: List[Mention], lexicon: PlaceLexicon) -> List[Mentio
             areas = frozenset(lexicon.sector_floors.get(p.phrase.replace("sector", "")
                                                         .strip(), set())) or areas
         narrowed = frozenset(a for a in areas if floors & set(osm_map.levels_of(a)))
+        if not narrowed and p.kind in ("usage", "alias", "name"):
+            # 'D sector main corridor' tagged on floor 1 only, named with '2F': the
+            # area named like it on that floor
+            narrowed = frozenset(a for a in same_on_other_floors(osm_map, set(p.areas))
+                                 if floors & set(osm_map.levels_of(a)))
         out.append(Mention(p.phrase, p.kind, narrowed or p.areas, p.vague, p.start, p.end))
     return out
 

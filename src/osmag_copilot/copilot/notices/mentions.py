@@ -137,7 +137,7 @@ class PlaceLexicon:
             ids = {m.area_id for m in osm_map.index.exact(match, ("sector",))}
             self.sectors[letter] = {leaf for s in ids for leaf in osm_map.leaves_under(s)}
             self.sector_floors[letter] = self.sectors[letter] | {
-                leaf for s in _same_on_other_floors(osm_map, ids)
+                leaf for s in same_on_other_floors(osm_map, ids)
                 for leaf in osm_map.leaves_under(s)}
         self.max_len = max((len(k) for k in self.phrases), default=1)
 
@@ -220,7 +220,7 @@ _HEADS = {"corridor", "corridors", "hallway", "hall", "lobby", "stairs", "stairc
           "elevator", "elevators", "toilet", "toilets", "kitchen", "balcony", "entrance"}
 
 
-def _same_on_other_floors(osm_map: OsmAgMap, ids: Set[str]) -> Set[str]:
+def same_on_other_floors(osm_map: OsmAgMap, ids: Set[str]) -> Set[str]:
     """A sector's structure on the other floors: the areas named like it with another
     floor part ('E1d-F1' tagged 'D Sector': 'E1d-F2' too)."""
     out: Set[str] = set()
@@ -334,6 +334,9 @@ def _ranges(lexicon: PlaceLexicon, words: List[str], ms: List[Mention]) -> List[
                 areas |= lexicon.rooms.get(key, set()) | lexicon.phrases.get(
                     tuple(words[a.start:a.end - 1]) + (str(n).zfill(len(last)),),
                     ("", set()))[1]
+        kind = next((m for m in ms if m.kind == "usage" and end <= m.start <= end + 1), None)
+        if kind is not None and areas & kind.areas:
+            areas &= kind.areas                 # 'E2-F1-13 至 E2-F1-18 各微型教室'
         out = [m for m in out if m is not a and m is not b]
         out.append(Mention(" ".join(words[a.start:end]), "room_number", frozenset(areas),
                            False, a.start, end))
