@@ -191,3 +191,42 @@ def test_one_notice_is_judged_fast(demo_map):
         judge.judge(msg, SENT)
         times.append(time.perf_counter() - t)
     assert sorted(times)[10] < 0.02
+
+
+# --- across sentences -------------------------------------------------------------------
+def test_a_sentence_referring_back_stands_for_the_places_before(demo_map):
+    _, hard, _, _ = judged(demo_map, "New carpets for rooms 1A-101 and 1A-102 today. Both "
+                                     "rooms are closed until 17:00.")
+    assert hard == {"SBa-F1-01", "SBa-F1-02"}
+    _, hard, _, _ = judged(demo_map, "Heute werden 1A-101 und 1A-102 gestrichen. Beide Räume "
+                                     "sind bis 17 Uhr nicht zugänglich.")
+    assert hard == {"SBa-F1-01", "SBa-F1-02"}
+
+
+def test_a_kind_word_keeps_the_narrowest_set_the_notice_names(demo_map):
+    _, hard, _, _ = judged(demo_map, "Painters work in the A sector corridor on the ground "
+                                     "floor today. The corridor is closed.")
+    assert hard == {"SBa-F1-COR"}
+
+
+def test_a_role_spreads_over_a_coordinated_subject(demo_map):
+    _, hard, _, _ = judged(demo_map, "The kitchen 1C-108 is closed today. Corridor B and the "
+                                     "main hall are not affected.")
+    assert hard == {"SBc-F1-08"}
+
+
+@pytest.mark.parametrize("text,start,end", [
+    ("3月5日 22:00 至次日 02:00", datetime(2025, 3, 5, 22), datetime(2025, 3, 6, 2)),
+    ("von Mittwoch 14 Uhr bis Donnerstag 08 Uhr", datetime(2025, 3, 5, 14),
+     datetime(2025, 3, 6, 8)),
+    ("on March 5 from 22:00 to 02:00", datetime(2025, 3, 5, 22), datetime(2025, 3, 6, 2)),
+])
+def test_windows_across_midnight(text, start, end):
+    assert time_window(text, SENT, SENT)[:2] == (start, end), english(text)
+
+
+@pytest.mark.parametrize("text", ["The room is closed until the repair is done.",
+                                  "待漏水修复后再开放", "gesperrt bis zur Reparatur"])
+def test_open_ends_tied_to_a_condition(text):
+    s, e, _ = time_window(text, SENT, SENT)
+    assert s == SENT and e - s > (datetime(2025, 6, 1) - SENT)

@@ -50,7 +50,8 @@ _FURTHER_RE = re.compile(r"\buntil (?:further|next) notice\b|\bindefinitely\b", 
 # an open end tied to a condition: 'until the repair is done', '待修复后', 'bis zur Reparatur'
 _CONDITION_RE = re.compile(
     r"\b(?:until|till)\b(?![^.\n]*\d)[^.\n]{0,50}?\b(?:done|complete|completed|finished|"
-    r"repaired|cleared|fixed|resolved|restored|over|all[- ]clear)\b|"
+    r"repaired|cleared|fixed|resolved|restored|over|all[- ]clear|reparatur|behebung|"
+    r"freigabe)\b|"
     r"\bbis zur (?:reparatur|behebung|freigabe|klaerung)\b|"
     r"待.{0,12}(?:修复|处理完毕|完成|合格|解除)|(?:修复|处理完毕)(?:前|为止)",
     re.IGNORECASE)
