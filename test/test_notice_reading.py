@@ -9,7 +9,8 @@ from osmag_copilot.copilot.messages import parse_message
 from osmag_copilot.copilot.navigation_event_monitor import NavigationEventMonitor
 from osmag_copilot.copilot.notices import segment
 from osmag_copilot.copilot.notices.event_judge import EventJudge
-from osmag_copilot.copilot.notices.mentions import PlaceLexicon, canonical, find_mentions
+from osmag_copilot.copilot.notices.mentions import (Mention, PlaceLexicon, canonical,
+                                                    find_mentions)
 from osmag_copilot.copilot.notices.notice_semantics import role
 from osmag_copilot.copilot.notices.profile import RobotProfile
 from osmag_copilot.copilot.notices.time_window import english, time_window
@@ -230,3 +231,16 @@ def test_windows_across_midnight(text, start, end):
 def test_open_ends_tied_to_a_condition(text):
     s, e, _ = time_window(text, SENT, SENT)
     assert s == SENT and e - s > (datetime(2025, 6, 1) - SENT)
+
+
+def test_a_repeated_name_beside_a_landmark_is_the_one_nearest_it(demo_map, lexicon):
+    judge = EventJudge(lexicon)
+    lobby = {demo_map.resolve_area("SB-F1-LOBBY")}
+    far = Mention("x", "name", frozenset({demo_map.resolve_area("SBa-F2-08")}) | lobby)
+    near = judge._nearest(far, frozenset(demo_map.resolve_area(a) for a in ("SBb-F1-COR",)))
+    assert near.areas == frozenset(lobby)
+
+
+def test_quoted_words_are_reported_not_said(demo_map):
+    d, hard, soft, _ = judged(demo_map, '关于“茶水间明天关闭”的传言：茶水间明天正常开放。')
+    assert hard == set() and soft == set()

@@ -212,6 +212,15 @@ def _narrowed_in_notice(read: List[Tuple[str, List[Mention]]]
     return out
 
 
+_QUOTED = re.compile(r"[“\"「『](?P<q>[^”\"」』\n]{2,80})[”\"」』]")
+
+
+def _unquoted(sentence: str) -> str:
+    """The sentence without quoted words: a notice quoting a rumour or a sign
+    ('关于"一楼大厅明天封闭"的消息') reports those words; it does not say them."""
+    return _QUOTED.sub(" ", sentence)
+
+
 def _weather_restricts(sentence: str) -> bool:
     """Weather restricts the outdoor areas only when a clause naming it also says so
     (a warning, a closure, a request to avoid); a weather word in an unrelated clause
@@ -290,7 +299,7 @@ class EventJudge:
                 for s in _sentences(msg.subject + "\n\n" + msg.text)]
         for sentence, places in _anaphora(_narrowed_in_notice(_floors_in_context(read)),
                                           msg.text):
-            reading = ns.read(_norm(sentence), _blank(sentence, places))
+            reading = ns.read(_norm(_unquoted(sentence)), _blank(sentence, places))
             if places and reading.service:
                 seen.append(f"{reading.service} is a service")
             if reading.end:
@@ -333,11 +342,33 @@ class EventJudge:
                 out.append(_narrow(p, specific))
                 marks.append(p in landmarks)
         if any(marks) and not all(m for m, p in zip(marks, out) if p.kind != "floor"):
-            out = [p for p, m in zip(out, marks) if not m]     # landmarks locate others
+            near = frozenset().union(*(p.areas for p, m in zip(out, marks) if m))
+            out = [self._nearest(p, near) for p, m in zip(out, marks) if not m]
         out = _sector_qualifies(out)
         if re.search(UNIVERSAL, _norm(sentence)):
             out.append(Mention("the whole building", "universal", self.all_leaves))
         return _qualify_floors(out, self.lexicon)
+
+    def _nearest(self, m: Mention, landmarks: FrozenSet[str]) -> Mention:
+        """A name shared by several areas ('开水间') beside a landmark ('理论与计算研究室
+        旁边那间'): the one of them nearest the landmark."""
+        if m.kind not in ("name", "usage") or len(m.areas) < 2 or not landmarks:
+            return m
+        osm_map = self.lexicon.map
+        marks = [osm_map.areas[a] for a in landmarks if a in osm_map.areas]
+        if not marks:
+            return m
+
+        def gap(a: str) -> float:
+            """Metres to the nearest landmark on the same floor."""
+            area = osm_map.areas[a]
+            return min((area.polygon.distance(p.polygon) for p in marks
+                        if p.level == area.level), default=float("inf"))
+
+        best = min(sorted(m.areas), key=gap)
+        if gap(best) > 5.0:                      # metres: nothing of it is beside the landmark
+            return m
+        return Mention(m.phrase, m.kind, frozenset({best}), m.vague, m.start, m.end, m.level)
 
     def _restrictions(self, sentence: str, places: List[Mention], reading: ns.Reading
                       ) -> List[Tuple[str, FrozenSet[str], str]]:
