@@ -296,6 +296,7 @@ def find_mentions(lexicon: PlaceLexicon, text: str) -> List[Mention]:
 
 
 _RANGE_WORDS = {"to", "through", "thru", "until", "bis", "至", "到", "till"}
+_EACH = {"each", "every", "all", "各", "每个", "每间", "jede", "jeder", "jedes", "alle"}
 _EVEN = {"even", "gerade", "双号", "双数"}
 _ODD = {"odd", "ungerade", "单号", "单数"}
 
@@ -334,7 +335,8 @@ def _ranges(lexicon: PlaceLexicon, words: List[str], ms: List[Mention]) -> List[
                 areas |= lexicon.rooms.get(key, set()) | lexicon.phrases.get(
                     tuple(words[a.start:a.end - 1]) + (str(n).zfill(len(last)),),
                     ("", set()))[1]
-        kind = next((m for m in ms if m.kind == "usage" and end <= m.start <= end + 1), None)
+        kind = next((m for m in ms if m.kind == "usage" and end <= m.start <= end + 1 and
+                     words[m.start - 1] in _EACH), None)
         if kind is not None and areas & kind.areas:
             areas &= kind.areas                 # 'E2-F1-13 至 E2-F1-18 各微型教室'
         out = [m for m in out if m is not a and m is not b]
