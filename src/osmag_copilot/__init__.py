@@ -14,14 +14,36 @@ Load a map, plan a passage route, build and run a copilot::
 Layers (imports only go down): ``map`` ← ``planning`` ← ``copilot`` ← ``harness``, ``ros``,
 ``cli``; ``sim`` stands on ``map`` and ``planning``. docs/ARCHITECTURE.md has the picture.
 """
-from .copilot.builder import build_copilot, build_monitor, build_planner
-from .copilot.messages import Message, parse_message
-from .copilot.mission import Copilot, Drive, ErrorCode, Executor, MissionResult, Progress
-from .copilot.settings import Settings, SettingsError
-from .errors import CacheError, MapError, OsmAgError, UnknownNameError
-from .map import (Area, AreaType, Defect, MapLoadError, OsmAgMap, Passage, PassageType,
-                  Severity, VerticalKind, load, parse)
-from .planning.passage_planner import PassagePlanner, PlanRequest, PlanResult, Waypoint
+from importlib import import_module
+from typing import Any
+
+# name -> module: imported at first use (PEP 562), so a process that needs one layer (a
+# spawned d_ij worker, the map server) does not load the copilot, its lexicons and LLMs
+_WHERE = {
+    **dict.fromkeys(("build_copilot", "build_monitor", "build_planner"), "copilot.builder"),
+    **dict.fromkeys(("Message", "parse_message"), "copilot.messages"),
+    **dict.fromkeys(("Copilot", "Drive", "ErrorCode", "Executor", "MissionResult",
+                     "Progress"), "copilot.mission"),
+    **dict.fromkeys(("Settings", "SettingsError"), "copilot.settings"),
+    **dict.fromkeys(("CacheError", "MapError", "OsmAgError", "UnknownNameError"), "errors"),
+    **dict.fromkeys(("Area", "AreaType", "Defect", "MapLoadError", "OsmAgMap", "Passage",
+                     "PassageType", "Severity", "VerticalKind", "load", "parse"), "map"),
+    **dict.fromkeys(("PassagePlanner", "PlanRequest", "PlanResult", "Waypoint"),
+                    "planning.passage_planner"),
+}
+
+
+def __getattr__(name: str) -> Any:
+    if name not in _WHERE:
+        raise AttributeError(f"module 'osmag_copilot' has no attribute {name!r}")
+    value = getattr(import_module(f".{_WHERE[name]}", __name__), name)
+    globals()[name] = value
+    return value
+
+
+def __dir__() -> "list[str]":
+    return sorted(set(globals()) | set(_WHERE))
+
 
 __all__ = [
     "Area", "AreaType", "CacheError", "Copilot", "Defect", "Drive", "ErrorCode", "Executor",
