@@ -24,6 +24,21 @@ def _cache_dir(tmp_path, monkeypatch):
     monkeypatch.setenv("HOME", str(tmp_path / "home"))
 
 
+def ros_package_dir():
+    """The package folder rospack finds (a sourced workspace with ROS), else None."""
+    import shutil
+    import subprocess
+    if shutil.which("rospack") is None or shutil.which("roscore") is None:
+        return None
+    out = subprocess.run(["rospack", "find", "osmag_copilot"], capture_output=True,
+                         text=True, check=False)
+    return Path(out.stdout.strip()) if out.returncode == 0 else None
+
+
+NOT_SOURCED = ("osmag_copilot is not on ROS_PACKAGE_PATH (source the workspace's "
+               "devel/setup.bash that `make build` makes)")
+
+
 def shared(path: Path) -> Path:
     if not path.exists():
         pytest.skip(f"shared data {path} is not present (set OSMAG_SHARED_DATA)")

@@ -32,6 +32,16 @@ def log_problems(skip: "tuple[str, ...]" = ()) -> "list[str]":
     return found
 
 
+def wall_wait(predicate, timeout: float, what: str) -> None:
+    """Wait for ``predicate`` on the wall clock (sim time may run far faster or stop)."""
+    deadline = time.monotonic() + timeout
+    while time.monotonic() < deadline:
+        if predicate():
+            return
+        time.sleep(0.1)
+    raise AssertionError(f"timed out after {timeout:g} s waiting for {what}")
+
+
 def wait_for_server(client: actionlib.SimpleActionClient, timeout: float) -> bool:
     """``client.wait_for_server`` bounded on the wall clock (sim time may run 50x faster,
     or stand still before the first /clock)."""

@@ -9,6 +9,7 @@ fail, and ``/fleet/state`` must count both notices. Every wait is on the wall cl
 import json
 import os
 import signal
+import sys
 import threading
 import time
 import unittest
@@ -22,18 +23,12 @@ import rostest
 from osmag_copilot.msg import FleetState, NavigateResult, Notification
 from osmag_copilot.srv import PlanRoute
 
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from copilot_common import wall_wait  # noqa: E402
+
 KITCHEN_ID = "-188"                        # SBc-F1-08, room 1C-108
 ROOM_208_ID = "-228"                       # SBa-F2-08, room 2A-208 (floor 2, off the way)
 TO_KITCHEN = "bring this to the kitchen"
-
-
-def wall_wait(predicate, timeout, what):
-    deadline = time.monotonic() + timeout          # wall clock: sim time runs faster
-    while time.monotonic() < deadline:
-        if predicate():
-            return
-        time.sleep(0.1)
-    raise AssertionError(f"timed out after {timeout:g} s waiting for {what}")
 
 
 def fleet_pid():

@@ -19,19 +19,10 @@ from osmag_copilot.ros.action_client import GoalClient
 from osmag_copilot.srv import GetExperience, PlanRoute
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from copilot_common import log_problems  # noqa: E402
+from copilot_common import log_problems, wall_wait  # noqa: E402
 
 WEST_DOOR = "SBa-F2-08_to_SBa-F2-COR"
 WEST_DOOR_ID = "-229"
-
-
-def wall_wait(predicate, timeout, what):
-    deadline = time.monotonic() + timeout          # wall clock: sim time runs faster
-    while time.monotonic() < deadline:
-        if predicate():
-            return
-        time.sleep(0.1)
-    raise AssertionError(f"timed out waiting for {what}")
 
 
 class Robot:

@@ -3,29 +3,17 @@ executable (the workspace is not inside the package's source folder) and starts 
 import os
 import re
 import shlex
-import shutil
 import socket
 import subprocess
 import time
-from pathlib import Path
 
 import pytest
 
-from conftest import DEMO_MAP, ROOT
+from conftest import DEMO_MAP, NOT_SOURCED, ROOT, ros_package_dir
 
 
-def _package_dir():
-    if shutil.which("rospack") is None or shutil.which("roscore") is None:
-        return None
-    out = subprocess.run(["rospack", "find", "osmag_copilot"], capture_output=True,
-                         text=True, check=False)
-    return Path(out.stdout.strip()) if out.returncode == 0 else None
-
-
-PACKAGE = _package_dir()
-pytestmark = pytest.mark.skipif(
-    PACKAGE is None, reason="osmag_copilot is not on ROS_PACKAGE_PATH (source the "
-    "workspace's devel/setup.bash that `make build` makes)")
+PACKAGE = ros_package_dir()
+pytestmark = pytest.mark.skipif(PACKAGE is None, reason=NOT_SOURCED)
 
 
 def readme_rosrun_lines():

@@ -3,7 +3,6 @@ running ones (one fatal line each, the launch ends), the first goes on; and a no
 is replaced all the same ends in one clear line, without a traceback."""
 import os
 import re
-import shutil
 import socket
 import subprocess
 import sys
@@ -13,17 +12,9 @@ from pathlib import Path
 import pytest
 
 
-def _package_dir():
-    if shutil.which("rospack") is None or shutil.which("roscore") is None:
-        return None
-    out = subprocess.run(["rospack", "find", "osmag_copilot"], capture_output=True,
-                         text=True, check=False)
-    return Path(out.stdout.strip()) if out.returncode == 0 else None
+from conftest import NOT_SOURCED, ros_package_dir
 
-
-pytestmark = pytest.mark.skipif(
-    _package_dir() is None, reason="osmag_copilot is not on ROS_PACKAGE_PATH (source the "
-    "workspace's devel/setup.bash that `make build` makes)")
+pytestmark = pytest.mark.skipif(ros_package_dir() is None, reason=NOT_SOURCED)
 
 NODES = ("/osmag_map_server", "/stage_sim", "/copilot")
 
