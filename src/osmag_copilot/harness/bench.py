@@ -320,9 +320,11 @@ def mission_stream(osm_map: OsmAgMap, settings: Settings, planner: PassagePlanne
                    grid_of: Optional[Callable[[str], GridPlanner]]) -> Dict[str, Any]:
     """``missions`` missions in a row through :meth:`Copilot.run` (the offline copilot,
     the experience in memory, a clock 20 minutes on after each mission), a tenth of the
-    doors closed: the experience changes pc after every mission, as in use. Every
-    ``plan()`` call of a mission is timed once, and the grid once on the same start and
-    goal; the figure is each mission's total."""
+    doors closed: the experience changes pc after every mission, as in use. The missions
+    are long same-floor routes the robot could drive with every door open (a floor's
+    parts joined only by stairs or by the other floor are left out); the robot starts
+    each at its start room's anchor. Every ``plan()`` call of a mission is timed once,
+    and the grid once on the same start and goal; the figure is each mission's total."""
     rng = random.Random(seed + 3)
     fresh = build_planner(osm_map, settings, table=planner.table)   # no tables yet
     fresh.prepare_poses()           # set-up: every area's sight lines, as the grid's EDT
@@ -341,9 +343,13 @@ def mission_stream(osm_map: OsmAgMap, settings: Settings, planner: PassagePlanne
     copilot = build_copilot(osm_map, replace(settings, experience_file="", events_file="",
                                              llm="offline"),
                             planner=fresh, clock=clock)
+    no_stairs = not settings.stairs_ok      # missions the robot could do, doors open
+    tasks = [(s, g, lv) for s, g, lv in long_routes(osm_map, missions * 4, seed + 3)
+             if plan(PlanRequest(goal_area=g, start_area=s, no_stairs=no_stairs)).found]
+    calls.clear()
     per_mission: List[List[Tuple[float, PlanRequest, PlanResult]]] = []
     succeeded = 0
-    for s, g, lv in long_routes(osm_map, missions, seed + 3):
+    for s, g, lv in tasks[:missions]:
         x, y = osm_map.areas[s].anchor()
         calls.clear()
         result = copilot.run("", StreamExecutor(closed, x, y, lv), goal_area=g)
