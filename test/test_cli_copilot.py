@@ -31,8 +31,12 @@ def test_monitor_then_check_path(capsys, tmp_path):
     rc, doc = run(capsys, "monitor", PAPER_MAP, "--messages", shared(NOTES))
     assert rc == 0
     relevant = {d["id"] for d in doc["decisions"] if d["relevant"]}
-    assert relevant >= {"lobby6_7", "class_room_renovation", "fire_drill_7"}
-    assert "wireless_access_upgrade" not in relevant     # a network upgrade blocks no one
+    # a network upgrade in named areas concerns a networked robot (the default profile):
+    # its fleet link and LLM need the network there (issue 22; case 4's closed_area)
+    assert relevant >= {"lobby6_7", "class_room_renovation", "fire_drill_7",
+                        "wireless_access_upgrade"}
+    wifi = next(e for e in doc["events"] if e["source"].startswith("wireless_access"))
+    assert wifi["soft_areas"] and not wifi["areas"]      # soft, never closed
     for e in doc["events"]:
         assert {"name", "start", "end", "areas", "soft_areas", "source"} <= set(e)
     events = tmp_path / "events.json"

@@ -402,8 +402,14 @@ class EventJudge:
     def _ended(self, places: List[Mention]) -> Set[str]:
         """Areas an end sentence lifts: the places it names, never the whole building.
         An end naming no place ("the closure is lifted") lifts nothing: which event it
-        means is a guess, and a guess may not open a closed area."""
-        return {a for p in places if p.kind != "universal" for a in p.areas}
+        means is a guess, and a guess may not open a closed area; nor does a bare kind
+        word in the singular ("the corridor closure is lifted"): it stands for every
+        place of its kind, only one of which a tracked event may mean. A plural kind
+        ("the elevators are back in service") names them all."""
+        return {a for p in places if p.kind != "universal" and
+                (p.kind not in ("usage", "alias") or len(p.areas) == 1 or
+                 p.phrase.endswith("s"))
+                for a in p.areas}
 
     def _verdict(self, msg: Message, now: datetime,
                  areas: Tuple[Set[str], Set[str], Set[str]], named: List[str],
