@@ -233,7 +233,7 @@ def bench_plan(osm_map: OsmAgMap, routes: int = 50, seed: int = 0, grid: bool = 
         "warm": warm, "cold": figures["cold"]}
     out.update(figures["lengths"])
     out["mission_stream"] = mission_stream(osm_map, settings, planner, missions, seed,
-                                           grid_of if grid else None)
+                                           grid_of if grid else None, grid_repeats)
     return out
 
 
@@ -317,14 +317,17 @@ class StreamExecutor:
 
 def mission_stream(osm_map: OsmAgMap, settings: Settings, planner: PassagePlanner,
                    missions: int, seed: int,
-                   grid_of: Optional[Callable[[str], GridPlanner]]) -> Dict[str, Any]:
+                   grid_of: Optional[Callable[[str], GridPlanner]],
+                   repeats: int = GRID_REPEATS) -> Dict[str, Any]:
     """``missions`` missions in a row through :meth:`Copilot.run` (the offline copilot,
     the experience in memory, a clock 20 minutes on after each mission), a tenth of the
     doors closed: the experience changes pc after every mission, as in use. The missions
     are long same-floor routes the robot could drive with every door open (a floor's
     parts joined only by stairs or by the other floor are left out); the robot starts
-    each at its start room's anchor. Every ``plan()`` call of a mission is timed once,
-    and the grid once on the same start and goal; the figure is each mission's total."""
+    each at its start room's anchor. Every ``plan()`` call of a mission is timed,
+    and the grid on the same start and goal, each ``repeats`` times: the live run,
+    then replays of the same calls in order on a new planner (the same state at every
+    call); each call's best, summed per mission."""
     rng = random.Random(seed + 3)
     fresh = build_planner(osm_map, settings, table=planner.table)   # no tables yet
     fresh.prepare_poses()           # set-up: every area's sight lines, as the grid's EDT
@@ -344,25 +347,34 @@ def mission_stream(osm_map: OsmAgMap, settings: Settings, planner: PassagePlanne
                                              llm="offline"),
                             planner=fresh, clock=clock)
     no_stairs = not settings.stairs_ok      # missions the robot could do, doors open
-    tasks = [(s, g, lv) for s, g, lv in long_routes(osm_map, missions * 4, seed + 3)
-             if plan(PlanRequest(goal_area=g, start_area=s, no_stairs=no_stairs)).found]
-    calls.clear()
+    candidates = [(PlanRequest(goal_area=g, start_area=s, no_stairs=no_stairs), lv)
+                  for s, g, lv in long_routes(osm_map, missions * 4, seed + 3)]
+    tasks = [(req, lv) for req, lv in candidates if plan(req).found]
     per_mission: List[List[Tuple[float, PlanRequest, PlanResult]]] = []
     succeeded = 0
-    for s, g, lv in tasks[:missions]:
-        x, y = osm_map.areas[s].anchor()
+    for task, lv in tasks[:missions]:
+        x, y = osm_map.areas[str(task.start_area)].anchor()
         calls.clear()
-        result = copilot.run("", StreamExecutor(closed, x, y, lv), goal_area=g)
+        result = copilot.run("", StreamExecutor(closed, x, y, lv), goal_area=task.goal_area)
         succeeded += int(result.success)
         per_mission.append(list(calls))
         clock.set(clock.now() + timedelta(minutes=20))
-    graph = [sum(ms for ms, _, _ in m) for m in per_mission]
+    best = [[ms for ms, _, _ in m] for m in per_mission]
+    for _ in range(repeats - 1):     # the same plan() calls again on a planner in the
+        again = build_planner(osm_map, settings, table=planner.table)   # same state
+        again.prepare_poses()
+        for req, _lv in candidates:
+            again.plan(req)
+        for times, m in zip(best, per_mission):
+            for i, (_ms, req, _res) in enumerate(m):
+                times[i] = min(times[i], _best_ms([_plan_call(again, req)])[0])
+    graph = [sum(times) for times in best]
     out: Dict[str, Any] = {
         "missions": len(per_mission), "succeeded": succeeded,
         "doors_closed": len(closed),
         "plans": sum(len(m) for m in per_mission),
         "plans_per_mission_max": max((len(m) for m in per_mission), default=0),
-        "repeats": 1,
+        "repeats": repeats,
         "plan_ms_per_mission_p50": percentile(graph, 0.5),
         "plan_ms_per_mission_mean": sum(graph) / len(graph) if graph else None,
         "grid_ms_per_mission_p50": None, "speedup_p50": None, "speedup_total": None}
@@ -376,7 +388,7 @@ def mission_stream(osm_map: OsmAgMap, settings: Settings, planner: PassagePlanne
             a = req.start_xy or osm_map.areas[str(req.start_area)].anchor()
             b = osm_map.areas[req.goal_area].anchor()
             gp = grid_of(level)
-            total += _best_ms([lambda: gp.plan(a, b)])[0]
+            total += _best_ms([lambda: gp.plan(a, b)] * repeats)[0]
         grid.append(total)
     out["grid_ms_per_mission_p50"] = percentile(grid, 0.5)
     out["grid_ms_per_mission_mean"] = sum(grid) / len(grid) if grid else None
