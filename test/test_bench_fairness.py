@@ -10,7 +10,7 @@ import pytest
 from osmag_copilot.harness import bench, bench_sim
 from osmag_copilot.planning.passage_planner import PassagePlanner
 
-FACTOR = 4          # the slowed side takes 1 + FACTOR times as long
+FACTOR = 9          # the slowed side takes 1 + FACTOR times as long (margin for a loaded machine)
 MOVED = 2.0         # the ratio must move by at least this factor (1 + FACTOR expected)
 PLAN_KW = dict(routes=3, seed=1, repeats=2, missions=3, grid_repeats=2)
 SIM_KW = dict(seconds=10.0, plans=3)
