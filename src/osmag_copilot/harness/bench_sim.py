@@ -8,7 +8,8 @@ Each ratio's two sides are timed the same way on the same inputs (docs/BENCHMARK
   cast each: sphere tracing against plain ray marching (``scan_speedup``) and the
   compiled tracing against its numpy form (``scan_compiled_speedup``); the robot-at-rest
   shortcut (a robot that has not moved keeps its noiseless scan and draws fresh noise)
-  apart, on the drive's at-rest poses (``scan_at_rest_speedup``);
+  apart, on the drive's at-rest poses, or where its routes ended when it never rested
+  mid-drive (``scan_at_rest_speedup``, ``scan_at_rest_poses``);
 - global plan across a floor: coarse-to-fine against the plain fine search, same pairs,
   on the same costmap (the one the drive left), one plan each; the coarse path's length
   checked against the fine one's (within :data:`COARSE_LENGTH_BOUND`).
@@ -78,6 +79,7 @@ def bench_sim(osm_map: OsmAgMap, seconds: float = 300.0, seed: int = 0,
     sim_s = wall_s = 0.0
     reached = goals = 0
     aborted: List[str] = []
+    ends: List[Pose] = []
     for s, g in connected * 10:
         if sim_s >= seconds:
             break
@@ -98,6 +100,8 @@ def bench_sim(osm_map: OsmAgMap, seconds: float = 300.0, seed: int = 0,
             aborted.append(drive.reason)
         sim_s += drive.sim_s
         wall_s += drive.wall_s
+        st = robot.state
+        ends.append((st.x, st.y, st.yaw, st.level))   # where the robot stopped
     peak_rss = _peak_rss_mb()        # before the baselines, which are not the simulator
     setattr(robot.move_base, "on_scan", feed)
     truth = sim.truth.level(level)
@@ -111,8 +115,9 @@ def bench_sim(osm_map: OsmAgMap, seconds: float = 300.0, seed: int = 0,
     plans_after: List[Dict[str, float]] = []
     if baseline:
         on_level = [(p, r) for p, r in zip(scan_poses, rest) if p[3] == level]
+        resting = [p for p, r in on_level if r] or [p for p in ends if p[3] == level]
         _time_scans(truth, spec, _sample([p for p, r in on_level if not r]),
-                    _sample([p for p, r in on_level if r]), lidar)
+                    _sample(resting), lidar)
         for s, g in connected:             # one plan each, timed alike, same costmap
             a, b = osm_map.areas[s].anchor(), osm_map.areas[g].anchor()
             timed = []
@@ -154,6 +159,7 @@ def bench_sim(osm_map: OsmAgMap, seconds: float = 300.0, seed: int = 0,
     if lidar["kept"]:                # the same at-rest poses: a fresh cast and noise, or noise
         doc["scan_at_rest_speedup"] = _ratio(lidar["fresh"], lidar["kept"])
         doc["scan_at_rest_poses_timed"] = len(lidar["kept"])
+        doc["scan_at_rest_poses"] = "drive" if rest_ms else "route ends"
     if plans_after:                  # the same pairs on the same costmap, one plan each
         excess = [p["excess"] for p in plans_after]
         doc["global_plan_speedup"] = _ratio([p["fine_ms"] for p in plans_after],
