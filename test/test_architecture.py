@@ -74,6 +74,36 @@ def test_imports_only_go_down():
     assert not bad, "\n".join(bad)
 
 
+# inside copilot/: sub-packages by concern, each may import only lower ranks
+COPILOT_RANK = {"memory": 1, "messages": 2, "clock": 3, "judges": 3, "notices": 4,
+                "grounding_words": 5, "navigation_event_monitor": 5, "passage_cost": 6,
+                "llm": 7, "mission": 7, "settings": 8, "builder": 9}
+
+
+def _copilot_part(module: str) -> str:
+    parts = module.split(".")
+    return parts[2] if len(parts) > 2 and parts[1] == "copilot" else ""
+
+
+def test_copilot_sub_packages_import_only_down():
+    bad, unranked = [], set()
+    for path, name in _modules().items():
+        src = _copilot_part(name)
+        if not src:
+            continue
+        if src not in COPILOT_RANK:
+            unranked.add(src)
+            continue
+        for target, _names, line in _imports(path):
+            dst = _copilot_part(target)
+            if not dst or dst == src:
+                continue
+            if COPILOT_RANK.get(dst, 99) >= COPILOT_RANK[src]:
+                bad.append(f"{path.relative_to(ROOT)}:{line}: {src} imports {target}")
+    assert not unranked, f"copilot modules without a rank: {sorted(unranked)}"
+    assert not bad, "\n".join(bad)
+
+
 def test_no_private_name_is_imported_across_modules():
     bad = [f"{p.relative_to(ROOT)}:{line}: {n} from {t}"
            for p in _modules() for t, names, line in _imports(p)

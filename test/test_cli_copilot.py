@@ -81,7 +81,7 @@ def test_experience_inspect_and_reset(capsys, tmp_path):
     from datetime import datetime
 
     from osmag_copilot import load
-    from osmag_copilot.copilot.experience_store import ExperienceStore
+    from osmag_copilot.copilot.memory.experience_store import ExperienceStore
     m = load(DEMO_MAP)
     path = tmp_path / "exp.json"
     store = ExperienceStore(str(path), m)

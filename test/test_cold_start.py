@@ -1,5 +1,5 @@
 """A first start on a map: d_ij is computed without forking a threaded process, with
-progress, while a node could already serve (copilot/startup.py)."""
+progress, while a node could already serve (copilot/mission/startup.py)."""
 import os
 import subprocess
 import sys
@@ -12,7 +12,7 @@ import pytest
 from conftest import DEMO_MAP, ROOT
 from osmag_copilot.copilot.builder import build_copilot, build_planner
 from osmag_copilot.copilot.settings import Settings
-from osmag_copilot.copilot.startup import Startup, StartupError
+from osmag_copilot.copilot.mission.startup import Startup, StartupError
 from osmag_copilot.planning import distance_table as dt
 
 

@@ -5,9 +5,9 @@ from datetime import datetime, timedelta
 import pytest
 
 from conftest import SHARED, replay, shared
-from osmag_copilot.copilot.compact_map import compact_map
+from osmag_copilot.copilot.llm.compact_map import compact_map
 from osmag_copilot.copilot.notices.time_window import FURTHER_NOTICE, time_window
-from osmag_copilot.copilot.experience import Experience, ExperienceError
+from osmag_copilot.copilot.memory.experience import Experience, ExperienceError
 from osmag_copilot.copilot.notices.mentions import PlaceLexicon, find_mentions
 from osmag_copilot.copilot.messages import load_messages, parse_message, parse_messages
 from osmag_copilot.copilot.navigation_event_monitor import NavigationEventMonitor

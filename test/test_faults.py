@@ -8,9 +8,9 @@ import pytest
 from conftest import replay
 from osmag_copilot.copilot.builder import build_monitor
 from osmag_copilot.copilot.clock import AnchoredClock, ScriptedClock
-from osmag_copilot.copilot.event_book import MAX_EVENTS, EventBook, EventStoreError
-from osmag_copilot.copilot.events import Event
-from osmag_copilot.copilot.experience_store import ExperienceStore
+from osmag_copilot.copilot.memory.event_book import MAX_EVENTS, EventBook, EventStoreError
+from osmag_copilot.copilot.memory.events import Event
+from osmag_copilot.copilot.memory.experience_store import ExperienceStore
 from osmag_copilot.copilot.messages import log_safe, parse_message
 from osmag_copilot.copilot.navigation_event_monitor import FUTURE_FLAG, NavigationEventMonitor
 from osmag_copilot.copilot.settings import Settings

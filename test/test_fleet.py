@@ -5,9 +5,9 @@ import pytest
 
 from conftest import ROOT
 from osmag_copilot.copilot.builder import build_copilot, build_planner
-from osmag_copilot.copilot.fleet import (DOOR_CLOSED, DOOR_OPEN, DoorBoard, FleetError,
-                                         FleetLedger, FleetMember, NoticeLedger,
-                                         notice_key, recent_failures)
+from osmag_copilot.copilot.memory.fleet import (DOOR_CLOSED, DOOR_OPEN, DoorBoard, FleetError,
+                                                FleetLedger, FleetMember, NoticeLedger,
+                                                notice_key, recent_failures)
 from osmag_copilot.copilot.settings import Settings
 from osmag_copilot.errors import UnknownNameError
 from osmag_copilot.harness.sim_executor import SimExecutor
@@ -46,7 +46,7 @@ def test_records_are_kept_once_and_survive_restarts(tmp_path, demo_map):
 
 
 def test_an_experience_store_is_never_taken_for_an_outbox(tmp_path, demo_map):
-    from osmag_copilot.copilot.experience_store import ExperienceStore
+    from osmag_copilot.copilot.memory.experience_store import ExperienceStore
     path = tmp_path / "experience.json"
     ExperienceStore(str(path)).record(demo_map.resolve_passage(DOOR), False, NOW)
     before = path.read_text()

@@ -9,7 +9,7 @@ import pytest
 
 ROOT = Path(__file__).resolve().parents[1]
 PROBE = ("import osmag_copilot, osmag_copilot.resources as r\n"
-         "from osmag_copilot.copilot.llm_copilot import prompts_dir\n"
+         "from osmag_copilot.copilot.llm.llm_copilot import prompts_dir\n"
          "import osmag_copilot.ros.copilot_node, osmag_copilot.ros.stage_sim_node\n"
          "print(osmag_copilot.__file__)\nprint(prompts_dir())\n"
          "print(r.find('maps', 'demo_building.osm'))\n")

@@ -7,9 +7,9 @@ from http.server import BaseHTTPRequestHandler, ThreadingHTTPServer
 
 import pytest
 
-from osmag_copilot.copilot.llm_copilot import LLMCopilot
-from osmag_copilot.copilot.experience import Experience
-from osmag_copilot.copilot.llm_backend import (ChatCompletionsBackend, LLMConfig, LLMError,
+from osmag_copilot.copilot.llm.llm_copilot import LLMCopilot
+from osmag_copilot.copilot.memory.experience import Experience
+from osmag_copilot.copilot.llm.backend import (ChatCompletionsBackend, LLMConfig, LLMError,
                                                ReplayBackend, make_backend)
 from osmag_copilot.copilot.messages import parse_message
 from osmag_copilot.copilot.builder import build_evaluator, build_monitor
@@ -189,7 +189,7 @@ def test_prompts_delimit_untrusted_text(server, demo_map):
 
 def test_names_the_paper_lost_all_ground(paper_map):
     """The 14 of 95 answers the paper could not parse named areas like these."""
-    from osmag_copilot.copilot.llm_copilot import Grounder
+    from osmag_copilot.copilot.llm.llm_copilot import Grounder
     from osmag_copilot.copilot.notices.mentions import PlaceLexicon
     g = Grounder(paper_map, PlaceLexicon(paper_map))
     expect = {"B sector": "E1b-F1-COR-01", "sector b": "E1b-F1-COR-01",
@@ -275,7 +275,7 @@ def test_answers_are_bound_to_the_schema_in_each_server_dialect(server, demo_map
 
 
 def test_a_large_map_gets_free_text_names_checked_and_re_asked(server, demo_map, monkeypatch):
-    import osmag_copilot.copilot.llm_copilot as lc
+    import osmag_copilot.copilot.llm.llm_copilot as lc
     monkeypatch.setattr(lc, "ENUM_LIMIT", 5)
     cp = LLMCopilot(ChatCompletionsBackend(server.url, "m", None, dialect="json_schema"),
                     demo_map, FAST)
@@ -323,3 +323,44 @@ def test_an_llm_may_end_an_event_only_where_the_rules_read_an_end(server, demo_m
     server.answer({"relevant": True, "reason": "reopens", "lifted_areas": ["main hall"]})
     mon.receive(parse_message("x", "Coffee is served in the main hall.", "2025-03-03 09:05"))
     assert lobby in {a for e in mon.events.values() for a in e.areas}
+
+
+def test_the_llm_reading_has_the_rules_roles_field_by_field(server, demo_map):
+    """Both readings give every place a PlaceRole; a restricted mention restricts, the
+    other roles do not; and the rules' roles validate against the model's schema."""
+    import jsonschema
+    from osmag_copilot.copilot.llm.llm_copilot import MENTION_SCHEMA
+    text = ("The B sector corridor is closed on Tuesday; please use the lobby instead. "
+            "Room 1C-108 is not affected.")
+    server.answer({"relevant": True, "reason": "closure", "mentions": [
+        {"place": "SBb-F1-COR", "role": "restricted", "strength": "hard",
+         "category": "closure", "start": "2025-03-04T00:00:00", "end": "2025-03-04T23:59:00"},
+        {"place": "lobby", "role": "alternative", "strength": "none"},
+        {"place": "1C-108", "role": "unaffected"},
+        {"place": "kitchen", "role": "restricted", "strength": "soft"}],
+        "event": {"areas": [], "soft_areas": []}})
+    mon = build_monitor(demo_map, Settings(), copilot(server, demo_map),
+                        datetime(2025, 3, 3, 8))
+    d = mon.receive(parse_message("n1", text, "2025-03-03 08:00"))
+    model = {(r.role, r.strength): {demo_map.display(a) for a in r.areas}
+             for r in d.mentions if "SBb-F1-COR" not in r.areas or r.category}
+    assert model[("alternative", "")] == {"SB-F1-LOBBY"}
+    assert model[("unaffected", "")] == {"SBc-F1-08"}
+    ev = mon.events["n1"]
+    hard = {demo_map.display(a) for a in ev.areas}
+    soft = {demo_map.display(a) for a in ev.soft_areas}
+    assert "SBb-F1-COR" in hard and "SBc-F1-08" in soft        # the model's restricted ones
+    assert "SB-F1-LOBBY" not in hard | soft                     # an alternative restricts nothing
+    rules = mon.judge.fallback.judge(parse_message("n1", text, "2025-03-03 08:00"),
+                                     datetime(2025, 3, 3, 8))
+    by_role = {r.role: r for r in rules.mentions}
+    assert set(by_role) == {"restricted", "alternative", "unaffected"}
+    for r in rules.mentions:                                    # the same fields, one schema
+        doc = r.to_json(demo_map)
+        jsonschema.validate({k: doc[k] for k in ("place", "role", "strength", "category",
+                                                 "start", "end")}, MENTION_SCHEMA)
+    assert by_role["alternative"].areas == rules_area(demo_map, "SB-F1-LOBBY")
+
+
+def rules_area(m, name):
+    return (m.resolve_area(name),)

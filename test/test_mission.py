@@ -10,11 +10,11 @@ import pytest
 from conftest import ROOT
 from osmag_copilot.map.area import VerticalKind
 from osmag_copilot.copilot.builder import build_copilot, build_planner
-from osmag_copilot.copilot.experience_store import ExperienceStore
-from osmag_copilot.copilot.llm_backend import ChatCompletionsBackend, LLMConfig
-from osmag_copilot.copilot.llm_copilot import LLMCopilot
+from osmag_copilot.copilot.memory.experience_store import ExperienceStore
+from osmag_copilot.copilot.llm.backend import ChatCompletionsBackend, LLMConfig
+from osmag_copilot.copilot.llm.llm_copilot import LLMCopilot
 from osmag_copilot.copilot.messages import parse_message
-from osmag_copilot.copilot.mission import ErrorCode
+from osmag_copilot.copilot.mission.loop import ErrorCode
 from osmag_copilot.copilot.settings import Settings
 from osmag_copilot.harness.sim_executor import SimExecutor
 from osmag_copilot.sim import Simulator, load_world, parse_world

@@ -4,7 +4,7 @@ from collections import Counter
 from datetime import datetime
 
 from osmag_copilot.copilot.builder import build_copilot
-from osmag_copilot.copilot.mission import Drive, ErrorCode
+from osmag_copilot.copilot.mission.loop import Drive, ErrorCode
 from osmag_copilot.copilot.settings import Settings
 
 START, GOAL = "SBa-F1-COR", "SBc-F1-08"     # two routes: the outdoor one and B sector

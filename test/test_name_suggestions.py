@@ -6,7 +6,7 @@ import pytest
 
 from conftest import metric_osm, rect
 from osmag_copilot.copilot.builder import build_copilot
-from osmag_copilot.copilot.mission import ErrorCode
+from osmag_copilot.copilot.mission.loop import ErrorCode
 from osmag_copilot.copilot.settings import Settings
 from osmag_copilot.errors import UnknownNameError
 from osmag_copilot.map.loader import load
@@ -131,7 +131,7 @@ def test_a_suggested_goal_area_runs_a_mission(two_kitchens):
             self.route = areas
 
         def go(self, waypoint):
-            from osmag_copilot.copilot.mission import Drive
+            from osmag_copilot.copilot.mission.loop import Drive
             return Drive(True, length_m=1.0)
 
     res = cp.run("", Here(), goal_area="开水间")

@@ -244,3 +244,32 @@ def test_a_repeated_name_beside_a_landmark_is_the_one_nearest_it(demo_map, lexic
 def test_quoted_words_are_reported_not_said(demo_map):
     d, hard, soft, _ = judged(demo_map, '关于“茶水间明天关闭”的传言：茶水间明天正常开放。')
     assert hard == set() and soft == set()
+
+
+# --- roles and windows per restriction (the reading both paths share) ---------------------
+def test_every_place_named_gets_its_role_strength_and_window(demo_map):
+    d, hard, soft, events = judged(
+        demo_map, "The B sector corridor is closed on Tuesday for painting; please use "
+                  "the lobby instead. Room 1C-108 is not affected. Parcels can be collected "
+                  "at 2C-206.")
+    roles = {(r.role, r.strength, r.category): {demo_map.display(a) for a in r.areas}
+             for r in d.mentions}
+    assert roles[("restricted", "hard", "closure")] == {"SBb-F1-COR", "SBb-F2-COR"}
+    assert roles[("alternative", "", "")] == {"SB-F1-LOBBY"}
+    assert roles[("unaffected", "", "")] == {"SBc-F1-08"}
+    assert roles[("location", "", "")] == {"SBc-F2-06"}
+    assert hard == {"SBb-F1-COR", "SBb-F2-COR"} and not soft
+    closed = next(r for r in d.mentions if r.role == "restricted")
+    assert (closed.start, closed.end) == (datetime(2025, 3, 4), datetime(2025, 3, 4, 23, 59, 59))
+
+
+def test_each_restriction_holds_in_the_window_of_its_own_sentence(demo_map):
+    d, hard, soft, events = judged(
+        demo_map, "Newsletter. 1) The B sector corridor is closed on Tuesday. "
+                  "2) On Friday 7 March there is a party in 1C-101.")
+    by_area = {demo_map.display(a): (e.start.date(), e.end.date())
+               for e in events for a in e.areas + e.soft_areas}
+    assert by_area["SBb-F1-COR"] == (datetime(2025, 3, 4).date(),) * 2
+    assert by_area["SBc-F1-01"] == (datetime(2025, 3, 7).date(),) * 2
+    assert "SBc-F1-01" in soft and "SBb-F1-COR" in hard
+    assert len({e.source for e in events}) == 1 and len(events) == 2

@@ -8,7 +8,7 @@ import yaml
 
 from osmag_copilot import parse
 from osmag_copilot.copilot.builder import build_copilot, build_planner, floor_height
-from osmag_copilot.copilot.llm_copilot import prompts_dir
+from osmag_copilot.copilot.llm.llm_copilot import prompts_dir
 from osmag_copilot.copilot.settings import Settings, SettingsError, defaults_of
 from osmag_copilot.map.elevation import tagged_floor_height
 from osmag_copilot.planning.d_ij import ROBOT_CLEARANCE
@@ -114,8 +114,8 @@ def test_a_prompts_dir_without_the_prompts_is_refused_or_falls_back(demo_map, tm
     from datetime import datetime
 
     from osmag_copilot.copilot.builder import build_llm, build_monitor
-    from osmag_copilot.copilot.llm_backend import ChatCompletionsBackend
-    from osmag_copilot.copilot.llm_copilot import LLMCopilot
+    from osmag_copilot.copilot.llm.backend import ChatCompletionsBackend
+    from osmag_copilot.copilot.llm.llm_copilot import LLMCopilot
     from osmag_copilot.copilot.messages import parse_message
     s = Settings(llm="openai-compatible:http://127.0.0.1:9/v1:m", prompts_dir=str(tmp_path),
                  experience_file="")

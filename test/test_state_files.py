@@ -13,11 +13,11 @@ from conftest import DEMO_MAP
 from osmag_copilot import parse
 from osmag_copilot.copilot.builder import build_monitor
 from osmag_copilot.copilot.clock import ScriptedClock
-from osmag_copilot.copilot.event_book import EventBook
-from osmag_copilot.copilot.experience import Experience
-from osmag_copilot.copilot.experience_store import ExperienceStore
-from osmag_copilot.copilot.fleet import FleetLedger, FleetMember, NoticeLedger
-from osmag_copilot.copilot.json_file import MAP_KEY, short
+from osmag_copilot.copilot.memory.event_book import EventBook
+from osmag_copilot.copilot.memory.experience import Experience
+from osmag_copilot.copilot.memory.experience_store import ExperienceStore
+from osmag_copilot.copilot.memory.fleet import FleetLedger, FleetMember, NoticeLedger
+from osmag_copilot.copilot.memory.json_file import MAP_KEY, short
 from osmag_copilot.copilot.messages import parse_message
 from osmag_copilot.copilot.settings import Settings
 

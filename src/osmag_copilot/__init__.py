@@ -23,7 +23,7 @@ _WHERE = {
     **dict.fromkeys(("build_copilot", "build_monitor", "build_planner"), "copilot.builder"),
     **dict.fromkeys(("Message", "parse_message"), "copilot.messages"),
     **dict.fromkeys(("Copilot", "Drive", "ErrorCode", "Executor", "MissionResult",
-                     "Progress"), "copilot.mission"),
+                     "Progress"), "copilot.mission.loop"),
     **dict.fromkeys(("Settings", "SettingsError"), "copilot.settings"),
     **dict.fromkeys(("CacheError", "MapError", "OsmAgError", "UnknownNameError"), "errors"),
     **dict.fromkeys(("Area", "AreaType", "Defect", "MapLoadError", "OsmAgMap", "Passage",

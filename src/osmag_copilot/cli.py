@@ -404,7 +404,7 @@ def _now(text: Optional[str]):
 
 
 def cmd_goal(args: argparse.Namespace) -> int:
-    from .copilot.experience import Experience
+    from .copilot.memory.experience import Experience
     from .copilot.passage_cost import GroundingError
     m = load(args.map)
     current = m.resolve_area(args.from_area) if args.from_area else None
@@ -434,7 +434,9 @@ def cmd_monitor(args: argparse.Namespace) -> int:
     replay(clock, mon.receive, messages)
     doc = {"events": mon.events_json(),
            "decisions": [{"id": d.id, "relevant": d.relevant, "reason": d.reason,
-                          "degraded": d.degraded} for d in mon.decisions],
+                          "degraded": d.degraded,
+                          "mentions": [r.to_json(m) for r in d.mentions]}
+                         for d in mon.decisions],
            "now": mon.clock().isoformat()}
     text = "\n".join(f"{d.id}: {'relevant' if d.relevant else 'irrelevant'} - {d.reason}"
                      for d in mon.decisions)
@@ -443,7 +445,7 @@ def cmd_monitor(args: argparse.Namespace) -> int:
 
 
 def cmd_check_path(args: argparse.Namespace) -> int:
-    from .copilot.events import Event
+    from .copilot.memory.events import Event
     m = load(args.map)
     try:
         doc = json.loads(Path(args.events).read_text(encoding="utf-8"))
@@ -552,8 +554,8 @@ def _judgment_text(doc: Dict[str, Any]) -> str:
 
 
 def cmd_experience(args: argparse.Namespace) -> int:
-    from .copilot.experience import ExperienceError
-    from .copilot.experience_store import ExperienceStore
+    from .copilot.memory.experience import ExperienceError
+    from .copilot.memory.experience_store import ExperienceStore
     m = load(args.map) if args.map else None
     try:
         store = ExperienceStore(args.file, m, bind=False)     # inspected as it is
@@ -795,9 +797,9 @@ def build_parser() -> argparse.ArgumentParser:
     sp.add_argument("--instructions", metavar="FILE", nargs="+",
                     help="labelled instructions (config/eval/instructions.yaml), several "
                          "as one set")
-    sp.add_argument("--split", choices=("dev", "test"),
+    sp.add_argument("--split", choices=("dev", "test", "test2"),
                     help="the evaluation split's files (config/eval: dev = the own set and "
-                         "dev/, test = test/)")
+                         "dev/, test = test/, test2 = test2/; the test splits are blind)")
     sp.add_argument("--eval-map", action="append", metavar="KEY=PATH",
                     help="override a map the evaluation file names")
     llm_opts(sp)

@@ -16,16 +16,16 @@ from ..planning.distance_table import DistanceTable, Progress, load_or_compute
 from ..planning.passage_graph import GraphConfig
 from ..planning.passage_planner import PassagePlanner
 from .clock import Clock
-from .event_book import EventBook
+from .memory.event_book import EventBook
 from .notices.event_judge import EventJudge
-from .experience import Experience
-from .experience_store import ExperienceSource, ExperienceStore
-from .llm_backend import LLMError, make_backend
-from .llm_copilot import (LLMCopilot, LLMGoalGrounder, LLMMessageJudge, LLMPathJudge,
-                          missing_prompts, prompts_dir)
+from .memory.experience import Experience
+from .memory.experience_store import ExperienceSource, ExperienceStore
+from .llm.backend import LLMError, make_backend
+from .llm.llm_copilot import (LLMCopilot, LLMGoalGrounder, LLMMessageJudge, LLMPathJudge,
+                              missing_prompts, prompts_dir)
 from .judges import MessageJudge, PathJudge
 from .notices.mentions import PlaceLexicon
-from .mission import Copilot
+from .mission.loop import Copilot
 from .navigation_event_monitor import NavigationEventMonitor, RulePathJudge
 from .passage_cost import OfflineGoalGrounder, PassageCostEvaluator
 from .settings import Settings, SettingsError
@@ -84,7 +84,8 @@ def build_monitor(osm_map: OsmAgMap, settings: Settings,
     judge: MessageJudge = offline_judge
     path_judge: PathJudge = offline_path
     if llm is not None:
-        judge = LLMMessageJudge(llm, offline_judge, settings.trust_llm_alone)
+        judge = LLMMessageJudge(llm, offline_judge, settings.trust_llm_alone,
+                                settings.robot_profile())
         path_judge = LLMPathJudge(llm, offline_path)
     return NavigationEventMonitor(osm_map, judge, path_judge, stairs_ok=settings.stairs_ok,
                                   now=now, clock=clock,

@@ -13,12 +13,38 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 from datetime import datetime
-from typing import Dict, Optional, Protocol, Sequence, Tuple
+from typing import Any, Dict, Optional, Protocol, Sequence, Tuple
 
 from ..map.osmag_map import OsmAgMap
-from .events import Event
-from .experience import Experience
+from .memory.events import Event
+from .memory.experience import Experience
 from .messages import Message
+
+
+# the role of a place a message names: restricted by it, the alternative to use, said to
+# be unaffected, or only where something is (held, collected, a landmark)
+ROLES = ("restricted", "alternative", "unaffected", "location")
+STRENGTHS = ("hard", "soft", "")
+
+
+@dataclass(frozen=True)
+class PlaceRole:
+    """One place a message names and its role there: the unit both readings (the rules'
+    and the LLM's, whose JSON schema has the same fields) are compared by."""
+
+    place: str                                     # the phrase as written
+    areas: Tuple[str, ...]                         # the leaf areas it stands for (way ids)
+    role: str                                      # one of ROLES
+    strength: str = ""                             # hard or soft when restricted
+    category: str = ""                             # closure, crowd, works, ... or ''
+    start: Optional[datetime] = None               # its own window, when restricted
+    end: Optional[datetime] = None
+
+    def to_json(self, osm_map: OsmAgMap) -> Dict[str, Any]:
+        return {"place": self.place, "areas": [osm_map.display(a) for a in self.areas],
+                "role": self.role, "strength": self.strength, "category": self.category,
+                "start": self.start.isoformat() if self.start else None,
+                "end": self.end.isoformat() if self.end else None}
 
 
 @dataclass(frozen=True)
@@ -32,6 +58,13 @@ class Judgement:
     named: Tuple[str, ...] = field(default=())     # the place phrases it found
     degraded: bool = False                         # the LLM failed; offline rules answered
     lifts: Tuple[str, ...] = field(default=())     # areas an end notice reopens
+    mentions: Tuple[PlaceRole, ...] = field(default=())   # every place named, with its role
+    more_events: Tuple[Event, ...] = field(default=())    # restrictions of other windows
+
+    @property
+    def events(self) -> Tuple[Event, ...]:
+        """Every event of the message: one per window its restrictions hold in."""
+        return ((self.event,) if self.event is not None else ()) + self.more_events
 
 
 @dataclass(frozen=True)

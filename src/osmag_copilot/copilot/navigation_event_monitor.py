@@ -19,16 +19,16 @@ import threading
 from collections import deque
 from dataclasses import dataclass, replace
 from datetime import datetime, timedelta
-from typing import Any, Deque, Dict, FrozenSet, List, Optional, Sequence
+from typing import Any, Deque, Dict, FrozenSet, List, Optional, Sequence, Tuple
 
 from ..map.area import VerticalKind
 from ..map.osmag_map import OsmAgMap
 from .clock import Clock, ScriptedClock
-from .event_book import EventBook
+from .memory.event_book import EventBook
 from .notices.event_judge import EventJudge
-from .events import Event
-from .json_file import Restored
-from .judges import MessageJudge, PathCheck, PathJudge
+from .memory.events import Event
+from .memory.json_file import Restored
+from .judges import MessageJudge, PathCheck, PathJudge, PlaceRole
 from .notices.mentions import PlaceLexicon
 from .messages import Message
 
@@ -46,6 +46,7 @@ class Decision:
     relevant: bool
     reason: str
     degraded: bool = False
+    mentions: Tuple[PlaceRole, ...] = ()        # the places it named, with their roles
 
 
 def stairs_of(osm_map: OsmAgMap) -> FrozenSet[str]:
@@ -133,8 +134,7 @@ class NavigationEventMonitor:
                 ended = self.book.lift(frozenset(judgement.lifts), now)
                 reason += f" (lifted from {', '.join(ended)})" if ended else \
                     " (no tracked event restricted those areas)"
-            if judgement.event is not None:
-                event = judgement.event
+            for event in judgement.events:
                 if flags:
                     event = replace(event, flags=tuple(dict.fromkeys(event.flags + flags)))
                 kept = self.book.add(event, now)
@@ -143,11 +143,12 @@ class NavigationEventMonitor:
                               f"notices)"
                 elif kept.name != event.name:
                     reason += f" (named {kept.name}: another event has {event.name})"
-            else:
+            if not judgement.events:
                 self.book.prune(now)
             if flags:
                 reason += f" [{', '.join(flags)}: read as received now]"
-            decision = Decision(msg.id, judgement.relevant, reason, judgement.degraded)
+            decision = Decision(msg.id, judgement.relevant, reason, judgement.degraded,
+                                judgement.mentions)
             self._decisions.append(decision)
             self._count += 1
             return decision

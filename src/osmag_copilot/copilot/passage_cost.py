@@ -15,7 +15,7 @@ from typing import Dict, List, Optional, Tuple
 from shapely.errors import ShapelyError
 
 from ..errors import OsmAgError
-from .experience import Experience
+from .memory.experience import Experience
 from .grounding_words import LabelMatch, asks_for_person, label_match, relative_step
 from .judges import GoalGrounder, GoalGrounding
 from .notices.mentions import Mention, PlaceLexicon, find_mentions, floor_of

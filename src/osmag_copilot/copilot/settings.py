@@ -17,8 +17,8 @@ from ..map.elevation import DEFAULT_FLOOR_HEIGHT
 from ..planning.d_ij import ROBOT_CLEARANCE
 from ..planning.passage_graph import GraphConfig
 from ..planning.passage_planner import D_SOFT
-from .llm_backend import LLMConfig
-from .mission import MissionConfig
+from .llm.backend import LLMConfig
+from .mission.loop import MissionConfig
 from .notices.profile import RobotProfile
 from .passage_cost import CostParams
 

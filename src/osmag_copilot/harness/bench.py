@@ -29,7 +29,7 @@ import numpy as np
 from ..map.area import VerticalKind
 from ..copilot.builder import build_copilot, build_planner
 from ..copilot.clock import ScriptedClock
-from ..copilot.mission import Drive
+from ..copilot.mission.loop import Drive
 from ..copilot.settings import Settings
 from ..planning.d_ij import ROBOT_CLEARANCE, DijConfig
 from ..planning.distance_table import cache_path, compute_table, read_table, save_table

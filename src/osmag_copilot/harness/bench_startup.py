@@ -28,7 +28,7 @@ from typing import Any, Dict, Iterator, Optional
 
 from ..copilot.builder import build_copilot, build_monitor, build_planner, build_store
 from ..copilot.settings import Settings
-from ..copilot.startup import Startup
+from ..copilot.mission.startup import Startup
 from ..map.loader import load
 
 READY_LINE = "copilot: planner ready"

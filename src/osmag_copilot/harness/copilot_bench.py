@@ -13,9 +13,9 @@ from typing import Any, Dict, List, Optional, Set
 
 from ..copilot.builder import build_copilot
 from ..copilot.clock import ScriptedClock, replay
-from ..copilot.compact_map import compact_map
+from ..copilot.llm.compact_map import compact_map
 from ..copilot.judges import PathCheck
-from ..copilot.llm_copilot import LLMCopilot
+from ..copilot.llm.llm_copilot import LLMCopilot
 from ..copilot.settings import Settings
 from ..map.osmag_map import OsmAgMap
 from ..planning.passage_planner import PassagePlanner, PlanResult

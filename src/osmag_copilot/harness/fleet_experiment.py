@@ -17,7 +17,7 @@ from typing import Any, Dict, List, Sequence, Tuple
 
 from ..copilot.builder import build_copilot, build_planner
 from ..copilot.clock import ScriptedClock, replay
-from ..copilot.fleet import FleetLedger, FleetMember
+from ..copilot.memory.fleet import FleetLedger, FleetMember
 from ..copilot.settings import Settings
 from .experiment import (Case, case_sim, copilot_settings, copilot_trial,
                          map_at, start_trial, summarize, trial_row)

@@ -31,7 +31,7 @@ from dateutil import parser as dateparser
 
 from ..copilot.builder import build_copilot
 from ..copilot.clock import ScriptedClock
-from ..copilot.llm_copilot import LLMCopilot
+from ..copilot.llm.llm_copilot import LLMCopilot
 from ..copilot.messages import Message, parse_message
 from ..copilot.settings import Settings
 from ..errors import OsmAgError
@@ -47,10 +47,15 @@ WINDOW_TOLERANCE = timedelta(minutes=1)
 OPEN_END = timedelta(days=30)        # "until further notice": at least this long
 CJK_LANGUAGES = frozenset({"zh", "mixed"})
 EVAL_DIR = Path(__file__).resolve().parents[3] / "config" / "eval"
-SPLITS = {"dev": ((EVAL_DIR / "notices.yaml", EVAL_DIR / "dev" / "notices.yaml"),
-                  (EVAL_DIR / "instructions.yaml", EVAL_DIR / "dev" / "instructions.yaml")),
+# dev: tuned on (the own set and two writers' sets); test, test2: blind, each scored once
+SPLITS = {"dev": ((EVAL_DIR / "notices.yaml", EVAL_DIR / "dev" / "notices.yaml",
+                   EVAL_DIR / "dev" / "notices2.yaml"),
+                  (EVAL_DIR / "instructions.yaml", EVAL_DIR / "dev" / "instructions.yaml",
+                   EVAL_DIR / "dev" / "instructions2.yaml")),
           "test": ((EVAL_DIR / "test" / "notices.yaml",),
-                   (EVAL_DIR / "test" / "instructions.yaml",))}
+                   (EVAL_DIR / "test" / "instructions.yaml",)),
+          "test2": ((EVAL_DIR / "test2" / "notices.yaml",),
+                    (EVAL_DIR / "test2" / "instructions.yaml",))}
 
 
 class EvalSetError(OsmAgError):
@@ -449,9 +454,9 @@ def judge_files(notices: Sequence[str] = (), instructions: Sequence[str] = (),
 
 
 def split_files(name: str) -> Tuple[Tuple[str, ...], Tuple[str, ...]]:
-    """The notices and instructions files of a split ('dev' or 'test')."""
+    """The notices and instructions files of a split (a key of :data:`SPLITS`)."""
     if name not in SPLITS:
-        raise EvalSetError(f"unknown split {name!r} (dev or test)")
+        raise EvalSetError(f"unknown split {name!r} ({', '.join(SPLITS)})")
     notices, instructions = SPLITS[name]
     missing = [str(p) for p in notices + instructions if not p.exists()]
     if missing:

@@ -4,7 +4,7 @@ from __future__ import annotations
 import math
 from typing import Tuple
 
-from ..copilot.mission import Drive
+from ..copilot.mission.loop import Drive
 from ..planning.passage_planner import Waypoint
 from ..sim import Goal, Simulator
 

@@ -1,6 +1,7 @@
 """copilot_node: the LLM copilot over ROS (run as /copilot by the launch files).
 
-Notifications in, a `navigate` action out: a thin shell over osmag_copilot.copilot.mission.Copilot
+Notifications in, a `navigate` action out: a thin shell over
+osmag_copilot.copilot.mission.loop.Copilot
 that drives the map server (restrict_map) and move_base. Interfaces in docs/ROS.md.
 """
 import json
@@ -21,11 +22,11 @@ from ..map.loader import load
 from ..copilot.builder import (build_copilot, build_llm, build_monitor, build_planner,
                                build_store, floor_height)
 from ..copilot.clock import AnchoredClock
-from ..copilot.fleet import FleetMember
+from ..copilot.memory.fleet import FleetMember
 from ..copilot.messages import MAX_MESSAGE_CHARS, log_safe, parse_message
-from ..copilot.experience_store import ExperienceSource
-from ..copilot.mission import Copilot, Progress, RouteUpdate
-from ..copilot.startup import Startup, StartupError, StartupState
+from ..copilot.memory.experience_store import ExperienceSource
+from ..copilot.mission.loop import Copilot, Progress, RouteUpdate
+from ..copilot.mission.startup import Startup, StartupError, StartupState
 from ..planning.distance_table import Progress as DijProgress
 from ..copilot.settings import DEFAULT_EXPERIENCE_FILE, Settings, settings_from
 from ..errors import OsmAgError

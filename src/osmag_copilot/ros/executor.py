@@ -16,7 +16,7 @@ from nav_msgs.msg import OccupancyGrid, Odometry
 from std_msgs.msg import String
 
 from ..copilot.messages import log_safe
-from ..copilot.mission import Drive
+from ..copilot.mission.loop import Drive
 from ..errors import OsmAgError
 from ..map.osmag_map import OsmAgMap
 from ..planning.passage_planner import Waypoint

@@ -16,8 +16,8 @@ from typing import Callable, List, Optional
 import rospy
 from dateutil import parser as dateparser
 
-from ..copilot.events import Event
-from ..copilot.fleet import FleetMember, TraversalRecord
+from ..copilot.memory.events import Event
+from ..copilot.memory.fleet import FleetMember, TraversalRecord
 from ..copilot.messages import log_safe
 from ..copilot.navigation_event_monitor import NavigationEventMonitor
 from ..msg import FleetState, NavigationEvent, Notification

@@ -25,7 +25,7 @@ from std_srvs.srv import Trigger, TriggerResponse
 
 from ..copilot.builder import build_llm, build_monitor
 from ..copilot.clock import AnchoredClock
-from ..copilot.fleet import DoorBoard, FleetLedger, NoticeLedger, notice_key
+from ..copilot.memory.fleet import DoorBoard, FleetLedger, NoticeLedger, notice_key
 from ..copilot.messages import MAX_MESSAGE_CHARS, log_safe, parse_message
 from ..copilot.settings import Settings, settings_from
 from ..errors import OsmAgError

@@ -13,13 +13,14 @@ classrooms") restrict nothing.
 from __future__ import annotations
 
 import re
+from dataclasses import replace
 from datetime import datetime
-from typing import FrozenSet, List, Sequence, Set, Tuple
+from typing import Dict, FrozenSet, List, Sequence, Set, Tuple
 
 from ...map.area import AreaType, VerticalKind
 from . import notice_semantics as ns
-from ..events import Event
-from ..judges import Judgement
+from ..memory.events import Event
+from ..judges import Judgement, PlaceRole
 from .mentions import (USAGE_WORDS, Mention, PlaceLexicon, canonical, find_mentions,
                        same_on_other_floors)
 from ..messages import Message
@@ -266,6 +267,20 @@ def _blank(text: str, places: Sequence[Mention]) -> str:
     return out
 
 
+def _overlapping(window: Tuple[datetime, datetime],
+                 windows: Dict[Tuple[datetime, datetime], Tuple[Set[str], Set[str]]]
+                 ) -> Tuple[datetime, datetime]:
+    """The key of ``windows`` that overlaps ``window`` (merged into it: two readings of
+    one restriction's time), else ``window`` itself."""
+    for key in list(windows):
+        if key[0] <= window[1] and window[0] <= key[1]:
+            merged = (min(key[0], window[0]), max(key[1], window[1]))
+            if merged != key:
+                windows[merged] = windows.pop(key)
+            return merged
+    return window
+
+
 class EventJudge:
     """Rules over one map's place lexicon; deterministic and explainable."""
 
@@ -295,7 +310,8 @@ class EventJudge:
         cues: List[str] = []
         seen: List[str] = []                  # why named places were not restricted
         restricting: List[str] = []            # sentences that restricted a place
-        read = [(s, self._places(s, specific))
+        roles: List[PlaceRole] = []            # every place named, with its role
+        read = [(s, self._places(s, specific, roles))
                 for s in _sentences(msg.subject + "\n\n" + msg.text)]
         for sentence, places in _anaphora(_narrowed_in_notice(_floors_in_context(read)),
                                           msg.text):
@@ -312,17 +328,23 @@ class EventJudge:
             for target, areas, why in self._restrictions(sentence, places, reading):
                 (hard if target == ns.HARD else soft).update(areas)
                 restricting.append(sentence)
+                roles += self._restricted(msg, now, sentence, places, areas, target, why)
                 named += [p.phrase for p in places] if areas is not self.outdoor else \
                     ["the outdoor areas"]
                 cues.append(why)
         soft -= hard
         lifted -= hard | soft
-        return self._verdict(msg, now, (hard, soft, lifted), named, cues, seen, restricting)
+        verdict = self._verdict(msg, now, (hard, soft, lifted), named, cues, seen,
+                                restricting)
+        return self._by_window(msg, now, verdict, roles)
 
     # --- the parts of a reading --------------------------------------------------------
-    def _places(self, sentence: str, specific: List[Mention]) -> List[Mention]:
+    def _places(self, sentence: str, specific: List[Mention], role_log: List[PlaceRole]
+                ) -> List[Mention]:
         """The places a sentence names: not vague, not in a clause about a place that
-        stays available or about a facility outside this map."""
+        stays available or about a facility outside this map. The places of a clause
+        with another role (the alternative, unaffected, where something is) and the
+        landmarks go to ``role_log``."""
         out: List[Mention] = []
         parts = _clauses(sentence)
         lows = [_norm(c) for c in parts]
@@ -333,6 +355,9 @@ class EventJudge:
         marks: List[bool] = []
         for clause, low, why in zip(parts, lows, roles):
             found = find_mentions(self.lexicon, clause)
+            if why:
+                role_log += [PlaceRole(p.phrase, tuple(sorted(p.areas)), why) for p in found
+                             if p.areas and not p.vague]
             if why or ns.foreign(_blank(clause, found)):
                 continue
             found = _by_sector([p for p in found if not p.vague])
@@ -343,6 +368,8 @@ class EventJudge:
                 marks.append(p in landmarks)
         if any(marks) and not all(m for m, p in zip(marks, out) if p.kind != "floor"):
             near = frozenset().union(*(p.areas for p, m in zip(out, marks) if m))
+            role_log += [PlaceRole(p.phrase, tuple(sorted(p.areas)), "location")
+                         for p, m in zip(out, marks) if m]
             out = [self._nearest(p, near) for p, m in zip(out, marks) if not m]
         out = _sector_qualifies(out)
         if re.search(UNIVERSAL, _norm(sentence)):
@@ -392,6 +419,51 @@ class EventJudge:
             if effect is not None:
                 out.append((effect, frozenset().union(*(p.areas for p in group)), why))
         return out
+
+    def _restricted(self, msg: Message, now: datetime, sentence: str,
+                    places: List[Mention], areas: FrozenSet[str], strength: str, why: str
+                    ) -> List[PlaceRole]:
+        """The restricted places of one sentence, each with the sentence's own window
+        when it carries a date or time (else none: the notice's window holds)."""
+        start = end = None
+        if has_time(sentence):
+            start, end = self._window(msg, now, [sentence])[:2]
+        category = why.split(":")[0]
+        named = [p for p in places if p.areas and p.areas <= areas] or \
+            [Mention("the outdoor areas", "usage", areas)]
+        return [PlaceRole(p.phrase, tuple(sorted(p.areas)), "restricted", strength,
+                          category, start, end) for p in named]
+
+    def _by_window(self, msg: Message, now: datetime, verdict: Judgement,
+                   roles: List[PlaceRole]) -> Judgement:
+        """Each restriction in its own window: restricted places whose sentences carry
+        different dates ('the corridor is closed on Tuesday; on Friday a party in the
+        lobby') become one event per window. Places of sentences with no date of their
+        own hold in the notice's window (its subject and first dated sentence)."""
+        ev = verdict.event
+        if ev is None:
+            return replace(verdict, mentions=tuple(roles))
+        general = time_window(_body(msg.subject + "\n" + msg.text), msg.send_time, now)[:2]
+        windows: Dict[Tuple[datetime, datetime], Tuple[Set[str], Set[str]]] = {}
+        for r in roles:
+            if r.role == "restricted":
+                key = _overlapping((r.start, r.end) if r.start and r.end else general,
+                                   windows)
+                hard, soft = windows.setdefault(key, (set(), set()))
+                (hard if r.strength == ns.HARD else soft).update(r.areas)
+        if len(windows) < 2:
+            return replace(verdict, mentions=tuple(
+                replace(r, start=ev.start, end=ev.end)
+                if r.role == "restricted" and r.start is None else r for r in roles))
+        events = [replace(ev, name=ev.name if i == 0 else f"{ev.name}#{i + 1}", start=s,
+                          end=e, areas=tuple(sorted(h)), soft_areas=tuple(sorted(so - h)),
+                          reason=f"{ev.reason}; this part {s:%Y-%m-%d %H:%M} to "
+                                 f"{e:%Y-%m-%d %H:%M}")
+                  for i, ((s, e), (h, so)) in enumerate(windows.items())]
+        return replace(verdict, event=events[0], more_events=tuple(events[1:]),
+                       mentions=tuple(replace(r, start=general[0], end=general[1])
+                                      if r.role == "restricted" and r.start is None else r
+                                      for r in roles))
 
     def _needs(self, why: str) -> bool:
         """Whether a soft cue matters to this robot (its profile)."""

@@ -121,7 +121,8 @@ _DE_ZH: Dict[str, Tuple[str, ...]] = {
     "closure": (r"geschlossen", r"schliess\w*", r"gesperrt", r"sperrung\w*", r"abgesperrt",
                 r"kein zutritt", r"zutritt verboten", r"nicht zugaenglich", r"verschlossen",
                 "关闭", "封闭", "封锁", "锁闭", "停止开放", "暂停开放", "不开放", "禁止通行",
-                "禁止进入", "禁止入内", "围挡", "隔离", "闭馆", "无法通行", "不能通行"),
+                "禁止进入", "禁止入内", "围挡", "隔离", "闭馆", "无法通行", "不能通行", "锁定",
+                "上锁", "无法进出", "无法进入", "不能进入", "不能进出"),
     "renovation": (r"renovier\w*", r"umbau\w*", r"bauarbeiten", r"baustelle\w*",
                    r"sanier\w*", "装修", "翻新", "施工", "改造", "拆除", "改建", "扩建"),
     "safety": (r"uebung", r"evakuier\w*", r"brand\w*", r"feueralarm", r"wasserschaden",
@@ -202,19 +203,41 @@ KEPT_WITH_SERVICE = (CLOSURE, RENOVATION, SAFETY, PROHIBITION)
 _CJK_CUE = re.compile(f"[{CJK}]")
 
 
-def find(patterns: Tuple[str, ...], text: str) -> Optional[str]:
+# a cue right after a negation is denied ('not closed', '不封闭', 'nicht gesperrt', 'no
+# longer closed'); a cue after 'during' or before '期间' only dates another statement
+# ('during the works the Wi-Fi may drop', '施工期间'): neither asserts its category
+_NEGATED_EN = re.compile(r"\b(?:not|no|never|nor|without|nicht|kein\w*|nie|(?:isn|aren|"
+                         r"wasn|won|don|doesn|didn) t)\s+(?:\w+\s+)?$")
+_NEGATED_ZH = re.compile(r"(?:不|未|无需|没有|并未|不会|不再|不在|并不|非)$")
+_REFERENCE_EN = re.compile(r"\b(?:during|throughout|waehrend)\s+(?:the\s+|der\s+|den\s+|"
+                           r"die\s+|these\s+|this\s+)?(?:\w+\s+)?$")
+_REFERENCE_ZH = re.compile(r"^(?:期间|时期|过程中|结束|完成|完毕)")
+
+
+def _asserted(text: str, m: "re.Match[str]", cjk: bool) -> bool:
+    """Whether the cue ``m`` of ``text`` is asserted: not negated, not a reference."""
+    before, after = text[:m.start()], text[m.end():]
+    if cjk:
+        return not (_NEGATED_ZH.search(before.rstrip()) or
+                    _REFERENCE_ZH.search(after.lstrip()))
+    return not (_NEGATED_EN.search(before) or _REFERENCE_EN.search(before))
+
+
+def find(patterns: Tuple[str, ...], text: str, asserted: bool = True) -> Optional[str]:
     """The first cue of ``patterns`` in normalised ``text`` (whole words; a Chinese cue
-    anywhere in the text with its Chinese words joined)."""
+    anywhere in the text with its Chinese words joined). With ``asserted``, a negated
+    cue or one that only dates another statement does not count."""
     joined = None
     for p in patterns:
         rx, cjk = _compiled(p)
         if cjk:
             joined = compact(text) if joined is None else joined
-            m = rx.search(joined)
+            source = joined
         else:
-            m = rx.search(text)
-        if m:
-            return m.group(0)
+            source = text
+        for m in rx.finditer(source):
+            if not asserted or _asserted(source, m, cjk):
+                return m.group(0)
     return None
 
 
@@ -276,7 +299,7 @@ def read(text: str, blanked: str = "") -> Reading:
 
 def available(text: str) -> bool:
     """A clause saying a place stays usable ("remains open", "works normally")."""
-    return find(AVAILABLE, text) is not None
+    return find(AVAILABLE, text, asserted=False) is not None
 
 
 def restricting_cue(text: str) -> Optional[str]:
@@ -291,7 +314,7 @@ def restricting_cue(text: str) -> Optional[str]:
 def role(text: str) -> Optional[str]:
     """A clause's role for its places when not restricted: 'unaffected', 'alternative'
     (use X instead) or 'location' (where something is collected), else None."""
-    if find(AVAILABLE, text):
+    if find(AVAILABLE, text, asserted=False):
         return "unaffected"
     if find(ALTERNATIVE, text):
         return "alternative"

@@ -22,5 +22,16 @@ class RobotProfile:
     wheeled: bool = True
     carries_payload: bool = True
 
+    def describe(self) -> str:
+        """The profile in words (the LLM prompt's robot line)."""
+        parts = ["wheeled (no stairs; wet or slippery floors slow it)" if self.wheeled
+                 else "not on wheels",
+                 "networked (it needs Wi-Fi for its fleet link and its LLM: network works "
+                 "in an area make that area one to try to avoid)" if self.networked
+                 else "needs no network",
+                 "carries payloads (crowds are to be avoided if possible)"
+                 if self.carries_payload else "carries nothing"]
+        return "; ".join(parts)
+
 
 __all__ = ["RobotProfile"]

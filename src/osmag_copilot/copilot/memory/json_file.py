@@ -23,7 +23,7 @@ from datetime import datetime
 from pathlib import Path
 from typing import Any, Callable, Dict, List, Optional, Sequence, Tuple, Type
 
-from ..errors import OsmAgError
+from ...errors import OsmAgError
 
 Doc = Dict[str, Any]
 MAP_KEY = "map_hash"        # the content hash of the map a state file was made on

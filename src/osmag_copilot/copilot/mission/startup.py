@@ -12,8 +12,8 @@ import time
 from dataclasses import dataclass
 from typing import Callable, Generic, Optional, TypeVar
 
-from ..errors import OsmAgError
-from ..planning.distance_table import Progress
+from ...errors import OsmAgError
+from ...planning.distance_table import Progress
 
 T = TypeVar("T")
 

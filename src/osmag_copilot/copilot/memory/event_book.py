@@ -22,8 +22,8 @@ from dataclasses import replace
 from datetime import datetime
 from typing import Dict, FrozenSet, List, Optional, Tuple
 
-from ..errors import OsmAgError
-from ..map.osmag_map import OsmAgMap
+from ...errors import OsmAgError
+from ...map.osmag_map import OsmAgMap
 from .events import Event
 from .json_file import Doc, LockedJsonFile, Restored
 

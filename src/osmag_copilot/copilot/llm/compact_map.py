@@ -10,8 +10,8 @@ from __future__ import annotations
 from collections import defaultdict
 from typing import Dict, List
 
-from ..map.osmag_map import OsmAgMap, level_value
-from ..map.passage import PassageType
+from ...map.osmag_map import OsmAgMap, level_value
+from ...map.passage import PassageType
 
 
 def compact_map(osm_map: OsmAgMap) -> str:

@@ -21,19 +21,20 @@ from typing import Any, Callable, Dict, List, Optional, Sequence, Set, Tuple
 import jsonschema
 from dateutil import parser as dateparser
 
-from .. import resources
-from ..errors import UnknownNameError
-from ..map.osmag_map import OsmAgMap
+from ... import resources
+from ...errors import UnknownNameError
+from ...map.osmag_map import OsmAgMap
 from .compact_map import compact_map
-from .events import Event
-from .notices.time_window import time_window
-from .experience import Experience
-from .judges import (GoalGrounder, GoalGrounding, Judgement, MessageJudge, PathCheck,
-                     PathJudge)
-from .llm_backend import Backend, LLMConfig, LLMError
-from .notices.mentions import Mention, PlaceLexicon, find_mentions
-from .messages import Message
-from .passage_cost import choose_goal
+from ..memory.events import Event
+from ..notices.time_window import time_window
+from ..memory.experience import Experience
+from ..judges import (GoalGrounder, GoalGrounding, Judgement, MessageJudge, PathCheck,
+                      PathJudge, PlaceRole, ROLES, STRENGTHS)
+from .backend import Backend, LLMConfig, LLMError
+from ..notices.mentions import Mention, PlaceLexicon, find_mentions
+from ..notices.profile import RobotProfile
+from ..messages import Message
+from ..passage_cost import choose_goal
 
 PROMPTS_ENV = "OSMAG_COPILOT_PROMPTS"
 ENUM_LIMIT = 300         # area names sent as an enum up to this many leaf areas
@@ -44,9 +45,20 @@ GOAL_SCHEMA = {"type": "object", "required": ["goal_area", "explanation"],
                               "explanation": {"type": "string", "maxLength": 2000},
                               "passage_costs": {"type": "object",
                                                 "additionalProperties": {"type": "number"}}}}
+_TIME = {"type": ["string", "null"], "maxLength": 40}
+# one place the message names and its role: the fields of judges.PlaceRole, so the
+# model's reading and the rules' can be compared field by field
+MENTION_SCHEMA = {"type": "object", "required": ["place", "role"],
+                  "properties": {"place": _AREA,
+                                 "role": {"enum": list(ROLES)},
+                                 "strength": {"enum": list(STRENGTHS) + ["none", None]},
+                                 "category": {"type": ["string", "null"], "maxLength": 40},
+                                 "start": _TIME, "end": _TIME}}
 EVENT_SCHEMA = {"type": "object", "required": ["relevant", "reason"],
                 "properties": {"relevant": {"type": "boolean"},
                                "reason": {"type": "string", "maxLength": 2000},
+                               "mentions": {"type": "array", "maxItems": 200,
+                                            "items": MENTION_SCHEMA},
                                "lifted_areas": _NAMES,
                                "event": {"anyOf": [{"type": "null"}, {
                                    "type": "object", "required": ["areas"],
@@ -268,8 +280,10 @@ class LLMMessageJudge:
     recorded in the reason, unless ``trust_llm_alone``."""
 
     def __init__(self, llm: LLMCopilot, fallback: MessageJudge,
-                 trust_llm_alone: bool = False) -> None:
+                 trust_llm_alone: bool = False, profile: RobotProfile = RobotProfile()
+                 ) -> None:
         self.llm, self.fallback, self.trust_llm_alone = llm, fallback, trust_llm_alone
+        self.profile = profile
 
     def judge(self, msg: Message, now: datetime, events: Sequence[Event] = ()
               ) -> Judgement:
@@ -282,6 +296,7 @@ class LLMMessageJudge:
 
     def _ask(self, msg: Message, now: datetime, events: Sequence[Event]) -> Judgement:
         fields = {"now": now.isoformat(), "message_id": untrusted(msg.id)[:80],
+                  "robot": self.profile.describe(),
                   "message": untrusted(msg.text),
                   "events": "\n".join(f"- {e.name}: {e.summary} ({e.start:%Y-%m-%d %H:%M}"
                                       f" to {e.end:%Y-%m-%d %H:%M})" for e in events)
@@ -292,7 +307,8 @@ class LLMMessageJudge:
             if not doc["relevant"] or not ev:
                 return []
             return self.llm.unresolved(list(ev.get("areas", [])) +
-                                       list(ev.get("soft_areas", [])))
+                                       list(ev.get("soft_areas", [])) +
+                                       [r["place"] for r in _restricted(doc)])
         try:
             doc = self.llm.ask("event_tracking", fields, EVENT_SCHEMA, check)
         except LLMError as err:
@@ -302,23 +318,54 @@ class LLMMessageJudge:
                              j.named, degraded=True, lifts=j.lifts)
         ev = doc.get("event")
         lifted, _ = self.llm.grounder.ground_all(doc.get("lifted_areas") or [])
+        roles = self._roles(doc)
         if not doc["relevant"] or not ev:
             return Judgement(bool(doc["relevant"] and lifted), str(doc["reason"])[:500],
-                             lifts=tuple(sorted(lifted)))
+                             lifts=tuple(sorted(lifted)), mentions=roles)
         hard, _ = self.llm.grounder.ground_all(ev.get("areas", []))
         soft, _ = self.llm.grounder.ground_all(ev.get("soft_areas", []))
+        for r in roles:                       # a restricted mention restricts, as 'areas'
+            if r.role == "restricted":
+                (hard if r.strength == "hard" else soft).update(r.areas)
         start, end, _how = time_window(msg.text, msg.send_time, now)
         start = _iso(ev.get("start")) or start
         end = _iso(ev.get("end")) or end
         event = Event(msg.id, str(ev.get("summary", ""))[:300] or msg.subject, start,
                       max(end, start), tuple(sorted(hard)), tuple(sorted(soft - hard)),
                       msg.id, str(doc["reason"])[:500])
-        return Judgement(True, event.reason, event, lifts=tuple(sorted(lifted)))
+        return Judgement(True, event.reason, event, lifts=tuple(sorted(lifted)),
+                         mentions=roles)
+
+    def _roles(self, doc: Dict[str, Any]) -> Tuple[PlaceRole, ...]:
+        """The model's mentions as :class:`PlaceRole` (places grounded in the map; a
+        mention whose place is not in the map is dropped)."""
+        out = []
+        for r in doc.get("mentions") or []:
+            areas, _ = self.llm.grounder.ground_all([r["place"]])
+            if not areas:
+                continue
+            strength = r.get("strength") or ""
+            out.append(PlaceRole(str(r["place"])[:200], tuple(sorted(areas)), r["role"],
+                                 strength if strength in ("hard", "soft") else "",
+                                 str(r.get("category") or "")[:40], _iso(r.get("start")),
+                                 _iso(r.get("end"))))
+        return tuple(out)
+
+
+def _restricted(doc: Dict[str, Any]) -> List[Dict[str, Any]]:
+    """The mentions of an answer that it restricts."""
+    return [r for r in doc.get("mentions") or [] if r.get("role") == "restricted"]
 
 
 def merge_restrictively(model: Judgement, rules: Judgement, msg: Message) -> Judgement:
     """The model's and the rules' verdicts on one message, merged so that neither can
-    lift what the other restricts."""
+    lift what the other restricts (the rules' events of other windows are kept)."""
+    merged = _merge(model, rules, msg)
+    return replace(merged, mentions=rules.mentions + model.mentions,
+                   more_events=rules.more_events)
+
+
+def _merge(model: Judgement, rules: Judgement, msg: Message) -> Judgement:
     reason = f"llm: {model.reason}; rules: {rules.reason}"
     a, b = model.event, rules.event
     restricted = {x for e in (a, b) if e is not None for x in e.areas + e.soft_areas}

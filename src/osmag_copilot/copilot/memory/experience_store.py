@@ -9,7 +9,7 @@ from __future__ import annotations
 from datetime import datetime
 from typing import Any, Dict, FrozenSet, List, Optional, Protocol
 
-from ..map.osmag_map import OsmAgMap
+from ...map.osmag_map import OsmAgMap
 from .experience import Experience, ExperienceError
 from .json_file import Doc, LockedJsonFile, Restored
 

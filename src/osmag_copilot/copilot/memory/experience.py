@@ -11,7 +11,7 @@ from typing import Dict, List, Optional
 
 from dateutil import parser as dateparser
 
-from ..errors import OsmAgError
+from ...errors import OsmAgError
 from .json_file import MAP_KEY
 
 

@@ -26,8 +26,8 @@ from typing import Any, Dict, FrozenSet, Iterable, List, Optional, Sequence
 
 from dateutil import parser as dateparser
 
-from ..errors import OsmAgError
-from ..map.osmag_map import OsmAgMap
+from ...errors import OsmAgError
+from ...map.osmag_map import OsmAgMap
 from .experience import Experience, ExperienceError
 from .experience_store import experience_restored
 from .json_file import Doc, LockedJsonFile, Restored

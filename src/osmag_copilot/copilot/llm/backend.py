@@ -25,7 +25,7 @@ from typing import Any, Dict, List, Optional, Sequence
 
 import requests
 
-from ..errors import OsmAgError
+from ...errors import OsmAgError
 
 Messages = Sequence[Dict[str, str]]
 

@@ -17,16 +17,16 @@ from dataclasses import dataclass, field
 from enum import IntEnum
 from typing import Callable, Dict, List, Optional, Protocol, Sequence, Set, Tuple
 
-from ..errors import UnknownNameError
-from ..map.osmag_map import OsmAgMap
-from ..planning.passage_planner import (D_SOFT, PassagePlanner, PlanRequest, PlanResult,
-                                        Waypoint)
-from .experience import Experience
-from .experience_store import ExperienceSource
-from .fleet import recent_failures
-from .judges import PathCheck
-from .navigation_event_monitor import NavigationEventMonitor
-from .passage_cost import GroundingError, PassageCostEvaluator
+from ...errors import UnknownNameError
+from ...map.osmag_map import OsmAgMap
+from ...planning.passage_planner import (D_SOFT, PassagePlanner, PlanRequest, PlanResult,
+                                         Waypoint)
+from ..memory.experience import Experience
+from ..memory.experience_store import ExperienceSource
+from ..memory.fleet import recent_failures
+from ..judges import PathCheck
+from ..navigation_event_monitor import NavigationEventMonitor
+from ..passage_cost import GroundingError, PassageCostEvaluator
 
 
 class ErrorCode(IntEnum):
