@@ -21,13 +21,13 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "src"))
 
-from osmag_copilot.copilot.experience import ExperienceError  # noqa: E402
-from osmag_copilot.copilot.experience_store import ExperienceStore  # noqa: E402
+from osmag_copilot.copilot.memory.experience import ExperienceError  # noqa: E402
+from osmag_copilot.copilot.memory.experience_store import ExperienceStore  # noqa: E402
 
 WRITER = """import sys
 sys.path.insert(0, {src!r})
 from datetime import datetime
-from osmag_copilot.copilot.experience_store import ExperienceStore
+from osmag_copilot.copilot.memory.experience_store import ExperienceStore
 s = ExperienceStore({path!r})
 i = 0
 while True:

@@ -39,12 +39,13 @@ class PlaceRole:
     category: str = ""                             # closure, crowd, works, ... or ''
     start: Optional[datetime] = None               # its own window, when restricted
     end: Optional[datetime] = None
+    kind: str = ""                                 # name, room_number, usage, sector, ...
 
     def to_json(self, osm_map: OsmAgMap) -> Dict[str, Any]:
         return {"place": self.place, "areas": [osm_map.display(a) for a in self.areas],
                 "role": self.role, "strength": self.strength, "category": self.category,
                 "start": self.start.isoformat() if self.start else None,
-                "end": self.end.isoformat() if self.end else None}
+                "end": self.end.isoformat() if self.end else None, "kind": self.kind}
 
 
 @dataclass(frozen=True)

@@ -15,7 +15,7 @@ from __future__ import annotations
 import re
 from dataclasses import replace
 from datetime import datetime
-from typing import Dict, FrozenSet, List, Sequence, Set, Tuple
+from typing import Dict, FrozenSet, List, Optional, Sequence, Set, Tuple
 
 from ...map.area import AreaType, VerticalKind
 from . import notice_semantics as ns
@@ -131,15 +131,30 @@ _PLACE_NOUNS = {w for group in USAGE_WORDS for w in group} | {
     "eingang", "ausgang", "bereich"}
 
 
+# parts and fittings of a building: a floor or sector right before one ('the 2nd floor
+# windows', '二楼的窗户') only says where they are, and they are not places
+_PART_NOUNS = {"window", "windows", "wall", "walls", "ceiling", "ceilings", "light",
+               "lights", "lighting", "carpet", "carpets", "glass", "facade", "roof", "pipes",
+               "窗", "窗户", "玻璃", "墙", "墙面", "天花板", "灯", "照明", "地毯", "管道",
+               "fenster", "wand", "waende", "decke", "beleuchtung", "teppich", "dach"}
+_BETWEEN = {"all", "the", "of", "its", "所有", "全部", "的", "alle", "aller"}
+
+
 def _floor_qualifiers(words_text: str, found: List[Mention]) -> List[Mention]:
-    """'一楼大厅', 'the ground floor hall': a floor right before a place noun qualifies
-    that place; when the place is not in this map, the floor names nothing."""
+    """'一楼大厅', 'the ground floor hall': a floor (or sector) right before a place noun
+    qualifies that place; when the place is not in this map, or is a part of the
+    building ('the 2nd floor windows'), the floor names nothing."""
     words = words_text.split()
     out = []
     for m in found:
-        if m.kind == "floor" and m.end < len(words) and words[m.end] in _PLACE_NOUNS and \
-                not any(o.start == m.end for o in found):
-            continue
+        if m.kind in ("floor", "sector"):
+            i = m.end
+            while i < len(words) and words[i] in _BETWEEN:
+                i += 1
+            noun = words[i] if i < len(words) else ""
+            unnamed = not any(o.start == i for o in found)
+            if noun in _PART_NOUNS or m.kind == "floor" and noun in _PLACE_NOUNS and unnamed:
+                continue
         out.append(m)
     return out
 
@@ -267,6 +282,29 @@ def _blank(text: str, places: Sequence[Mention]) -> str:
     return out
 
 
+def _kept_open(roles: List[PlaceRole]) -> Set[str]:
+    """Areas the notice says stay open or are to be used instead, at any time (no
+    window of their own): it restricts none of them ('the 2nd floor is closed; room
+    201 stays open', '该消息不实，D区二楼正常开放')."""
+    return {a for r in roles if r.role in ("unaffected", "alternative") and r.start is None
+            and _precise(r.kind, r.areas) for a in r.areas}
+
+
+def _precise(kind: str, areas: Sequence[str]) -> bool:
+    """A mention naming particular places: a name, a room number, an occupant, or a
+    kind narrowed to at most two areas."""
+    return kind in ("name", "room_number", "occupant") or \
+        kind in ("usage", "alias") and len(areas) <= 2
+
+
+def _about_parts(low: str) -> bool:
+    """A clause asking for a part or fitting of the building to be closed ('windows in
+    the labs must be closed'): its places only say where those are."""
+    words = [w for w in low.split() if w not in _BETWEEN and w != "please"]
+    return bool(words) and words[0] in _PART_NOUNS and \
+        ns.restricting_cue(low) in ("closed", "shut", "close")
+
+
 def _overlapping(window: Tuple[datetime, datetime],
                  windows: Dict[Tuple[datetime, datetime], Tuple[Set[str], Set[str]]]
                  ) -> Tuple[datetime, datetime]:
@@ -311,7 +349,7 @@ class EventJudge:
         seen: List[str] = []                  # why named places were not restricted
         restricting: List[str] = []            # sentences that restricted a place
         roles: List[PlaceRole] = []            # every place named, with its role
-        read = [(s, self._places(s, specific, roles))
+        read = [(s, self._places(s, specific, roles, msg.send_time or now))
                 for s in _sentences(msg.subject + "\n\n" + msg.text)]
         for sentence, places in _anaphora(_narrowed_in_notice(_floors_in_context(read)),
                                           msg.text):
@@ -332,6 +370,16 @@ class EventJudge:
                 named += [p.phrase for p in places] if areas is not self.outdoor else \
                     ["the outdoor areas"]
                 cues.append(why)
+        kept = _kept_open(roles)
+        if kept:                       # 'the 2nd floor is closed; room 201 stays open'
+            roles = [replace(r, areas=tuple(a for a in r.areas if a not in kept))
+                     if r.role == "restricted" and not _precise(r.kind, r.areas) else r
+                     for r in roles]
+            roles = [r for r in roles if r.areas]
+            hard = {a for r in roles if r.role == "restricted" and r.strength == ns.HARD
+                    for a in r.areas}
+            soft = {a for r in roles if r.role == "restricted" and r.strength == ns.SOFT
+                    for a in r.areas} - hard
         soft -= hard
         lifted -= hard | soft
         verdict = self._verdict(msg, now, (hard, soft, lifted), named, cues, seen,
@@ -339,8 +387,8 @@ class EventJudge:
         return self._by_window(msg, now, verdict, roles)
 
     # --- the parts of a reading --------------------------------------------------------
-    def _places(self, sentence: str, specific: List[Mention], role_log: List[PlaceRole]
-                ) -> List[Mention]:
+    def _places(self, sentence: str, specific: List[Mention], role_log: List[PlaceRole],
+                sent: Optional[datetime] = None) -> List[Mention]:
         """The places a sentence names: not vague, not in a clause about a place that
         stays available or about a facility outside this map. The places of a clause
         with another role (the alternative, unaffected, where something is) and the
@@ -355,16 +403,27 @@ class EventJudge:
         marks: List[bool] = []
         for clause, low, why in zip(parts, lows, roles):
             found = find_mentions(self.lexicon, clause)
+            if not why and _about_parts(low):
+                why = "location"                  # 'windows in the labs must be closed'
             if why:
-                role_log += [PlaceRole(p.phrase, tuple(sorted(p.areas)), why) for p in found
-                             if p.areas and not p.vague]
+                when = time_window(clause, sent, sent or datetime.now())[:2] \
+                    if has_time(clause) else (None, None)
+                said = _qualify_floors(_by_sector([p for p in found if not p.vague]),
+                                       self.lexicon)
+                role_log += [PlaceRole(p.phrase, tuple(sorted(p.areas)), why, start=when[0],
+                                       end=when[1],
+                                       kind=p.kind)
+                             for p in said if p.areas and p.kind != "floor"]
             if why or ns.foreign(_blank(clause, found)):
                 continue
             found = _by_sector([p for p in found if not p.vague])
             found = _floor_qualifiers(low, found)
             landmarks = _landmarks(low, found)
+            local = [q for q in find_mentions(self.lexicon, sentence)
+                     if q.kind in ("name", "room_number", "occupant")]
             for p in found:
-                out.append(_narrow(p, specific))
+                narrowed = _narrow(p, local)          # the sentence's own places first
+                out.append(narrowed if narrowed is not p else _narrow(p, specific))
                 marks.append(p in landmarks)
         if any(marks) and not all(m for m, p in zip(marks, out) if p.kind != "floor"):
             near = frozenset().union(*(p.areas for p, m in zip(out, marks) if m))
@@ -432,7 +491,7 @@ class EventJudge:
         named = [p for p in places if p.areas and p.areas <= areas] or \
             [Mention("the outdoor areas", "usage", areas)]
         return [PlaceRole(p.phrase, tuple(sorted(p.areas)), "restricted", strength,
-                          category, start, end) for p in named]
+                          category, start, end, p.kind) for p in named]
 
     def _by_window(self, msg: Message, now: datetime, verdict: Judgement,
                    roles: List[PlaceRole]) -> Judgement:

@@ -22,8 +22,9 @@ USAGE_WORDS: Tuple[Tuple[str, ...], ...] = (
     ("elevator", "elevators", "lift", "lifts", "电梯", "客梯", "货梯", "aufzug", "aufzuege",
      "fahrstuhl"),
     ("stairs", "staircase", "stairwell", "楼梯", "楼梯间", "treppe", "treppen", "treppenhaus"),
-    ("toilet", "toilets", "restroom", "restrooms", "卫生间", "厕所", "洗手间", "toilette",
-     "toiletten", "wc"),
+    ("toilet", "toilets", "restroom", "restrooms", "washroom", "washrooms", "lavatory",
+     "lavatories", "卫生间", "厕所", "洗手间", "toilette", "toiletten", "wc"),
+    ("shower", "showers", "shower room", "淋浴", "淋浴间", "dusche", "duschen"),
     ("lobby", "foyer", "entrance hall", "大厅", "门厅", "eingangshalle"),
     ("corridor", "corridors", "hallway", "走廊", "通道", "过道", "flur", "korridor"),
     ("kitchen", "pantry", "tea room", "开水间", "茶水间", "kueche", "teekueche"),
@@ -33,6 +34,11 @@ USAGE_WORDS: Tuple[Tuple[str, ...], ...] = (
     ("meeting room", "conference room", "会议室", "besprechungsraum", "konferenzraum"),
     ("classroom", "classrooms", "教室", "seminarraum"),
 )
+# codes at the end of area names ('E1b-F2-BAL', 'E1c-F2-WR', 'E1d-F1-COR-02') that name
+# a kind, read for areas with no usage tag (the naming convention of osmAG maps drawn
+# like the paper's building: WR/MR the women's and men's rooms)
+NAME_CODES = {"wr": "toilet", "mr": "toilet", "wc": "toilet", "bal": "balcony",
+              "cor": "corridor", "shower": "shower"}
 OUTDOOR_WORDS = ("outdoor area", "outdoor areas", "outdoors", "室外", "室外区域", "户外",
                  "楼外", "aussengelaende", "aussenbereich", "im freien")
 _CN_NUM = {"一": 1, "二": 2, "两": 2, "三": 3, "四": 4, "五": 5, "六": 6, "首": 1}
@@ -87,6 +93,18 @@ class Mention:
     level: str = ""                # for a floor mention: the level it names
 
 
+_WING_RE = re.compile(r"^[A-Za-z]+\d+([a-z])-F\d+$")
+
+
+def _name_code(name: str) -> Optional[str]:
+    """The kind a name's code stands for ('E1b-F2-BAL': 'balcony'), if any."""
+    for token in reversed(re.split(r"[-_ ]+", name.strip().lower())):
+        if token.isdigit():
+            continue
+        return NAME_CODES.get(token)
+    return None
+
+
 class PlaceLexicon:
     """Every phrase that names a place in one map, to its leaf areas."""
 
@@ -113,6 +131,9 @@ class PlaceLexicon:
                     self.phrases.setdefault(words, (kind, set()))[1].update(leaves)
                 if kind == "name":
                     self._add_name_parts(text, leaves)
+                    code = _name_code(text) if not area.usage else None
+                    if code:
+                        self.phrases.setdefault((code,), ("usage", set()))[1].update(leaves)
                 if kind == "usage" and words and _SECTOR_RE.search(" ".join(words)):
                     rest = tuple(_SECTOR_RE.sub(" ", " ".join(words)).split())
                     for key in (rest, rest[-1:]):  # 'A sector main corridor': a corridor
@@ -139,7 +160,22 @@ class PlaceLexicon:
             self.sector_floors[letter] = self.sectors[letter] | {
                 leaf for s in same_on_other_floors(osm_map, ids)
                 for leaf in osm_map.leaves_under(s)}
+        self._add_wing_sectors(osm_map)
         self.max_len = max((len(k) for k in self.phrases), default=1)
+
+    def _add_wing_sectors(self, osm_map: OsmAgMap) -> None:
+        """Sectors no usage tag names, read from the names of wing structures ('E1c-F1',
+        'E1c-F2': sector c), as the paper's building and its CAD floors name wings."""
+        wings: Dict[str, Set[str]] = {}
+        for area in osm_map.areas.values():
+            m = _WING_RE.match(area.name or "")
+            if m and area.area_type is AreaType.STRUCTURE:
+                wings.setdefault(m.group(1).lower(), set()).update(
+                    osm_map.leaves_under(area.id))
+        for letter, leaves in wings.items():
+            if letter not in self.sectors and leaves:
+                self.sectors[letter] = set(leaves)
+                self.sector_floors[letter] = set(leaves)
 
     def _add_name_parts(self, name: str, leaves: Set[str]) -> None:
         """A compound name's parts ('测试实验研究室（湿） E1d-F1-14'): its room number
@@ -361,7 +397,7 @@ def _drop_qualifiers(ms: List[Mention]) -> List[Mention]:
 
 
 _NUMBER_WORDS = {"two", "three", "four", "five", "six", "seven", "eight", "nine", "ten",
-                 "zwei", "drei", "vier", "fuenf", "beide", "both"}
+                 "zwei", "drei", "vier", "fuenf"}
 _CN_COUNT = re.compile(r"^[一二两三四五六七八九十\d]+[间个座部台处套]$")
 
 

@@ -137,8 +137,8 @@ _DE_ZH: Dict[str, Tuple[str, ...]] = {
     "crowd": (r"feier\w*", r"veranstaltung\w*", r"empfang", r"besucher\w*", r"gaeste\w*",
               r"ausstellung\w*", r"fuehrung\w*", r"andrang", r"(?:sehr |ueber)voll",
               r"packed", r"full of people", "人很多", "人员密集", "聚会", "典礼", "仪式", "展览",
-              "参观", "访客", "来宾", "嘉宾", "人多", "拥挤", "招聘会", "开放日", "讲座",
-              "晚会", "庆祝", "人流", "排队", "活动"),
+              "参观", "访客", "来宾", "嘉宾", "人多", "拥挤", "招聘会", "开放日",
+              "晚会", "庆祝", "人流", "排队", "大型活动"),
     "works": (r"wartung\w*", r"reparatur\w*", r"handwerker\w*", r"techniker\w*",
               r"geruest\w*", r"malerarbeiten", r"laerm\w*", r"arbeiten", "维修", "检修",
               "维护", "保养", "维保", "工人", "梯子", "脚手架", "粉刷", "油漆", "噪音", "作业",
@@ -188,10 +188,14 @@ NETWORK = (r"wi ?fi", r"wireless", r"network\w*", r"internet", r"wlan", r"netzwe
            "网络", "无线", "断网", "网速")
 # roles of a clause's places besides "restricted"
 ALTERNATIVE = (r"instead", r"please use", r"detour", r"alternative\w*",
+               r"(?:go|walk|drive|pass|detour|route\w*|leave|exit|evacuate) (?:via|through|"
+               r"by way of)",
+               "从[^，。；]{1,16}绕行", "经[^，。；]{1,16}绕行",
                r"divert\w*", r"reroute\w*", r"stattdessen", r"ausweich\w*", r"umleitung",
                r"bitte (?:den|die|das) \w+ (?:benutzen|nutzen)", "请走", "改走", "绕行至",
                "绕道", "请使用", "改用", "可使用", "可走", "改道", "请从", "经由", "请改")
 LOCATION = (r"collect\w*", r"pick(?:ed)? up", r"hand(?:ed)? out", r"sign in",
+            r"assembly point", r"meeting point", r"sammelplatz", r"treffpunkt", "集合点",
             r"register\w*", r"abhol\w*", r"abgeholt", r"ausgegeben", "领取", "取件",
             "签到", "报名", "取回", "登记", "集合")
 
