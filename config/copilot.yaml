@@ -25,6 +25,7 @@ wheeled: true                 # on wheels: wet or slippery floors are soft
 carries_payload: true         # carries things: crowds in named areas are soft
 # --- passage costs pc_i and d_soft (Settings) ---
 d_soft: 10.0                  # m added to edges in areas to try to avoid
+soft_detour: 1.5              # route around areas to try to avoid when at most this x as costly (0: d_soft only)
 cost_base: 10.0               # pc_i of a door with no experience
 cost_likely_open: 0.0         # pc_i of automatic doors, openings, doors last passed
 cost_failure: 40.0            # pc_i added by one fresh failure (several add up)

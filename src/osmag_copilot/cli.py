@@ -153,7 +153,7 @@ def _settings(args: argparse.Namespace) -> Settings:
              "max_tokens": "max_tokens", "llm_timeout": "llm_timeout",
              "stairs_ok": "stairs_ok", "clearance": "clearance",
              "floor_height": "floor_height", "elevator_penalty": "elevator_penalty",
-             "d_soft": "d_soft"}
+             "d_soft": "d_soft", "soft_detour": "soft_detour"}
     values: Dict[str, Any] = {key: getattr(args, opt) for opt, key in names.items()
                               if getattr(args, opt, None) is not None}
     values.update(experience_file="", events_file="")   # the CLI keeps nothing it is not told to
@@ -832,6 +832,9 @@ def build_parser() -> argparse.ArgumentParser:
                     help="spread each case's trials over N robots: sharing one fleet's "
                          "experience beside each learning alone (docs/FLEET.md)")
     sp.add_argument("--out", required=True, metavar="DIR")
+    sp.add_argument("--soft-detour", type=NON_NEGATIVE, default=None,
+                    help="route around areas to try to avoid when at most this many times "
+                         f"as costly (default {Settings.soft_detour}; 0: d_soft alone)")
     llm_opts(sp)
     sp = add("generate", "write the demo building or a synthetic campus", cmd_generate)
     sp.add_argument("what", choices=("building", "campus"))

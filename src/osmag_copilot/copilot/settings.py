@@ -18,7 +18,7 @@ from ..planning.d_ij import ROBOT_CLEARANCE
 from ..planning.passage_graph import GraphConfig
 from ..planning.passage_planner import D_SOFT
 from .llm.backend import LLMConfig
-from .mission.loop import MissionConfig
+from .mission.loop import SOFT_DETOUR, MissionConfig
 from .notices.profile import RobotProfile
 from .passage_cost import CostParams
 
@@ -54,6 +54,7 @@ class Settings:
     carries_payload: bool = True          # carries things: crowds are soft
     # passage costs pc_i and d_soft
     d_soft: float = D_SOFT
+    soft_detour: float = SOFT_DETOUR      # route around areas to try to avoid up to this ratio
     cost_base: float = CostParams.base
     cost_likely_open: float = CostParams.likely_open
     cost_failure: float = CostParams.failure
@@ -78,7 +79,7 @@ class Settings:
                 raise SettingsError(f"{f.name} must be a finite number, got {value}")
         positive = ("clearance", "floor_height", "llm_timeout", "max_tokens",
                     "approval_rounds")
-        non_negative = ("elevator_penalty", "d_soft", "cost_base", "cost_likely_open",
+        non_negative = ("elevator_penalty", "d_soft", "soft_detour", "cost_base", "cost_likely_open",
                         "cost_failure", "cost_max", "failure_half_life_h", "max_replans",
                         "failure_validity_s",
                         "llm_retries", "temperature")
@@ -122,7 +123,7 @@ class Settings:
                              max_replans=self.max_replans, use_monitor=self.use_monitor,
                              use_cost_evaluator=self.use_cost_evaluator,
                              no_stairs=not self.stairs_ok, d_soft=self.d_soft,
-                             failure_validity_s=self.failure_validity_s)
+                             soft_detour=self.soft_detour, failure_validity_s=self.failure_validity_s)
 
 
 T = TypeVar("T")

@@ -13,7 +13,7 @@ from __future__ import annotations
 
 import math
 import threading
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from enum import IntEnum
 from typing import Callable, Dict, List, Optional, Protocol, Sequence, Set, Tuple
 
@@ -41,6 +41,12 @@ class ErrorCode(IntEnum):
     CONFLICT = 6
 
 
+# areas to try to avoid are left out of an approved route when a route without them costs
+# at most this many times as much (0: d_soft alone decides)
+SOFT_DETOUR = 1.5
+MAX_SOFT_TRIES = 6       # areas to try to avoid left out one by one when not all can be
+
+
 @dataclass(frozen=True)
 class MissionConfig:
     approval_rounds: int = 6         # plans offered to the monitor per route
@@ -49,6 +55,7 @@ class MissionConfig:
     use_cost_evaluator: bool = True  # ablation: distance-only costs
     no_stairs: bool = True
     d_soft: float = D_SOFT
+    soft_detour: float = SOFT_DETOUR
     failure_validity_s: float = 0.0  # a failed door is infeasible this long (0: this mission)
 
 
@@ -220,8 +227,13 @@ class Copilot:
                 return Approval(False, res, ErrorCode.CONFLICT, check.reason, rnd,
                                 tuple(avoid), tuple(soft))
             if check.is_valid:
+                soft |= set(check.areas_try_to_avoid)
+                around = self._around_soft(res, goal, start_xy, level, costs, infeasible,
+                                           start_area, avoid, soft)
+                if around is not None:
+                    res, check = around
                 return Approval(True, res, ErrorCode.SUCCESS, check.reason, rnd,
-                                tuple(avoid), tuple(soft | set(check.areas_try_to_avoid)))
+                                tuple(avoid), tuple(soft))
             grew = set(check.areas_to_avoid) - avoid
             soft |= set(check.areas_try_to_avoid)
             if not grew:
@@ -234,6 +246,35 @@ class Copilot:
                         f"no path approved in {self.config.approval_rounds} rounds: "
                         f"{last_reason}", self.config.approval_rounds, tuple(avoid),
                         tuple(soft))
+
+    def _around_soft(self, res: PlanResult, goal: str,
+                     start_xy: Optional[Tuple[float, float]], level: str,
+                     costs: Dict[str, float], infeasible: Set[str],
+                     start_area: Optional[str], avoid: Set[str], soft: Set[str]
+                     ) -> Optional[Tuple[PlanResult, PathCheck]]:
+        """The approved route around the areas to try to avoid it crosses (not its start
+        or goal area), when one costs at most ``soft_detour`` times as much and the
+        monitor approves it; else None (the route through them stands)."""
+        crossed = [a for a in res.areas[1:-1] if a in soft]
+        if not crossed or self.config.soft_detour <= 0:
+            return None
+        for left_out in [set(crossed)] + [{a} for a in crossed][:MAX_SOFT_TRIES]:
+            alt = self.planner.plan(PlanRequest(
+                goal_area=goal, start_area=start_area, start_xy=start_xy,
+                start_level=level, avoid=frozenset(avoid | left_out),
+                soft_avoid=frozenset(soft - left_out), infeasible=frozenset(infeasible),
+                passage_costs=costs, no_stairs=self.config.no_stairs,
+                d_soft=self.config.d_soft))
+            if alt.found and alt.cost <= self.config.soft_detour * res.cost:
+                check = self.monitor.check_path(alt.areas)
+                if check.is_valid and not check.conflicts:
+                    break
+        else:
+            return None
+        names = ", ".join(sorted(self.map.display(a) for a in left_out))
+        return alt, replace(check, reason=f"{check.reason} (around the areas to try to "
+                                          f"avoid: {names}; {alt.cost:.0f} against "
+                                          f"{res.cost:.0f} through them)")
 
     def plan(self, instruction: str, pose: Tuple[float, float, str], goal_area: str = ""
              ) -> Tuple[Approval, str, bool, str]:

@@ -96,9 +96,15 @@ def _landmarks(words_text: str, found: List[Mention]) -> List[Mention]:
     return [m for m in found if m.kind != "floor" and landmark(m)]
 
 
-def _sector_qualifies(places: List[Mention]) -> List[Mention]:
+# words saying a sector or floor is meant whole ('the whole C sector', 'B区一楼整层')
+WHOLE = re.compile(r"\b(?:whole|entire|gesamte\w*|ganze\w*)\b|整层|全层|整个|全部区域|所有区域")
+
+
+def _sector_qualifies(places: List[Mention], sentence: str = "") -> List[Mention]:
     """'rooms 1D-104 and 1D-106 (ground floor, D sector)': beside precise places a
-    sector only says where they are."""
+    sector only says where they are (unless the sentence says it is meant whole)."""
+    if WHOLE.search(_norm(sentence)) or WHOLE.search(sentence):
+        return places
     if any(p.kind in ("name", "room_number", "occupant") for p in places):
         return [p for p in places if p.kind != "sector"]
     return places
@@ -159,16 +165,18 @@ def _floor_qualifiers(words_text: str, found: List[Mention]) -> List[Mention]:
     return out
 
 
-def _floors_in_context(read: List[Tuple[str, List[Mention]]]
+def _floors_in_context(read: List[Tuple[str, List[Mention]]], subject: bool = False
                        ) -> List[Tuple[str, List[Mention]]]:
-    """A sentence naming only a floor (a subject line: 'works, ground floor') while
-    other sentences name places on that floor: the floor only says where those are."""
+    """A sentence naming only floors (or a subject line naming only floors and sectors:
+    'waxing – D sector, 2nd floor') while other sentences name places there: they only
+    say where those are."""
     named = frozenset().union(*(p.areas for _, ps in read for p in ps
-                                if p.kind not in ("floor", "universal")))
+                                if p.kind not in ("floor", "sector", "universal")))
     out = []
-    for sentence, places in read:
-        if places and all(p.kind == "floor" for p in places) and \
-                all(p.areas & named for p in places):
+    for i, (sentence, places) in enumerate(read):
+        kinds = ("floor", "sector") if i == 0 and subject else ("floor",)
+        if places and all(p.kind in kinds for p in places) and \
+                all(p.areas & named for p in places) and not WHOLE.search(sentence):
             places = []
         out.append((sentence, places))
     return out
@@ -181,6 +189,14 @@ _ANAPHORA = {"both", "these", "those", "they", "them", "it", "rooms", "room", "a
              "bereich", "该", "上述", "这些", "此", "两间", "该区域", "房间", "期间", "dort", "there"}
 
 
+def _follow_up(sentence: str) -> bool:
+    """An order with no place of its own right after a sentence naming places ('Please
+    do not enter.', 'Bitte nicht betreten.', '请勿进入。'): it is about those places."""
+    low = _norm(sentence)
+    return len(low.split()) <= 12 and bool(ns.find(ns.PROHIBITION.cues, low) or
+                                             ns.find(ns.CLOSURE.cues, low))
+
+
 def _anaphora(read: List[Tuple[str, List[Mention]]], text: str
               ) -> List[Tuple[str, List[Mention]]]:
     """A sentence naming no place that refers back ('Both rooms are closed that day.')
@@ -190,7 +206,7 @@ def _anaphora(read: List[Tuple[str, List[Mention]]], text: str
     for sentence, places in read:
         if places:
             last = places
-        elif last and _ANAPHORA & set(_norm(sentence).split()) and \
+        elif last and (_ANAPHORA & set(_norm(sentence).split()) or _follow_up(sentence)) and \
                 not re.search(r"\n\s*\n|\n\s*\d+\s*[.)、]", sentence):
             precise = [p for p in last if p.kind in ("name", "room_number", "occupant") or
                        p.kind in ("usage", "alias") and len(p.areas) <= 2]
@@ -351,8 +367,12 @@ class EventJudge:
         roles: List[PlaceRole] = []            # every place named, with its role
         read = [(s, self._places(s, specific, roles, msg.send_time or now))
                 for s in _sentences(msg.subject + "\n\n" + msg.text)]
-        for sentence, places in _anaphora(_narrowed_in_notice(_floors_in_context(read)),
+        denial = ns.find(ns.DENIAL, _norm(whole), asserted=False)
+        for sentence, places in _anaphora(_narrowed_in_notice(_floors_in_context(read, bool(msg.subject))),
                                           msg.text):
+            if denial and ns.find(ns.REPORTED, _norm(sentence), asserted=False):
+                seen.append(f"a denied report ({denial})")
+                continue
             reading = ns.read(_norm(_unquoted(sentence)), _blank(sentence, places))
             if places and reading.service:
                 seen.append(f"{reading.service} is a service")
@@ -430,7 +450,7 @@ class EventJudge:
             role_log += [PlaceRole(p.phrase, tuple(sorted(p.areas)), "location")
                          for p, m in zip(out, marks) if m]
             out = [self._nearest(p, near) for p, m in zip(out, marks) if not m]
-        out = _sector_qualifies(out)
+        out = _sector_qualifies(out, sentence)
         if re.search(UNIVERSAL, _norm(sentence)):
             out.append(Mention("the whole building", "universal", self.all_leaves))
         return _qualify_floors(out, self.lexicon)

@@ -45,6 +45,26 @@ _CN_NUM = {"一": 1, "二": 2, "两": 2, "三": 3, "四": 4, "五": 5, "六": 6,
 _DE_ORD = {"erste": 1, "zweite": 2, "dritte": 3, "vierte": 4}
 
 
+# words after which 'F2' is a floor; after another code ('SBb-F2-COR') it is a name's part
+_BEFORE_FLOOR = {"on", "in", "at", "to", "the", "of", "and", "or", "from", "all", "whole",
+                 "entire", "auf", "im", "zum", "und", "floor", "level", "building"}
+
+
+# the trailing codes of area names in the maps drawn like the paper's building
+_CODE_WORDS = set(NAME_CODES) | {"ut", "lobby", "st", "sta", "stb", "stc", "cl", "dr", "se",
+                                 "we", "pf"}
+
+
+def _f_floor(m: "re.Match[str]") -> str:
+    """'f2' as 'floor 2' unless it sits inside a name's code ('sbb f2 cor')."""
+    before = m.string[:m.start()].split()
+    after = m.string[m.end():].split()
+    prev, nxt = (before[-1] if before else ""), (after[0] if after else "")
+    inside = prev.isalpha() and len(prev) >= 2 and prev not in _BEFORE_FLOOR and \
+        nxt in _CODE_WORDS
+    return m.group(0) if inside else f"floor {m.group(1)}"
+
+
 def canonical(text: str) -> str:
     """Words of ``text`` with floors and sectors of other languages in English form:
     '二楼', '2层', 'F2', '2. OG', 'Erdgeschoss' -> 'floor N'; 'B区', 'Sektor B' ->
@@ -58,7 +78,7 @@ def canonical(text: str) -> str:
     w = re.sub(r" (corridor|flur|korridor) ([a-z]) (?!sector)", r" sector \2 \1 ", w)
     w = re.sub(rf"(?<![a-z0-9]) ?([一二两三四五六首]|\d) ?(?:楼|层)(?= |[{CJK}])",
                lambda m: f" floor {_CN_NUM.get(m.group(1)) or m.group(1)} ", w)
-    w = re.sub(r"(?<!\d[a-z] )(?<!\d )(?<= )f(\d)(?= )(?! \d)", r"floor \1", w)
+    w = re.sub(r"(?<!\d[a-z] )(?<!\d )(?<= )f(\d)(?= )(?! \d)", _f_floor, w)
     w = re.sub(r" (\d) (?:og|obergeschoss) ", lambda m: f" floor {int(m.group(1)) + 1} ", w)
     w = re.sub(r" (erste|zweite|dritte|vierte)[nrs]? (?:og|obergeschoss|stock) ",
                lambda m: f" floor {_DE_ORD[m.group(1)] + 1} ", w)
@@ -205,8 +225,8 @@ class PlaceLexicon:
         for group in USAGE_WORDS:
             keys = [tuple(normalize_text(w).split()) for w in group]
             areas: Set[str] = set()
-            for k in keys:
-                if k in self.phrases and self.phrases[k][0] in ("usage", "alias"):
+            for k in keys:          # a usage, an alias, or a name that is a kind word ('阳台')
+                if k in self.phrases and self.phrases[k][0] in ("usage", "alias", "name"):
                     areas |= self.phrases[k][1]
             if not areas:
                 continue

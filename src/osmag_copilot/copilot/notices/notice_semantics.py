@@ -101,7 +101,9 @@ FUTURE = r"\b(?:will|shall|going to)\b"
 _AVAILABLE_EN = (r"can (?:still )?be (?:accessed|used|reached|entered)", r"remains? open",
                  r"will (?:still )?be open", r"(?:is|are) (?:still )?open(?! again)",
                  r"(?:is|are|remains?|still) available", r"not (?:be )?affected", r"unaffected",
-                 r"(?:is|are|remains?) accessible", r"as usual", r"normally")
+                 r"(?:is|are|remains?) accessible", r"as usual",
+                 r"(?:works?|runs?|operates?|operating|working|running|open|opened) normally",
+                 r"as normal")
 _SERVICES_EN = (r"wi ?fi", r"wireless", r"network\w*", r"internet", r"e ?mails?", r"printers?",
                 r"printing", r"copiers?", r"payroll", r"telephones?", r"phones?", r"hot water",
                 r"water supply", r"boilers?", r"software", r"systems?", r"servers?",
@@ -177,8 +179,8 @@ AVAILABLE: Tuple[str, ...] = _AVAILABLE_EN + (
     "仍可", "仍然开放", "如常", "不影响", "不封闭", "不关闭", "正常通行", "可正常", r"nicht gesperrt",
     r"not (?:be )?closed", r"(?:remains?|stays?) (?:passable|accessible|usable)")
 SERVICES: Tuple[str, ...] = _SERVICES_EN + (
-    r"netzwerk\w*", r"wlan", r"drucker\w*", "网络", "无线", "断网", "邮件", "打印", "电话",
-    "系统", "服务器", "网速")
+    r"netzwerk\w*", r"wlan", r"drucker\w*", r"warmwasser", "网络", "无线", "断网", "邮件",
+    "打印", "电话", "系统", "服务器", "网速", "热水", "冷水", "供水")
 FOREIGN: Tuple[str, ...] = _FOREIGN_EN + (
     r"mensa", r"wohnheim\w*", r"bibliothek", r"turnhalle", r"parkplatz", "食堂", "宿舍",
     "体育馆", "图书馆", "医院", "停车场", "校医院", "其他校区")
@@ -186,6 +188,14 @@ WARNING = (r"warn\w*", r"alert\w*", r"expected", r"forecast\w*", r"advisory", r"
            r"erwartet", "预警", "警报", "预报", "警告")
 NETWORK = (r"wi ?fi", r"wireless", r"network\w*", r"internet", r"wlan", r"netzwerk\w*",
            "网络", "无线", "断网", "网速")
+# a notice denying a rumour ('the message about ... is not true', '辟谣：……消息不实'): the
+# sentences that report or deny it restrict nothing
+DENIAL = (r"rumou?rs?", r"not true", r"untrue", r"false (?:alarm|report|information|news)",
+          r"fake news", r"misinformation", r"geruecht\w*", r"falschmeldung\w*",
+          r"stimmt nicht", "辟谣", "不实", "谣言", "假消息", "不属实", "误传")
+REPORTED = DENIAL + (r"(?:it is|it was|was|were|has been) (?:said|claimed|reported)",
+                     r"reports? (?:that|say\w*)", r"circulat\w*", r"heisst es",
+                     "有消息说", "有消息称", "传言", "据传", "网传", "有人说")
 # roles of a clause's places besides "restricted"
 ALTERNATIVE = (r"instead", r"please use", r"detour", r"alternative\w*",
                r"(?:go|walk|drive|pass|detour|route\w*|leave|exit|evacuate) (?:via|through|"

@@ -88,10 +88,10 @@ def compact(text: str) -> str:
     return re.sub(f"(?<=[{CJK}]) (?=[{CJK}])", "", text)
 
 
-_SENTENCE_RE = re.compile(r"(?<=[.!?;])(?<!\D\d\.)(?<!\D\d\d\.)\s+|(?<=[。！？；!?;])|\n\s*\n|"
+_SENTENCE_RE = re.compile(r"(?<=[.!?;])(?<![^\d:]\d\.)(?<![^\d:]\d\d\.)\s+|(?<=[。！？；!?;])|\n\s*\n|"
                           r"\n(?=\s*(?:\d+\s*[.)、]|[-*•·]\s|[（(]?\d+[)）]))|(?<!\d)\s+-\s+(?!\d)|"
                           r"\n(?=\s*[【\[])|(?<=[】\]])\s*\n")
-_CLAUSE_RE = re.compile(r"[,，、：]|:(?=\s)|\b(?:and|but|while|whereas|und|aber|sondern|"
+_CLAUSE_RE = re.compile(r"[,，：]|:(?=\s)|\b(?:and|but|while|whereas|und|aber|sondern|"
                         r"während|jedoch)\b|(?<=[" + CJK + r"])(?:但|而且|而|并且|并|且|"
                         r"另外|此外)", re.IGNORECASE)
 
