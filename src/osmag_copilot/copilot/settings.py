@@ -79,7 +79,8 @@ class Settings:
                 raise SettingsError(f"{f.name} must be a finite number, got {value}")
         positive = ("clearance", "floor_height", "llm_timeout", "max_tokens",
                     "approval_rounds")
-        non_negative = ("elevator_penalty", "d_soft", "soft_detour", "cost_base", "cost_likely_open",
+        non_negative = ("elevator_penalty", "d_soft", "soft_detour", "cost_base",
+                        "cost_likely_open",
                         "cost_failure", "cost_max", "failure_half_life_h", "max_replans",
                         "failure_validity_s",
                         "llm_retries", "temperature")
@@ -123,7 +124,8 @@ class Settings:
                              max_replans=self.max_replans, use_monitor=self.use_monitor,
                              use_cost_evaluator=self.use_cost_evaluator,
                              no_stairs=not self.stairs_ok, d_soft=self.d_soft,
-                             soft_detour=self.soft_detour, failure_validity_s=self.failure_validity_s)
+                             soft_detour=self.soft_detour,
+                             failure_validity_s=self.failure_validity_s)
 
 
 T = TypeVar("T")

@@ -194,7 +194,7 @@ def _follow_up(sentence: str) -> bool:
     do not enter.', 'Bitte nicht betreten.', '请勿进入。'): it is about those places."""
     low = _norm(sentence)
     return len(low.split()) <= 12 and bool(ns.find(ns.PROHIBITION.cues, low) or
-                                             ns.find(ns.CLOSURE.cues, low))
+                                           ns.find(ns.CLOSURE.cues, low))
 
 
 def _anaphora(read: List[Tuple[str, List[Mention]]], text: str
@@ -368,7 +368,8 @@ class EventJudge:
         read = [(s, self._places(s, specific, roles, msg.send_time or now))
                 for s in _sentences(msg.subject + "\n\n" + msg.text)]
         denial = ns.find(ns.DENIAL, _norm(whole), asserted=False)
-        for sentence, places in _anaphora(_narrowed_in_notice(_floors_in_context(read, bool(msg.subject))),
+        located = _floors_in_context(read, bool(msg.subject))
+        for sentence, places in _anaphora(_narrowed_in_notice(located),
                                           msg.text):
             if denial and ns.find(ns.REPORTED, _norm(sentence), asserted=False):
                 seen.append(f"a denied report ({denial})")
