@@ -194,3 +194,19 @@ def test_notifications_plans_and_a_mission_run_concurrently(demo_map, planner, t
     assert all(p.passage is None or p.passage in demo_map.passages for p in progress)
     routes = [p.route for p in progress if p.route is not None]
     assert routes and all(a in demo_map.areas for r in routes for a in r.plan.areas)
+
+
+@pytest.mark.parametrize("ratio, around", [(0.0, False), (1.01, False), (1.5, True)])
+def test_areas_to_try_to_avoid_are_routed_around_within_the_detour_bound(demo_map, planner,
+                                                                         ratio, around):
+    cp = build_copilot(demo_map, Settings(experience_file="", events_file="",
+                                          soft_detour=ratio), planner=planner, now=NOW)
+    cp.monitor.receive(parse_message("party", "A reception with many guests is held in "
+                                     "SB-E2-F2 today; please use other routes if possible.",
+                                     "2025-03-03 08:00"))
+    lobby = demo_map.areas[demo_map.resolve_area("SB-F1-LOBBY")].polygon.centroid
+    approval, _, _, _ = cp.plan("bring this to room 2C-206", (lobby.x, lobby.y, "1"))
+    areas = {demo_map.display(a) for a in approval.plan.areas}
+    assert approval.found and "SBc-F2-06" in areas
+    assert ("SB-E2-F2" not in areas) == around                  # 82 against 77 through it
+    assert ("around the areas to try to avoid: SB-E2-F2" in approval.message) == around

@@ -273,3 +273,39 @@ def test_each_restriction_holds_in_the_window_of_its_own_sentence(demo_map):
     assert by_area["SBc-F1-01"] == (datetime(2025, 3, 7).date(),) * 2
     assert "SBc-F1-01" in soft and "SBb-F1-COR" in hard
     assert len({e.source for e in events}) == 1 and len(events) == 2
+
+
+def test_a_denied_rumour_restricts_nothing(demo_map):
+    d, hard, soft, _ = judged(
+        demo_map, "A rumour says the B sector corridor will be closed tomorrow. This is not "
+                  "true: the corridor stays open as usual.")
+    assert not hard and not soft
+    d, hard, soft, _ = judged(demo_map, "群里有消息说B区走廊明天封闭，经核实该消息不实。")
+    assert not hard and not soft
+
+
+def test_negated_and_referring_cues_do_not_restrict(demo_map):
+    _, hard, soft, _ = judged(demo_map, "The lobby is not closed. The lobby will be crowded "
+                                        "with guests; please avoid it if possible.")
+    assert "SB-F1-LOBBY" in soft and not hard                 # 'not closed': no closure
+    _, hard, soft, _ = judged(demo_map, "施工期间B区一楼走廊的Wi-Fi可能中断。")
+    assert not hard and "SBb-F1-COR" in soft                  # '施工期间': a date, not works
+
+
+def test_an_order_after_a_sentence_refers_to_its_places(demo_map):
+    _, hard, _, _ = judged(demo_map, "Rooms 2A-201 to 2A-204 will be repainted on Tuesday. "
+                                     "Please do not enter.")
+    assert {"SBa-F2-01", "SBa-F2-02", "SBa-F2-03", "SBa-F2-04"} <= hard
+
+
+def test_a_name_with_a_floor_code_is_a_name_and_whole_sectors_stay_whole(demo_map, lexicon):
+    found = find_mentions(lexicon, "a party is held in SBb-F2-COR today")
+    assert [(m.kind, len(m.areas)) for m in found] == [("name", 1)]
+    _, hard, _, _ = judged(demo_map, "Power works: the whole B sector on the first floor, "
+                                     "including room 1B-190, is closed on Tuesday.")
+    assert "SBb-F1-COR" in hard and "SBb-F1-UT" in hard
+
+
+def test_a_floor_before_a_building_part_names_nothing(demo_map):
+    d, hard, soft, _ = judged(demo_map, "The 2nd floor windows are closed for the summer.")
+    assert not hard and not soft

@@ -298,11 +298,11 @@ def _blank(text: str, places: Sequence[Mention]) -> str:
     return out
 
 
-def _kept_open(roles: List[PlaceRole]) -> Set[str]:
-    """Areas the notice says stay open or are to be used instead, at any time (no
-    window of their own): it restricts none of them ('the 2nd floor is closed; room
-    201 stays open', '该消息不实，D区二楼正常开放')."""
-    return {a for r in roles if r.role in ("unaffected", "alternative") and r.start is None
+def _kept_open(roles: List[PlaceRole], role: str) -> Set[str]:
+    """Particular areas the notice names in ``role`` (unaffected: they stay open, so a
+    broader closure leaves them out; alternative: to be used instead, so a broader
+    restriction leaves them out), at any time (no window of their own)."""
+    return {a for r in roles if r.role == role and r.start is None
             and _precise(r.kind, r.areas) for a in r.areas}
 
 
@@ -391,11 +391,13 @@ class EventJudge:
                 named += [p.phrase for p in places] if areas is not self.outdoor else \
                     ["the outdoor areas"]
                 cues.append(why)
-        kept = _kept_open(roles)
-        if kept:                       # 'the 2nd floor is closed; room 201 stays open'
-            roles = [replace(r, areas=tuple(a for a in r.areas if a not in kept))
-                     if r.role == "restricted" and not _precise(r.kind, r.areas) else r
-                     for r in roles]
+        open_, instead = _kept_open(roles, "unaffected"), _kept_open(roles, "alternative")
+        if open_ or instead:           # 'the 2nd floor is closed; room 201 stays open'
+            roles = [replace(r, areas=tuple(
+                a for a in r.areas if a not in instead and
+                not (a in open_ and r.strength == ns.HARD)))
+                if r.role == "restricted" and not _precise(r.kind, r.areas) else r
+                for r in roles]
             roles = [r for r in roles if r.areas]
             hard = {a for r in roles if r.role == "restricted" and r.strength == ns.HARD
                     for a in r.areas}
