@@ -25,9 +25,10 @@ from .mentions import (USAGE_WORDS, Mention, PlaceLexicon, canonical, find_menti
                        same_on_other_floors)
 from ..messages import Message
 from .profile import RobotProfile
-from .segment import clauses, sentences
+from .segment import CJK, clauses, compact, sentences, word_tag
 from .time_window import first_day, has_time, time_window
 
+CJK_RE = re.compile(f"[{CJK}]")
 UNIVERSAL = r"\b(?:the )?(?:whole|entire) building\b|\b(?:all|every) (?:areas?|rooms?|" \
             r"places?|floors?)\b"
 
@@ -298,6 +299,36 @@ def _blank(text: str, places: Sequence[Mention]) -> str:
     return out
 
 
+# modifiers that quantify rather than qualify a kind ('所有卫生间', '各实验室')
+_QUANTIFIERS = {"所有", "全部", "各", "整个", "全体", "其他", "其它", "主要", "部分", "每个"}
+
+
+def _sub_kind(low: str, m: Mention) -> bool:
+    """A Chinese kind word after an adjective or a distinguishing word ('湿实验室', '大型
+    会议室'): a narrower kind, which the map's places of that kind need not be."""
+    words = low.split()
+    if m.kind not in ("usage", "alias") or m.start == 0 or not CJK_RE.match(m.phrase):
+        return False
+    before = words[m.start - 1]
+    tag = word_tag(before)          # '主走廊' (one-character 'b'): the kind itself
+    return bool(CJK_RE.match(before)) and before not in _QUANTIFIERS and \
+        (tag == "a" or tag == "b" and len(before) >= 2)
+
+
+_ORGANISATION = re.compile(f"^\\s*(?:与|和|及)?[{CJK}]{{0,4}}(?:处|部|科|办|中心|委员会)"
+                           f"(?:通知|发布|提醒|\\s*[:：]|\\s*$)")
+
+
+def _organisation(clause: str, m: Mention) -> bool:
+    """A kind word that starts the name of an office ('实验室与设备处通知'): a sender,
+    not a place."""
+    if m.kind not in ("usage", "alias") or not CJK_RE.match(m.phrase):
+        return False
+    text = compact(_norm(clause))
+    at = text.find(m.phrase.replace(" ", ""))
+    return at >= 0 and bool(_ORGANISATION.match(text[at + len(m.phrase.replace(" ", "")):]))
+
+
 def _kept_open(roles: List[PlaceRole], role: str) -> Set[str]:
     """Particular areas the notice names in ``role`` (unaffected: they stay open, so a
     broader closure leaves them out; alternative: to be used instead, so a broader
@@ -439,7 +470,9 @@ class EventJudge:
                              for p in said if p.areas and p.kind != "floor"]
             if why or ns.foreign(_blank(clause, found)):
                 continue
-            found = _by_sector([p for p in found if not p.vague])
+            other = [p for p in found if _sub_kind(low, p) or _organisation(clause, p)]
+            found = _by_sector([p for p in found if not p.vague and p not in other and
+                                not any(o.start - 1 <= p.end <= o.start for o in other)])
             found = _floor_qualifiers(low, found)
             landmarks = _landmarks(low, found)
             local = [q for q in find_mentions(self.lexicon, sentence)

@@ -14,7 +14,7 @@ from __future__ import annotations
 import re
 import threading
 import unicodedata
-from typing import Any, Iterable, List, Optional
+from typing import Any, Dict, Iterable, List, Optional
 
 _UMLAUTS = str.maketrans({"ä": "ae", "ö": "oe", "ü": "ue", "ß": "ss"})
 _PLAIN = str.maketrans({"ä": "a", "ö": "o", "ü": "u", "ß": "ss"})
@@ -52,6 +52,23 @@ def _jieba() -> Any:
                 jieba.initialize()
                 _JIEBA = jieba
     return _JIEBA
+
+
+_TAGS: Optional[Dict[str, str]] = None
+
+
+def word_tag(word: str) -> str:
+    """The part of speech jieba's dictionary gives a Chinese word ('a' adjective, 'b'
+    distinguishing word, 'n' noun, 'v' verb, ...; '' when unknown). The table is loaded
+    once per process."""
+    global _TAGS
+    if _TAGS is None:
+        _jieba()                                     # takes the lock itself
+        with _LOCK:
+            if _TAGS is None:
+                import jieba.posseg  # type: ignore[import]  # python3-jieba
+                _TAGS = jieba.posseg.dt.word_tag_tab
+    return _TAGS.get(word, "") if _TAGS is not None else ""
 
 
 def add_words(names: Iterable[str]) -> None:
