@@ -36,11 +36,11 @@ def test_mentions_room_numbers_sectors_floors_and_vague_categories(demo_map, dem
     assert ("room_number", "1a 101") in got and ("room_number", "1a102") in got
     assert ("usage", "c sector main corridor") in got
     assert not any(m.kind == "sector" for m in ms)          # consumed by the corridor
-    ms = find_mentions(demo_lexicon, "B-sector and the second floor, some offices")
+    ms = find_mentions(demo_lexicon, "B-sector and the second floor, several offices")
     kinds = {m.kind: m for m in ms}
     assert names(demo_map, kinds["sector"].areas) >= {"SBb-F1-COR", "SBb-F2-COR"}
     assert kinds["floor"].level == "2"
-    assert kinds["usage"].vague                              # "some offices"
+    assert kinds["usage"].vague                              # "several offices"
     ms = find_mentions(demo_lexicon, "1A101、1A102")          # CJK list separator
     assert len([m for m in ms if m.kind == "room_number"]) == 2
 

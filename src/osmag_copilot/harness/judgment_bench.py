@@ -21,6 +21,8 @@ goals.
 """
 from __future__ import annotations
 
+import statistics
+import time
 from dataclasses import dataclass, field, replace
 from datetime import datetime, timedelta
 from pathlib import Path
@@ -42,7 +44,10 @@ from ..map.osmag_map import OsmAgMap
 TARGETS = {"relevance_accuracy": 0.90, "area_recall": 0.80, "hard_precision": 0.80,
            "false_hard_rate": 0.05, "window_accuracy": 0.80, "lifted_accuracy": 0.80,
            "instruction_accuracy": 0.90, "zh_or_mixed_relevant_recall": 0.90}
-AT_MOST = frozenset({"false_hard_rate"})            # targets that are upper bounds
+# offline speed: one notice judged, ms, on the paper's building (its map file's name)
+SPEED_TARGETS = {"judge_ms_p50": 20.0, "judge_ms_p95": 50.0}
+SPEED_MAP = "2F_ShanghaiTech_merge.osm"
+AT_MOST = frozenset({"false_hard_rate"}) | frozenset(SPEED_TARGETS)   # upper bounds
 WINDOW_TOLERANCE = timedelta(minutes=1)
 OPEN_END = timedelta(days=30)        # "until further notice": at least this long
 CJK_LANGUAGES = frozenset({"zh", "mixed"})
@@ -236,6 +241,8 @@ def judge_notices(maps: Dict[str, OsmAgMap], cases: List[NoticeCase],
     misses: List[str] = []
     notes = list(skipped or [])
     left_out = 0
+    latency: Dict[str, List[float]] = {}
+    _warm_up(maps, settings)
     for case in cases:
         if case.map not in maps:
             left_out += 1
@@ -251,7 +258,9 @@ def judge_notices(maps: Dict[str, OsmAgMap], cases: List[NoticeCase],
             copilot.monitor.receive(by_id[prior].message)
         before_hard, before_soft = _restrictions(copilot)
         clock.set(case.message.send_time or datetime.now())
+        t0 = time.perf_counter()
         decision = copilot.monitor.receive(case.message)
+        latency.setdefault(Path(case.map).name, []).append((time.perf_counter() - t0) * 1e3)
         hard, soft = _restrictions(copilot)
         t = Tally()
         _score(t, case, m, decision.relevant, (hard, soft), (before_hard, before_soft),
@@ -260,7 +269,35 @@ def judge_notices(maps: Dict[str, OsmAgMap], cases: List[NoticeCase],
             book.setdefault(key, Tally()).merge(t)
     if left_out:
         notes.append(f"{left_out} notices skipped: their map is missing")
-    return _summary(tallies, languages, misses, notes)
+    return {**_summary(tallies, languages, misses, notes), **_speed(latency)}
+
+
+def _warm_up(maps: Dict[str, OsmAgMap], settings: Settings) -> None:
+    """Load what a process loads once (jieba, its tables) before any notice is timed."""
+    for m in list(maps.values())[:1]:
+        copilot = build_copilot(m, settings, clock=ScriptedClock())
+        copilot.monitor.receive(parse_message("warm-up", "二楼湿实验室今天关闭。The lobby is "
+                                              "closed today.", "2025-01-01 08:00"))
+
+
+def _percentile(values: List[float], q: float) -> float:
+    ordered = sorted(values)
+    return ordered[min(len(ordered) - 1, int(q * len(ordered)))]
+
+
+def _speed(latency: Dict[str, List[float]]) -> Dict[str, Any]:
+    """Per notice judged: ms p50 and p95 on the paper's building (else over all maps),
+    and per map."""
+    every = [x for xs in latency.values() for x in xs]
+    if not every:
+        return {}
+    ref = latency.get(SPEED_MAP) or every
+    return {"judge_ms_p50": round(statistics.median(ref), 2),
+            "judge_ms_p95": round(_percentile(ref, 0.95), 2),
+            "judge_ms_map": SPEED_MAP if SPEED_MAP in latency else "all",
+            "judge_ms_by_map": {k: {"n": len(v), "p50": round(statistics.median(v), 2),
+                                    "p95": round(_percentile(v, 0.95), 2)}
+                                for k, v in sorted(latency.items())}}
 
 
 def _score(t: Tally, case: NoticeCase, m: OsmAgMap, relevant: bool,
@@ -448,7 +485,7 @@ def judge_files(notices: Sequence[str] = (), instructions: Sequence[str] = (),
         llms = {k: llm(m) for k, m in maps.items()} if llm else None
         doc[key] = judge_notices(maps, cases, settings, llms, skipped) \
             if key == "notices" else judge_instructions(maps, cases, settings, llms, skipped)
-    doc["targets"] = TARGETS
+    doc["targets"] = {**TARGETS, **SPEED_TARGETS}
     doc["targets_met"] = targets_met(doc.get("notices"), doc.get("instructions"))
     return doc
 
@@ -469,7 +506,7 @@ def targets_met(notices: Optional[Dict[str, Any]], instructions: Optional[Dict[s
     """Each target against the figures (missing figures: not checked)."""
     out: Dict[str, bool] = {}
     for doc in (notices or {}), (instructions or {}):
-        for key, target in TARGETS.items():
+        for key, target in {**TARGETS, **SPEED_TARGETS}.items():
             value = doc.get(key)
             if value is None:
                 continue

@@ -50,6 +50,12 @@ def _norm(text: str) -> str:
     return canonical(text)
 
 
+# kinds of room a notice may name by number one by one ('the classrooms 1D104, 1D106')
+_ROOM_KINDS = {"classroom", "classrooms", "office", "offices", "room", "rooms", "lab", "labs",
+               "laboratory", "laboratories", "教室", "办公室", "实验室", "房间", "raum", "raeume",
+               "buero", "bueros", "labor", "labore"}
+
+
 def _narrow(m: Mention, specific: List[Mention]) -> Mention:
     """A category ('the elevators') or a place standing for several areas ('the Mars
     Lab') that the notice also names more precisely ('elevator E2', '1D-105') stands for
@@ -58,6 +64,10 @@ def _narrow(m: Mention, specific: List[Mention]) -> Mention:
         return m
     named = [s.areas for s in specific if s.areas and s.areas <= m.areas and
              (m.kind in ("usage", "alias") or s.areas < m.areas)]
+    if not named and m.kind in ("usage", "alias") and m.phrase in _ROOM_KINDS:
+        # 'some classrooms ... the 4 classrooms are 1D104, 1D106, ...': rooms the map
+        # does not tag with the kind, named one by one, are the rooms the kind means
+        named = [s.areas for s in specific if s.kind == "room_number" and s.areas]
     if not named:
         return m
     return Mention(m.phrase, m.kind, frozenset().union(*named), m.vague, m.start, m.end,
@@ -455,6 +465,7 @@ class EventJudge:
             if roles[i] is None and roles[i + 1] and not ns.restricting_cue(lows[i]):
                 roles[i] = roles[i + 1]
         marks: List[bool] = []
+        local: Optional[List[Mention]] = None        # the sentence's own precise places
         for clause, low, why in zip(parts, lows, roles):
             found = find_mentions(self.lexicon, clause)
             if not why and _about_parts(low):
@@ -475,8 +486,9 @@ class EventJudge:
                                 not any(o.start - 1 <= p.end <= o.start for o in other)])
             found = _floor_qualifiers(low, found)
             landmarks = _landmarks(low, found)
-            local = [q for q in find_mentions(self.lexicon, sentence)
-                     if q.kind in ("name", "room_number", "occupant")]
+            if local is None:
+                local = [q for q in find_mentions(self.lexicon, sentence)
+                         if q.kind in ("name", "room_number", "occupant")]
             for p in found:
                 narrowed = _narrow(p, local)          # the sentence's own places first
                 out.append(narrowed if narrowed is not p else _narrow(p, specific))

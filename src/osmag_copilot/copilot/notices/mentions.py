@@ -86,7 +86,7 @@ def canonical(text: str) -> str:
     return " ".join(w.split())
 
 
-_VAGUE = {"some", "several", "few", "certain", "many", "your", "my", "our", "their",
+_VAGUE = {"several", "few", "certain", "many", "your", "my", "our", "their",
           "his", "her", "any", "other", "nearby", "these", "those", "andere", "anderen",
           "diese", "dieser", "diesen", "该", "上述", "此", "这", "这些", "那些", "其他", "其它",
           "各", "别的", "该段", "该处", "此处"}
