@@ -425,11 +425,14 @@ notices:
 # ---------------------------------------------------------------- services that do not block passage
 - id: p-wifi
   map: paper
-  category: service
   send_time: 2025-07-04 09:00
   subject: Wi-Fi maintenance
   text: The Wi-Fi network in the B sector and the lobby will be upgraded on July 7. Wireless access will be interrupted for several hours.
-  relevant: false
+  # relabelled (issue 22): a networked robot needs the Wi-Fi, so the areas are soft
+  category: network
+  relevant: true
+  soft: [E1b-F1, E1-F1-COR-01]
+  window: [2025-07-07 00:00, 2025-07-07 23:59]
 - id: p-printer
   map: paper
   category: service
@@ -460,11 +463,14 @@ notices:
   relevant: false
 - id: d-network-server-room
   map: demo
-  category: service
   send_time: 2025-07-04 09:00
   subject: Network switch replacement
   text: The network switches in the server room 1B-190 will be replaced on Saturday. Internet access in the B sector will be down for about four hours.
-  relevant: false
+  # relabelled (issue 22): a networked robot needs the network, so the B sector is soft
+  category: network
+  relevant: true
+  soft: [SBb-F1, SBb-F2]
+  window: [2025-07-05 00:00, 2025-07-05 23:59]
 - id: d-phones
   map: demo
   category: service

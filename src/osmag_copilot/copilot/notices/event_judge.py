@@ -491,7 +491,8 @@ class EventJudge:
                          if q.kind in ("name", "room_number", "occupant")]
             for p in found:
                 narrowed = _narrow(p, local)          # the sentence's own places first
-                out.append(narrowed if narrowed is not p else _narrow(p, specific))
+                wide = p.kind not in ("sector", "floor")  # a sector: by its own sentence
+                out.append(narrowed if narrowed is not p or not wide else _narrow(p, specific))
                 marks.append(p in landmarks)
         if any(marks) and not all(m for m, p in zip(marks, out) if p.kind != "floor"):
             near = frozenset().union(*(p.areas for p, m in zip(out, marks) if m))

@@ -103,7 +103,9 @@ _AVAILABLE_EN = (r"can (?:still )?be (?:accessed|used|reached|entered)", r"remai
                  r"(?:is|are|remains?|still) available", r"not (?:be )?affected", r"unaffected",
                  r"(?:is|are|remains?) accessible", r"as usual",
                  r"(?:works?|runs?|operates?|operating|working|running|open|opened) normally",
-                 r"as normal")
+                 r"as normal", r"keeps? (?:its|their|working|running|open)",
+                 r"the rest of", r"remaining (?:areas|rooms|floors)", r"der rest", "其余",
+                 "其他区域")
 _SERVICES_EN = (r"wi ?fi", r"wireless", r"network\w*", r"internet", r"e ?mails?", r"printers?",
                 r"printing", r"copiers?", r"payroll", r"telephones?", r"phones?", r"hot water",
                 r"water supply", r"boilers?", r"software", r"systems?", r"servers?",
