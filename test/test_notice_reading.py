@@ -309,3 +309,16 @@ def test_a_name_with_a_floor_code_is_a_name_and_whole_sectors_stay_whole(demo_ma
 def test_a_floor_before_a_building_part_names_nothing(demo_map):
     d, hard, soft, _ = judged(demo_map, "The 2nd floor windows are closed for the summer.")
     assert not hard and not soft
+
+
+def test_daily_hours_over_days_and_chinese_open_ends():
+    start, end, _ = time_window("7月8日（周二）至7月11日（周五）每天8:00-18:00施工", SENT, SENT)
+    assert (start, end) == (datetime(2025, 7, 8, 8), datetime(2025, 7, 11, 18))
+    start, end, how = time_window("自即日起停运，直到维修完成为止。", SENT, SENT)
+    assert start == SENT and (end - start).days >= 30 and "condition" in how
+
+
+def test_a_clock_range_inside_a_dated_day_holds(demo_map):
+    _, _, _, events = judged(demo_map, "今天（3月3日）暴雨，室外积水。6:00-20:00 暂停室外配送，"
+                                       "机器人不得驶出大楼。")
+    assert [(e.start.hour, e.end.hour) for e in events] == [(6, 20)]

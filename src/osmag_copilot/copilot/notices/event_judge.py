@@ -14,7 +14,7 @@ from __future__ import annotations
 
 import re
 from dataclasses import replace
-from datetime import datetime
+from datetime import datetime, timedelta
 from typing import Dict, FrozenSet, List, Optional, Sequence, Set, Tuple
 
 from ...map.area import AreaType, VerticalKind
@@ -362,6 +362,15 @@ def _about_parts(low: str) -> bool:
         ns.restricting_cue(low) in ("closed", "shut", "close")
 
 
+def _clock_within_day(day: Tuple[datetime, datetime], clock: Tuple[datetime, datetime]
+                      ) -> Optional[Tuple[datetime, datetime]]:
+    """``clock`` when ``day`` is a whole day (a date read without a time) holding it."""
+    whole = day[0].time() == datetime.min.time() and day[1] - day[0] < timedelta(days=1) \
+        and day[1].hour == 23 and day[1].minute == 59
+    return clock if whole and day[0] <= clock[0] and clock[1] <= day[1] and \
+        clock != day else None
+
+
 def _overlapping(window: Tuple[datetime, datetime],
                  windows: Dict[Tuple[datetime, datetime], Tuple[Set[str], Set[str]]]
                  ) -> Tuple[datetime, datetime]:
@@ -370,6 +379,9 @@ def _overlapping(window: Tuple[datetime, datetime],
     for key in list(windows):
         if key[0] <= window[1] and window[0] <= key[1]:
             merged = (min(key[0], window[0]), max(key[1], window[1]))
+            inner = _clock_within_day(key, window) or _clock_within_day(window, key)
+            if inner:                    # 'today ...; 6:00-20:00 ...': the clock time holds
+                merged = inner
             if merged != key:
                 windows[merged] = windows.pop(key)
             return merged
@@ -579,6 +591,11 @@ class EventJudge:
                                    windows)
                 hard, soft = windows.setdefault(key, (set(), set()))
                 (hard if r.strength == ns.HARD else soft).update(r.areas)
+        if len(windows) == 1:
+            (s, e), = windows
+            if ev.start <= s and e <= ev.end and (s, e) != (ev.start, ev.end):
+                ev = replace(ev, start=s, end=e)   # the sentences' own, narrower window
+                verdict = replace(verdict, event=ev)
         if len(windows) < 2:
             return replace(verdict, mentions=tuple(
                 replace(r, start=ev.start, end=ev.end)

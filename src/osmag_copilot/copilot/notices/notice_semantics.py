@@ -169,7 +169,7 @@ WEATHER = Category("weather", SOFT, WEATHER.cues + (
     "高温", "寒潮", "大风", "雾霾", "大雾", "下雨", "降雨", "冰雹"))
 STAY_IN: Tuple[str, ...] = _STAY_IN_EN + (
     r"drinnen bleiben", r"nicht ins freie", "留在室内", "不要外出", "避免外出", "减少外出",
-    "请勿外出", "暂停户外", "停止户外")
+    "请勿外出", "暂停户外", "停止户外", "暂停室外", "停止室外", "不得外出", "禁止外出", "不得驶出")
 END: Tuple[str, ...] = _END_EN + (
     r"wieder (?:geoeffnet|offen|in betrieb|freigegeben)", r"aufgehoben", r"abgesagt",
     r"beendet", r"abgeschlossen", "恢复开放", "重新开放", "恢复使用", "恢复正常", "已修复",

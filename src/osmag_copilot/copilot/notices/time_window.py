@@ -53,7 +53,8 @@ _CONDITION_RE = re.compile(
     r"repaired|cleared|fixed|resolved|restored|over|all[- ]clear|reparatur|behebung|"
     r"freigabe)\b|"
     r"\bbis zur (?:reparatur|behebung|freigabe|klaerung)\b|"
-    r"待.{0,12}(?:修复|处理完毕|完成|合格|解除)|(?:修复|处理完毕)(?:前|为止)",
+    r"待.{0,12}(?:修复|处理完毕|完成|合格|解除)|(?:修复|处理完毕)(?:前|为止)|"
+    r"(?:直到|直至)[^，。；\d]{0,12}(?:完成|修复|结束|恢复|处理完毕)",
     re.IGNORECASE)
 _WORDS = {"one": 1, "a": 1, "two": 2, "three": 3, "four": 4, "five": 5, "six": 6,
           "seven": 7, "eight": 8, "nine": 9, "ten": 10, "half a": 0.5}
@@ -227,7 +228,8 @@ def english(text: str) -> str:
     t = re.sub(r"\bvon\b", " from ", t, flags=re.IGNORECASE)
     t = re.sub(r"\bheute\b", " today ", t, flags=re.IGNORECASE)
     t = re.sub(r"\bmorgen\b", " tomorrow ", t, flags=re.IGNORECASE)
-    return t
+    return re.sub(r"(?<=[\u3400-\u9fff])(?=\d)|(?<=\d)(?=[\u3400-\u9fff])", " ", t)   # '每天8:00'
+
 
 
 _ANCHOR_RE = re.compile(rf"{_DATE_RE.pattern}|\b(?P<wd>{'|'.join(_WEEKDAYS)})\b|"
@@ -294,14 +296,14 @@ def time_window(text: str, sent: Optional[datetime], now: datetime
                 ) -> Tuple[datetime, datetime, str]:
     """(start, end, how it was read) of what a notification announces."""
     base = sent or now
-    text = english(text)
+    original, text = text, english(text)
     dates, until = _dates(text, base)
     duration = _duration(text)
     if _FURTHER_RE.search(text):
         start = dates[0] if dates else base
         return start, start + FURTHER_NOTICE, f"from {start:%Y-%m-%d %H:%M} until further " \
                                               f"notice"
-    if _CONDITION_RE.search(text):
+    if _CONDITION_RE.search(text) or _CONDITION_RE.search(original):
         return base, base + FURTHER_NOTICE, "until a condition is met (open)"
     if re.search(r"\bfrom now\b", text, re.IGNORECASE) and dates:
         clocks = _dated_clocks(text, base)
@@ -320,6 +322,12 @@ def time_window(text: str, sent: Optional[datetime], now: datetime
             rng = _clock_range(text, first)
             if rng:
                 return rng[0], rng[1], f"{first:%b %d} {rng[0]:%H:%M}-{rng[1]:%H:%M}"
+        if len(dates) >= 2 and last.date() > first.date():
+            rng = _clock_range(text, first)     # 'July 8 to July 11, daily 8:00-18:00'
+            if rng and rng[1].date() == first.date():
+                end = datetime.combine(last.date(), rng[1].time())
+                return rng[0], end, f"{rng[0]:%Y-%m-%d %H:%M} to {end:%Y-%m-%d %H:%M} " \
+                                    f"(daily hours)"
         end = datetime.combine((until or last).date(), END_OF_DAY)
         if len(dates) == 1 and duration is not None and duration > timedelta(days=1):
             end = first + duration
