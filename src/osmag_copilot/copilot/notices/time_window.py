@@ -231,7 +231,6 @@ def english(text: str) -> str:
     return re.sub(r"(?<=[\u3400-\u9fff])(?=\d)|(?<=\d)(?=[\u3400-\u9fff])", " ", t)   # '每天8:00'
 
 
-
 _ANCHOR_RE = re.compile(rf"{_DATE_RE.pattern}|\b(?P<wd>{'|'.join(_WEEKDAYS)})\b|"
                         r"\b(?P<rel>today|tonight|tomorrow|the next day)\b", re.IGNORECASE)
 
