@@ -322,3 +322,16 @@ def test_a_clock_range_inside_a_dated_day_holds(demo_map):
     _, _, _, events = judged(demo_map, "今天（3月3日）暴雨，室外积水。6:00-20:00 暂停室外配送，"
                                        "机器人不得驶出大楼。")
     assert [(e.start.hour, e.end.hour) for e in events] == [(6, 20)]
+
+
+def test_ends_read_in_chinese_and_replies_restate_no_closure(demo_map):
+    judge = EventJudge(PlaceLexicon(demo_map))
+    mon = NavigationEventMonitor(demo_map, judge, now=SENT)
+    mon.receive(parse_message("e", "本楼所有电梯今天停用。", "2025-03-03 08:00"))
+    assert mon.active()
+    mon.receive(parse_message("f", "检修提前完成，本楼所有电梯已恢复正常运行。", "2025-03-03 09:00"))
+    assert not any(e.areas for e in mon.active())             # 'all elevators': lifted
+    mon.receive(parse_message("k", "The kitchen 1C-108 is closed today.", "2025-03-03 09:10"))
+    d = mon.receive(parse_message("r", "Subject: Re: kitchen 1C-108 closed\n\nThe kitchen "
+                                       "1C-108 is open again.", "2025-03-03 10:00"))
+    assert d.relevant and not any(e.areas for e in mon.active())

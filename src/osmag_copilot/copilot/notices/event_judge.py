@@ -35,7 +35,7 @@ UNIVERSAL = r"\b(?:the )?(?:whole|entire) building\b|\b(?:all|every) (?:areas?|r
 
 def _body(text: str) -> str:
     """The text without its header lines (send time, date, time)."""
-    return re.sub(r"^\s*(?:send time|date|time)\s*:.*$", " ", text,
+    return re.sub(r"^\s*(?:send time|date|time|subject)\s*:.*$", " ", text,
                   flags=re.IGNORECASE | re.MULTILINE)
 
 
@@ -310,7 +310,8 @@ def _blank(text: str, places: Sequence[Mention]) -> str:
 
 
 # modifiers that quantify rather than qualify a kind ('所有卫生间', '各实验室')
-_QUANTIFIERS = {"所有", "全部", "各", "整个", "全体", "其他", "其它", "主要", "部分", "每个"}
+_QUANTIFIERS = {"所有", "全部", "各", "整个", "全体", "其他", "其它", "主要", "部分", "每个",
+                "男女"}
 
 
 def _sub_kind(low: str, m: Mention) -> bool:
@@ -337,6 +338,10 @@ def _organisation(clause: str, m: Mention) -> bool:
     text = compact(_norm(clause))
     at = text.find(m.phrase.replace(" ", ""))
     return at >= 0 and bool(_ORGANISATION.match(text[at + len(m.phrase.replace(" ", "")):]))
+
+
+# a reply or forward restates the subject of an earlier notice ('Re: kitchen closed')
+_REPLY = re.compile(r"^\s*(?:re|aw|fw|fwd|wg)\s*[:：]|^\s*(?:回复|转发)", re.IGNORECASE)
 
 
 def _kept_open(roles: List[PlaceRole], role: str) -> Set[str]:
@@ -419,7 +424,8 @@ class EventJudge:
         restricting: List[str] = []            # sentences that restricted a place
         roles: List[PlaceRole] = []            # every place named, with its role
         read = [(s, self._places(s, specific, roles, msg.send_time or now))
-                for s in _sentences(msg.subject + "\n\n" + msg.text)]
+                for s in _sentences(("" if _REPLY.match(msg.subject) else msg.subject) +
+                                    "\n\n" + msg.text)]
         denial = ns.find(ns.DENIAL, _norm(whole), asserted=False)
         located = _floors_in_context(read, bool(msg.subject))
         for sentence, places in _anaphora(_narrowed_in_notice(located),
@@ -431,7 +437,7 @@ class EventJudge:
             if places and reading.service:
                 seen.append(f"{reading.service} is a service")
             if reading.end:
-                ended = self._ended(places)
+                ended = self._ended(places, sentence)
                 if ended:
                     lifted |= ended
                     named += [p.phrase for p in places]
@@ -472,7 +478,8 @@ class EventJudge:
         out: List[Mention] = []
         parts = _clauses(sentence)
         lows = [_norm(c) for c in parts]
-        roles = [ns.role(low) for low in lows]
+        ends = ns.read(_norm(sentence)).end     # '已修复，现恢复正常使用': an end, not 'as usual'
+        roles = [None if r == "unaffected" and ends else r for r in map(ns.role, lows)]
         for i in range(len(parts) - 2, -1, -1):      # 'X and Y are not affected'
             if roles[i] is None and roles[i + 1] and not ns.restricting_cue(lows[i]):
                 roles[i] = roles[i + 1]
@@ -616,16 +623,18 @@ class EventJudge:
         return not (kind == "cleaning" and not self.profile.wheeled or
                     kind == "crowd" and not self.profile.carries_payload)
 
-    def _ended(self, places: List[Mention]) -> Set[str]:
+    def _ended(self, places: List[Mention], sentence: str = "") -> Set[str]:
         """Areas an end sentence lifts: the places it names, never the whole building.
         An end naming no place ("the closure is lifted") lifts nothing: which event it
         means is a guess, and a guess may not open a closed area; nor does a bare kind
         word in the singular ("the corridor closure is lifted"): it stands for every
         place of its kind, only one of which a tracked event may mean. A plural kind
         ("the elevators are back in service") names them all."""
+        low = _norm(sentence)
         return {a for p in places if p.kind != "universal" and
                 (p.kind not in ("usage", "alias") or len(p.areas) == 1 or
-                 p.phrase.endswith("s"))
+                 p.phrase.endswith("s") or
+                 re.search(rf"(?:所有|全部|各|\ball|\balle|\bevery)\s*{re.escape(p.phrase)}", low))
                 for a in p.areas}
 
     def _verdict(self, msg: Message, now: datetime,
