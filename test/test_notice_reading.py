@@ -335,3 +335,14 @@ def test_ends_read_in_chinese_and_replies_restate_no_closure(demo_map):
     d = mon.receive(parse_message("r", "Subject: Re: kitchen 1C-108 closed\n\nThe kitchen "
                                        "1C-108 is open again.", "2025-03-03 10:00"))
     assert d.relevant and not any(e.areas for e in mon.active())
+
+
+def test_a_kind_after_numbered_rooms_describes_them(demo_map):
+    _, hard, _, _ = judged(demo_map, "明天 2A-201 至 2A-203 的办公室禁止进入。")
+    assert hard == {"SBa-F2-01", "SBa-F2-02", "SBa-F2-03"} & hard and hard
+    assert not any(a.startswith("SBb") or a.startswith("SBc") for a in hard)
+
+
+def test_a_floor_the_map_does_not_hold_names_nothing(demo_map):
+    d, hard, soft, _ = judged(demo_map, "五楼实验室明天封闭。")
+    assert not hard and not soft

@@ -60,8 +60,8 @@ def _narrow(m: Mention, specific: List[Mention]) -> Mention:
     """A category ('the elevators') or a place standing for several areas ('the Mars
     Lab') that the notice also names more precisely ('elevator E2', '1D-105') stands for
     the precise places only."""
-    if m.kind not in ("usage", "alias") and len(m.areas) < 2:
-        return m
+    if m.kind not in ("usage", "alias") and len(m.areas) < 2 or m.kind == "room_number":
+        return m                          # a room number (or a range of them) is precise
     named = [s.areas for s in specific if s.areas and s.areas <= m.areas and
              (m.kind in ("usage", "alias") or s.areas < m.areas)]
     if not named and m.kind in ("usage", "alias") and m.phrase in _ROOM_KINDS:
@@ -344,6 +344,26 @@ def _organisation(clause: str, m: Mention) -> bool:
 _REPLY = re.compile(r"^\s*(?:re|aw|fw|fwd|wg)\s*[:：]|^\s*(?:回复|转发)", re.IGNORECASE)
 
 
+def _apposed(low: str, found: List[Mention]) -> List[Mention]:
+    """'E2-F1-13 至 E2-F1-17 的微型教室', '1B-202 的办公室', 'rooms 1A-101 to 1A-105, the
+    classrooms': a kind word right after precise places describes them; it stands for
+    those of them that are of its kind (nothing more)."""
+    words = low.split()
+    out = []
+    for m in found:
+        if m.kind in ("usage", "alias"):
+            before = [q for q in found if q.kind in ("room_number", "name") and
+                      (q.end == m.start or q.end + 1 == m.start and
+                       words[q.end] in ("的", "of", "the"))]
+            if before:
+                inside = frozenset().union(*(q.areas for q in before)) & m.areas
+                if not inside:
+                    continue
+                m = Mention(m.phrase, m.kind, inside, m.vague, m.start, m.end, m.level)
+        out.append(m)
+    return out
+
+
 def _kept_open(roles: List[PlaceRole], role: str) -> Set[str]:
     """Particular areas the notice names in ``role`` (unaffected: they stay open, so a
     broader closure leaves them out; alternative: to be used instead, so a broader
@@ -404,6 +424,7 @@ class EventJudge:
         self.all_leaves = frozenset(m.leaf_ids)
         self.outdoor = frozenset(a for a in m.leaf_ids
                                  if m.areas[a].area_type is AreaType.OUTSIDE)
+        self.levels = frozenset(str(lv) for a in m.leaf_ids for lv in m.levels_of(a))
         self.vertical = frozenset(a for a in m.leaf_ids
                                   if m.areas[a].vertical is not VerticalKind.NONE)
 
@@ -498,12 +519,12 @@ class EventJudge:
                                        end=when[1],
                                        kind=p.kind)
                              for p in said if p.areas and p.kind != "floor"]
-            if why or ns.foreign(_blank(clause, found)):
+            if why or ns.foreign(_blank(clause, found)) or self._other_floor(low):
                 continue
             other = [p for p in found if _sub_kind(low, p) or _organisation(clause, p)]
             found = _by_sector([p for p in found if not p.vague and p not in other and
                                 not any(o.start - 1 <= p.end <= o.start for o in other)])
-            found = _floor_qualifiers(low, found)
+            found = _apposed(low, _floor_qualifiers(low, found))
             landmarks = _landmarks(low, found)
             if local is None:
                 local = [q for q in find_mentions(self.lexicon, sentence)
@@ -522,6 +543,12 @@ class EventJudge:
         if re.search(UNIVERSAL, _norm(sentence)):
             out.append(Mention("the whole building", "universal", self.all_leaves))
         return _qualify_floors(out, self.lexicon)
+
+    def _other_floor(self, low: str) -> bool:
+        """A clause about a floor this map does not hold ('二楼实验室' on a one-floor map):
+        its places are elsewhere."""
+        floors = {int(n) for n in re.findall(r"\bfloor (\d+)\b", low)}
+        return bool(floors) and min(floors) > len(self.levels)   # floors counted from 1
 
     def _nearest(self, m: Mention, landmarks: FrozenSet[str]) -> Mention:
         """A name shared by several areas ('开水间') beside a landmark ('理论与计算研究室
