@@ -52,15 +52,20 @@ WINDOW_TOLERANCE = timedelta(minutes=1)
 OPEN_END = timedelta(days=30)        # "until further notice": at least this long
 CJK_LANGUAGES = frozenset({"zh", "mixed"})
 EVAL_DIR = Path(__file__).resolve().parents[3] / "config" / "eval"
-# dev: tuned on (the own set and two writers' sets); test, test2: blind, each scored once
-SPLITS = {"dev": ((EVAL_DIR / "notices.yaml", EVAL_DIR / "dev" / "notices.yaml",
-                   EVAL_DIR / "dev" / "notices2.yaml"),
-                  (EVAL_DIR / "instructions.yaml", EVAL_DIR / "dev" / "instructions.yaml",
-                   EVAL_DIR / "dev" / "instructions2.yaml")),
+# dev: tuned on (the own set, the writers' dev sets, and test2, which joined dev after its
+# single blind scoring); test, test2, test3: blind, each scored once (docs/COPILOT.md)
+_DEV_NOTICES = ("notices.yaml", "dev/notices.yaml", "dev/notices2.yaml", "dev/notices3.yaml",
+                "test2/notices.yaml")
+_DEV_INSTRUCTIONS = ("instructions.yaml", "dev/instructions.yaml", "dev/instructions2.yaml",
+                     "dev/instructions3.yaml", "test2/instructions.yaml")
+SPLITS = {"dev": (tuple(EVAL_DIR / f for f in _DEV_NOTICES if (EVAL_DIR / f).exists()),
+                  tuple(EVAL_DIR / f for f in _DEV_INSTRUCTIONS if (EVAL_DIR / f).exists())),
           "test": ((EVAL_DIR / "test" / "notices.yaml",),
                    (EVAL_DIR / "test" / "instructions.yaml",)),
           "test2": ((EVAL_DIR / "test2" / "notices.yaml",),
-                    (EVAL_DIR / "test2" / "instructions.yaml",))}
+                    (EVAL_DIR / "test2" / "instructions.yaml",)),
+          "test3": ((EVAL_DIR / "test3" / "notices.yaml",),
+                    (EVAL_DIR / "test3" / "instructions.yaml",))}
 
 
 class EvalSetError(OsmAgError):

@@ -38,6 +38,7 @@ _WEEKDAY_RE = re.compile(rf"\b(?P<w>{'|'.join(_WEEKDAYS)})s?\b", re.IGNORECASE)
 _CLOCK = r"\d{1,2}(?::\d{2})?\s*(?:am|pm|a\.m\.|p\.m\.)?"
 _CLOCK_RANGE_RE = re.compile(rf"\b(?:from\s+|between\s+)?(?P<a>{_CLOCK})\s*"
                              rf"(?:to|until|till|and|-|–)\s*(?P<b>{_CLOCK})", re.IGNORECASE)
+_CLOCK_UNTIL_RE = re.compile(r"\b(?:until|till|to)\s+(?P<b>\d{1,2}:\d{2})", re.IGNORECASE)
 _CLOCK_FROM_RE = re.compile(rf"\b(?:from|after|starting at|as of)\s+(?P<a>{_CLOCK})",
                             re.IGNORECASE)
 _DURATION_RE = re.compile(r"\b(?:about|around|approximately|roughly|for|last(?:s)?|"
@@ -46,7 +47,9 @@ _DURATION_RE = re.compile(r"\b(?:about|around|approximately|roughly|for|last(?:s
                           r"days|week|weeks|minute|minutes)\b", re.IGNORECASE)
 _UNTIL_RE = re.compile(r"\b(?:until|till|through|up to)\s*$", re.IGNORECASE)
 _DEADLINE_RE = re.compile(r"\b(?:before|by)\s*$", re.IGNORECASE)
-_FURTHER_RE = re.compile(r"\buntil (?:further|next) notice\b|\bindefinitely\b", re.IGNORECASE)
+_FURTHER_RE = re.compile(r"\buntil (?:further|next) notice\b|\bindefinitely\b|"
+                         r"\bwe will (?:inform|notify|let) you\b|\bwir informieren\b",
+                         re.IGNORECASE)
 # an open end tied to a condition: 'until the repair is done', '待修复后', 'bis zur Reparatur'
 _CONDITION_RE = re.compile(
     r"\b(?:until|till)\b(?![^.\n]*\d)[^.\n]{0,50}?\b(?:done|complete|completed|finished|"
@@ -54,7 +57,8 @@ _CONDITION_RE = re.compile(
     r"freigabe)\b|"
     r"\bbis zur (?:reparatur|behebung|freigabe|klaerung)\b|"
     r"待.{0,12}(?:修复|处理完毕|完成|合格|解除)|(?:修复|处理完毕)(?:前|为止)|"
-    r"(?:直到|直至)[^，。；\d]{0,12}(?:完成|修复|结束|恢复|处理完毕)",
+    r"(?:直到|直至)[^，。；\d]{0,12}(?:完成|修复|结束|恢复|处理完毕)|(?:完成|修好)(?:前|为止)|"
+    r"\bsobald\b[^.\n]{0,40}\bwieder\b",
     re.IGNORECASE)
 _WORDS = {"one": 1, "a": 1, "two": 2, "three": 3, "four": 4, "five": 5, "six": 6,
           "seven": 7, "eight": 8, "nine": 9, "ten": 10, "half a": 0.5}
@@ -141,8 +145,13 @@ def _clock_range(text: str, day: datetime) -> Optional[Tuple[datetime, datetime]
         return ta, tb
     for m in _CLOCK_FROM_RE.finditer(text):
         ta = _clock(m.group("a"), day)
-        if ta is not None:
-            return ta, datetime.combine(day.date(), END_OF_DAY)
+        if ta is None:
+            continue
+        later = _CLOCK_UNTIL_RE.search(text, m.end(), m.end() + 80)   # 'from 14:00 … until 16:30'
+        tb = _clock(later.group("b"), day) if later else None
+        if tb is not None and tb > ta:
+            return ta, tb
+        return ta, datetime.combine(day.date(), END_OF_DAY)
     return None
 
 
@@ -205,9 +214,11 @@ def english(text: str) -> str:
                f"{m.group(3)} ", t)
     t = re.sub(r"直至另行通知|另行通知|另行通知为止|恢复时间另行通知|暂定无限期|bis auf weiteres",
                " until further notice ", t, flags=re.IGNORECASE)
-    t = re.sub(r"今天|今日|今晚", " today ", t)
+    t = re.sub(r"今天|今日|今晚|今早|今晨", " today ", t)
+    t = re.sub(r"(\d{1,2}:\d{2})\s*(?:开始|起)", r" from \1 ", t)     # '14:00开始 … 16:30结束'
+    t = re.sub(r"(\d{1,2}:\d{2})\s*(?:结束|为止|止)", r" until \1 ", t)
     t = re.sub(r"次日", " the next day ", t)
-    t = re.sub(r"明天|明日", " tomorrow ", t)
+    t = re.sub(r"明天|明日|明早|明晨", " tomorrow ", t)
     t = re.sub(r"即日起|即日|自即日起", " from now ", t)
     t = re.sub(r"下周", " next week ", t)
     t = re.sub(r"(?<=\d)\s*[日号]", " ", t)
@@ -228,6 +239,8 @@ def english(text: str) -> str:
     t = re.sub(r"\bvon\b", " from ", t, flags=re.IGNORECASE)
     t = re.sub(r"\bheute\b", " today ", t, flags=re.IGNORECASE)
     t = re.sub(r"\bmorgen\b", " tomorrow ", t, flags=re.IGNORECASE)
+    t = re.sub(r"(\d{1,2}:\d{2})\s+(tomorrow|the next day)(?:\s+morning)?", r" \2 \1 ", t,
+               flags=re.IGNORECASE)                       # '04:00 tomorrow morning'
     return re.sub(r"(?<=[\u3400-\u9fff])(?=\d)|(?<=\d)(?=[\u3400-\u9fff])", " ", t)   # '每天8:00'
 
 
@@ -300,6 +313,8 @@ def time_window(text: str, sent: Optional[datetime], now: datetime
     duration = _duration(text)
     if _FURTHER_RE.search(text):
         start = dates[0] if dates else base
+        if start.date() == base.date() and start < base and not _clock_range(text, start):
+            start = base                  # since this morning ... until further notice
         return start, start + FURTHER_NOTICE, f"from {start:%Y-%m-%d %H:%M} until further " \
                                               f"notice"
     if _CONDITION_RE.search(text) or _CONDITION_RE.search(original):
@@ -323,6 +338,8 @@ def time_window(text: str, sent: Optional[datetime], now: datetime
                 return rng[0], rng[1], f"{first:%b %d} {rng[0]:%H:%M}-{rng[1]:%H:%M}"
         if len(dates) >= 2 and last.date() > first.date():
             rng = _clock_range(text, first)     # 'July 8 to July 11, daily 8:00-18:00'
+            if rng and rng[1].date() == last.date() == first.date() + timedelta(days=1):
+                return rng[0], rng[1], f"{rng[0]:%Y-%m-%d %H:%M} to {rng[1]:%Y-%m-%d %H:%M}"
             if rng and rng[1].date() == first.date():
                 end = datetime.combine(last.date(), rng[1].time())
                 return rng[0], end, f"{rng[0]:%Y-%m-%d %H:%M} to {end:%Y-%m-%d %H:%M} " \
