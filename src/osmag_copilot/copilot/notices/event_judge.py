@@ -524,7 +524,7 @@ class EventJudge:
             other = [p for p in found if _sub_kind(low, p) or _organisation(clause, p)]
             found = _by_sector([p for p in found if not p.vague and p not in other and
                                 not any(o.start - 1 <= p.end <= o.start for o in other)])
-            found = _apposed(low, _floor_qualifiers(low, found))
+            found = self._coded(low, _apposed(low, _floor_qualifiers(low, found)))
             landmarks = _landmarks(low, found)
             if local is None:
                 local = [q for q in find_mentions(self.lexicon, sentence)
@@ -543,6 +543,23 @@ class EventJudge:
         if re.search(UNIVERSAL, _norm(sentence)):
             out.append(Mention("the whole building", "universal", self.all_leaves))
         return _qualify_floors(out, self.lexicon)
+
+    def _coded(self, low: str, found: List[Mention]) -> List[Mention]:
+        """'E2客梯', 'the E1c lifts': a building or wing code right before a kind word
+        narrows it to the places whose names carry that code."""
+        words = low.split()
+        out = []
+        for m in found:
+            i = m.start - 1 - (m.start >= 2 and words[m.start - 1] == "的")
+            code = words[i] if m.kind in ("usage", "alias") and i >= 0 else ""
+            if re.fullmatch(r"[a-z]\d[a-z]?", code):
+                names = self.lexicon.map.areas
+                rx = re.compile(rf"(?<![a-z0-9]){code}(?![0-9])", re.IGNORECASE)
+                coded = frozenset(a for a in m.areas if rx.search(names[a].name or ""))
+                if coded:
+                    m = Mention(m.phrase, m.kind, coded, m.vague, m.start, m.end, m.level)
+            out.append(m)
+        return out
 
     def _other_floor(self, low: str) -> bool:
         """A clause about a floor this map does not hold ('二楼实验室' on a one-floor map):

@@ -96,6 +96,7 @@ _END_EN = (r"re ?open(?:s|ed|ing)?", r"(?:is|are) open again", r"open again",
            r"(?:has|have) been (?:cancel+ed|called off|lifted|completed|finished|repaired|"
            r"fixed|restored)", r"cancel+ed", r"called off",
            r"(?:is|are|was|were) (?:now )?(?:complete|completed|finished|over|lifted|restored)",
+           r"completed", r"finished",
            r"no longer (?:closed|restricted|in effect)", r"resumed")
 FUTURE = r"\b(?:will|shall|going to)\b"
 _AVAILABLE_EN = (r"can (?:still )?be (?:accessed|used|reached|entered)", r"remains? open",
@@ -104,6 +105,7 @@ _AVAILABLE_EN = (r"can (?:still )?be (?:accessed|used|reached|entered)", r"remai
                  r"(?:is|are|remains?) accessible", r"as usual",
                  r"(?:works?|runs?|operates?|operating|working|running|open|opened) normally",
                  r"as normal", r"keeps? (?:its|their|working|running|open)",
+                 r"(?:is|are) (?:fine|ok|okay|in order)", r"(?:ist|sind) in ordnung",
                  r"the rest of", r"remaining (?:areas|rooms|floors)", r"der rest", "其余",
                  "其他区域")
 _SERVICES_EN = (r"wi ?fi", r"wireless", r"network\w*", r"internet", r"e ?mails?", r"printers?",
@@ -310,6 +312,9 @@ def read(text: str, blanked: str = "") -> Reading:
         if cue is not None:
             cues[cat.name] = cue
     end = find(END, text) if not re.search(FUTURE, compact(text)) else None
+    if end and re.search(rf"(?:\b(?:until|till|bis|before|unless|once)\b|直到|直至|待)"
+                         rf"[^,;，；]{{0,60}}{re.escape(end)}", compact(text)):
+        end = None                 # 'closed until the works are completed': not an end
     return Reading(cues, service, end, find(STAY_IN, text), find(WEATHER.cues, text))
 
 
