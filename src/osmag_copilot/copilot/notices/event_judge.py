@@ -26,7 +26,7 @@ from .mentions import (USAGE_WORDS, Mention, PlaceLexicon, canonical, find_menti
 from ..messages import Message
 from .profile import RobotProfile
 from .segment import CJK, clauses, compact, sentences, word_tag
-from .time_window import first_day, has_time, time_window
+from .time_window import END_OF_DAY, FURTHER_NOTICE, first_day, has_time, time_window
 
 CJK_RE = re.compile(f"[{CJK}]")
 UNIVERSAL = r"\b(?:the )?(?:whole|entire) building\b|\b(?:all|every) (?:areas?|rooms?|" \
@@ -77,11 +77,12 @@ def _narrow(m: Mention, specific: List[Mention]) -> Mention:
 # words that make the next place a landmark locating another ('the corridor by the
 # stairs', '通往楼梯的走廊', 'neben dem Aufzug'), and Chinese words after a landmark
 _LANDMARK_BEFORE = {"by", "near", "beside", "towards", "toward", "opposite", "behind",
-                    "past", "neben", "bei", "gegenueber", "zum", "zur", "通往", "靠近",
+                    "past", "neben", "bei", "gegenueber", "zum", "zur", "vor", "通往", "靠近",
                     "对面", "前往", "通向", "连接"}
 _LANDMARK_AFTER = {"旁", "旁边", "附近", "门口", "对面", "前", "外", "一侧", "方向", "那一段",
                    "那段", "之间", "尽头", "边"}
 _FILLERS = {"the", "a", "an", "main", "der", "die", "dem", "den", "das", "des", "west",
+            "room", "rooms", "raum", "raeume", "raeumen", "房间",
             "east", "north", "south", "small", "side", "big", "old", "new", "front", "back",
             "号"}
 _LANDMARK_PAIRS = {("end", "of"), ("next", "to"),
@@ -710,11 +711,20 @@ class EventJudge:
         """The window of the restricting sentences when they carry a date or time of
         their own, else of the subject and the first dated sentence, else the send day."""
         own = " ".join(dict.fromkeys(restricting))
+        body = _body(msg.subject + "\n" + msg.text)
         if own and has_time(own):
             if not first_day(own):              # a clock time; the day is the notice's
-                own = first_day(_body(msg.subject + "\n" + msg.text)) + " " + own
-            return time_window(own, msg.send_time, now)
-        return time_window(_body(msg.subject + "\n" + msg.text), msg.send_time, now)
+                own = first_day(body) + " " + own
+            start, end, how = time_window(own, msg.send_time, now)
+            whole = time_window(body, msg.send_time, now)
+            if whole[1] - whole[0] >= FURTHER_NOTICE and end - start < timedelta(days=1) \
+                    and end.time() == END_OF_DAY:    # 'from today …; we will inform you'
+                if whole[0].date() == start.date():
+                    start = max(start, whole[0])     # from the send time, as the notice reads
+                return start, start + FURTHER_NOTICE, f"from {start:%Y-%m-%d %H:%M}: " \
+                                                      f"{whole[2]}"
+            return start, end, how
+        return time_window(body, msg.send_time, now)
 
     def _time_update(self, msg: Message) -> Judgement:
         """A time update's weather limits the outdoor areas (soft: it tells no one to

@@ -83,6 +83,10 @@ def canonical(text: str) -> str:
     w = re.sub(r" (erste|zweite|dritte|vierte)[nrs]? (?:og|obergeschoss|stock) ",
                lambda m: f" floor {_DE_ORD[m.group(1)] + 1} ", w)
     w = re.sub(r" (?:erdgeschoss|eg) ", " floor 1 ", w)
+    w = re.sub(r" (?:obergeschoss|og) ", " floor 2 ", w)       # the one upper floor: 1. OG
+    w = re.sub(r" ([a-z])(?: and| und| or| oder)? ([a-z])(?:(?: and| und| or| oder)? ([a-z]))?"
+               r" (?:sectors?|sektoren|sektor|区) ",
+               lambda m: " " + " ".join(f"sector {x}" for x in m.groups() if x) + " ", w)
     return " ".join(w.split())
 
 

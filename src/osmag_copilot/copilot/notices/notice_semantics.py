@@ -179,7 +179,7 @@ END: Tuple[str, ...] = _END_EN + (
 FUTURE = r"\b(?:will|shall|going to|wird|werden)\b|将|预计"
 AVAILABLE: Tuple[str, ...] = _AVAILABLE_EN + (
     r"nicht betroffen", r"wie gewohnt", r"(?:bleibt|bleiben|weiterhin) (?:offen|geoeffnet|"
-    r"nutzbar)", r"normal geoeffnet", "不受影响", "照常", "正常开放", "正常使用", "正常运行",
+    r"nutzbar|zugaenglich|erreichbar)", r"normal geoeffnet", "不受影响", "照常", "正常开放", "正常使用", "正常运行",
     "仍可", "仍然开放", "如常", "不影响", "不封闭", "不关闭", "正常通行", "可正常", r"nicht gesperrt",
     r"not (?:be )?closed", r"(?:remains?|stays?) (?:passable|accessible|usable)")
 SERVICES: Tuple[str, ...] = _SERVICES_EN + (

@@ -108,14 +108,25 @@ def compact(text: str) -> str:
 _SENTENCE_RE = re.compile(r"(?<=[.!?;])(?<![^\d:]\d\.)(?<![^\d:]\d\d\.)\s+|(?<=[。！？；!?;])|\n\s*\n|"
                           r"\n(?=\s*(?:\d+\s*[.)、]|[-*•·]\s|[（(]?\d+[)）]))|(?<!\d)\s+-\s+(?!\d)|"
                           r"\n(?=\s*[【\[])|(?<=[】\]])\s*\n")
-_CLAUSE_RE = re.compile(r"[,，：]|:(?=\s)|\b(?:and|but|while|whereas|und|aber|sondern|"
-                        r"während|jedoch)\b|(?<=[" + CJK + r"])(?:但|而且|而|并且|并|且|"
+_CLAUSE_RE = re.compile(r",(?!\s*[A-Za-z]\s*(?:,|\band\b|\bund\b|\bor\b))|[，：]|:(?=\s)|\b(?:but|while|whereas|aber|sondern|während|jedoch)\b|"
+                        r"\band\b(?=\s+(?:the|a|an|all|its|their|our|room|rooms|there|it|they|"
+                        r"we|you|please|no)\b)|"
+                        r"\bund\b(?=\s+(?:der|die|das|den|dem|alle|es|sie|wir|bitte|kein\w*)\b)|(?<=[" + CJK + r"])(?:但|而且|而|并且|并|且|"
                         r"另外|此外)", re.IGNORECASE)
+
+
+# abbreviations whose full stop ends no sentence ('ca. 16:30', 'z.B.', 'Do., 10.7.')
+_ABBREVIATIONS = re.compile(r"\b(?:ca|approx|e\.g|i\.e|z\.b|bzw|inkl|ggf|evtl|usw|etc|nr|no|dr|"
+                            r"prof|st|mo|di|mi|do|fr|sa|so|mon|tue|wed|thu|fri|sat|sun|vs|u\.a)"
+                            r"\.(?=\s|,)", re.IGNORECASE)
+_STOP = "\u2024"                    # a one-dot leader stands for an abbreviation's dot
 
 
 def sentences(text: str) -> List[str]:
     """The sentences of a text (kept as written)."""
-    return [p.strip() for p in _SENTENCE_RE.split(text) if p and p.strip()]
+    guarded = _ABBREVIATIONS.sub(lambda m: m.group(0)[:-1] + _STOP, text)
+    return [p.strip().replace(_STOP, ".") for p in _SENTENCE_RE.split(guarded)
+            if p and p.strip()]
 
 
 def clauses(sentence: str) -> List[str]:

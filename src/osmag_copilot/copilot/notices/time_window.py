@@ -162,6 +162,8 @@ _DE_MONTHS = {"januar": 1, "jaenner": 1, "februar": 2, "maerz": 3, "april": 4, "
               "november": 11, "dezember": 12}
 _ZH_WEEKDAY = {"一": "monday", "二": "tuesday", "三": "wednesday", "四": "thursday",
                "五": "friday", "六": "saturday", "日": "sunday", "天": "sunday"}
+_DE_SHORT = {"mo": "montag", "di": "dienstag", "mi": "mittwoch", "do": "donnerstag",
+             "fr": "freitag", "sa": "samstag", "so": "sonntag"}
 _DE_WEEKDAY = {"montag": "monday", "dienstag": "tuesday", "mittwoch": "wednesday",
                "donnerstag": "thursday", "freitag": "friday", "samstag": "saturday",
                "sonntag": "sunday"}
@@ -226,6 +228,16 @@ def english(text: str) -> str:
     t = re.sub(r"(\d{1,2})\.\s*(" + "|".join(_DE_MONTHS) + r")\b",
                lambda m: f" {_EN_MONTHS[_DE_MONTHS[m.group(2).lower()] - 1]} {m.group(1)} ",
                t.replace("ä", "ae"), flags=re.IGNORECASE)
+    t = re.sub(r"\b(\d{1,2})\./(\d{1,2})\.(\d{1,2})\.",            # '9./10.7.': July 9 to 10
+               lambda m: f" {_EN_MONTHS[int(m.group(3)) - 1]} {int(m.group(1))} to "
+               f"{_EN_MONTHS[int(m.group(3)) - 1]} {int(m.group(2))} "
+               if 1 <= int(m.group(3)) <= 12 else m.group(0), t)
+    t = re.sub(r"\b(\d{1,2})\.(\d{1,2})\.(\d{4})?(?!\d)",             # '10.7.', '10.7.2025'
+               lambda m: f" {_EN_MONTHS[int(m.group(2)) - 1]} {int(m.group(1))}"
+               f"{', ' + m.group(3) if m.group(3) else ''} "
+               if 1 <= int(m.group(2)) <= 12 and 1 <= int(m.group(1)) <= 31 else m.group(0), t)
+    t = re.sub(r"\b(mo|di|mi|do|fr|sa|so)\.(?=\s|,)", lambda m: " " + _DE_WEEKDAY[
+        _DE_SHORT[m.group(1).lower()]] + " ", t, flags=re.IGNORECASE)
     t = re.sub(r"\b(" + "|".join(_DE_WEEKDAY) + r")s?\b",
                lambda m: f" {_DE_WEEKDAY[m.group(1).lower()]} ", t, flags=re.IGNORECASE)
     t = re.sub(r"\b(\d{1,2})\s+(until|bis|to|-|und)\s+(\d{1,2})\s*uhr\b",
