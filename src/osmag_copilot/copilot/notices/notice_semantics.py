@@ -344,9 +344,23 @@ def role(text: str) -> Optional[str]:
     return None
 
 
+# an organisation named after a facility ('Library and Information Center', '图书馆信息中心',
+# 'Canteen Management Office'): a sender, not a place outside the map
+_ORGANISATION = re.compile(r"^\W*(?:(?:and|&|und)\s+)?(?:\w+\s+){0,2}(?:cent(?:er|re)|office|"
+                           r"department|services|service|team|committee|management|"
+                           r"verwaltung|abteilung)\b|^\s*(?:[\u4e00-\u9fff]{0,4}(?:中心|处|部|办))")
+
+
 def foreign(text: str) -> Optional[str]:
-    """A facility the notice names outside this map (in text with its map places blanked)."""
-    return find(FOREIGN, text)
+    """A facility the notice names outside this map (in text with its map places blanked),
+    unless it only names an organisation."""
+    for p in FOREIGN:
+        rx, cjk = _compiled(p)
+        source = compact(text) if cjk else text
+        for m in rx.finditer(source):
+            if not _ORGANISATION.match(source[m.end():]):
+                return m.group(0)
+    return None
 
 
 __all__ = ["Category", "Reading", "read", "available", "role", "foreign", "find", "HARD",

@@ -108,10 +108,12 @@ def compact(text: str) -> str:
 _SENTENCE_RE = re.compile(r"(?<=[.!?;])(?<![^\d:]\d\.)(?<![^\d:]\d\d\.)\s+|(?<=[。！？；!?;])|\n\s*\n|"
                           r"\n(?=\s*(?:\d+\s*[.)、]|[-*•·]\s|[（(]?\d+[)）]))|(?<!\d)\s+-\s+(?!\d)|"
                           r"\n(?=\s*[【\[])|(?<=[】\]])\s*\n")
-_CLAUSE_RE = re.compile(r",(?!\s*[A-Za-z]\s*(?:,|\band\b|\bund\b|\bor\b))|[，：]|:(?=\s)|\b(?:but|while|whereas|aber|sondern|während|jedoch)\b|"
-                        r"\band\b(?=\s+(?:the|a|an|all|its|their|our|room|rooms|there|it|they|"
-                        r"we|you|please|no)\b)|"
-                        r"\bund\b(?=\s+(?:der|die|das|den|dem|alle|es|sie|wir|bitte|kein\w*)\b)|(?<=[" + CJK + r"])(?:但|而且|而|并且|并|且|"
+# 'and'/'und' split clauses, but not 'first and second', 'B and C', '1 und 2' (a list)
+_PAIR = r"(?:first|second|third|fourth|ground|1st|2nd|3rd|4th|[a-z]|\d+|erste\w*|zweite\w*)"
+_CLAUSE_RE = re.compile(r",(?!\s*[A-Za-z]\s*(?:,|\band\b|\bund\b|\bor\b))|[，：]|:(?=\s)|"
+                        r"\b(?:but|while|whereas|aber|sondern|während|jedoch)\b|"
+                        rf"(?<!\w)(?<!\b[a-z] )(?:and|und)\b(?!\s+{_PAIR}\b)|"
+                        r"(?<=[" + CJK + r"])(?:但|而且|而|并且|并|且|"
                         r"另外|此外)", re.IGNORECASE)
 
 
