@@ -358,9 +358,9 @@ notices:
   send_time: 2025-07-04 09:00
   subject: Staircase closed
   text: Staircase E1-ST-05 is closed today for repainting. Please use the other staircases.
-  relevant: true
-  hard: [E1-ST-05]
-  window: [2025-07-04 00:00, 2025-07-04 23:59:59]
+  # relabelled (issue 22): the robot profile takes no stairs, so a stairs closure does not
+  # restrict it (the later writers' convention)
+  relevant: false
 - id: d-named-elevator
   map: demo
   category: vertical

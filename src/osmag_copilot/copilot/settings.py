@@ -117,7 +117,7 @@ class Settings:
 
     def robot_profile(self) -> RobotProfile:
         return RobotProfile(networked=self.networked, wheeled=self.wheeled,
-                            carries_payload=self.carries_payload)
+                            carries_payload=self.carries_payload, stairs=self.stairs_ok)
 
     def mission_config(self) -> MissionConfig:
         return MissionConfig(approval_rounds=self.approval_rounds,

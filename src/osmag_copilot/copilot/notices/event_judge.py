@@ -425,6 +425,8 @@ class EventJudge:
         self.all_leaves = frozenset(m.leaf_ids)
         self.outdoor = frozenset(a for a in m.leaf_ids
                                  if m.areas[a].area_type is AreaType.OUTSIDE)
+        self.stairs = frozenset(a for a in m.leaf_ids
+                                if m.areas[a].vertical is VerticalKind.STAIRS)
         self.levels = frozenset(str(lv) for a in m.leaf_ids for lv in m.levels_of(a))
         self.vertical = frozenset(a for a in m.leaf_ids
                                   if m.areas[a].vertical is not VerticalKind.NONE)
@@ -472,6 +474,10 @@ class EventJudge:
                 named += [p.phrase for p in places] if areas is not self.outdoor else \
                     ["the outdoor areas"]
                 cues.append(why)
+        if not self.profile.stairs and hard | soft and hard | soft <= self.stairs:
+            seen.append("stairs only: this robot takes no stairs")     # it never uses them
+            roles = [r for r in roles if r.role != "restricted"]
+            hard, soft = set(), set()
         open_, instead = _kept_open(roles, "unaffected"), _kept_open(roles, "alternative")
         if open_ or instead:           # 'the 2nd floor is closed; room 201 stays open'
             roles = [replace(r, areas=tuple(

@@ -6,6 +6,8 @@
   they do not restrict it);
 - ``carries_payload``: the robot carries things; crowds are soft (off: they do not
   restrict it).
+- ``stairs``: the robot takes stairs (``Settings.stairs_ok``, false by default); a robot
+  that takes none is not restricted by a closure of stairs, which it never uses.
 
 All default to true (``Settings.networked``, ``wheeled``, ``carries_payload``).
 """
@@ -21,6 +23,7 @@ class RobotProfile:
     networked: bool = True
     wheeled: bool = True
     carries_payload: bool = True
+    stairs: bool = False
 
     def describe(self) -> str:
         """The profile in words (the LLM prompt's robot line)."""
