@@ -642,6 +642,9 @@ class EventJudge:
         if ev is None:
             return replace(verdict, mentions=tuple(roles))
         general = time_window(_body(msg.subject + "\n" + msg.text), msg.send_time, now)[:2]
+        dated = [(r.start, r.end) for r in roles if r.role == "restricted" and r.start and r.end]
+        if dated:                  # 'Während der Reinigung …': the dated restriction's time
+            general = dated[0]
         windows: Dict[Tuple[datetime, datetime], Tuple[Set[str], Set[str]]] = {}
         for r in roles:
             if r.role == "restricted":

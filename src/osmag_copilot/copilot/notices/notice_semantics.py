@@ -124,7 +124,7 @@ _FOREIGN_EN = (r"canteens?", r"cafeterias?", r"dining halls?", r"restaurants?",
 # the same categories in German (folded: umlauts as oe/ae/ue) and Chinese: general words
 # of each category, never a phrase of one notice
 _DE_ZH: Dict[str, Tuple[str, ...]] = {
-    "closure": (r"geschlossen", r"schliess\w*", r"gesperrt", r"sperrung\w*", r"abgesperrt",
+    "closure": (r"geschlossen", r"schliess(?:t|en|ung\w*)", r"gesperrt", r"sperrung\w*", r"abgesperrt",
                 r"kein zutritt", r"zutritt verboten", r"nicht zugaenglich", r"verschlossen",
                 "关闭", "封闭", "封锁", "锁闭", "停止开放", "暂停开放", "不开放", "禁止通行",
                 "禁止进入", "禁止入内", "围挡", "隔离", "闭馆", "无法通行", "不能通行", "锁定",

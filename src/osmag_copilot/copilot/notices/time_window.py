@@ -216,6 +216,14 @@ def english(text: str) -> str:
                f"{m.group(3)} ", t)
     t = re.sub(r"直至另行通知|另行通知|另行通知为止|恢复时间另行通知|暂定无限期|bis auf weiteres",
                " until further notice ", t, flags=re.IGNORECASE)
+    t = re.sub(r"\b(?:ca|approx|circa|etwa)\.?\s+(?=\d)|(?:大约|约)(?=\s*\d)", " ", t,
+               flags=re.IGNORECASE)                      # 'bis ca. 16:30', '约 8:30'
+    t = re.sub(r"\b(?:noon|midday|mittag)\b|中午(?!\s*\d)", " 12:00 ", t, flags=re.IGNORECASE)
+    t = re.sub(r"\b(?:einschliesslich|einschließlich|inklusive|including|inclusive)\s+", " ", t,
+               flags=re.IGNORECASE)                      # 'bis einschließlich Donnerstag'
+    t = re.sub(r"(?<![\d/.])\b(\d{1,2})/(\d{1,2})\b(?![/\d])",      # '7/10': July 10
+               lambda m: f" {_EN_MONTHS[int(m.group(1)) - 1]} {int(m.group(2))} "
+               if 1 <= int(m.group(1)) <= 12 and 1 <= int(m.group(2)) <= 31 else m.group(0), t)
     t = re.sub(r"今天|今日|今晚|今早|今晨", " today ", t)
     t = re.sub(r"(\d{1,2}:\d{2})\s*(?:开始|起)", r" from \1 ", t)     # '14:00开始 … 16:30结束'
     t = re.sub(r"(\d{1,2}:\d{2})\s*(?:结束|为止|止)", r" until \1 ", t)
