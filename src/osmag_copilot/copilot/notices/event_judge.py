@@ -342,7 +342,8 @@ def _organisation(clause: str, m: Mention) -> bool:
 
 
 # a reply or forward restates the subject of an earlier notice ('Re: kitchen closed')
-_REPLY = re.compile(r"^\s*(?:re|aw|fw|fwd|wg)\s*[:：]|^\s*(?:回复|转发)", re.IGNORECASE)
+_REPLY = re.compile(r"^\s*(?:re|aw|fw|fwd|wg|update|nachtrag)\b\s*[:：]?|^\s*(?:回复|转发|更新)",
+                    re.IGNORECASE)
 
 
 def _apposed(low: str, found: List[Mention]) -> List[Mention]:
@@ -685,11 +686,16 @@ class EventJudge:
         place of its kind, only one of which a tracked event may mean. A plural kind
         ("the elevators are back in service") names them all."""
         low = _norm(sentence)
-        return {a for p in places if p.kind != "universal" and
-                (p.kind not in ("usage", "alias") or len(p.areas) == 1 or
-                 p.phrase.endswith("s") or
-                 re.search(rf"(?:所有|全部|各|\ball|\balle|\bevery)\s*{re.escape(p.phrase)}", low))
-                for a in p.areas}
+        out: Set[str] = set()
+        for p in places:
+            if p.kind == "universal":
+                continue
+            if p.kind not in ("usage", "alias") or len(p.areas) == 1 or \
+                    p.phrase.endswith("s") or \
+                    re.search(rf"(?:所有|全部|各|\ball|\balle|\bevery)\s*{re.escape(p.phrase)}", low):
+                out |= p.areas
+                continue
+        return out
 
     def _verdict(self, msg: Message, now: datetime,
                  areas: Tuple[Set[str], Set[str], Set[str]], named: List[str],

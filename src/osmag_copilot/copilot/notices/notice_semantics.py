@@ -124,7 +124,8 @@ _FOREIGN_EN = (r"canteens?", r"cafeterias?", r"dining halls?", r"restaurants?",
 # the same categories in German (folded: umlauts as oe/ae/ue) and Chinese: general words
 # of each category, never a phrase of one notice
 _DE_ZH: Dict[str, Tuple[str, ...]] = {
-    "closure": (r"geschlossen", r"schliess(?:t|en|ung\w*)", r"gesperrt", r"sperrung\w*", r"abgesperrt",
+    "closure": (r"geschlossen", r"schliess(?:t|en|ung\w*)", r"gesperrt", r"sperrung\w*",
+                r"abgesperrt",
                 r"kein zutritt", r"zutritt verboten", r"nicht zugaenglich", r"verschlossen",
                 "关闭", "封闭", "封锁", "锁闭", "停止开放", "暂停开放", "不开放", "禁止通行",
                 "禁止进入", "禁止入内", "围挡", "隔离", "闭馆", "无法通行", "不能通行", "锁定",
@@ -173,7 +174,8 @@ STAY_IN: Tuple[str, ...] = _STAY_IN_EN + (
     r"drinnen bleiben", r"nicht ins freie", "留在室内", "不要外出", "避免外出", "减少外出",
     "请勿外出", "暂停户外", "停止户外", "暂停室外", "停止室外", "不得外出", "禁止外出", "不得驶出")
 END: Tuple[str, ...] = _END_EN + (
-    r"wieder (?:geoeffnet|offen|in betrieb|freigegeben)", r"aufgehoben", r"abgesagt",
+    r"wieder (?:geoeffnet|offen|in betrieb|freigegeben|frei)",
+    "完工", "竣工", r"aufgehoben", r"abgesagt",
     r"beendet", r"abgeschlossen", "恢复开放", "重新开放", "恢复使用", "恢复正常", "已修复",
     "已完成", "已结束", "已取消", "取消", "解除", "恢复运行", "恢复通行", "已恢复")
 FUTURE = r"\b(?:will|shall|going to|wird|werden)\b|将|预计"

@@ -56,6 +56,7 @@ _CONDITION_RE = re.compile(
     r"repaired|cleared|fixed|resolved|restored|over|all[- ]clear|reparatur|behebung|"
     r"freigabe)\b|"
     r"\bbis zur (?:reparatur|behebung|freigabe|klaerung)\b|"
+    r"\bbis\b[^.\n\d]{0,40}\b(?:geprueft|geprüft|repariert|behoben|erledigt|abgeschlossen)\b|"
     r"待.{0,12}(?:修复|处理完毕|完成|合格|解除)|(?:修复|处理完毕)(?:前|为止)|"
     r"(?:直到|直至)[^，。；\d]{0,12}(?:完成|修复|结束|恢复|处理完毕)|(?:完成|修好)(?:前|为止)|"
     r"\bsobald\b[^.\n]{0,40}\bwieder\b",
