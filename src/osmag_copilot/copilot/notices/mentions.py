@@ -26,6 +26,7 @@ USAGE_WORDS: Tuple[Tuple[str, ...], ...] = (
      "lavatories", "卫生间", "厕所", "洗手间", "toilette", "toiletten", "wc"),
     ("shower", "showers", "shower room", "淋浴", "淋浴间", "dusche", "duschen"),
     ("lobby", "foyer", "entrance hall", "大厅", "门厅", "eingangshalle"),
+    ("main corridor", "main corridors", "主走廊", "主通道", "hauptflur", "hauptkorridor"),
     ("corridor", "corridors", "hallway", "走廊", "通道", "过道", "flur", "korridor"),
     ("kitchen", "pantry", "tea room", "开水间", "茶水间", "kueche", "teekueche"),
     ("laboratory", "lab", "labs", "实验室", "labor", "labore"),
