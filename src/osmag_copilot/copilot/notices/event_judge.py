@@ -356,7 +356,7 @@ def _apposed(low: str, found: List[Mention]) -> List[Mention]:
         if m.kind in ("usage", "alias"):
             before = [q for q in found if q.kind in ("room_number", "name") and
                       (q.end == m.start or q.end + 1 == m.start and
-                       words[q.end] in ("的", "of", "the"))]
+                       (words[q.end] in ("的", "of", "the") or CJK_RE.match(words[q.end])))]
             if before:
                 inside = frozenset().union(*(q.areas for q in before)) & m.areas
                 if not inside:

@@ -206,7 +206,9 @@ REPORTED = DENIAL + (r"(?:it is|it was|was|were|has been) (?:said|claimed|report
 ALTERNATIVE = (r"instead", r"please use", r"detour", r"alternative\w*",
                r"(?:go|walk|drive|pass|detour|route\w*|leave|exit|evacuate) (?:via|through|"
                r"by way of)",
-               "从[^，。；]{1,16}绕行", "经[^，。；]{1,16}绕行",
+               "从[^，。；]{1,16}绕行", "经[^，。；]{1,16}绕行", "绕行(?=[^，。；！？\\s])",
+               r"(?:moved|move|moves|relocated) to", r"verlegt", r"ausweichen (?:auf|in)",
+               "改到", "改在", "移至", "搬到", "改至",
                r"divert\w*", r"reroute\w*", r"stattdessen", r"ausweich\w*", r"umleitung",
                r"bitte (?:den|die|das) \w+ (?:benutzen|nutzen)", "请走", "改走", "绕行至",
                "绕道", "请使用", "改用", "可使用", "可走", "改道", "请从", "经由", "请改")
