@@ -80,6 +80,7 @@ _LANDMARK_BEFORE = {"by", "near", "beside", "towards", "toward", "opposite", "be
                     "past", "neben", "bei", "gegenueber", "zum", "zur", "vor", "通往", "靠近",
                     "对面", "前往", "通向", "连接"}
 _LANDMARK_AFTER = {"旁", "旁边", "附近", "门口", "对面", "前", "外", "一侧", "方向", "那一段",
+                   "那", "那头", "那边", "那侧", "这边", "这头", "一头",
                    "那段", "之间", "尽头", "边"}
 _FILLERS = {"the", "a", "an", "main", "der", "die", "dem", "den", "das", "des", "west",
             "room", "rooms", "raum", "raeume", "raeumen", "房间",

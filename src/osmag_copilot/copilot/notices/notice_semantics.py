@@ -313,13 +313,25 @@ def read(text: str, blanked: str = "") -> Reading:
         if service and cat not in KEPT_WITH_SERVICE and cat is not OUTAGE:
             continue
         cue = find(cat.cues, text)
-        if cue is not None:
+        if cue is not None and not (service and _of_service(service, cue, text)):
             cues[cat.name] = cue
     end = find(END, text) if not re.search(FUTURE, compact(text)) else None
     if end and re.search(rf"(?:\b(?:until|till|bis|before|unless|once)\b|直到|直至|待)"
                          rf"[^,;，；]{{0,60}}{re.escape(end)}", compact(text)):
         end = None                 # 'closed until the works are completed': not an end
     return Reading(cues, service, end, find(STAY_IN, text), find(WEATHER.cues, text))
+
+
+def _of_service(service: str, cue: str, text: str) -> bool:
+    """A cue whose object is the service itself ('网络改造', 'network upgrade works',
+    'WLAN-Umbau'): works on the service, not on the place."""
+    joined = compact(text)
+    s, c = compact(service), compact(cue)
+    return bool(re.search(rf"{re.escape(s)}\s?(?:\w+\s)?{re.escape(c)}", joined)) if \
+        not CJK_ONLY.match(s) else (s + c) in joined or (s + " " + c) in joined
+
+
+CJK_ONLY = re.compile(f"^[{CJK}]+$")
 
 
 def available(text: str) -> bool:
