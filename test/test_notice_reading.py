@@ -346,3 +346,19 @@ def test_a_kind_after_numbered_rooms_describes_them(demo_map):
 def test_a_floor_the_map_does_not_hold_names_nothing(demo_map):
     d, hard, soft, _ = judged(demo_map, "五楼实验室明天封闭。")
     assert not hard and not soft
+
+
+def test_a_hedged_order_is_soft_and_works_on_a_service_are_service_works(demo_map):
+    _, hard, soft, _ = judged(demo_map, "Unless necessary, do not enter the kitchen 1C-108 "
+                                        "today: a tasting with many guests.")
+    assert "SBc-F1-08" in soft and not hard
+    _, hard, soft, _ = judged(demo_map, "今天 1C-108 网络改造，Wi-Fi 可能中断。")
+    assert "SBc-F1-08" in soft and not hard                  # networked robot: soft
+
+
+def test_the_alternative_after_a_detour_or_a_move_is_not_restricted(demo_map):
+    _, hard, _, _ = judged(demo_map, "今天大厅施工围挡，请勿穿行，绕行B区走廊。")
+    assert "SB-F1-LOBBY" in hard and "SBb-F1-COR" not in hard
+    _, hard, _, _ = judged(demo_map, "Room 2A-203 is sealed today; meetings have been moved "
+                                     "to 2B-203.")
+    assert hard == {"SBa-F2-03"}

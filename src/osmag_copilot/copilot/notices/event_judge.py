@@ -80,7 +80,7 @@ _LANDMARK_BEFORE = {"by", "near", "beside", "towards", "toward", "opposite", "be
                     "past", "neben", "bei", "gegenueber", "zum", "zur", "vor", "通往", "靠近",
                     "对面", "前往", "通向", "连接"}
 _LANDMARK_AFTER = {"旁", "旁边", "附近", "门口", "对面", "前", "外", "一侧", "方向", "那一段",
-                   "那", "那头", "那边", "那侧", "这边", "这头", "一头",
+                   "那", "那头", "那边", "那侧", "这边", "这头", "一头", "门前", "门外",
                    "那段", "之间", "尽头", "边"}
 _FILLERS = {"the", "a", "an", "main", "der", "die", "dem", "den", "das", "des", "west",
             "room", "rooms", "raum", "raeume", "raeumen", "房间",
@@ -356,7 +356,7 @@ def _apposed(low: str, found: List[Mention]) -> List[Mention]:
     for m in found:
         if m.kind in ("usage", "alias"):
             before = [q for q in found if q.kind in ("room_number", "name") and
-                      (q.end == m.start or q.end + 1 == m.start and
+                      (q.end == m.start or q.start == m.end or q.end + 1 == m.start and
                        (words[q.end] in ("的", "of", "the") or CJK_RE.match(words[q.end])))]
             if before:
                 inside = frozenset().union(*(q.areas for q in before)) & m.areas

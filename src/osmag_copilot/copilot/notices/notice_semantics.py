@@ -182,7 +182,8 @@ FUTURE = r"\b(?:will|shall|going to|wird|werden)\b|将|预计"
 AVAILABLE: Tuple[str, ...] = _AVAILABLE_EN + (
     r"nicht betroffen", r"wie gewohnt", r"(?:bleibt|bleiben|weiterhin) (?:offen|geoeffnet|"
     r"nutzbar|zugaenglich|erreichbar)", r"normal geoeffnet", "不受影响", "照常", "正常开放", "正常使用", "正常运行",
-    "仍可", "仍然开放", "如常", "不影响", "不封闭", "不关闭", "正常通行", "可正常", r"nicht gesperrt",
+    "仍可", "仍然开放", "如常", "不影响", "不封闭", "不关闭", "正常通行", "可正常", "可以通行",
+    "可通行", r"nicht gesperrt",
     r"not (?:be )?closed", r"(?:remains?|stays?) (?:passable|accessible|usable)")
 SERVICES: Tuple[str, ...] = _SERVICES_EN + (
     r"netzwerk\w*", r"wlan", r"drucker\w*", r"warmwasser", "网络", "无线", "断网", "邮件",
@@ -194,6 +195,11 @@ WARNING = (r"warn\w*", r"alert\w*", r"expected", r"forecast\w*", r"advisory", r"
            r"erwartet", "预警", "警报", "预报", "警告")
 NETWORK = (r"wi ?fi", r"wireless", r"network\w*", r"internet", r"wlan", r"netzwerk\w*",
            "网络", "无线", "断网", "网速")
+# words that make an order a request: a prohibition with one is avoidance (soft)
+HEDGES = (r"if (?:at all )?possible", r"where possible", r"whenever possible",
+          r"unless (?:necessary|urgent|needed|essential)", r"if you can", r"wenn moeglich",
+          r"moeglichst", r"nach moeglichkeit", r"wenn nicht (?:noetig|notwendig)", "非必要",
+          "如非必要", "若非必要", "尽量", "尽可能", "如无必要")
 # a notice denying a rumour ('the message about ... is not true', '辟谣：……消息不实'): the
 # sentences that report or deny it restrict nothing
 DENIAL = (r"rumou?rs?", r"not true", r"untrue", r"false (?:alarm|report|information|news)",
@@ -206,7 +212,7 @@ REPORTED = DENIAL + (r"(?:it is|it was|was|were|has been) (?:said|claimed|report
 ALTERNATIVE = (r"instead", r"please use", r"detour", r"alternative\w*",
                r"(?:go|walk|drive|pass|detour|route\w*|leave|exit|evacuate) (?:via|through|"
                r"by way of)",
-               "从[^，。；]{1,16}绕行", "经[^，。；]{1,16}绕行", "绕行(?=[^，。；！？\\s])",
+               "从[^，。；]{1,16}绕行", "经[^，。；]{1,16}绕行", "绕行(?=\\s?[^，。；！？\\s])",
                r"(?:moved|move|moves|relocated) to", r"verlegt", r"ausweichen (?:auf|in)",
                "改到", "改在", "移至", "搬到", "改至",
                r"divert\w*", r"reroute\w*", r"stattdessen", r"ausweich\w*", r"umleitung",
@@ -315,6 +321,8 @@ def read(text: str, blanked: str = "") -> Reading:
         cue = find(cat.cues, text)
         if cue is not None and not (service and _of_service(service, cue, text)):
             cues[cat.name] = cue
+    if "prohibition" in cues and find(HEDGES, text):    # 'unless necessary, do not enter'
+        cues.setdefault("avoidance", cues.pop("prohibition"))
     end = find(END, text) if not re.search(FUTURE, compact(text)) else None
     if end and re.search(rf"(?:\b(?:until|till|bis|before|unless|once)\b|直到|直至|待)"
                          rf"[^,;，；]{{0,60}}{re.escape(end)}", compact(text)):
@@ -323,15 +331,16 @@ def read(text: str, blanked: str = "") -> Reading:
 
 
 def _of_service(service: str, cue: str, text: str) -> bool:
-    """A cue whose object is the service itself ('网络改造', 'network upgrade works',
-    'WLAN-Umbau'): works on the service, not on the place."""
-    joined = compact(text)
-    s, c = compact(service), compact(cue)
-    return bool(re.search(rf"{re.escape(s)}\s?(?:\w+\s)?{re.escape(c)}", joined)) if \
-        not CJK_ONLY.match(s) else (s + c) in joined or (s + " " + c) in joined
-
-
-CJK_ONLY = re.compile(f"^[{CJK}]+$")
+    """A cue whose object is a service the sentence names ('网络改造', 'network upgrade
+    works', 'WLAN-Umbau'): works on the service, not on the place."""
+    joined, c = compact(text), re.escape(compact(cue))
+    for p in SERVICES:
+        rx, cjk = _compiled(p)
+        for m in rx.finditer(joined if cjk else text):
+            s = re.escape(compact(m.group(0)))
+            if re.search(rf"{s}\s?{c}" if cjk else rf"{s}\s(?:\w+\s)?{c}", joined):
+                return True
+    return False
 
 
 def available(text: str) -> bool:
