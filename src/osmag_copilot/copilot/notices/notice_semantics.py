@@ -255,14 +255,14 @@ def find(patterns: Tuple[str, ...], text: str, asserted: bool = True) -> Optiona
     """The first cue of ``patterns`` in normalised ``text`` (whole words; a Chinese cue
     anywhere in the text with its Chinese words joined). With ``asserted``, a negated
     cue or one that only dates another statement does not count."""
-    joined = None
-    for p in patterns:
+    latin, chinese = _combined(patterns)       # a quick test first: most texts hold none
+    joined = compact(text) if chinese is not None else text
+    if not (latin is not None and latin.search(text) or
+            chinese is not None and chinese.search(joined)):
+        return None
+    for p in patterns:                         # the first cue in the list's order
         rx, cjk = _compiled(p)
-        if cjk:
-            joined = compact(text) if joined is None else joined
-            source = joined
-        else:
-            source = text
+        source = joined if cjk else text
         for m in rx.finditer(source):
             if not asserted or _asserted(source, m, cjk):
                 return m.group(0)
@@ -270,6 +270,23 @@ def find(patterns: Tuple[str, ...], text: str, asserted: bool = True) -> Optiona
 
 
 _COMPILED: Dict[str, Tuple["re.Pattern[str]", bool]] = {}
+_COMBINED: Dict[Tuple[str, ...], Tuple[Optional["re.Pattern[str]"],
+                                       Optional["re.Pattern[str]"]]] = {}
+
+
+def _combined(patterns: Tuple[str, ...]
+              ) -> Tuple[Optional["re.Pattern[str]"], Optional["re.Pattern[str]"]]:
+    """One compiled alternation of a cue list's Latin cues (whole words) and one of its
+    Chinese cues, compiled once per list."""
+    hit = _COMBINED.get(patterns)
+    if hit is None:
+        latin = [p for p in patterns if not _CJK_CUE.search(p)]
+        chinese = [p for p in patterns if _CJK_CUE.search(p)]
+        hit = _COMBINED[patterns] = (
+            re.compile(r"\b(?:" + "|".join(f"(?:{p})" for p in latin) + r")\b") if latin
+            else None,
+            re.compile("|".join(f"(?:{p})" for p in chinese)) if chinese else None)
+    return hit
 
 
 def _compiled(p: str) -> Tuple["re.Pattern[str]", bool]:
