@@ -241,7 +241,9 @@ def _narrowed_in_notice(read: List[Tuple[str, List[Mention]]]
             for q in named:                  # 'the corridor' after 'the D sector corridor'
                 if q.areas <= p.areas and (q.phrase.rstrip("s") == p.phrase.rstrip("s") or
                                            q.kind in ("usage", "alias") and
-                                           q.phrase.endswith(" " + p.phrase)):
+                                           (q.phrase.endswith(" " + p.phrase) or
+                                            CJK_RE.match(p.phrase) and q.phrase != p.phrase
+                                            and q.phrase.endswith(p.phrase))):
                     best = narrowest.get(p.phrase)
                     if best is None or len(q.areas) < len(best):
                         narrowest[p.phrase] = q.areas

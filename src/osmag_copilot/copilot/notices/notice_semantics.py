@@ -106,6 +106,9 @@ _AVAILABLE_EN = (r"can (?:still )?be (?:accessed|used|reached|entered)", r"remai
                  r"(?:works?|runs?|operates?|operating|working|running|open|opened) normally",
                  r"as normal", r"keeps? (?:its|their|working|running|open)",
                  r"(?:is|are) (?:fine|ok|okay|in order)", r"(?:ist|sind) in ordnung",
+                 r"not (?:part of|included in|involved in|concerned)", r"(?:is|are) excluded",
+                 r"nicht beteiligt", r"nicht (?:teil|bestandteil)", "不参加", "不参与", "不包括",
+                 "不涉及", "不在此次", "不在本次",
                  r"the rest of", r"remaining (?:areas|rooms|floors)", r"der rest", "其余",
                  "其他区域")
 _SERVICES_EN = (r"wi ?fi", r"wireless", r"network\w*", r"internet", r"e ?mails?", r"printers?",
