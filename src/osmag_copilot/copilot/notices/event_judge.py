@@ -694,11 +694,17 @@ class EventJudge:
             if p.kind == "universal":
                 continue
             if p.kind not in ("usage", "alias") or len(p.areas) == 1 or \
-                    p.phrase.endswith("s") or \
+                    p.phrase.endswith("s") or self._narrowed(p) or \
                     re.search(rf"(?:所有|全部|各|\ball|\balle|\bevery)\s*{re.escape(p.phrase)}", low):
                 out |= p.areas
                 continue
         return out
+
+    def _narrowed(self, m: Mention) -> bool:
+        """A kind word the notice narrowed ('the D sector ground-floor corridor',
+        'D区一楼走廊'): particular places, not every place of the kind."""
+        whole = self.lexicon.phrases.get(tuple(m.phrase.split()))
+        return whole is not None and len(m.areas) < len(whole[1])
 
     def _verdict(self, msg: Message, now: datetime,
                  areas: Tuple[Set[str], Set[str], Set[str]], named: List[str],

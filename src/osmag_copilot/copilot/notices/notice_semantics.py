@@ -97,7 +97,8 @@ _END_EN = (r"re ?open(?:s|ed|ing)?", r"(?:is|are) open again", r"open again",
            r"fixed|restored)", r"cancel+ed", r"called off",
            r"(?:is|are|was|were) (?:now )?(?:complete|completed|finished|over|lifted|restored)",
            r"completed", r"finished",
-           r"no longer (?:closed|restricted|in effect)", r"resumed")
+           r"no longer (?:closed|restricted|in effect)", r"resumed", r"all[- ]clear",
+           r"entwarnung")
 FUTURE = r"\b(?:will|shall|going to)\b"
 _AVAILABLE_EN = (r"can (?:still )?be (?:accessed|used|reached|entered)", r"remains? open",
                  r"will (?:still )?be open", r"(?:is|are) (?:still )?open(?! again)",
