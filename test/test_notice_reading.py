@@ -362,3 +362,21 @@ def test_the_alternative_after_a_detour_or_a_move_is_not_restricted(demo_map):
     _, hard, _, _ = judged(demo_map, "Room 2A-203 is sealed today; meetings have been moved "
                                      "to 2B-203.")
     assert hard == {"SBa-F2-03"}
+
+
+def test_a_narrowed_kind_ends_its_closure_and_a_bare_one_does_not(demo_map):
+    judge = EventJudge(PlaceLexicon(demo_map))
+    mon = NavigationEventMonitor(demo_map, judge, now=SENT)
+    mon.receive(parse_message("c", "C区一楼走廊今天封闭。", "2025-03-03 08:00"))
+    assert "SBc-F1-COR" in {demo_map.display(a) for e in mon.active() for a in e.areas}
+    mon.receive(parse_message("x", "The corridor closure is lifted.", "2025-03-03 09:00"))
+    assert mon.active()                                       # a bare kind: nothing lifted
+    mon.receive(parse_message("e", "更新：C区一楼走廊已恢复通行。", "2025-03-03 10:00"))
+    assert not any(e.areas for e in mon.active())
+
+
+def test_places_not_part_of_a_drill_stay_open(demo_map):
+    _, hard, _, _ = judged(demo_map, "Fire drill in the B sector on Tuesday: robots must not "
+                                     "enter the B sector. C and D sectors are not part of "
+                                     "the drill.")
+    assert "SBb-F1-COR" in hard and not any(a.startswith("SBc") for a in hard)
