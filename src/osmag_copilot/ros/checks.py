@@ -194,7 +194,27 @@ def start_node(name: str, **kwargs: Any) -> bool:
         return False
     rospy.init_node(name, **kwargs)
     note_replacement(name)
+    rospy.on_shutdown(lambda: _exit_watchdog(name))
     return True
+
+
+EXIT_GRACE_S = 10.0     # wall seconds a node may take to end after its shutdown
+
+
+def _exit_watchdog(name: str) -> None:
+    """End the process if it is still alive ``EXIT_GRACE_S`` after rospy shut it down: a
+    thread that never ends (a respawned node whose master went away) must not keep an
+    orphan running, which no further signal reaches once rospy has shut down. Files are
+    written atomically, so ending then loses no record."""
+    def watch() -> None:
+        time.sleep(EXIT_GRACE_S)
+        alive = [t.name for t in threading.enumerate()
+                 if t is not threading.current_thread() and not t.daemon]
+        print(f"[WARN] [{time.time():.6f}]: {name}: still running {EXIT_GRACE_S:.0f} s "
+              f"after shutdown (threads: {', '.join(alive) or 'none'}): exiting",
+              file=sys.stderr, flush=True)
+        os._exit(0)
+    threading.Thread(target=watch, name="exit_watchdog", daemon=True).start()
 
 
 def shutting_down(wait: float = 2.0) -> bool:
