@@ -115,9 +115,10 @@ def test_no_private_attribute_of_another_object_is_used():
     """``other._x`` (not ``self._x``) reaches into another module's privates."""
     import re
     pattern = re.compile(r"\b(?!self\b|cls\b)[A-Za-z_]\w*\._[a-z]\w*")
+    public = {"os._exit"}                      # the standard library's, public despite '_'
     bad = [f"{p.relative_to(ROOT)}:{i}: {m.group(0)}" for p in _modules()
            for i, line in enumerate(p.read_text(encoding="utf-8").splitlines(), 1)
-           for m in pattern.finditer(line.split("#")[0])]
+           for m in pattern.finditer(line.split("#")[0]) if m.group(0) not in public]
     assert not bad, "\n".join(bad)
 
 
