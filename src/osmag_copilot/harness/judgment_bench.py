@@ -52,23 +52,19 @@ WINDOW_TOLERANCE = timedelta(minutes=1)
 OPEN_END = timedelta(days=30)        # "until further notice": at least this long
 CJK_LANGUAGES = frozenset({"zh", "mixed"})
 EVAL_DIR = Path(__file__).resolve().parents[3] / "config" / "eval"
-# dev: tuned on (the own set, the writers' dev sets, and test2 and test3, which joined dev
-# after their single blind scoring); test, test2, test3, test4: blind, each scored once
+# dev: tuned on (the own set, the writers' dev sets, and the blind splits test2-test4, each
+# of which joined dev after its single blind scoring); test and test5: blind, scored once
+BLIND_SPLITS = ("test", "test2", "test3", "test4", "test5")
+_JOINED_DEV = ("test2", "test3", "test4")
 _DEV_NOTICES = ("notices.yaml", "dev/notices.yaml", "dev/notices2.yaml", "dev/notices3.yaml",
-                "test2/notices.yaml", "test3/notices.yaml")
+                *(f"{name}/notices.yaml" for name in _JOINED_DEV))
 _DEV_INSTRUCTIONS = ("instructions.yaml", "dev/instructions.yaml", "dev/instructions2.yaml",
-                     "dev/instructions3.yaml", "test2/instructions.yaml",
-                     "test3/instructions.yaml")
+                     "dev/instructions3.yaml",
+                     *(f"{name}/instructions.yaml" for name in _JOINED_DEV))
 SPLITS = {"dev": (tuple(EVAL_DIR / f for f in _DEV_NOTICES if (EVAL_DIR / f).exists()),
                   tuple(EVAL_DIR / f for f in _DEV_INSTRUCTIONS if (EVAL_DIR / f).exists())),
-          "test": ((EVAL_DIR / "test" / "notices.yaml",),
-                   (EVAL_DIR / "test" / "instructions.yaml",)),
-          "test2": ((EVAL_DIR / "test2" / "notices.yaml",),
-                    (EVAL_DIR / "test2" / "instructions.yaml",)),
-          "test3": ((EVAL_DIR / "test3" / "notices.yaml",),
-                    (EVAL_DIR / "test3" / "instructions.yaml",)),
-          "test4": ((EVAL_DIR / "test4" / "notices.yaml",),
-                    (EVAL_DIR / "test4" / "instructions.yaml",))}
+          **{name: ((EVAL_DIR / name / "notices.yaml",),
+                    (EVAL_DIR / name / "instructions.yaml",)) for name in BLIND_SPLITS}}
 
 
 class EvalSetError(OsmAgError):

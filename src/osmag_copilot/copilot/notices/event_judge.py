@@ -123,11 +123,13 @@ def _sector_qualifies(places: List[Mention], sentence: str = "") -> List[Mention
     return places
 
 
-def _by_sector(found: List[Mention]) -> List[Mention]:
-    """'the B sector corridor', 'B区走廊': a sector narrows the other places of its clause
-    to those inside it, and then names no place of its own."""
+def _by_sector(found: List[Mention], lexicon: PlaceLexicon) -> List[Mention]:
+    """'the B sector corridor', 'B区二楼教室': a sector narrows the other places of its
+    clause to those inside it (on any floor: a floor of the clause picks one), and then
+    names no place of its own."""
     sectors = [m for m in found if m.kind == "sector"]
-    inside = frozenset().union(*(s.areas for s in sectors)) if sectors else frozenset()
+    inside = frozenset().union(*(frozenset(lexicon.sector_floors.get(
+        s.phrase.replace("sector", "").strip(), ())) | s.areas for s in sectors))
     others = [m for m in found if m.kind not in ("sector", "floor") and m.areas & inside]
     precise = [m for m in found if m.kind in ("name", "room_number", "occupant")]
     if sectors and precise and not others:
@@ -142,6 +144,29 @@ def _by_sector(found: List[Mention]) -> List[Mention]:
             m = Mention(m.phrase, m.kind, m.areas & inside, m.vague, m.start, m.end, m.level)
         out.append(m)
     return out
+
+
+# 'B sector (including the main hall)': the sector is meant whole, the place is a part
+_INCLUDING = re.compile(r"\b(?:including|incl|inklusive|einschliesslich|samt)\b|包括|包含")
+# 'on both floors', '各楼层': a sector on every floor it spans
+_ALL_FLOORS = re.compile(r"\b(?:both|all|every|each) (?:floors?|levels?|storeys?|stories)\b|"
+                         r"\b(?:allen|beiden) (?:etagen|stockwerken|geschossen)\b|"
+                         r"两层|各层|各楼层|每层|所有楼层|全部楼层|每一层")
+
+
+def _on_all_floors(found: List[Mention], lexicon: PlaceLexicon) -> List[Mention]:
+    """The sectors of a clause saying 'on both floors' with their parts on every floor."""
+    return [Mention(m.phrase, m.kind, frozenset(lexicon.sector_floors.get(
+        m.phrase.replace("sector", "").strip(), m.areas)) | m.areas, m.vague, m.start, m.end,
+        m.level) if m.kind == "sector" else m for m in found]
+
+
+def _sectors_of(low: str, found: List[Mention], lexicon: PlaceLexicon) -> List[Mention]:
+    """A clause's places with its sectors read: on all floors when it says so, narrowing
+    its other places unless it includes them ('B sector, including the hall')."""
+    if _ALL_FLOORS.search(low):
+        found = _on_all_floors(found, lexicon)
+    return found if _INCLUDING.search(low) else _by_sector(found, lexicon)
 
 
 _PLACE_NOUNS = {w for group in USAGE_WORDS for w in group} | {
@@ -172,7 +197,9 @@ def _floor_qualifiers(words_text: str, found: List[Mention]) -> List[Mention]:
                 i += 1
             noun = words[i] if i < len(words) else ""
             unnamed = not any(o.start == i for o in found)
-            if noun in _PART_NOUNS or m.kind == "floor" and noun in _PLACE_NOUNS and unnamed:
+            later = any(o.start >= i and o.kind not in ("floor", "sector") for o in found)
+            if noun in _PART_NOUNS or m.kind == "floor" and noun in _PLACE_NOUNS and unnamed \
+                    and not later:               # '二楼全部房间及走廊': the corridors too
                 continue
         out.append(m)
     return out
@@ -233,7 +260,8 @@ def _anaphora(read: List[Tuple[str, List[Mention]]], text: str
 def _narrowed_in_notice(read: List[Tuple[str, List[Mention]]]
                         ) -> List[Tuple[str, List[Mention]]]:
     """'the corridor' after 'the A sector corridor on the ground floor': a kind word
-    stands for the narrowest set of its places the notice names with it."""
+    stands for the narrowest set of its places the notice names with it (unless its
+    sentence says every floor: 'the washrooms of D sector on both floors')."""
     narrowest: dict = {}
     named = [p for _, places in read for p in places if p.areas]
     for p in named:
@@ -250,9 +278,11 @@ def _narrowed_in_notice(read: List[Tuple[str, List[Mention]]]
     out = []
     for sentence, places in read:
         fixed = []
+        every_floor = bool(_ALL_FLOORS.search(_norm(sentence)))
         for p in places:
             best = narrowest.get(p.phrase)
-            if p.kind in ("usage", "alias") and best is not None and best < p.areas:
+            if p.kind in ("usage", "alias") and best is not None and best < p.areas and \
+                    not every_floor:
                 p = Mention(p.phrase, p.kind, best, p.vague, p.start, p.end, p.level)
             fixed.append(p)
         out.append((sentence, fixed))
@@ -349,24 +379,108 @@ _REPLY = re.compile(r"^\s*(?:re|aw|fw|fwd|wg|update|nachtrag)\b\s*[:：]?|^\s*(?
                     re.IGNORECASE)
 
 
-def _apposed(low: str, found: List[Mention]) -> List[Mention]:
-    """'E2-F1-13 至 E2-F1-17 的微型教室', '1B-202 的办公室', 'rooms 1A-101 to 1A-105, the
-    classrooms': a kind word right after precise places describes them; it stands for
-    those of them that are of its kind (nothing more)."""
+_CONJUNCTIONS = {"and", "or", "to", "und", "oder", "bis", "和", "及", "与", "或", "至", "到",
+                 "以及", "还有"}
+
+
+def _listed(words: List[str], found: List[Mention], seed: List[Mention]) -> List[Mention]:
+    """``seed`` with the precise places listed with it ('1A-101, 1A-102 and 1A-104':
+    next to each other, or with one conjunction between)."""
+    precise = sorted((q for q in found if q.kind in ("room_number", "name")),
+                     key=lambda q: q.start)
+    chain = list(seed)
+    grown = True
+    while grown:
+        grown = False
+        for q in precise:
+            if q in chain:
+                continue
+            if any(q.start == c.end or q.end == c.start or
+                   q.start == c.end + 1 and words[c.end] in _CONJUNCTIONS or
+                   q.end + 1 == c.start and words[q.end] in _CONJUNCTIONS for c in chain):
+                chain.append(q)
+                grown = True
+    return chain
+
+
+def _apposed(low: str, found: List[Mention],
+             refs: Optional[Dict[str, FrozenSet[str]]] = None) -> List[Mention]:
+    """'E2-F1-13 至 E2-F1-17 的微型教室', '1B-202 的办公室', 'VIP 会议室（1B-109）', '1B-109
+    VIP 会议室': a kind word beside precise places describes them; it stands for those of
+    them that are of its kind (nothing more). ``refs`` learns what each such kind word
+    described, for a later 'this room' ('该会议室')."""
     words = low.split()
     out = []
     for m in found:
         if m.kind in ("usage", "alias"):
             before = [q for q in found if q.kind in ("room_number", "name") and
                       (q.end == m.start or q.start == m.end or q.end + 1 == m.start and
-                       (words[q.end] in ("的", "of", "the") or CJK_RE.match(words[q.end])))]
+                       (words[q.end] in ("的", "of", "the") or
+                        words[q.end] not in _CONJUNCTIONS and
+                        (CJK_RE.match(words[q.end]) or
+                         re.fullmatch(r"[a-z]{2,4}", words[q.end]))))]
             if before:
-                inside = frozenset().union(*(q.areas for q in before)) & m.areas
+                before = _listed(words, found, before)
+                described = frozenset().union(*(q.areas for q in before))
+                if refs is not None:
+                    refs[m.phrase] = described
+                inside = described & m.areas
                 if not inside:
                     continue
                 m = Mention(m.phrase, m.kind, inside, m.vague, m.start, m.end, m.level)
         out.append(m)
     return out
+
+
+# words pointing back at a place named before ('该会议室', '这几段走廊', 'these rooms')
+_DEMONSTRATIVES = {"这", "该", "此", "这些", "那", "那些", "上述", "以上", "这个", "那个",
+                   "these", "this", "those", "said", "above", "diese", "dieser", "diesen",
+                   "dieses", "jene", "jenen"}
+_MEASURES = {"几段", "段", "间", "个", "两个", "几个", "几间", "两间", "些", "条", "几条", "部",
+             "两部", "处", "几处", "two", "zwei", "beiden", "both"}
+
+
+def _referring(words: List[str], m: Mention) -> bool:
+    """A kind word after a demonstrative ('该会议室', '这 几段 走廊', 'these rooms')."""
+    i = m.start - 1
+    if i >= 1 and words[i] in _MEASURES:
+        i -= 1
+    return i >= 0 and words[i] in _DEMONSTRATIVES
+
+
+def _resolve_references(low: str, found: List[Mention], refs: Dict[str, FrozenSet[str]]
+                        ) -> Tuple[List[Mention], Set[Tuple[str, int]]]:
+    """A clause's places with each kind word after a demonstrative standing for what the
+    notice named with it before ('VIP 会议室 1B-209 … 该会议室': 1B-209). Returns the
+    places and the (phrase, start) of those resolved."""
+    words = low.split()
+    out: List[Mention] = []
+    resolved: Set[Tuple[str, int]] = set()
+    for m in found:
+        if m.kind in ("usage", "alias") and m.phrase in refs and _referring(words, m):
+            resolved.add((m.phrase, m.start))
+            m = Mention(m.phrase, m.kind, refs[m.phrase], False, m.start, m.end, m.level)
+        out.append(m)
+    return out, resolved
+
+
+def _each_of_part(low: str, found: List[Mention]) -> List[Mention]:
+    """'C 区一楼各走廊', 'jeder Flur im 2. OG': 'each' before a kind word with a sector or
+    floor in its clause means all of that kind there (a place, not a vague mention)."""
+    if not any(m.kind in ("sector", "floor") for m in found):
+        return found
+    words = low.split()
+    return [Mention(m.phrase, m.kind, m.areas, False, m.start, m.end, m.level)
+            if m.vague and m.start > 0 and words[m.start - 1] in ("各", "每个", "每条")
+            else m for m in found]
+
+
+def _learn_references(found: List[Mention], refs: Dict[str, FrozenSet[str]],
+                      resolved: Set[Tuple[str, int]]) -> None:
+    """What each kind word of a clause stood for, unless apposition taught it already."""
+    for m in found:
+        if m.kind in ("usage", "alias") and (m.phrase, m.start) not in resolved:
+            refs.setdefault(m.phrase, m.areas)
 
 
 def _kept_open(roles: List[PlaceRole], role: str) -> Set[str]:
@@ -375,6 +489,23 @@ def _kept_open(roles: List[PlaceRole], role: str) -> Set[str]:
     restriction leaves them out), at any time (no window of their own)."""
     return {a for r in roles if r.role == role and r.start is None
             and _precise(r.kind, r.areas) for a in r.areas}
+
+
+def _kept_out(r: PlaceRole, open_: Set[str], instead: Set[str]) -> PlaceRole:
+    """A restricted mention without the places the notice keeps open: one naming more
+    than them ('the 2nd floor', 'E2-F1-13 至 E2-F1-17', the Mars Lab on both floors)
+    loses them all; a broad one naming only them loses the alternatives and, if hard,
+    the unaffected ('the hall is not closed, but crowded': soft); a precise one naming
+    only them keeps them (the notice says both)."""
+    if r.role != "restricted":
+        return r
+    kept = open_ | instead
+    if set(r.areas) - kept:
+        return replace(r, areas=tuple(a for a in r.areas if a not in kept))
+    if not _precise(r.kind, r.areas):
+        return replace(r, areas=tuple(a for a in r.areas if a not in instead and
+                                      not (a in open_ and r.strength == ns.HARD)))
+    return r
 
 
 def _precise(kind: str, areas: Sequence[str]) -> bool:
@@ -451,7 +582,8 @@ class EventJudge:
         seen: List[str] = []                  # why named places were not restricted
         restricting: List[str] = []            # sentences that restricted a place
         roles: List[PlaceRole] = []            # every place named, with its role
-        read = [(s, self._places(s, specific, roles, msg.send_time or now))
+        refs: Dict[str, FrozenSet[str]] = {}
+        read = [(s, self._places(s, specific, roles, msg.send_time or now, refs))
                 for s in _sentences(("" if _REPLY.match(msg.subject) else msg.subject) +
                                     "\n\n" + msg.text)]
         denial = ns.find(ns.DENIAL, _norm(whole), asserted=False)
@@ -484,11 +616,7 @@ class EventJudge:
             hard, soft = set(), set()
         open_, instead = _kept_open(roles, "unaffected"), _kept_open(roles, "alternative")
         if open_ or instead:           # 'the 2nd floor is closed; room 201 stays open'
-            roles = [replace(r, areas=tuple(
-                a for a in r.areas if a not in instead and
-                not (a in open_ and r.strength == ns.HARD)))
-                if r.role == "restricted" and not _precise(r.kind, r.areas) else r
-                for r in roles]
+            roles = [_kept_out(r, open_, instead) for r in roles]
             roles = [r for r in roles if r.areas]
             hard = {a for r in roles if r.role == "restricted" and r.strength == ns.HARD
                     for a in r.areas}
@@ -502,7 +630,8 @@ class EventJudge:
 
     # --- the parts of a reading --------------------------------------------------------
     def _places(self, sentence: str, specific: List[Mention], role_log: List[PlaceRole],
-                sent: Optional[datetime] = None) -> List[Mention]:
+                sent: Optional[datetime] = None,
+                refs: Optional[Dict[str, FrozenSet[str]]] = None) -> List[Mention]:
         """The places a sentence names: not vague, not in a clause about a place that
         stays available or about a facility outside this map. The places of a clause
         with another role (the alternative, unaffected, where something is) and the
@@ -513,19 +642,24 @@ class EventJudge:
         ends = ns.read(_norm(sentence)).end     # '已修复，现恢复正常使用': an end, not 'as usual'
         roles = [None if r == "unaffected" and ends else r for r in map(ns.role, lows)]
         for i in range(len(parts) - 2, -1, -1):      # 'X and Y are not affected'
-            if roles[i] is None and roles[i + 1] and not ns.restricting_cue(lows[i]):
+            if roles[i] is None and roles[i + 1] and not ns.restricting_cue(lows[i]) and \
+                    not ns.find(ns.SERVICES, lows[i + 1], asserted=False):  # '有线网络不受影响
                 roles[i] = roles[i + 1]
         marks: List[bool] = []
+        refs = {} if refs is None else refs          # what the notice's kind words named
         local: Optional[List[Mention]] = None        # the sentence's own precise places
         for clause, low, why in zip(parts, lows, roles):
-            found = find_mentions(self.lexicon, clause)
+            found, resolved = _resolve_references(
+                low, _each_of_part(low, find_mentions(self.lexicon, clause)), refs)
             if not why and _about_parts(low):
                 why = "location"                  # 'windows in the labs must be closed'
             if why:
                 when = time_window(clause, sent, sent or datetime.now())[:2] \
                     if has_time(clause) else (None, None)
-                said = _qualify_floors(_by_sector([p for p in found if not p.vague]),
-                                       self.lexicon)
+                said = _qualify_floors(_sectors_of(low, [p for p in found if not p.vague],
+                                                   self.lexicon), self.lexicon)
+                said = _apposed(low, said, refs)
+                _learn_references(said, refs, resolved)
                 role_log += [PlaceRole(p.phrase, tuple(sorted(p.areas)), why, start=when[0],
                                        end=when[1],
                                        kind=p.kind)
@@ -533,14 +667,20 @@ class EventJudge:
             if why or ns.foreign(_blank(clause, found)) or self._other_floor(low):
                 continue
             other = [p for p in found if _sub_kind(low, p) or _organisation(clause, p)]
-            found = _by_sector([p for p in found if not p.vague and p not in other and
-                                not any(o.start - 1 <= p.end <= o.start for o in other)])
-            found = self._coded(low, _apposed(low, _floor_qualifiers(low, found)))
+            found = _sectors_of(low, [p for p in found if not p.vague and p not in other and
+                                      not any(o.start - 1 <= p.end <= o.start for o in other)],
+                                self.lexicon)
+            found = self._coded(low, _apposed(low, _floor_qualifiers(low, found), refs))
+            _learn_references(found, refs, resolved)
             landmarks = _landmarks(low, found)
             if local is None:
                 local = [q for q in find_mentions(self.lexicon, sentence)
                          if q.kind in ("name", "room_number", "occupant")]
             for p in found:
+                if (p.phrase, p.start) in resolved:   # 'this room': the one named before
+                    out.append(p)
+                    marks.append(False)
+                    continue
                 narrowed = _narrow(p, local)          # the sentence's own places first
                 wide = p.kind not in ("sector", "floor")  # a sector: by its own sentence
                 out.append(narrowed if narrowed is not p or not wide else _narrow(p, specific))

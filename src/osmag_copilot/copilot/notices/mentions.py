@@ -119,6 +119,7 @@ class Mention:
 
 
 _WING_RE = re.compile(r"^[A-Za-z]+\d+([a-z])-F\d+$")
+_WING_LEAF_RE = re.compile(r"^([A-Za-z]+\d+[a-z])-F\d+-")      # 'E1c-F2-01': wing E1c
 
 
 def _name_code(name: str) -> Optional[str]:
@@ -201,6 +202,15 @@ class PlaceLexicon:
             if letter not in self.sectors and leaves:
                 self.sectors[letter] = set(leaves)
                 self.sector_floors[letter] = set(leaves)
+        for letter, leaves in self.sectors.items():
+            # its part on other floors also holds the leaves named with its wing's code
+            # ('E1c-F2-01' under a parent 'E1c-F2' that the map does not hold)
+            codes = {m.group(1).lower() for a in leaves
+                     for m in [_WING_LEAF_RE.match(osm_map.areas[a].name or "")] if m}
+            self.sector_floors[letter] |= {
+                a for a in osm_map.leaf_ids
+                for m in [_WING_LEAF_RE.match(osm_map.areas[a].name or "")]
+                if m and m.group(1).lower() in codes}
 
     def _add_name_parts(self, name: str, leaves: Set[str]) -> None:
         """A compound name's parts ('测试实验研究室（湿） E1d-F1-14'): its room number

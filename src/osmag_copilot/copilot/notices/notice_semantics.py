@@ -141,10 +141,11 @@ _DE_ZH: Dict[str, Tuple[str, ...]] = {
                "渗水", "积水", "危险", "应急", "有毒", "熏蒸", "消杀", "灭虫", "漏电"),
     "prohibition": (r"nicht betreten", r"betreten verboten", r"nicht (?:benutzen|benutzt)",
                     r"verboten", r"untersagt", "禁止", "请勿进入", "请勿通行", "不得进入",
-                    "不得通行", "严禁", "勿入", "不要进入", "不要通行", "请勿使用", "不得使用"),
+                    "不得通行", "严禁", "勿入", "不要进入", "不要通行", "请勿使用", "不得使用",
+                    "闲人免进", "非请勿入", "谢绝入内", "谢绝进入"),
     "outage": (r"ausser betrieb", r"defekt", r"gestoert", r"nicht in betrieb", r"ausfall\w*",
                "停用", "停运", "暂停使用", "故障", "停止运行", "无法使用", "不能使用",
-               "停止使用", "暂停运行"),
+               "停止使用", "暂停运行", "中断"),
     "crowd": (r"feier\w*", r"veranstaltung\w*", r"empfang", r"besucher\w*", r"gaeste\w*",
               r"ausstellung\w*", r"fuehrung\w*", r"andrang", r"(?:sehr |ueber)voll",
               r"packed", r"full of people", "人很多", "人员密集", "聚会", "典礼", "仪式", "展览",
@@ -153,7 +154,7 @@ _DE_ZH: Dict[str, Tuple[str, ...]] = {
     "works": (r"wartung\w*", r"reparatur\w*", r"handwerker\w*", r"techniker\w*",
               r"geruest\w*", r"malerarbeiten", r"laerm\w*", r"arbeiten", "维修", "检修",
               "维护", "保养", "维保", "工人", "梯子", "脚手架", "粉刷", "油漆", "噪音", "作业",
-              "安装", "布线"),
+              "安装", "布线", "割接", "调试"),
     "cleaning": (r"reinigung\w*", r"gereinigt", r"gewachst", r"nass", r"rutschig",
                  "清洁", "保洁", "打蜡", "拖地", "清洗", "湿滑", "地滑", "消毒", "地面湿"),
     "avoidance": (r"meiden", r"vermeiden", r"umgehen", "绕行", "避开", "尽量不要", "尽量避免",
@@ -187,7 +188,7 @@ AVAILABLE: Tuple[str, ...] = _AVAILABLE_EN + (
     r"nicht betroffen", r"wie gewohnt", r"(?:bleibt|bleiben|weiterhin) (?:offen|geoeffnet|"
     r"nutzbar|zugaenglich|erreichbar)", r"normal geoeffnet", "不受影响", "照常", "正常开放", "正常使用", "正常运行",
     "仍可", "仍然开放", "如常", "不影响", "不封闭", "不关闭", "正常通行", "可正常", "可以通行",
-    "可通行", r"nicht gesperrt",
+    "可通行", "可以正常", "正常通过", r"nicht gesperrt",
     r"not (?:be )?closed", r"(?:remains?|stays?) (?:passable|accessible|usable)")
 SERVICES: Tuple[str, ...] = _SERVICES_EN + (
     r"netzwerk\w*", r"wlan", r"drucker\w*", r"warmwasser", "网络", "无线", "断网", "邮件",
@@ -221,7 +222,8 @@ ALTERNATIVE = (r"instead", r"please use", r"detour", r"alternative\w*",
                "改到", "改在", "移至", "搬到", "改至",
                r"divert\w*", r"reroute\w*", r"stattdessen", r"ausweich\w*", r"umleitung",
                r"bitte (?:den|die|das) \w+ (?:benutzen|nutzen)", "请走", "改走", "绕行至",
-               "绕道", "请使用", "改用", "可使用", "可走", "改道", "请从", "经由", "请改")
+               "绕道", "请使用", "改用", "可使用", "可走", "改道", "请从", "经由", "请改",
+               "改乘", "请乘坐", "可乘坐", r"(?:please )?take the \w+ instead")
 LOCATION = (r"collect\w*", r"pick(?:ed)? up", r"hand(?:ed)? out", r"sign in",
             r"assembly point", r"meeting point", r"sammelplatz", r"treffpunkt", "集合点",
             r"register\w*", r"abhol\w*", r"abgeholt", r"ausgegeben", "领取", "取件",
@@ -244,11 +246,17 @@ _NEGATED_ZH = re.compile(r"(?:不|未|无需|没有|并未|不会|不再|不在|
 _REFERENCE_EN = re.compile(r"\b(?:during|throughout|waehrend)\s+(?:the\s+|der\s+|den\s+|"
                            r"die\s+|these\s+|this\s+)?(?:\w+\s+)?$")
 _REFERENCE_ZH = re.compile(r"^(?:期间|时期|过程中|结束|完成|完毕)")
+# a cue whose object is a time, not a place ('请避开该时段', 'avoid these hours')
+_TIME_OBJECT = re.compile(r"^\s*(?:(?:the|this|that|these|those|peak|rush|busy)\s+)*"
+                          r"(?:hours?|times?|period|slot)\b|^(?:该|此|这个|这段|上述|高峰)?"
+                          r"(?:时段|时间段|时间|高峰期|高峰)")
 
 
 def _asserted(text: str, m: "re.Match[str]", cjk: bool) -> bool:
     """Whether the cue ``m`` of ``text`` is asserted: not negated, not a reference."""
     before, after = text[:m.start()], text[m.end():]
+    if _TIME_OBJECT.match(after):
+        return False
     if cjk:
         return not (_NEGATED_ZH.search(before.rstrip()) or
                     _REFERENCE_ZH.search(after.lstrip()))
@@ -334,7 +342,7 @@ def read(text: str, blanked: str = "") -> Reading:
     """The categories of one normalised sentence (a service, looked for in ``blanked``:
     the text with the map's place names blanked, drops the works, cleaning, crowd and
     avoidance cues, and the outage cue for non-vertical places)."""
-    service = find(SERVICES, blanked or text)
+    service = find(SERVICES, blanked or text, asserted=False)   # 'during the works, Wi-Fi …'
     cues: Dict[str, str] = {}
     for cat in RESTRICTING:
         if service and cat not in KEPT_WITH_SERVICE and cat is not OUTAGE:

@@ -39,6 +39,10 @@ _CLOCK = r"\d{1,2}(?::\d{2})?\s*(?:am|pm|a\.m\.|p\.m\.)?"
 _CLOCK_RANGE_RE = re.compile(rf"\b(?:from\s+|between\s+)?(?P<a>{_CLOCK})\s*"
                              rf"(?:to|until|till|and|-|–)\s*(?P<b>{_CLOCK})", re.IGNORECASE)
 _CLOCK_UNTIL_RE = re.compile(r"\b(?:until|till|to)\s+(?P<b>\d{1,2}:\d{2})", re.IGNORECASE)
+# an end time with no start ('today until 20:00', 'bis 18 Uhr', '17:00前')
+_CLOCK_END_RE = re.compile(r"\b(?:until|till|before|by)\s+(?P<b>\d{1,2}(?::\d{2}|\s*[ap]m\b)"
+                           r"(?:\s*[ap]m\b)?)|"
+                           r"(?P<c>\d{1,2}:\d{2})\s*(?:前|为止|之前)", re.IGNORECASE)
 _CLOCK_FROM_RE = re.compile(rf"\b(?:from|after|starting at|as of)\s+(?P<a>{_CLOCK})",
                             re.IGNORECASE)
 _DURATION_RE = re.compile(r"\b(?:about|around|approximately|roughly|for|last(?:s)?|"
@@ -154,6 +158,12 @@ def _clock_range(text: str, day: datetime) -> Optional[Tuple[datetime, datetime]
             return ta, tb
         return ta, datetime.combine(day.date(), END_OF_DAY)
     return None
+
+
+def _clock_end(text: str, day: datetime) -> Optional[datetime]:
+    """The end time of a day's restriction that states no start ('until 20:00')."""
+    m = _CLOCK_END_RE.search(text)
+    return _clock(m.group("b") or m.group("c"), day) if m else None
 
 
 _EN_MONTHS = ("January", "February", "March", "April", "May", "June", "July", "August",
@@ -334,7 +344,10 @@ def time_window(text: str, sent: Optional[datetime], now: datetime
     duration = _duration(text)
     if _FURTHER_RE.search(text):
         start = dates[0] if dates else base
-        if start.date() == base.date() and start < base and not _clock_range(text, start):
+        since = _clock_range(text, start) if dates else None
+        if since:
+            start = since[0]              # 'from July 8, 9:00 until further notice'
+        elif start.date() == base.date() and start < base:
             start = base                  # since this morning ... until further notice
         return start, start + FURTHER_NOTICE, f"from {start:%Y-%m-%d %H:%M} until further " \
                                               f"notice"
@@ -357,6 +370,10 @@ def time_window(text: str, sent: Optional[datetime], now: datetime
             rng = _clock_range(text, first)
             if rng:
                 return rng[0], rng[1], f"{first:%b %d} {rng[0]:%H:%M}-{rng[1]:%H:%M}"
+            end = _clock_end(text, first)
+            if end is not None and end > max(first, base):    # 'today until 20:00'
+                start = max(first, base)
+                return start, end, f"{start:%Y-%m-%d %H:%M} until {end:%H:%M}"
         if len(dates) >= 2 and last.date() > first.date():
             rng = _clock_range(text, first)     # 'July 8 to July 11, daily 8:00-18:00'
             if rng and rng[1].date() == last.date() == first.date() + timedelta(days=1):
