@@ -115,8 +115,10 @@ WHOLE = re.compile(r"\b(?:whole|entire|gesamte\w*|ganze\w*)\b|整层|全层|整�
 
 def _sector_qualifies(places: List[Mention], sentence: str = "") -> List[Mention]:
     """'rooms 1D-104 and 1D-106 (ground floor, D sector)': beside precise places a
-    sector only says where they are (unless the sentence says it is meant whole)."""
-    if WHOLE.search(_norm(sentence)) or WHOLE.search(sentence):
+    sector only says where they are (unless the sentence says it is meant whole, or that
+    it includes them: 'im C-Sektor (Räume 2C-201 bis 2C-208 inkl. Flur)')."""
+    if WHOLE.search(_norm(sentence)) or WHOLE.search(sentence) or \
+            _INCLUDING.search(_norm(sentence)):
         return places
     if any(p.kind in ("name", "room_number", "occupant") for p in places):
         return [p for p in places if p.kind != "sector"]
@@ -147,7 +149,7 @@ def _by_sector(found: List[Mention], lexicon: PlaceLexicon) -> List[Mention]:
 
 
 # 'B sector (including the main hall)': the sector is meant whole, the place is a part
-_INCLUDING = re.compile(r"\b(?:including|incl|inklusive|einschliesslich|samt)\b|包括|包含")
+_INCLUDING = re.compile(r"\b(?:including|incl|inkl|inklusive|einschliesslich|samt)\b|包括|包含")
 # 'on both floors', '各楼层': a sector on every floor it spans
 _ALL_FLOORS = re.compile(r"\b(?:both|all|every|each) (?:floors?|levels?|storeys?|stories)\b|"
                          r"\b(?:allen|beiden) (?:etagen|stockwerken|geschossen)\b|"
@@ -166,7 +168,10 @@ def _sectors_of(low: str, found: List[Mention], lexicon: PlaceLexicon) -> List[M
     its other places unless it includes them ('B sector, including the hall')."""
     if _ALL_FLOORS.search(low):
         found = _on_all_floors(found, lexicon)
-    return found if _INCLUDING.search(low) else _by_sector(found, lexicon)
+    narrowed = _by_sector(found, lexicon)
+    if _INCLUDING.search(low):          # the sector itself stays, whole
+        narrowed += [m for m in found if m.kind == "sector" and m not in narrowed]
+    return narrowed
 
 
 _PLACE_NOUNS = {w for group in USAGE_WORDS for w in group} | {
@@ -360,8 +365,7 @@ def _sub_kind(low: str, m: Mention) -> bool:
         (tag == "a" or tag == "b" and len(before) >= 2)
 
 
-_ORGANISATION = re.compile(f"^\\s*(?:与|和|及)?[{CJK}]{{0,4}}(?:处|部|科|办|中心|委员会)"
-                           f"(?:通知|发布|提醒|\\s*[:：]|\\s*$)")
+_ORGANISATION = re.compile(f"^\\s*{ns.ORGANISATION_ZH}(?:通知|发布|提醒|\\s*[:：]|\\s*$)")
 
 
 def _organisation(clause: str, m: Mention) -> bool:
@@ -380,12 +384,14 @@ _REPLY = re.compile(r"^\s*(?:re|aw|fw|fwd|wg|update|nachtrag)\b\s*[:：]?|^\s*(?
 
 
 _CONJUNCTIONS = {"and", "or", "to", "und", "oder", "bis", "和", "及", "与", "或", "至", "到",
-                 "以及", "还有"}
+                 "以及", "还有", "plus", "with", "mit", "samt", "sowie", "also", "auch", "incl",
+                 "inkl", "包括", "包含"}
 
 
-def _listed(words: List[str], found: List[Mention], seed: List[Mention]) -> List[Mention]:
+def _listed(words: List[str], found: List[Mention], seed: List[Mention],
+            adjacent: bool = True) -> List[Mention]:
     """``seed`` with the precise places listed with it ('1A-101, 1A-102 and 1A-104':
-    next to each other, or with one conjunction between)."""
+    next to each other (unless not ``adjacent``), or with one conjunction between)."""
     precise = sorted((q for q in found if q.kind in ("room_number", "name")),
                      key=lambda q: q.start)
     chain = list(seed)
@@ -395,7 +401,7 @@ def _listed(words: List[str], found: List[Mention], seed: List[Mention]) -> List
         for q in precise:
             if q in chain:
                 continue
-            if any(q.start == c.end or q.end == c.start or
+            if any(adjacent and (q.start == c.end or q.end == c.start) or
                    q.start == c.end + 1 and words[c.end] in _CONJUNCTIONS or
                    q.end + 1 == c.start and words[q.end] in _CONJUNCTIONS for c in chain):
                 chain.append(q)
@@ -481,6 +487,27 @@ def _learn_references(found: List[Mention], refs: Dict[str, FrozenSet[str]],
     for m in found:
         if m.kind in ("usage", "alias") and (m.phrase, m.start) not in resolved:
             refs.setdefault(m.phrase, m.areas)
+
+
+# an alternative by moving: the places after it are where things go, those before it
+# where they were ('the meetings held in 2A-203 move to 1A-103', '原定在该会议室的会议请改到…')
+_MOVED_TO = re.compile(r"\b(?:moved?|moves|moving|relocated?|relocating|shifted) to\b|"
+                       r"\bverlegt (?:nach|in|ins)\b|改到|改在|移至|搬到|改至|迁至|挪到")
+
+
+def _moved_to(low: str, places: List[Mention]) -> List[Mention]:
+    """The places of an alternative clause after its 'moved to' (all when it has none)."""
+    words = low.split()
+    m = _MOVED_TO.search(low)
+    if m is not None:
+        at = len(low[:m.start()].split())
+    else:
+        m = _MOVED_TO.search(compact(low))   # a Chinese cue cut into words by jieba
+        if m is None:
+            return places
+        at = next((i for i in range(len(words) + 1)
+                   if len(compact(" ".join(words[:i]))) >= m.start()), len(words))
+    return [p for p in places if p.start >= at] or places
 
 
 def _kept_open(roles: List[PlaceRole], role: str) -> Set[str]:
@@ -660,6 +687,8 @@ class EventJudge:
                                                    self.lexicon), self.lexicon)
                 said = _apposed(low, said, refs)
                 _learn_references(said, refs, resolved)
+                if why == "alternative":
+                    said = _moved_to(low, said)
                 role_log += [PlaceRole(p.phrase, tuple(sorted(p.areas)), why, start=when[0],
                                        end=when[1],
                                        kind=p.kind)
@@ -672,7 +701,7 @@ class EventJudge:
                                 self.lexicon)
             found = self._coded(low, _apposed(low, _floor_qualifiers(low, found), refs))
             _learn_references(found, refs, resolved)
-            landmarks = _landmarks(low, found)
+            landmarks = _listed(low.split(), found, _landmarks(low, found), adjacent=False)
             if local is None:
                 local = [q for q in find_mentions(self.lexicon, sentence)
                          if q.kind in ("name", "room_number", "occupant")]

@@ -9,12 +9,12 @@ from __future__ import annotations
 
 import re
 from dataclasses import dataclass
-from typing import Dict, FrozenSet, Iterable, List, Optional, Set, Tuple
+from typing import Callable, Dict, FrozenSet, Iterable, List, Optional, Set, Tuple
 
 from ...map.area import AreaType, VerticalKind
 from ...map.osmag_map import OsmAgMap, level_value
 from ...map.semantic_index import room_key
-from .segment import CJK, add_words, fold, words as normalize_text
+from .segment import CJK, add_words, fold, pinyin, words as normalize_text
 
 # usage words of one kind of place in each language a map may use (en, de, zh); a map
 # naming a kind in one language is found by the others
@@ -232,7 +232,10 @@ class PlaceLexicon:
         for run in re.findall(f"[{CJK}]+", rest):
             for kind_words in USAGE_WORDS:
                 for w in kind_words:
-                    if re.search(f"[{CJK}]", w) and w in run and (w,) != (run,):
+                    # a kind word inside the run; an elevator word also as the whole run
+                    # ('货梯': that group of elevators, not every elevator)
+                    if re.search(f"[{CJK}]", w) and w in run and \
+                            ((w,) != (run,) or kind_words is USAGE_WORDS[0]):
                         self.phrases.setdefault((w,), ("usage", set()))[1].update(leaves)
 
     def _add_usage_words(self) -> None:
@@ -316,7 +319,7 @@ def find_mentions(lexicon: PlaceLexicon, text: str) -> List[Mention]:
     """Places named in ``text``, longest phrase first, no two overlapping."""
     norm = canonical(text)
     norm = _OF_SECTOR_RE.sub(lambda m: f"{m.group(2)} sector {m.group(1)}", norm)
-    words = norm.split()
+    words = _spelt_digits([_digits(w) for w in norm.split()])
     taken = [False] * len(words)
     out: List[Mention] = []
 
@@ -337,7 +340,7 @@ def find_mentions(lexicon: PlaceLexicon, text: str) -> List[Mention]:
                     (words[i - 1] in _VAGUE or _counted(words, i))
                 claim(i, i + n, hit[0], hit[1], vague)
     for i in range(len(words)):                       # room numbers in any spelling
-        for n in (3, 2, 1):
+        for n in (5, 4, 3, 2, 1):
             if i + n > len(words) or any(taken[i:i + n]):
                 continue
             joined = "".join(words[i:i + n])
@@ -362,8 +365,62 @@ def find_mentions(lexicon: PlaceLexicon, text: str) -> List[Mention]:
     for i, w in enumerate(words):                     # "Soeren's office": one name of a person
         if not taken[i] and w in lexicon.people:
             claim(i, i + 1, "occupant", lexicon.people[w])
+    if lexicon.people:
+        _chinese_names(lexicon, words, taken, claim)
     out = _ranges(lexicon, words, sorted(out, key=lambda m: m.start))
     return _drop_qualifiers(out)
+
+
+_CJK_WORD = re.compile(f"^[{CJK}]+$")
+_ZH_DIGITS = str.maketrans("零〇一二三四五六七八九", "00123456789")
+_TYPO_DIGITS = str.maketrans("ol", "01")
+
+
+def _spelt_digits(words: List[str]) -> List[str]:
+    """Runs of at least three one-character Chinese digits ('二 零 五', as jieba cuts
+    them) as digits, one word each (the words keep their places)."""
+    out = list(words)
+    i = 0
+    while i < len(out):
+        j = i
+        while j < len(out) and len(out[j]) == 1 and out[j] in "零〇一二三四五六七八九":
+            j += 1
+        if j - i >= 3:
+            out[i:j] = [w.translate(_ZH_DIGITS) for w in out[i:j]]
+        i = max(j, i + 1)
+    return out
+
+
+def _digits(word: str) -> str:
+    """A number spelt digit by digit in Chinese ('二零五': 205) or with a letter for a
+    digit ('2o9': 209), as a room number is."""
+    if len(word) >= 3 and all(c in "零〇一二三四五六七八九" for c in word):
+        return word.translate(_ZH_DIGITS)
+    if len(word) <= 4 and re.fullmatch(r"[0-9ol]*\d[0-9ol]*", word) and re.search("[ol]", word):
+        return word.translate(_TYPO_DIGITS)
+    return word
+
+
+def _chinese_names(lexicon: PlaceLexicon, words: List[str], taken: List[bool],
+                   claim: Callable[[int, int, str, Iterable[str]], None]) -> None:
+    """'张佳杰老师': a person named in Chinese, read in pinyin (surname, then the given
+    name as one word), who occupies an area under a pinyin name ('Jiajie Zhang')."""
+    for i in range(len(words)):
+        for n in (3, 2, 1):                           # jieba may cut a name apart
+            part = words[i:i + n]
+            if len(part) < n or any(taken[i:i + n]) or not all(_CJK_WORD.match(w) for w in part):
+                continue
+            name = "".join(part)
+            syllables = pinyin(name) if 2 <= len(name) <= 4 else []
+            if len(syllables) < 2:
+                continue
+            given = "".join(syllables[1:])
+            if given == syllables[0]:                 # '谢谢' is no person
+                continue
+            areas = lexicon.people.get(syllables[0], set()) & lexicon.people.get(given, set())
+            if areas:
+                claim(i, i + n, "occupant", areas)
+                break
 
 
 _RANGE_WORDS = {"to", "through", "thru", "until", "bis", "至", "到", "till"}

@@ -195,7 +195,10 @@ SERVICES: Tuple[str, ...] = _SERVICES_EN + (
     "打印", "电话", "系统", "服务器", "网速", "热水", "冷水", "供水")
 FOREIGN: Tuple[str, ...] = _FOREIGN_EN + (
     r"mensa", r"wohnheim\w*", r"bibliothek", r"turnhalle", r"parkplatz", "食堂", "宿舍",
-    "体育馆", "图书馆", "医院", "停车场", "校医院", "其他校区")
+    "体育馆", "图书馆", "医院", "停车场", "校医院", "其他校区",
+    r"verwaltungsgebaeude", r"nachbargebaeude", r"gebaeude \d+",
+    r"(?:other|neighbou?ring|next|adjacent) building", "行政楼", "行政中心楼", "行政大楼",
+    "[0-9一二三四五六七八九十]+号楼", "隔壁楼", "对面楼", "其他楼", "另一栋")
 WARNING = (r"warn\w*", r"alert\w*", r"expected", r"forecast\w*", r"advisory", r"warnung\w*",
            r"erwartet", "预警", "警报", "预报", "警告")
 NETWORK = (r"wi ?fi", r"wireless", r"network\w*", r"internet", r"wlan", r"netzwerk\w*",
@@ -399,10 +402,13 @@ def role(text: str) -> Optional[str]:
 
 
 # an organisation named after a facility ('Library and Information Center', '图书馆信息中心',
-# 'Canteen Management Office'): a sender, not a place outside the map
+# 'Canteen Management Office', '实验室与设备处'): a sender, not a place; ORGANISATION_ZH is
+# the Chinese office words (also read by the event judge)
+ORGANISATION_ZH = (f"(?:与|和|及)?[{CJK}]{{0,4}}(?:中心|处(?!理)|部(?!分)|科|办(?!事|理|公)|"
+                   f"委员会)")
 _ORGANISATION = re.compile(r"^\W*(?:(?:and|&|und)\s+)?(?:\w+\s+){0,2}(?:cent(?:er|re)|office|"
                            r"department|services|service|team|committee|management|"
-                           r"verwaltung|abteilung)\b|^\s*(?:[\u4e00-\u9fff]{0,4}(?:中心|处|部|办))")
+                           r"verwaltung|abteilung)\b|^\s*" + ORGANISATION_ZH)
 
 
 def foreign(text: str) -> Optional[str]:

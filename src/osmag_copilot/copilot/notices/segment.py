@@ -71,6 +71,43 @@ def word_tag(word: str) -> str:
     return _TAGS.get(word, "") if _TAGS is not None else ""
 
 
+# the Unicode Character Database's Mandarin readings (Debian's unicode-data), for matching
+# a person named in Chinese ('张佳杰') with a map's pinyin occupant ('Jiajie Zhang')
+UNIHAN_READINGS = "/usr/share/unicode/Unihan_Readings.txt.bz2"
+_READINGS: Optional[Dict[str, str]] = None
+
+
+def _readings() -> Dict[str, str]:
+    """Character -> its first Mandarin reading without tones, read once per process (an
+    empty table, and so no pinyin matching, when the file is absent)."""
+    global _READINGS
+    if _READINGS is None:
+        with _LOCK:
+            if _READINGS is None:
+                table: Dict[str, str] = {}
+                try:
+                    import bz2
+                    with bz2.open(UNIHAN_READINGS, "rt", encoding="utf-8") as f:
+                        for line in f:
+                            if "\tkMandarin\t" in line:
+                                code, _, reading = line.rstrip("\n").split("\t")
+                                plain = unicodedata.normalize("NFD", reading.split()[0])
+                                table[chr(int(code[2:], 16))] = "".join(
+                                    c for c in plain if not unicodedata.combining(c))
+                except (OSError, ValueError, EOFError):
+                    table = {}
+                _READINGS = table
+    return _READINGS
+
+
+def pinyin(word: str) -> List[str]:
+    """The syllables of a Chinese word without tones ('张佳杰' -> zhang, jia, jie), or []
+    when a character has no reading."""
+    table = _readings()
+    out = [table.get(c, "") for c in word]
+    return out if all(out) else []
+
+
 def add_words(names: Iterable[str]) -> None:
     """Chinese names of a map as words of jieba's dictionary (each run kept whole)."""
     runs = {r for n in names for r in _CJK_RUN.findall(fold(n)) if len(r) >= 2}
@@ -136,5 +173,5 @@ def clauses(sentence: str) -> List[str]:
     return [c for c in _CLAUSE_RE.split(sentence) if c and c.strip()]
 
 
-__all__ = ["fold", "fold_plain", "has_cjk", "add_words", "cut_cjk", "words", "compact",
+__all__ = ["fold", "fold_plain", "has_cjk", "pinyin", "add_words", "cut_cjk", "words", "compact",
            "sentences", "clauses", "CJK"]
