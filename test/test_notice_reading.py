@@ -1,7 +1,7 @@
 """Reading a notice, stage by stage (issue 22): segmenting, place mentions, roles,
 categories and the robot profile, windows; made-up examples in English, German, Chinese."""
 import time
-from datetime import datetime
+from datetime import datetime, timedelta
 
 import pytest
 
@@ -380,3 +380,98 @@ def test_places_not_part_of_a_drill_stay_open(demo_map):
                                      "enter the B sector. C and D sectors are not part of "
                                      "the drill.")
     assert "SBb-F1-COR" in hard and not any(a.startswith("SBc") for a in hard)
+
+
+# --- session 4: references, lists, kept-open places, more windows -----------------------
+def test_a_demonstrative_points_back_at_the_room_named_before(demo_map):
+    _, hard, _, _ = judged(demo_map, "周二 B区一楼会议室 1B-103 有外宾来访。\n"
+                                     "届时 B区一楼走廊及该会议室禁止进入。")
+    assert hard == {"SBb-F1-03", "SBb-F1-COR"}
+    _, hard, _, _ = judged(demo_map, "On Tuesday a delegation meets in the meeting room "
+                                     "1B-103. That day this meeting room is closed.")
+    assert "SBb-F1-03" in hard and not hard & {"SBa-F1-03", "SBa-F2-03", "SBb-F2-03"}
+
+
+def test_a_kind_beside_a_room_number_describes_it_and_a_move_keeps_its_origin_out(demo_map):
+    # '1B-101 VIP 会议室': the kind word says what 1B-101 is (an office in the map): it
+    # names no other meeting room; the meeting moved to 1A-103 leaves that room open
+    _, hard, soft, _ = judged(demo_map, "关于1B-101 VIP会议室临时关闭的通知\n"
+                                        "1B-101 VIP 会议室周二全天关闭。会议改到 1A-103 召开。")
+    assert hard == {"SBb-F1-01"} and not soft
+    _, hard, _, _ = judged(demo_map, "Rooms 2A-201 to 2A-204 will be repainted on Tuesday; "
+                                     "do not enter. The meetings held in 2A-203 move to "
+                                     "1A-103.")
+    assert hard == {"SBa-F2-01", "SBa-F2-02", "SBa-F2-03", "SBa-F2-04"}
+
+
+def test_a_place_kept_open_leaves_a_range_that_names_it(demo_map):
+    _, hard, _, _ = judged(demo_map, "Rooms 2A-201 to 2A-204 are closed on Tuesday for "
+                                     "painting. 2A-203 is not affected.")
+    assert hard == {"SBa-F2-01", "SBa-F2-02", "SBa-F2-04"}
+
+
+def test_including_keeps_the_sector_whole_and_both_floors_means_both(demo_map):
+    _, _, soft, _ = judged(demo_map, "On Tuesday 20:00-23:00 the Wi-Fi in the B sector "
+                                     "ground floor (including the main hall) will be down.")
+    assert {"SBb-F1-01", "SBb-F1-COR", "SB-F1-LOBBY"} <= soft
+    assert not any(a.startswith("SBb-F2") for a in soft)
+    _, hard, _, _ = judged(demo_map, "The washrooms of A sector on both floors are closed "
+                                     "on Tuesday.")
+    assert hard == {"SBa-F1-05", "SBa-F2-05"}
+
+
+def test_each_corridor_of_a_sector_and_these_corridors(demo_map):
+    _, hard, soft, _ = judged(demo_map, "周二10:00演练：C区一楼人员沿 C 区一楼各走廊疏散至楼外集合。"
+                                        "\n演练期间这几段走廊人流较大，请尽量不要在此通行。")
+    assert soft == {"SBc-F1-COR"} and not hard
+
+
+def test_a_service_said_unaffected_does_not_open_the_places_before_it(demo_map):
+    decision, _, soft, _ = judged(demo_map, "周二22:00至周三02:00 B区二楼无线网络中断，"
+                                            "有线网络不受影响。")
+    assert decision.relevant and {"SBb-F2-01", "SBb-F2-COR"} <= soft
+
+
+def test_services_and_times_are_not_places():
+    from osmag_copilot.copilot.notices import notice_semantics as ns
+    low = canonical("During the works the Wi-Fi in the lobby will be down")
+    assert ns.read(low, low).service == "wi fi"
+    assert "avoidance" not in ns.read(canonical("搬运重物请避开该时段")).cues
+    assert "avoidance" not in ns.read(canonical("please avoid these hours")).cues
+    assert ns.read(canonical("please avoid the lobby")).cues["avoidance"] == "avoid"
+
+
+def test_an_end_time_within_the_day_and_the_start_clock_of_an_open_end():
+    sent = datetime(2025, 3, 4, 6, 50)
+    assert time_window("Heavy rain today until 20:00.", sent, sent)[:2] == (
+        sent, datetime(2025, 3, 4, 20, 0))
+    assert time_window("今天下午5点前", sent, sent)[1] == datetime(2025, 3, 4, 17, 0)
+    start, end, _ = time_window("自3月4日9点起进行检修，另行通知。", sent, sent)
+    assert start == datetime(2025, 3, 4, 9, 0) and end - start > timedelta(days=300)
+
+
+def test_a_person_named_in_chinese_is_found_by_pinyin(lexicon):
+    if not segment.pinyin("张佳杰"):
+        pytest.skip(f"no Unihan readings at {segment.UNIHAN_READINGS} (Debian unicode-data)")
+    assert segment.pinyin("张佳杰") == ["zhang", "jia", "jie"]
+    people = [m for m in find_mentions(lexicon, "请把文件送到陈美老师办公室")
+              if m.kind == "occupant"]
+    assert people and {lexicon.map.display(a) for a in people[0].areas} == {"SBb-F1-02",
+                                                                          "SBc-F2-07"}
+    assert not [m for m in find_mentions(lexicon, "谢谢大家") if m.kind == "occupant"]
+
+
+def test_room_numbers_spelt_in_chinese_digits_or_with_a_letter_o(lexicon):
+    for text in ("送到 2B 二零三", "bring it to room 2B-2O3"):
+        rooms = [m for m in find_mentions(lexicon, text) if m.kind == "room_number"]
+        assert rooms and {lexicon.map.display(a) for a in rooms[0].areas} == {"SBb-F2-03"}, \
+            text
+
+
+def test_another_building_is_foreign_and_landmark_lists_locate(demo_map):
+    decision, hard, soft, _ = judged(demo_map, "行政楼 2 号电梯周二维修停运，请前往行政楼办事的"
+                                               "老师走楼梯。")
+    assert not decision.relevant and not hard | soft
+    decision, _, _, _ = judged(demo_map, "A区两个楼梯间（靠近1A-101和1A-104两侧）周二全天粉刷，"
+                                         "楼梯暂停使用。")
+    assert not decision.relevant          # stairs only, its rooms only locate them

@@ -391,7 +391,8 @@ _CONJUNCTIONS = {"and", "or", "to", "und", "oder", "bis", "和", "及", "与", "
 def _listed(words: List[str], found: List[Mention], seed: List[Mention],
             adjacent: bool = True) -> List[Mention]:
     """``seed`` with the precise places listed with it ('1A-101, 1A-102 and 1A-104':
-    next to each other (unless not ``adjacent``), or with one conjunction between)."""
+    next to each other, or with one conjunction between; unless ``adjacent``, only room
+    numbers next to each other)."""
     precise = sorted((q for q in found if q.kind in ("room_number", "name")),
                      key=lambda q: q.start)
     chain = list(seed)
@@ -401,7 +402,8 @@ def _listed(words: List[str], found: List[Mention], seed: List[Mention],
         for q in precise:
             if q in chain:
                 continue
-            if any(adjacent and (q.start == c.end or q.end == c.start) or
+            if any((adjacent or q.kind == c.kind == "room_number") and
+                   (q.start == c.end or q.end == c.start) or
                    q.start == c.end + 1 and words[c.end] in _CONJUNCTIONS or
                    q.end + 1 == c.start and words[q.end] in _CONJUNCTIONS for c in chain):
                 chain.append(q)
@@ -463,9 +465,15 @@ def _resolve_references(low: str, found: List[Mention], refs: Dict[str, FrozenSe
     out: List[Mention] = []
     resolved: Set[Tuple[str, int]] = set()
     for m in found:
-        if m.kind in ("usage", "alias") and m.phrase in refs and _referring(words, m):
-            resolved.add((m.phrase, m.start))
-            m = Mention(m.phrase, m.kind, refs[m.phrase], False, m.start, m.end, m.level)
+        if m.kind in ("usage", "alias") and _referring(words, m):
+            kin = [areas for key, areas in refs.items()     # precise places of its kind
+                   if key.startswith("#") and areas <= m.areas]
+            several = m.phrase.endswith("s") or words[m.start - 1] in _MEASURES
+            meant = refs.get(m.phrase) or (frozenset().union(*kin) if several and kin
+                                           else kin[-1] if kin else None)
+            if meant:
+                resolved.add((m.phrase, m.start))
+                m = Mention(m.phrase, m.kind, meant, False, m.start, m.end, m.level)
         out.append(m)
     return out, resolved
 
@@ -483,10 +491,14 @@ def _each_of_part(low: str, found: List[Mention]) -> List[Mention]:
 
 def _learn_references(found: List[Mention], refs: Dict[str, FrozenSet[str]],
                       resolved: Set[Tuple[str, int]]) -> None:
-    """What each kind word of a clause stood for, unless apposition taught it already."""
+    """What each kind word of a clause stood for, unless apposition taught it already,
+    and its precise places (keys '#…', newest last)."""
     for m in found:
         if m.kind in ("usage", "alias") and (m.phrase, m.start) not in resolved:
             refs.setdefault(m.phrase, m.areas)
+        elif m.kind in ("name", "room_number", "occupant") and m.areas:
+            refs.pop("#" + m.phrase, None)
+            refs["#" + m.phrase] = m.areas
 
 
 # an alternative by moving: the places after it are where things go, those before it

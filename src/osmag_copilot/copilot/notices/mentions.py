@@ -377,15 +377,15 @@ _TYPO_DIGITS = str.maketrans("ol", "01")
 
 
 def _spelt_digits(words: List[str]) -> List[str]:
-    """Runs of at least three one-character Chinese digits ('二 零 五', as jieba cuts
-    them) as digits, one word each (the words keep their places)."""
+    """Runs of words made of Chinese digits, at least three digits in all ('二 零 五', '二
+    零三', as jieba cuts them), as digits (the words keep their places)."""
     out = list(words)
     i = 0
     while i < len(out):
         j = i
-        while j < len(out) and len(out[j]) == 1 and out[j] in "零〇一二三四五六七八九":
+        while j < len(out) and out[j] and all(c in "零〇一二三四五六七八九" for c in out[j]):
             j += 1
-        if j - i >= 3:
+        if sum(len(w) for w in out[i:j]) >= 3:
             out[i:j] = [w.translate(_ZH_DIGITS) for w in out[i:j]]
         i = max(j, i + 1)
     return out
