@@ -11,7 +11,7 @@ APT_PACKAGES := catkin ros-message-generation ros-message-runtime ros-std-msgs \
   ros-geometry-msgs ros-nav-msgs ros-sensor-msgs ros-std-srvs ros-visualization-msgs \
   ros-move-base-msgs ros-actionlib-msgs libactionlib-msgs-dev python3-rospy python3-actionlib python3-rostest \
   python3-roslaunch python3-rosmaster python3-rostopic python3-rosservice python3-rosnode rosbash python3-std-msgs python3-geometry-msgs \
-  python3-nav-msgs python3-sensor-msgs python3-std-srvs python3-visualization-msgs python3-jieba \
+  python3-nav-msgs python3-sensor-msgs python3-std-srvs python3-visualization-msgs python3-jieba unicode-data \
   python3-move-base-msgs python3-actionlib-msgs python3-shapely python3-numpy python3-lxml \
   python3-skimage python3-scipy python3-matplotlib python3-jsonschema python3-dateutil \
   python3-yaml python3-pil python3-tf2-msgs ros-tf2-msgs python3-tf2-ros python3-rosgraph-msgs python3-requests python3-pytest python3-hypothesis python3-tqdm \

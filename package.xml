@@ -42,6 +42,7 @@
   <exec_depend>python3-jsonschema</exec_depend>
   <exec_depend>python3-dateutil</exec_depend>
   <exec_depend>python3-jieba</exec_depend>
+  <exec_depend>unicode-data</exec_depend>  <!-- Unihan readings: Chinese names in pinyin -->
   <exec_depend>python3-matplotlib</exec_depend>
   <exec_depend>python3-pil</exec_depend>
   <exec_depend>python3-numba</exec_depend>

@@ -456,8 +456,8 @@ def test_a_person_named_in_chinese_is_found_by_pinyin(lexicon):
     assert segment.pinyin("张佳杰") == ["zhang", "jia", "jie"]
     people = [m for m in find_mentions(lexicon, "请把文件送到陈美老师办公室")
               if m.kind == "occupant"]
-    assert people and {lexicon.map.display(a) for a in people[0].areas} == {"SBb-F1-02",
-                                                                          "SBc-F2-07"}
+    offices = {lexicon.map.display(a) for a in people[0].areas} if people else set()
+    assert offices == {"SBb-F1-02", "SBc-F2-07"}
     assert not [m for m in find_mentions(lexicon, "谢谢大家") if m.kind == "occupant"]
 
 
@@ -475,3 +475,29 @@ def test_another_building_is_foreign_and_landmark_lists_locate(demo_map):
     decision, _, _, _ = judged(demo_map, "A区两个楼梯间（靠近1A-101和1A-104两侧）周二全天粉刷，"
                                          "楼梯暂停使用。")
     assert not decision.relevant          # stairs only, its rooms only locate them
+
+
+def test_where_people_go_or_things_are_stored_and_windows_to_close_are_not_restricted(
+        demo_map):
+    _, hard, _, _ = judged(demo_map, "周二下午2点到4点C区一楼主走廊铺设地毯，期间请勿通行。"
+                                     "去 robotics lab 1C-102 的同学请稍等。")
+    assert hard == {"SBc-F1-COR"}
+    _, hard, _, _ = judged(demo_map, "1A-101 周二起装修，禁止入内，施工垃圾暂存于室外。")
+    assert hard == {"SBa-F1-01"}
+    _, hard, soft, _ = judged(demo_map, "Unwetterwarnung: Di. ab 15 Uhr bitte das "
+                                        "Außengelände nach Möglichkeit meiden und Fenster "
+                                        "schließen.")
+    assert not hard and soft == {"outside"}
+
+
+def test_a_flood_outdoors_after_a_storm_is_weather_and_evacuation_routes_are_alternatives(
+        demo_map):
+    decision, hard, soft, events = judged(
+        demo_map, "After last night's storm some paths on the campus grounds are flooded. "
+                  "Please avoid them if possible today until about 18:00.")
+    assert not hard and soft == {"outside"}
+    assert events[0].end == datetime(2025, 3, 3, 18, 0)
+    _, hard, soft, _ = judged(demo_map, "周二15:00-15:30消防演练，请所有人员经楼梯疏散，演练期间电梯"
+                                        "全部停用。")
+    assert hard == {"SB-E1-F1", "SB-E1-F2", "SB-E2-F1", "SB-E2-F2"} and not soft & {
+        "SB-STA-F1", "SB-STC-F1"}

@@ -78,7 +78,7 @@ def _narrow(m: Mention, specific: List[Mention]) -> Mention:
 # stairs', '通往楼梯的走廊', 'neben dem Aufzug'), and Chinese words after a landmark
 _LANDMARK_BEFORE = {"by", "near", "beside", "towards", "toward", "opposite", "behind",
                     "past", "neben", "bei", "gegenueber", "zum", "zur", "vor", "通往", "靠近",
-                    "对面", "前往", "通向", "连接"}
+                    "对面", "前往", "通向", "连接", "去", "到达"}
 _LANDMARK_AFTER = {"旁", "旁边", "附近", "门口", "对面", "前", "外", "一侧", "方向", "那一段",
                    "那", "那头", "那边", "那侧", "这边", "这头", "一头", "门前", "门外",
                    "那段", "之间", "尽头", "边"}
@@ -392,8 +392,8 @@ def _listed(words: List[str], found: List[Mention], seed: List[Mention],
             adjacent: bool = True) -> List[Mention]:
     """``seed`` with the precise places listed with it ('1A-101, 1A-102 and 1A-104':
     next to each other, or with one conjunction between; unless ``adjacent``, only room
-    numbers next to each other)."""
-    precise = sorted((q for q in found if q.kind in ("room_number", "name")),
+    numbers, or two names of one place ('Mars Lab 1D-105'), next to each other)."""
+    precise = sorted((q for q in found if q.kind in ("room_number", "name", "occupant")),
                      key=lambda q: q.start)
     chain = list(seed)
     grown = True
@@ -402,7 +402,7 @@ def _listed(words: List[str], found: List[Mention], seed: List[Mention],
         for q in precise:
             if q in chain:
                 continue
-            if any((adjacent or q.kind == c.kind == "room_number") and
+            if any((adjacent or q.kind == c.kind == "room_number" or q.areas & c.areas) and
                    (q.start == c.end or q.end == c.start) or
                    q.start == c.end + 1 and words[c.end] in _CONJUNCTIONS or
                    q.end + 1 == c.start and words[q.end] in _CONJUNCTIONS for c in chain):
@@ -559,7 +559,16 @@ def _about_parts(low: str) -> bool:
     the labs must be closed'): its places only say where those are."""
     words = [w for w in low.split() if w not in _BETWEEN and w != "please"]
     return bool(words) and words[0] in _PART_NOUNS and \
-        ns.restricting_cue(low) in ("closed", "shut", "close")
+        ns.restricting_cue(low) in ("closed", "shut", "close", "schliessen", "geschlossen",
+                                    "schliesst", "关闭")
+
+
+def _without_parts(sentence: str) -> str:
+    """The sentence without its clauses asking for parts of the building to be closed
+    ('… meiden und Fenster schließen'): their cue is about the windows."""
+    parts = _clauses(sentence)
+    kept = [c for c in parts if not _about_parts(_norm(c))]
+    return " , ".join(kept) if len(kept) < len(parts) else sentence
 
 
 def _clock_within_day(day: Tuple[datetime, datetime], clock: Tuple[datetime, datetime]
@@ -632,7 +641,8 @@ class EventJudge:
             if denial and ns.find(ns.REPORTED, _norm(sentence), asserted=False):
                 seen.append(f"a denied report ({denial})")
                 continue
-            reading = ns.read(_norm(_unquoted(sentence)), _blank(sentence, places))
+            said = _without_parts(_unquoted(sentence))    # 'Fenster schließen': no place
+            reading = ns.read(_norm(said), _blank(said, places))
             if places and reading.service:
                 seen.append(f"{reading.service} is a service")
             if reading.end:
@@ -794,6 +804,10 @@ class EventJudge:
             if not group:
                 continue
             effect, why = reading.effect_of(only_vertical)
+            outdoors = frozenset().union(*(p.areas for p in group)) <= self.outdoor
+            if effect == ns.HARD and why.startswith("safety") and reading.weather and \
+                    outdoors and not reading.stay_in:    # 'after the storm paths are flooded'
+                effect, why = ns.SOFT, f"weather: {reading.weather}"
             if effect == ns.SOFT and not self._needs(why):
                 effect = None
             if effect is None and not only_vertical and self.profile.networked and \

@@ -220,7 +220,8 @@ REPORTED = DENIAL + (r"(?:it is|it was|was|were|has been) (?:said|claimed|report
 ALTERNATIVE = (r"instead", r"please use", r"detour", r"alternative\w*",
                r"(?:go|walk|drive|pass|detour|route\w*|leave|exit|evacuate) (?:via|through|"
                r"by way of)",
-               "从[^，。；]{1,16}绕行", "经[^，。；]{1,16}绕行", "绕行(?=\\s?[^，。；！？\\s])",
+               "从[^，。；]{1,16}绕行", "经[^，。；]{1,16}绕行",
+               "经[^，。；]{1,12}(?:疏散|撤离)", "沿[^，。；]{1,12}(?:疏散|撤离)", "绕行(?=\\s?[^，。；！？\\s])",
                r"(?:moved|move|moves|relocated) to", r"verlegt", r"ausweichen (?:auf|in)",
                "改到", "改在", "移至", "搬到", "改至",
                r"divert\w*", r"reroute\w*", r"stattdessen", r"ausweich\w*", r"umleitung",
@@ -230,7 +231,7 @@ ALTERNATIVE = (r"instead", r"please use", r"detour", r"alternative\w*",
 LOCATION = (r"collect\w*", r"pick(?:ed)? up", r"hand(?:ed)? out", r"sign in",
             r"assembly point", r"meeting point", r"sammelplatz", r"treffpunkt", "集合点",
             r"register\w*", r"abhol\w*", r"abgeholt", r"ausgegeben", "领取", "取件",
-            "签到", "报名", "取回", "登记", "集合")
+            "签到", "报名", "取回", "登记", "集合", "暂存", "寄存")
 
 RESTRICTING = (CLOSURE, RENOVATION, SAFETY, PROHIBITION, OUTAGE, CROWD, WORKS, CLEANING,
                AVOIDANCE)

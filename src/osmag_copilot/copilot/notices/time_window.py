@@ -40,7 +40,8 @@ _CLOCK_RANGE_RE = re.compile(rf"\b(?:from\s+|between\s+)?(?P<a>{_CLOCK})\s*"
                              rf"(?:to|until|till|and|-|–)\s*(?P<b>{_CLOCK})", re.IGNORECASE)
 _CLOCK_UNTIL_RE = re.compile(r"\b(?:until|till|to)\s+(?P<b>\d{1,2}:\d{2})", re.IGNORECASE)
 # an end time with no start ('today until 20:00', 'bis 18 Uhr', '17:00前')
-_CLOCK_END_RE = re.compile(r"\b(?:until|till|before|by)\s+(?P<b>\d{1,2}(?::\d{2}|\s*[ap]m\b)"
+_CLOCK_END_RE = re.compile(r"\b(?:until|till|before|by)\s+(?:(?:about|around|approx\w*|ca|circa|"
+                           r"etwa|gegen)\.?\s+)?(?P<b>\d{1,2}(?::\d{2}|\s*[ap]m\b)"
                            r"(?:\s*[ap]m\b)?)|"
                            r"(?P<c>\d{1,2}:\d{2})\s*(?:前|为止|之前)", re.IGNORECASE)
 _CLOCK_FROM_RE = re.compile(rf"\b(?:from|after|starting at|as of)\s+(?P<a>{_CLOCK})",
@@ -370,10 +371,10 @@ def time_window(text: str, sent: Optional[datetime], now: datetime
             rng = _clock_range(text, first)
             if rng:
                 return rng[0], rng[1], f"{first:%b %d} {rng[0]:%H:%M}-{rng[1]:%H:%M}"
-            end = _clock_end(text, first)
-            if end is not None and end > max(first, base):    # 'today until 20:00'
+            stop = _clock_end(text, first)
+            if stop is not None and stop > max(first, base):    # 'today until 20:00'
                 start = max(first, base)
-                return start, end, f"{start:%Y-%m-%d %H:%M} until {end:%H:%M}"
+                return start, stop, f"{start:%Y-%m-%d %H:%M} until {stop:%H:%M}"
         if len(dates) >= 2 and last.date() > first.date():
             rng = _clock_range(text, first)     # 'July 8 to July 11, daily 8:00-18:00'
             if rng and rng[1].date() == last.date() == first.date() + timedelta(days=1):
