@@ -45,6 +45,10 @@ ZH_GLOSS: Dict[str, Tuple[str, ...]] = {
     "休息室": ("lounge",), "前台": ("reception",), "研究室": ("research", "room"),
     "讨论室": ("discussion", "room"), "传感器": ("sensor",), "智能": ("intelligent",),
     "移动": ("mobile",), "研讨室": ("seminar", "room"), "演播室": ("studio",),
+    "网络": ("network", "networking"), "人机": ("human", "robot"), "交互": ("interaction",),
+    "人机交互": ("human", "robot", "interaction"), "嵌入式": ("embedded",),
+    "系统": ("system", "systems"), "贵宾": ("vip",), "存储": ("storage",),
+    "储藏": ("storage",), "储物间": ("storage",), "机器": ("robot",),
 }
 # parts of German compounds, in English ('Serverraum' -> server room)
 DE_PARTS: Dict[str, Tuple[str, ...]] = {
@@ -55,7 +59,10 @@ DE_PARTS: Dict[str, Tuple[str, ...]] = {
     "kantine": ("canteen", "cafeteria"), "mensa": ("canteen", "cafeteria"),
     "bibliothek": ("library",), "dusche": ("shower",), "lager": ("storage",),
     "drucker": ("printer",), "seminar": ("seminar",), "cafeteria": ("cafeteria",),
-    "tee": ("tea",),
+    "tee": ("tea",), "mensch": ("human",), "roboter": ("robot",), "robotik": ("robotics",),
+    "interaktion": ("interaction",), "netzwerk": ("network", "networking"),
+    "netz": ("network",), "eingebettete": ("embedded",), "systeme": ("systems",),
+    "bildverarbeitung": ("vision",), "sehen": ("vision",),
 }
 # words that alone name no place ('room 3D-301': a room of some number)
 GENERIC = frozenset({"room", "area", "space", "zone", "place", "floor", "level", "building",
@@ -63,6 +70,17 @@ GENERIC = frozenset({"room", "area", "space", "zone", "place", "floor", "level",
 _PERSON = re.compile(r"老师|教授|先生|女士|同学|博士|\bprof\b|\bdr\b|\bherr\b|\bfrau\b|"
                      r"\bmr\b|\bms\b|\bmrs\b|[a-z]'s\b", re.IGNORECASE)
 _KINDS = ("occupant", "name", "alias", "usage")
+
+
+_SAME_FLOOR = re.compile(r"\b(?:this|the same|same|my|our) (?:floor|level|storey)\b|"
+                         r"同一层|同层|本层|这一?层|这层楼|同一楼层|本楼层|"
+                         r"\b(?:dieser|diesem|derselben|demselben|gleichen) (?:etage|stock|"
+                         r"stockwerk|geschoss|ebene)\b", re.IGNORECASE)
+
+
+def same_floor(text: str) -> bool:
+    """'on this floor', '同一层', 'auf dieser Etage': the robot's own floor."""
+    return bool(_SAME_FLOOR.search(normalize_text(text)) or _SAME_FLOOR.search(text.lower()))
 
 
 def relative_step(text: str) -> int:
@@ -97,6 +115,7 @@ def query_words(text: str) -> Set[str]:
                 if k in w:
                     out.update(v)
         if re.fullmatch("[a-z]+", w):
+            out.update(DE_PARTS.get(w, ()))    # a German word of a place alone ('Labor')
             out.update(_de_parts(w))
             if w.endswith("s") and len(w) > 4:
                 out.add(w[:-1])                # 'Schwertfegers office'

@@ -16,9 +16,10 @@ from shapely.errors import ShapelyError
 
 from ..errors import OsmAgError
 from .memory.experience import Experience
-from .grounding_words import LabelMatch, asks_for_person, label_match, relative_step
+from .grounding_words import (LabelMatch, asks_for_person, label_match, relative_step,
+                              same_floor)
 from .judges import GoalGrounder, GoalGrounding
-from .notices.mentions import Mention, PlaceLexicon, find_mentions, floor_of
+from .notices.mentions import Mention, PlaceLexicon, find_mentions, floor_numbers, floor_of
 from ..map.osmag_map import OsmAgMap, level_value
 from ..map.passage import PassageType
 
@@ -60,8 +61,14 @@ def ground_goal(osm_map: OsmAgMap, instruction: str, current_area: Optional[str]
                 lexicon: Optional[PlaceLexicon] = None) -> GoalGrounding:
     """The one leaf area an instruction sends the robot to, with an explanation."""
     lexicon = lexicon or PlaceLexicon(osm_map)
+    missing = _missing_floor(osm_map, instruction)
+    counted = _stock_floor(osm_map, instruction, missing)
+    if missing is not None and counted is None:
+        raise GroundingError(f"the map has no floor {missing} ({instruction!r}); its floors "
+                             f"are {', '.join(osm_map.levels)}")
     mentions = find_mentions(lexicon, instruction)
-    level = floor_of(mentions) or relative_level(osm_map, instruction, current_area)
+    level = counted or floor_of(mentions) or relative_level(osm_map, instruction,
+                                                            current_area)
     if _SAME.search(instruction):
         if current_area is None:
             raise GroundingError("'the same room' needs the robot's current area (--from)")
@@ -100,6 +107,26 @@ def ground_goal(osm_map: OsmAgMap, instruction: str, current_area: Optional[str]
     return choose_goal(osm_map, best, current_area, level, step)
 
 
+def _missing_floor(osm_map: OsmAgMap, instruction: str) -> Optional[int]:
+    """A floor the instruction names that the map does not hold ('送到三楼 …' on a
+    two-floor map, '二楼' on a one-floor CAD map): the goal cannot be there."""
+    values = {level_value(lv) for lv in osm_map.levels}
+    for n in floor_numbers(instruction):
+        if n not in values and not 0 < n <= len(osm_map.levels):
+            return n
+    return None
+
+
+def _stock_floor(osm_map: OsmAgMap, instruction: str, missing: Optional[int]
+                 ) -> Optional[str]:
+    """'im zweiten Stock' is read as the 2nd upper floor (the 3rd); people also count
+    'Stock' from the ground floor: when the map lacks the upper reading, the level
+    below it."""
+    if missing is None or not re.search(r"\bstock(?:werk)?\b", instruction.lower()):
+        return None
+    return next((lv for lv in osm_map.levels if level_value(lv) == missing - 1), None)
+
+
 def _labelled_goal(osm_map: OsmAgMap, lm: LabelMatch, current: Optional[str],
                    level: Optional[str], step: int) -> GoalGrounding:
     """The goal a covered label names (:func:`label_match`), its spelling explained."""
@@ -111,10 +138,13 @@ def _labelled_goal(osm_map: OsmAgMap, lm: LabelMatch, current: Optional[str],
 
 
 def relative_level(osm_map: OsmAgMap, text: str, current: Optional[str]) -> Optional[str]:
-    """'upstairs' / 'downstairs': the level above / below the robot's area."""
+    """'upstairs' / 'downstairs': the level above / below the robot's area; 'on this
+    floor', '同一层': its own level."""
     step = relative_step(text)
-    if not step or not current or current not in osm_map.areas:
+    if not current or current not in osm_map.areas:
         return None
+    if not step:
+        return osm_map.areas[current].level if same_floor(text) else None
     levels = sorted(osm_map.levels, key=level_value)
     here = osm_map.areas[current].level
     if here not in levels:

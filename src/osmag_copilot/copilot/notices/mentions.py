@@ -66,6 +66,15 @@ def _f_floor(m: "re.Match[str]") -> str:
     return m.group(0) if inside else f"floor {m.group(1)}"
 
 
+def floor_numbers(text: str) -> List[int]:
+    """The floor numbers ``text`` names ('二楼', 'fifth floor', '3. OG', 'F2')."""
+    out = []
+    for m in _FLOOR_RE.finditer(canonical(text)):
+        raw = m.group("ord") or m.group("num") or m.group("f")
+        out.append(_ORDINALS.get(raw) or int(re.sub(r"\D", "", raw) or 0))
+    return out
+
+
 def canonical(text: str) -> str:
     """Words of ``text`` with floors and sectors of other languages in English form:
     '二楼', '2层', 'F2', '2. OG', 'Erdgeschoss' -> 'floor N'; 'B区', 'Sektor B' ->
@@ -77,7 +86,9 @@ def canonical(text: str) -> str:
     w = re.sub(r" ([a-z]) (?:sektor|bereich|trakt|wing|fluegel) ", r" sector \1 ", w)
     w = re.sub(r" ([a-z]) (flur|flurs|korridor|走廊) ", r" sector \1 \2 ", w)
     w = re.sub(r" (corridor|flur|korridor) ([a-z]) (?!sector)", r" sector \2 \1 ", w)
-    w = re.sub(rf"(?<![a-z0-9]) ?([一二两三四五六首]|\d) ?(?:楼|层)(?= |[{CJK}])",
+    w = re.sub(r"(同|这|那|每|下|上|本) ?(一 ?层|一 ?楼)", lambda m: m.group(1) +
+               m.group(2).replace(" ", ""), w)      # '同一层', '下一层': no floor number
+    w = re.sub(rf"(?<![a-z0-9同这那每下上本]) ?([一二两三四五六首]|\d) ?(?:楼|层)(?= |[{CJK}])",
                lambda m: f" floor {_CN_NUM.get(m.group(1)) or m.group(1)} ", w)
     w = re.sub(r"(?<!\d[a-z] )(?<!\d )(?<= )f(\d)(?= )(?! \d)", _f_floor, w)
     w = re.sub(r" (\d) (?:og|obergeschoss) ", lambda m: f" floor {int(m.group(1)) + 1} ", w)
