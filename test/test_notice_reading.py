@@ -501,3 +501,11 @@ def test_a_flood_outdoors_after_a_storm_is_weather_and_evacuation_routes_are_alt
                                         "全部停用。")
     assert hard == {"SB-E1-F1", "SB-E1-F2", "SB-E2-F1", "SB-E2-F2"} and not soft & {
         "SB-STA-F1", "SB-STC-F1"}
+
+
+def test_a_sector_on_a_floor_holds_a_shared_shaft_only_on_the_floor_it_is_tagged(paper_map):
+    shafts = {"E1-ST-08", "E1-ST-09", "E2-P3", "E2-P4"}        # one area each, floors 1-2
+    _, upper, _, _ = judged(paper_map, "周六 D区二楼整层封闭，禁止进入。")
+    _, ground, _, _ = judged(paper_map, "周六 D区一楼整层封闭，禁止进入。")
+    assert upper and not upper & shafts and all("-F2" in a for a in upper)
+    assert shafts <= ground

@@ -18,6 +18,7 @@ from datetime import datetime, timedelta
 from typing import Dict, FrozenSet, List, Optional, Sequence, Set, Tuple
 
 from ...map.area import AreaType, VerticalKind
+from ...map.osmag_map import OsmAgMap
 from . import notice_semantics as ns
 from ..memory.events import Event
 from ..judges import Judgement, PlaceRole
@@ -329,7 +330,8 @@ def _qualify_floors(places: List[Mention], lexicon: PlaceLexicon) -> List[Mentio
         if p.kind == "sector":               # 'D区二楼': the sector's part on that floor
             areas = frozenset(lexicon.sector_floors.get(p.phrase.replace("sector", "")
                                                         .strip(), set())) or areas
-        narrowed = frozenset(a for a in areas if floors & set(osm_map.levels_of(a)))
+        narrowed = frozenset(a for a in areas if floors & set(osm_map.levels_of(a)) and not (
+            p.kind == "sector" and _shaft(osm_map, a) and osm_map.areas[a].level not in floors))
         if not narrowed and p.kind in ("usage", "alias", "name"):
             # 'D sector main corridor' tagged on floor 1 only, named with '2F': the
             # area named like it on that floor
@@ -337,6 +339,14 @@ def _qualify_floors(places: List[Mention], lexicon: PlaceLexicon) -> List[Mentio
                                  if floors & set(osm_map.levels_of(a)))
         out.append(Mention(p.phrase, p.kind, narrowed or p.areas, p.vague, p.start, p.end))
     return out
+
+
+def _shaft(osm_map: OsmAgMap, area: str) -> bool:
+    """An elevator or a staircase that is one area on several floors: a sector on a floor
+    holds it only on the floor its own level tag names ('D区二楼': not the D shafts tagged
+    on floor 1)."""
+    return osm_map.areas[area].vertical is not VerticalKind.NONE and \
+        len(osm_map.levels_of(area)) > 1
 
 
 def _blank(text: str, places: Sequence[Mention]) -> str:
