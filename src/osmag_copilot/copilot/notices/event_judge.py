@@ -698,7 +698,7 @@ class EventJudge:
         out: List[Mention] = []
         parts = _clauses(sentence)
         lows = [_norm(c) for c in parts]
-        ends = ns.read(_norm(sentence)).end     # '已修复，现恢复正常使用': an end, not 'as usual'
+        ends = ns.end_cue(_norm(sentence))     # '已修复，现恢复正常使用': an end, not 'as usual'
         roles = [None if r == "unaffected" and ends else r for r in map(ns.role, lows)]
         for i in range(len(parts) - 2, -1, -1):      # 'X and Y are not affected'
             if roles[i] is None and roles[i + 1] and not ns.restricting_cue(lows[i]) and \

@@ -356,11 +356,18 @@ def read(text: str, blanked: str = "") -> Reading:
             cues[cat.name] = cue
     if "prohibition" in cues and find(HEDGES, text):    # 'unless necessary, do not enter'
         cues.setdefault("avoidance", cues.pop("prohibition"))
+    return Reading(cues, service, end_cue(text), find(STAY_IN, text),
+                   find(WEATHER.cues, text))
+
+
+def end_cue(text: str) -> Optional[str]:
+    """The end cue of a normalised sentence: not in the future tense, not the condition
+    of an 'until' ('closed until the works are completed' is no end)."""
     end = find(END, text) if not re.search(FUTURE, compact(text)) else None
     if end and re.search(rf"(?:\b(?:until|till|bis|before|unless|once)\b|直到|直至|待)"
                          rf"[^,;，；]{{0,60}}{re.escape(end)}", compact(text)):
-        end = None                 # 'closed until the works are completed': not an end
-    return Reading(cues, service, end, find(STAY_IN, text), find(WEATHER.cues, text))
+        return None
+    return end
 
 
 def _of_service(service: str, cue: str, text: str) -> bool:
@@ -424,5 +431,5 @@ def foreign(text: str) -> Optional[str]:
     return None
 
 
-__all__ = ["Category", "Reading", "read", "available", "role", "foreign", "find", "HARD",
-           "SOFT"]
+__all__ = ["Category", "Reading", "read", "end_cue", "available", "role", "foreign", "find",
+           "HARD", "SOFT"]
