@@ -509,3 +509,34 @@ def test_a_sector_on_a_floor_holds_a_shared_shaft_only_on_the_floor_it_is_tagged
     _, ground, _, _ = judged(paper_map, "周六 D区一楼整层封闭，禁止进入。")
     assert upper and not upper & shafts and all("-F2" in a for a in upper)
     assert shafts <= ground
+
+
+def test_a_bracketed_list_stays_in_its_clause_and_includes_only_places(demo_map):
+    assert len(segment.clauses("the whole C sector on the ground floor (corridor, offices, "
+                               "labs, washroom and kitchen) is closed")) == 1
+    _, hard, _, _ = judged(demo_map, "On Saturday the whole C sector on the ground floor "
+                                     "(corridor, offices, labs, washroom and kitchen) is closed.")
+    assert hard and all(a.startswith("SBc-F1") for a in hard)
+    _, hard, _, _ = judged(demo_map, "周五13:00-18:00 比赛场地用隔离带围起来，非参赛设备（包括送货机器人）"
+                                     "严禁进入 C区二楼走廊。")
+    assert hard == {"SBc-F2-COR"}             # 'including delivery robots' names no place
+
+
+def test_lab_names_in_chinese_other_buildings_and_closures_for_visitors(demo_map):
+    _, hard, _, _ = judged(demo_map, "周三13:00-17:00 二楼嵌入式系统实验室通风维修，期间实验室禁止进入。")
+    assert hard == {"SBb-F2-07"}              # 'embedded systems lab', from the glossary
+    decision, hard, soft, _ = judged(demo_map, "周六 生命学院E3楼一楼实验室停水检修，E3楼南门临时关闭。")
+    assert not decision.relevant and not hard | soft
+    _, hard, soft, _ = judged(demo_map, "Am Samstag von 10 bis 16 Uhr Tag der offenen Tür im "
+                                        "Foyer. Die Labore bleiben für Besucher geschlossen.")
+    assert not hard and soft == {"SB-F1-LOBBY"}
+
+
+def test_the_upper_floor_of_a_two_floor_building_and_a_floor_before_an_unknown_noun(demo_map):
+    _, hard, soft, _ = judged(demo_map, "周六07:00-11:00 deep-clean all washrooms on the upper "
+                                        "floor。清洁期间卫生间关闭，请勿进入。楼下卫生间正常开放。")
+    assert hard == {"SBa-F2-05", "SBb-F2-05", "SBc-F2-04"}
+    decision, hard, _, _ = judged(demo_map, "周二晚21:00-23:30 对一楼报告厅进行地面清洗打蜡，期间禁止进入。")
+    assert not hard & {"SBa-F1-COR", "SBb-F1-COR", "SB-F1-LOBBY"}   # not the whole floor
+    _, _, soft, _ = judged(demo_map, "周三12:00-14:00 B区二楼全部区域无线网络将中断。")
+    assert soft and all(a.startswith(("SBb-F2", "SB-E")) for a in soft)

@@ -13,9 +13,10 @@ from __future__ import annotations
 import re
 from dataclasses import dataclass
 from difflib import SequenceMatcher
-from typing import Dict, FrozenSet, List, Optional, Set, Tuple
+from typing import FrozenSet, List, Optional, Set, Tuple
 
 from ..map.osmag_map import OsmAgMap
+from .notices.glossary import DE_PARTS, ZH_GLOSS
 from .notices.segment import CJK, words as normalize_text
 
 _UP = re.compile(r"\bupstairs\b|\b(?:one |a )?(?:floor|level|storey) (?:up|above|higher)\b|"
@@ -27,43 +28,6 @@ _DOWN = re.compile(r"\bdownstairs\b|\b(?:one |a )?(?:floor|level|storey) (?:down
                    r"level) below\b|楼下|下一?层|下一?楼|\bunten\b|\bnach unten\b",
                    re.IGNORECASE)
 
-# Chinese words of places and their parts, in English (the map's labels may be either)
-ZH_GLOSS: Dict[str, Tuple[str, ...]] = {
-    "厨房": ("kitchen",), "茶水间": ("kitchen", "pantry", "tea"),
-    "会议室": ("meeting", "conference", "room"), "报告厅": ("lecture", "hall", "auditorium"),
-    "图书馆": ("library",), "实验室": ("lab", "laboratory"), "实训室": ("training", "lab", "room"),
-    "机器人": ("robotics", "robot"), "计算机": ("computer",), "视觉": ("vision",),
-    "服务器": ("server",), "机房": ("server", "room"), "淋浴": ("shower",),
-    "淋浴间": ("shower", "room"), "淋浴室": ("shower", "room"), "浴室": ("shower",),
-    "办公室": ("office",), "教室": ("classroom",), "大厅": ("lobby", "hall"),
-    "走廊": ("corridor",), "卫生间": ("toilet", "restroom", "washroom"),
-    "洗手间": ("toilet", "restroom", "washroom"), "厕所": ("toilet", "restroom"),
-    "电梯": ("elevator", "lift"), "楼梯": ("stairs",), "阳台": ("balcony",), "健身房": ("gym",),
-    "咖啡厅": ("cafe", "cafeteria"), "食堂": ("canteen", "cafeteria"),
-    "餐厅": ("cafeteria", "canteen", "dining"), "仓库": ("storage", "store"),
-    "储藏室": ("storage", "store", "room"), "打印室": ("print", "printer", "room"),
-    "休息室": ("lounge",), "前台": ("reception",), "研究室": ("research", "room"),
-    "讨论室": ("discussion", "room"), "传感器": ("sensor",), "智能": ("intelligent",),
-    "移动": ("mobile",), "研讨室": ("seminar", "room"), "演播室": ("studio",),
-    "网络": ("network", "networking"), "人机": ("human", "robot"), "交互": ("interaction",),
-    "人机交互": ("human", "robot", "interaction"), "嵌入式": ("embedded",),
-    "系统": ("system", "systems"), "贵宾": ("vip",), "存储": ("storage",),
-    "储藏": ("storage",), "储物间": ("storage",), "机器": ("robot",),
-}
-# parts of German compounds, in English ('Serverraum' -> server room)
-DE_PARTS: Dict[str, Tuple[str, ...]] = {
-    "raum": ("room",), "zimmer": ("room",), "kueche": ("kitchen",), "buero": ("office",),
-    "labor": ("lab",), "saal": ("hall",), "halle": ("hall",), "toilette": ("toilet",),
-    "treppe": ("stairs",), "aufzug": ("elevator",), "besprechung": ("meeting",),
-    "konferenz": ("conference",), "server": ("server",),
-    "kantine": ("canteen", "cafeteria"), "mensa": ("canteen", "cafeteria"),
-    "bibliothek": ("library",), "dusche": ("shower",), "lager": ("storage",),
-    "drucker": ("printer",), "seminar": ("seminar",), "cafeteria": ("cafeteria",),
-    "tee": ("tea",), "mensch": ("human",), "roboter": ("robot",), "robotik": ("robotics",),
-    "interaktion": ("interaction",), "netzwerk": ("network", "networking"),
-    "netz": ("network",), "eingebettete": ("embedded",), "systeme": ("systems",),
-    "bildverarbeitung": ("vision",), "sehen": ("vision",),
-}
 # words that alone name no place ('room 3D-301': a room of some number)
 GENERIC = frozenset({"room", "area", "space", "zone", "place", "floor", "level", "building",
                      "hall", "raum", "zimmer", "房间", "地方"})

@@ -164,13 +164,23 @@ def _on_all_floors(found: List[Mention], lexicon: PlaceLexicon) -> List[Mention]
         m.level) if m.kind == "sector" else m for m in found]
 
 
+def _includes_a_place(low: str, found: List[Mention]) -> bool:
+    """'including the main hall': an including word right before a place (not '包括送货机器人',
+    'including carts')."""
+    m = _INCLUDING.search(low)
+    if m is None:
+        return False
+    at = len(low[:m.end()].split())
+    return any(at <= p.start <= at + 3 and p.kind not in ("sector", "floor") for p in found)
+
+
 def _sectors_of(low: str, found: List[Mention], lexicon: PlaceLexicon) -> List[Mention]:
     """A clause's places with its sectors read: on all floors when it says so, narrowing
     its other places unless it includes them ('B sector, including the hall')."""
     if _ALL_FLOORS.search(low):
         found = _on_all_floors(found, lexicon)
     narrowed = _by_sector(found, lexicon)
-    if _INCLUDING.search(low):          # the sector itself stays, whole
+    if _includes_a_place(low, found):    # the sector itself stays, whole
         narrowed += [m for m in found if m.kind == "sector" and m not in narrowed]
     return narrowed
 
@@ -183,6 +193,8 @@ _PLACE_NOUNS = {w for group in USAGE_WORDS for w in group} | {
 
 # parts and fittings of a building: a floor or sector right before one ('the 2nd floor
 # windows', '二楼的窗户') only says where they are, and they are not places
+# words for 'a place' as such: after a floor they mean the floor's places ('二楼全部区域')
+_SOME_PLACE = {"区域", "area", "areas", "bereich", "bereiche", "范围", "部分", "地方", "places"}
 _PART_NOUNS = {"window", "windows", "wall", "walls", "ceiling", "ceilings", "light",
                "lights", "lighting", "carpet", "carpets", "glass", "facade", "roof", "pipes",
                "窗", "窗户", "玻璃", "墙", "墙面", "天花板", "灯", "照明", "地毯", "管道",
@@ -204,11 +216,21 @@ def _floor_qualifiers(words_text: str, found: List[Mention]) -> List[Mention]:
             noun = words[i] if i < len(words) else ""
             unnamed = not any(o.start == i for o in found)
             later = any(o.start >= i and o.kind not in ("floor", "sector") for o in found)
-            if noun in _PART_NOUNS or m.kind == "floor" and noun in _PLACE_NOUNS and unnamed \
+            placeish = (noun in _PLACE_NOUNS or _unknown_noun(noun)) and \
+                noun not in _SOME_PLACE          # '一楼报告厅'; '二楼全部区域': the floor
+            if noun in _PART_NOUNS or m.kind == "floor" and placeish and unnamed \
                     and not later:               # '二楼全部房间及走廊': the corridors too
                 continue
         out.append(m)
     return out
+
+
+def _unknown_noun(word: str) -> bool:
+    """A Chinese noun no map phrase holds ('报告厅' where the map names it otherwise): a
+    floor right before it qualifies a place, it does not stand for the whole floor."""
+    return bool(CJK_RE.match(word)) and word_tag(word).startswith("n") and \
+        not ns.restricting_cue(word) and not ns.find(ns.SERVICES, word, asserted=False) and \
+        word not in _PART_NOUNS
 
 
 def _floors_in_context(read: List[Tuple[str, List[Mention]]], subject: bool = False
@@ -623,6 +645,9 @@ class EventJudge:
         self.levels = frozenset(str(lv) for a in m.leaf_ids for lv in m.levels_of(a))
         self.vertical = frozenset(a for a in m.leaf_ids
                                   if m.areas[a].vertical is not VerticalKind.NONE)
+        # building codes the map's names start with ('E1d-F1-13', 'SBa-F1-01': e1, sb)
+        self.codes = frozenset(c.lower() for a in m.areas.values()
+                               for c in re.findall(r"^([A-Za-z]+\d*)", a.name or ""))
 
     def judge(self, msg: Message, now: datetime, events: Sequence[Event] = ()
               ) -> Judgement:
@@ -725,7 +750,8 @@ class EventJudge:
                                        end=when[1],
                                        kind=p.kind)
                              for p in said if p.areas and p.kind != "floor"]
-            if why or ns.foreign(_blank(clause, found)) or self._other_floor(low):
+            if why or ns.foreign(_blank(clause, found)) or self._other_floor(low) or \
+                    self._other_building(low):
                 continue
             other = [p for p in found if _sub_kind(low, p) or _organisation(clause, p)]
             found = _sectors_of(low, [p for p in found if not p.vague and p not in other and
@@ -778,6 +804,14 @@ class EventJudge:
         its places are elsewhere."""
         floors = {int(n) for n in re.findall(r"\bfloor (\d+)\b", low)}
         return bool(floors) and min(floors) > len(self.levels)   # floors counted from 1
+
+    def _other_building(self, low: str) -> bool:
+        """A clause about a building by a code the map's names do not start with ('E3楼',
+        'building E3', 'Gebäude E3'): its places are elsewhere."""
+        codes = re.findall(r"\b([a-z]\d+) ?(?:楼|号楼|building|gebaeude)|"
+                           r"\b(?:building|gebaeude) ([a-z]\d+)\b", low)
+        named = {a or b for a, b in codes}
+        return bool(named) and not named & self.codes
 
     def _nearest(self, m: Mention, landmarks: FrozenSet[str]) -> Mention:
         """A name shared by several areas ('开水间') beside a landmark ('理论与计算研究室

@@ -14,6 +14,7 @@ from typing import Callable, Dict, FrozenSet, Iterable, List, Optional, Set, Tup
 from ...map.area import AreaType, VerticalKind
 from ...map.osmag_map import OsmAgMap, level_value
 from ...map.semantic_index import room_key
+from .glossary import in_chinese
 from .segment import CJK, add_words, fold, pinyin, words as normalize_text
 
 # usage words of one kind of place in each language a map may use (en, de, zh); a map
@@ -82,8 +83,9 @@ def canonical(text: str) -> str:
     text = re.sub(r"(?<=\d)\s*[~～–—]\s*(?=\d|[A-Za-z]\w*\d)", " to ", text)
     w = " " + normalize_text(text) + " "
     w = re.sub(r" ([a-z]) ?区 ", r" sector \1 ", w)
-    w = re.sub(r" (?:sektor|bereich|trakt) ([a-z]) ", r" sector \1 ", w)
-    w = re.sub(r" ([a-z]) (?:sektor|bereich|trakt|wing|fluegel) ", r" sector \1 ", w)
+    w = re.sub(r" (?:sektor|sektors|bereich|trakt) ([a-z]) ", r" sector \1 ", w)
+    w = re.sub(r" ([a-z]) (?:sektor|sektors|bereich|trakt|trakts|wing|fluegel|fluegels) ",
+               r" sector \1 ", w)
     w = re.sub(r" ([a-z]) (flur|flurs|korridor|走廊) ", r" sector \1 \2 ", w)
     w = re.sub(r" (corridor|flur|korridor) ([a-z]) (?!sector)", r" sector \2 \1 ", w)
     w = re.sub(r"(同|这|那|每|下|上|本) ?(一 ?层|一 ?楼)", lambda m: m.group(1) +
@@ -166,6 +168,7 @@ class PlaceLexicon:
                     continue                   # floors are matched by _FLOOR_RE
                 if words:
                     self.phrases.setdefault(words, (kind, set()))[1].update(leaves)
+                    self._add_in_chinese(words, kind, leaves)
                 if kind == "name":
                     self._add_name_parts(text, leaves)
                     code = _name_code(text) if not area.usage else None
@@ -223,6 +226,16 @@ class PlaceLexicon:
                 for m in [_WING_LEAF_RE.match(osm_map.areas[a].name or "")]
                 if m and m.group(1).lower() in codes}
 
+    def _add_in_chinese(self, words: Tuple[str, ...], kind: str, leaves: Set[str]) -> None:
+        """A lab named by its field in English ('embedded systems lab') also by its
+        Chinese name (嵌入式系统实验室, from the glossary), one word for jieba."""
+        if len(words) < 2 or words[-1] not in ("lab", "laboratory"):
+            return
+        zh = in_chinese(words)
+        if zh:
+            add_words([zh])
+            self.phrases.setdefault((zh,), (kind, set()))[1].update(leaves)
+
     def _add_name_parts(self, name: str, leaves: Set[str]) -> None:
         """A compound name's parts ('测试实验研究室（湿） E1d-F1-14'): its room number
         and its Chinese part, each a name of its own."""
@@ -231,7 +244,7 @@ class PlaceLexicon:
         for n in numbers:
             if re.search(r"\d", n) and re.search(r"[a-z]", n):
                 self.rooms.setdefault(room_key(n), set()).update(leaves)
-        rest = folded
+        rest = re.sub(r"[(（][^)）]*[)）]", " ", folded)       # '报告厅（363人）': a note
         for n in numbers:
             rest = rest.replace(n, " ")
         if re.search(f"[{CJK}]", rest) and numbers:
@@ -373,6 +386,7 @@ def find_mentions(lexicon: PlaceLexicon, text: str) -> List[Mention]:
             i = len(norm[:m.start()].split())
             out.append(Mention(m.group(0), "floor", frozenset(leaves), False, i,
                                i + len(m.group(0).split()), level))
+    out += _upper_or_lower(lexicon, norm)
     for i, w in enumerate(words):                     # "Soeren's office": one name of a person
         if not taken[i] and w in lexicon.people:
             claim(i, i + 1, "occupant", lexicon.people[w])
@@ -410,6 +424,26 @@ def _digits(word: str) -> str:
     if len(word) <= 4 and re.fullmatch(r"[0-9ol]*\d[0-9ol]*", word) and re.search("[ol]", word):
         return word.translate(_TYPO_DIGITS)
     return word
+
+
+# the upper or the lower floor of a two-floor building ('all washrooms on the upper
+# floor', 'Sector C upstairs', '楼下卫生间')
+_UPPER_RE = re.compile(r"\b(?:upper|top) (?:floor|level|storey)\b|\bupstairs\b|楼上")
+_LOWER_RE = re.compile(r"\b(?:lower|bottom) (?:floor|level|storey)\b|\bdownstairs\b|楼下")
+
+
+def _upper_or_lower(lexicon: PlaceLexicon, norm: str) -> List[Mention]:
+    """Floor mentions for 'upper floor' / 'downstairs' when the map has two floors."""
+    levels = sorted(lexicon.map.levels, key=level_value)
+    if len(levels) != 2:
+        return []
+    out = []
+    for rx, level in ((_UPPER_RE, levels[1]), (_LOWER_RE, levels[0])):
+        for m in rx.finditer(norm):
+            i = len(norm[:m.start()].split())
+            out.append(Mention(m.group(0), "floor", frozenset(lexicon.map.leaves_on_level(level)),
+                               False, i, i + len(m.group(0).split()), level))
+    return out
 
 
 def _chinese_names(lexicon: PlaceLexicon, words: List[str], taken: List[bool],

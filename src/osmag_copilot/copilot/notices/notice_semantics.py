@@ -146,7 +146,7 @@ _DE_ZH: Dict[str, Tuple[str, ...]] = {
     "outage": (r"ausser betrieb", r"defekt", r"gestoert", r"nicht in betrieb", r"ausfall\w*",
                "停用", "停运", "暂停使用", "故障", "停止运行", "无法使用", "不能使用",
                "停止使用", "暂停运行", "中断"),
-    "crowd": (r"feier\w*", r"veranstaltung\w*", r"empfang", r"besucher\w*", r"gaeste\w*",
+    "crowd": (r"feier\w*", r"veranstaltung\w*", r"tag der offenen tuer", r"empfang", r"besucher\w*", r"gaeste\w*",
               r"ausstellung\w*", r"fuehrung\w*", r"andrang", r"(?:sehr |ueber)voll",
               r"packed", r"full of people", "人很多", "人员密集", "聚会", "典礼", "仪式", "展览",
               "参观", "访客", "来宾", "嘉宾", "人多", "拥挤", "招聘会", "开放日",
@@ -208,6 +208,11 @@ HEDGES = (r"if (?:at all )?possible", r"where possible", r"whenever possible",
           r"unless (?:necessary|urgent|needed|essential)", r"if you can", r"wenn moeglich",
           r"moeglichst", r"nach moeglichkeit", r"wenn nicht (?:noetig|notwendig)", "非必要",
           "如非必要", "若非必要", "尽量", "尽可能", "如无必要")
+# a closure for a group of people only ('closed to visitors', 'für Besucher geschlossen',
+# '不对外开放'): the building's own robot may still pass
+FOR_VISITORS = (r"(?:for|to) (?:the )?(?:visitors|guests|the public|public|outsiders|tourists)",
+                r"fuer (?:besucher\w*|gaeste|die oeffentlichkeit|externe|touristen)",
+                "不对外", "对外关闭", "对访客", "对游客", "对公众", "谢绝参观")
 # a notice denying a rumour ('the message about ... is not true', '辟谣：……消息不实'): the
 # sentences that report or deny it restrict nothing
 DENIAL = (r"rumou?rs?", r"not true", r"untrue", r"false (?:alarm|report|information|news)",
@@ -227,7 +232,8 @@ ALTERNATIVE = (r"instead", r"please use", r"detour", r"alternative\w*",
                r"divert\w*", r"reroute\w*", r"stattdessen", r"ausweich\w*", r"umleitung",
                r"bitte (?:den|die|das) \w+ (?:benutzen|nutzen)", "请走", "改走", "绕行至",
                "绕道", "请使用", "改用", "可使用", "可走", "改道", "请从", "经由", "请改",
-               "改乘", "请乘坐", "可乘坐", r"(?:please )?take the \w+ instead")
+               "改乘", "请乘坐", "可乘坐", r"(?:please )?take the \w+ instead", r"use the",
+               "疏散至", "疏散到", "撤离至", r"evacuated to", r"evakuiert (?:in|nach|zum|zur)")
 LOCATION = (r"collect\w*", r"pick(?:ed)? up", r"hand(?:ed)? out", r"sign in",
             r"assembly point", r"meeting point", r"sammelplatz", r"treffpunkt", "集合点",
             r"register\w*", r"abhol\w*", r"abgeholt", r"ausgegeben", "领取", "取件",
@@ -347,6 +353,9 @@ def read(text: str, blanked: str = "") -> Reading:
     the text with the map's place names blanked, drops the works, cleaning, crowd and
     avoidance cues, and the outage cue for non-vertical places)."""
     service = find(SERVICES, blanked or text, asserted=False)   # 'during the works, Wi-Fi …'
+    visitors = find(FOR_VISITORS, text)
+    if visitors:                        # the group named is no crowd cue either
+        text = re.sub(re.escape(visitors), " ", text)
     cues: Dict[str, str] = {}
     for cat in RESTRICTING:
         if service and cat not in KEPT_WITH_SERVICE and cat is not OUTAGE:
@@ -356,6 +365,9 @@ def read(text: str, blanked: str = "") -> Reading:
             cues[cat.name] = cue
     if "prohibition" in cues and find(HEDGES, text):    # 'unless necessary, do not enter'
         cues.setdefault("avoidance", cues.pop("prohibition"))
+    if visitors:                        # 'the labs stay closed for visitors': not to staff
+        cues.pop("closure", None)
+        cues.pop("prohibition", None)
     return Reading(cues, service, end_cue(text), find(STAY_IN, text),
                    find(WEATHER.cues, text))
 

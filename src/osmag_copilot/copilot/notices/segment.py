@@ -168,9 +168,28 @@ def sentences(text: str) -> List[str]:
             if p and p.strip()]
 
 
+_BRACKETED = re.compile(r"[(（][^()（）]{0,120}[)）]")
+
+
 def clauses(sentence: str) -> List[str]:
-    """The clauses of a sentence."""
-    return [c for c in _CLAUSE_RE.split(sentence) if c and c.strip()]
+    """The clauses of a sentence (a bracketed list stays in its clause: 'the C sector
+    (corridor, offices, labs and kitchen) is closed')."""
+    guarded = _BRACKETED.sub(_guard, sentence)
+    return [_UNGUARD_RE.sub(lambda g: _UNGUARD[g.group(0)], c)
+            for c in _CLAUSE_RE.split(guarded) if c and c.strip()]
+
+
+def _guard(bracket: "re.Match[str]") -> str:
+    """A bracketed text with its clause breaks as private characters."""
+    return _GUARD_RE.sub(lambda g: _GUARD[g.group(0)], bracket.group(0))
+
+
+# what splits clauses, kept inside brackets as private characters
+_GUARD = {",": "\ue000", "，": "\ue001", "、": "\ue002", "and": "\ue003", "und": "\ue004",
+          "And": "\ue005", "Und": "\ue006"}
+_UNGUARD = {v: k for k, v in _GUARD.items()}
+_GUARD_RE = re.compile(r",|，|、|\b(?:and|und|And|Und)\b")
+_UNGUARD_RE = re.compile("[\ue000-\ue006]")
 
 
 __all__ = ["fold", "fold_plain", "has_cjk", "pinyin", "add_words", "cut_cjk", "words", "compact",
