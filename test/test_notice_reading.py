@@ -540,3 +540,22 @@ def test_the_upper_floor_of_a_two_floor_building_and_a_floor_before_an_unknown_n
     assert not hard & {"SBa-F1-COR", "SBb-F1-COR", "SB-F1-LOBBY"}   # not the whole floor
     _, _, soft, _ = judged(demo_map, "周三12:00-14:00 B区二楼全部区域无线网络将中断。")
     assert soft and all(a.startswith(("SBb-F2", "SB-E")) for a in soft)
+
+
+def test_more_windows_lists_clock_ranges_open_ends_and_newsletter_items(demo_map):
+    sent = datetime(2025, 9, 17, 9, 0)
+    assert time_window("1. 9月19日18:00起至9月20日12:00，出入口关闭", sent, sent)[:2] == (
+        datetime(2025, 9, 19, 18, 0), datetime(2025, 9, 20, 12, 0))   # '1.' is no German date
+    assert time_window("From 13:00 to about 19:00 the paths may be flooded", sent, sent)[:2] \
+        == (datetime(2025, 9, 17, 13, 0), datetime(2025, 9, 17, 19, 0))
+    start, end, _ = time_window("Starting Thursday 18 September, 08:00, the balconies are "
+                                "closed. We will inform you.", sent, sent)
+    assert start == datetime(2025, 9, 18, 8, 0) and end - start > timedelta(days=300)
+    assert "condition" in time_window("taped off until\nthe plumber has finished the repair",
+                                      sent, sent)[2]
+    _, _, _, events = judged(demo_map, "Weekly news\n1. Talk on Tuesday 4 March, 14:00, in "
+                                       "1A-103.\n2. Facilities: the A sector main corridor "
+                                       "will be repainted from Thursday 6 March 18:00 until "
+                                       "Friday 7 March 08:00. The corridor is closed overnight.")
+    assert [(e.start, e.end) for e in events] == [(datetime(2025, 3, 6, 18, 0),
+                                                   datetime(2025, 3, 7, 8, 0))]

@@ -410,6 +410,9 @@ def _organisation(clause: str, m: Mention) -> bool:
     return at >= 0 and bool(_ORGANISATION.match(text[at + len(m.phrase.replace(" ", "")):]))
 
 
+# the start of a newsletter item ('3. Facilities: …', '- Kitchen: …')
+_ITEM = re.compile(r"^\s*(?:\d+\s*[.)、]|[-•*]\s)")
+
 # a reply or forward restates the subject of an earlier notice ('Re: kitchen closed')
 _REPLY = re.compile(r"^\s*(?:re|aw|fw|fwd|wg|update|nachtrag)\b\s*[:：]?|^\s*(?:回复|转发|更新)",
                     re.IGNORECASE)
@@ -605,11 +608,12 @@ def _without_parts(sentence: str) -> str:
 
 def _clock_within_day(day: Tuple[datetime, datetime], clock: Tuple[datetime, datetime]
                       ) -> Optional[Tuple[datetime, datetime]]:
-    """``clock`` when ``day`` is a whole day (a date read without a time) holding it."""
-    whole = day[0].time() == datetime.min.time() and day[1] - day[0] < timedelta(days=1) \
-        and day[1].hour == 23 and day[1].minute == 59
-    return clock if whole and day[0] <= clock[0] and clock[1] <= day[1] and \
-        clock != day else None
+    """``clock`` when ``day`` is whole days (dates read without a time: '周六', '下周一至周三')
+    in which it starts."""
+    whole = day[0].time() == datetime.min.time() and day[1].hour == 23 and \
+        day[1].minute == 59 and clock[1] <= day[1] + timedelta(days=1)
+    return clock if whole and day[0] <= clock[0] <= day[1] and \
+        clock != day else None          # '周六 … 晚20:00到周日凌晨2:00' starts that day
 
 
 def _overlapping(window: Tuple[datetime, datetime],
@@ -671,8 +675,14 @@ class EventJudge:
                                     "\n\n" + msg.text)]
         denial = ns.find(ns.DENIAL, _norm(whole), asserted=False)
         located = _floors_in_context(read, bool(msg.subject))
+        dated: Optional[str] = None           # a newsletter item's last sentence with a date
+        item = False
         for sentence, places in _anaphora(_narrowed_in_notice(located),
                                           msg.text):
+            if _ITEM.search(sentence):
+                dated, item = None, True      # a new newsletter item
+            if item and has_time(sentence):
+                dated = sentence
             if denial and ns.find(ns.REPORTED, _norm(sentence), asserted=False):
                 seen.append(f"a denied report ({denial})")
                 continue
@@ -690,7 +700,8 @@ class EventJudge:
             for target, areas, why in self._restrictions(sentence, places, reading):
                 (hard if target == ns.HARD else soft).update(areas)
                 restricting.append(sentence)
-                roles += self._restricted(msg, now, sentence, places, areas, target, why)
+                roles += self._restricted(msg, now, sentence, places, areas, target, why,
+                                          dated)
                 named += [p.phrase for p in places] if areas is not self.outdoor else \
                     ["the outdoor areas"]
                 cues.append(why)
@@ -862,13 +873,16 @@ class EventJudge:
         return out
 
     def _restricted(self, msg: Message, now: datetime, sentence: str,
-                    places: List[Mention], areas: FrozenSet[str], strength: str, why: str
-                    ) -> List[PlaceRole]:
-        """The restricted places of one sentence, each with the sentence's own window
-        when it carries a date or time (else none: the notice's window holds)."""
+                    places: List[Mention], areas: FrozenSet[str], strength: str, why: str,
+                    dated: Optional[str] = None) -> List[PlaceRole]:
+        """The restricted places of one sentence, each with the window of the sentence
+        or, without a date of its own, of the last dated sentence of its item ('3.
+        Facilities: … repainted from Thursday 18:00 … The corridor is closed overnight')
+        (else none: the notice's window holds)."""
         start = end = None
-        if has_time(sentence):
-            start, end = self._window(msg, now, [sentence])[:2]
+        if has_time(sentence) or dated:
+            start, end = self._window(msg, now, [sentence if has_time(sentence) else
+                                                 str(dated)])[:2]
         category = why.split(":")[0]
         named = [p for p in places if p.areas and p.areas <= areas] or \
             [Mention("the outdoor areas", "usage", areas)]
@@ -897,8 +911,9 @@ class EventJudge:
                 (hard if r.strength == ns.HARD else soft).update(r.areas)
         if len(windows) == 1:
             (s, e), = windows
-            if ev.start <= s and e <= ev.end and (s, e) != (ev.start, ev.end):
-                ev = replace(ev, start=s, end=e)   # the sentences' own, narrower window
+            own = all(r.start and r.end for r in roles if r.role == "restricted")
+            if (own or ev.start <= s and e <= ev.end) and (s, e) != (ev.start, ev.end):
+                ev = replace(ev, start=s, end=e)   # the sentences' own (narrower) window
                 verdict = replace(verdict, event=ev)
         if len(windows) < 2:
             return replace(verdict, mentions=tuple(

@@ -37,7 +37,8 @@ _DATE_RE = re.compile(rf"\b(?:(?P<m1>{_MONTHS})\.?\s+(?P<d1>\d{{1,2}})(?:st|nd|r
 _WEEKDAY_RE = re.compile(rf"\b(?P<w>{'|'.join(_WEEKDAYS)})s?\b", re.IGNORECASE)
 _CLOCK = r"\d{1,2}(?::\d{2})?\s*(?:am|pm|a\.m\.|p\.m\.)?"
 _CLOCK_RANGE_RE = re.compile(rf"\b(?:from\s+|between\s+)?(?P<a>{_CLOCK})\s*"
-                             rf"(?:to|until|till|and|-|–)\s*(?P<b>{_CLOCK})", re.IGNORECASE)
+                             rf"(?:to|until|till|and|-|–)\s*(?:(?:about|around|approx\w*)\s+)?"
+                             rf"(?P<b>{_CLOCK})", re.IGNORECASE)
 _CLOCK_UNTIL_RE = re.compile(r"\b(?:until|till|to)\s+(?P<b>\d{1,2}:\d{2})", re.IGNORECASE)
 # an end time with no start ('today until 20:00', 'bis 18 Uhr', '17:00前')
 _CLOCK_END_RE = re.compile(r"\b(?:until|till|before|by)\s+(?:(?:about|around|approx\w*|ca|circa|"
@@ -57,7 +58,7 @@ _FURTHER_RE = re.compile(r"\buntil (?:further|next) notice\b|\bindefinitely\b|"
                          re.IGNORECASE)
 # an open end tied to a condition: 'until the repair is done', '待修复后', 'bis zur Reparatur'
 _CONDITION_RE = re.compile(
-    r"\b(?:until|till)\b(?![^.\n]*\d)[^.\n]{0,50}?\b(?:done|complete|completed|finished|"
+    r"\b(?:until|till)\b(?![^.]*\d)[^.]{0,50}?\b(?:done|complete|completed|finished|"
     r"repaired|cleared|fixed|resolved|restored|over|all[- ]clear|reparatur|behebung|"
     r"freigabe)\b|"
     r"\bbis zur (?:reparatur|behebung|freigabe|klaerung)\b|"
@@ -245,7 +246,7 @@ def english(text: str) -> str:
     t = re.sub(r"下周", " next week ", t)
     t = re.sub(r"(?<=\d)\s*[日号]", " ", t)
     t = re.sub(r"至|到|~|～|—|–", " to ", t)
-    t = re.sub(r"(\d{1,2})\.\s*(" + "|".join(_DE_MONTHS) + r")\b",
+    t = re.sub(r"(\d{1,2})\.\s*(" + "|".join(_DE_MONTHS) + r")\b(?!\s+\d{1,2}\b)",
                lambda m: f" {_EN_MONTHS[_DE_MONTHS[m.group(2).lower()] - 1]} {m.group(1)} ",
                t.replace("ä", "ae"), flags=re.IGNORECASE)
     t = re.sub(r"\b(\d{1,2})\./(\d{1,2})\.(\d{1,2})\.",            # '9./10.7.': July 9 to 10
@@ -346,8 +347,11 @@ def time_window(text: str, sent: Optional[datetime], now: datetime
     if _FURTHER_RE.search(text):
         start = dates[0] if dates else base
         since = _clock_range(text, start) if dates else None
+        clocks = re.findall(r"\b(\d{1,2}):(\d{2})\b", text) if dates else []
         if since:
             start = since[0]              # 'from July 8, 9:00 until further notice'
+        elif len(clocks) == 1 and int(clocks[0][0]) < 24:   # 'Starting Thursday, 08:00'
+            start = start.replace(hour=int(clocks[0][0]), minute=int(clocks[0][1]))
         elif start.date() == base.date() and start < base:
             start = base                  # since this morning ... until further notice
         return start, start + FURTHER_NOTICE, f"from {start:%Y-%m-%d %H:%M} until further " \
@@ -387,6 +391,9 @@ def time_window(text: str, sent: Optional[datetime], now: datetime
         if len(dates) == 1 and duration is not None and duration > timedelta(days=1):
             end = first + duration
         return first, end, f"{first:%Y-%m-%d} to {end:%Y-%m-%d %H:%M}"
+    rng = _clock_range(text, base)
+    if rng and rng[1] > base:            # 'this afternoon from 13:00 to about 19:00'
+        return rng[0], rng[1], f"{rng[0]:%Y-%m-%d %H:%M} to {rng[1]:%H:%M} (the send day)"
     start = base
     end = start + (duration or DEFAULT_DURATION)
     how = f"no date: from {'the send time' if sent else 'now'} for " \
