@@ -559,3 +559,21 @@ def test_more_windows_lists_clock_ranges_open_ends_and_newsletter_items(demo_map
                                        "Friday 7 March 08:00. The corridor is closed overnight.")
     assert [(e.start, e.end) for e in events] == [(datetime(2025, 3, 6, 18, 0),
                                                    datetime(2025, 3, 7, 8, 0))]
+
+
+def test_an_order_during_an_event_holds_and_access_for_some_only_closes(demo_map):
+    _, hard, _, _ = judged(demo_map, "Am Dienstag findet von 9 bis 11 Uhr im Hörsaal 2A-208 "
+                                     "eine Klausur statt. Der Raum darf während der Prüfung "
+                                     "nicht betreten werden.")
+    assert hard == {"SBa-F2-08"}
+    _, hard, _, _ = judged(demo_map, "From today on the networking lab 2C-202 is open to "
+                                     "authorized staff only, until further notice.")
+    assert hard == {"SBc-F2-02"}
+    _, hard, _, _ = judged(demo_map, "即日起 networking lab（2C-202）只允许持卡授权人员进入。")
+    assert hard == {"SBc-F2-02"}
+
+
+def test_a_crowd_said_in_chinese_and_the_route_to_take_instead(demo_map):
+    decision, hard, soft, _ = judged(demo_map, "本周二中午12:00-14:00 一楼大厅社团招新，人会非常多。"
+                                               "请尽量绕开大厅，走B区一楼走廊过去。")
+    assert decision.relevant and not hard and soft == {"SB-F1-LOBBY"}

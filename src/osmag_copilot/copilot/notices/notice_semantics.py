@@ -53,7 +53,9 @@ CLOSURE = Category("closure", HARD, (
     r"clos(?:e|ed|es|ure|ures|ing)", r"shut(?:\s+down)?", r"locked", r"no entry",
     r"no access", r"inaccessible", r"not (?:be )?(?:accessible|entered)", r"off limits",
     r"out of bounds", r"restricted", r"forbidden", r"prohibited", r"sealed(?: off)?",
-    r"cordon\w*", r"barricad\w*", r"fenced off", r"blocked"))
+    r"cordon\w*", r"barricad\w*", r"fenced off", r"blocked",
+    r"only (?:for )?(?:authori[sz]ed|badge holders)",
+    r"authori[sz]ed (?:personnel|persons|staff) only"))
 RENOVATION = Category("renovation", HARD, (
     r"renovat\w*", r"construct\w*", r"refurbish\w*", r"rebuil\w*", r"demoli\w*",
     r"remodel\w*", r"build", r"builds", r"being built"))
@@ -101,7 +103,8 @@ _END_EN = (r"re ?open(?:s|ed|ing)?", r"(?:is|are) open again", r"open again",
            r"entwarnung")
 FUTURE = r"\b(?:will|shall|going to)\b"
 _AVAILABLE_EN = (r"can (?:still )?be (?:accessed|used|reached|entered)", r"remains? open",
-                 r"will (?:still )?be open", r"(?:is|are) (?:still )?open(?! again)",
+                 r"will (?:still )?be open(?![^.]{0,50}\bonly\b)",
+                 r"(?:is|are) (?:still )?open(?! again)(?![^.]{0,50}\bonly\b)",   # not '… only'
                  r"(?:is|are|remains?|still) available", r"not (?:be )?affected", r"unaffected",
                  r"(?:is|are|remains?) accessible", r"as usual",
                  r"(?:works?|runs?|operates?|operating|working|running|open|opened) normally",
@@ -133,7 +136,9 @@ _DE_ZH: Dict[str, Tuple[str, ...]] = {
                 r"kein zutritt", r"zutritt verboten", r"nicht zugaenglich", r"verschlossen",
                 "关闭", "封闭", "封锁", "锁闭", "停止开放", "暂停开放", "不开放", "禁止通行",
                 "禁止进入", "禁止入内", "围挡", "隔离", "闭馆", "无法通行", "不能通行", "锁定",
-                "上锁", "无法进出", "无法进入", "不能进入", "不能进出"),
+                "上锁", "无法进出", "无法进入", "不能进入", "不能进出",
+                "只允许[^，。；]{0,12}进入", "仅限[^，。；]{0,12}进入", "仅允许[^，。；]{0,12}进入",
+                r"nur (?:fuer )?(?:befugte|berechtigte)"),
     "renovation": (r"renovier\w*", r"umbau\w*", r"bauarbeiten", r"baustelle\w*",
                    r"sanier\w*", "装修", "翻新", "施工", "改造", "拆除", "改建", "扩建"),
     "safety": (r"uebung", r"evakuier\w*", r"brand\w*", r"feueralarm", r"wasserschaden",
@@ -151,7 +156,8 @@ _DE_ZH: Dict[str, Tuple[str, ...]] = {
               r"ausstellung\w*", r"fuehrung\w*", r"andrang", r"(?:sehr |ueber)voll",
               r"packed", r"full of people", "人很多", "人员密集", "聚会", "典礼", "仪式", "展览",
               "参观", "访客", "来宾", "嘉宾", "人多", "拥挤", "招聘会", "开放日",
-              "晚会", "庆祝", "人流", "排队", "大型活动"),
+              "晚会", "庆祝", "人流", "排队", "大型活动", "人[会将]?(?:非常|很|较|特别|比较)?多",
+              "摊位"),
     "works": (r"wartung\w*", r"reparatur\w*", r"handwerker\w*", r"techniker\w*",
               r"geruest\w*", r"malerarbeiten", r"laerm\w*", r"arbeiten", "维修", "检修",
               "维护", "保养", "维保", "工人", "梯子", "脚手架", "粉刷", "油漆", "噪音", "作业",
@@ -159,7 +165,7 @@ _DE_ZH: Dict[str, Tuple[str, ...]] = {
     "cleaning": (r"reinigung\w*", r"gereinigt", r"gewachst", r"nass", r"rutschig",
                  "清洁", "保洁", "打蜡", "拖地", "清洗", "湿滑", "地滑", "消毒", "地面湿"),
     "avoidance": (r"meiden", r"vermeiden", r"umgehen", "绕行", "避开", "尽量不要", "尽量避免",
-                  "避免", "减少通行"),
+                  "避免", "减少通行", "绕开"),
 }
 _GERMAN_COMPOUND = re.compile(r"^[a-z]")      # German cues also end a compound word
 
@@ -227,7 +233,8 @@ ALTERNATIVE = (r"instead", r"please use", r"detour", r"alternative\w*",
                r"(?:go|walk|drive|pass|detour|route\w*|leave|exit|evacuate) (?:via|through|"
                r"by way of)",
                "从[^，。；]{1,16}绕行", "经[^，。；]{1,16}绕行",
-               "经[^，。；]{1,12}(?:疏散|撤离)", "沿[^，。；]{1,12}(?:疏散|撤离)", "绕行(?=\\s?[^，。；！？\\s])",
+               "经[^，。；]{1,12}(?:疏散|撤离)", "沿[^，。；]{1,12}(?:疏散|撤离)",
+               "走[^，。；]{1,16}(?:过去|通过|绕过去)", "绕行(?=\\s?[^，。；！？\\s])",
                r"(?:moved|move|moves|relocated) to", r"verlegt", r"ausweichen (?:auf|in)",
                "改到", "改在", "移至", "搬到", "改至",
                r"divert\w*", r"reroute\w*", r"stattdessen", r"ausweich\w*", r"umleitung",
@@ -271,7 +278,9 @@ def _asserted(text: str, m: "re.Match[str]", cjk: bool) -> bool:
     if cjk:
         return not (_NEGATED_ZH.search(before.rstrip()) or
                     _REFERENCE_ZH.search(after.lstrip()))
-    return not (_NEGATED_EN.search(before) or _REFERENCE_EN.search(before))
+    order = re.match(r"(?:not|nicht|do|don|must|may|keep|stay|never|no|kein)\b", m.group(0))
+    return not (_NEGATED_EN.search(before) or       # 'during the exam, do not enter': an
+                not order and _REFERENCE_EN.search(before))   # order after 'during' holds
 
 
 def find(patterns: Tuple[str, ...], text: str, asserted: bool = True) -> Optional[str]:
