@@ -577,3 +577,14 @@ def test_a_crowd_said_in_chinese_and_the_route_to_take_instead(demo_map):
     decision, hard, soft, _ = judged(demo_map, "本周二中午12:00-14:00 一楼大厅社团招新，人会非常多。"
                                                "请尽量绕开大厅，走B区一楼走廊过去。")
     assert decision.relevant and not hard and soft == {"SB-F1-LOBBY"}
+
+
+def test_a_lettered_suite_range_and_an_end_time_that_is_no_end(paper_map, demo_map):
+    _, hard, _, _ = judged(paper_map, "1D-103 套间（1D-103.A 至 1D-103.E）周二起装修，禁止进入。")
+    assert hard == {"E1d-F1-08", "E1d-F1-09", "E1d-F1-10", "E1d-F1-11", "E1d-F1-12"}
+    _, hard, _, _ = judged(demo_map, "周五9:00-12:00，B区一楼 1B-101 至 1B-104 房间更换门禁读卡器，"
+                                     "房间禁止进入，下午恢复正常。")
+    assert hard == {"SBb-F1-01", "SBb-F1-02", "SBb-F1-03", "SBb-F1-04"}
+    from osmag_copilot.copilot.notices import notice_semantics as ns
+    assert ns.end_cue(canonical("所有电梯已于10:40恢复正常运行。"))          # a past end
+    assert ns.end_cue(canonical("房间禁止进入，下午恢复正常。")) is None

@@ -477,6 +477,9 @@ _ODD = {"odd", "ungerade", "单号", "单数"}
 def _ranges(lexicon: PlaceLexicon, words: List[str], ms: List[Mention]) -> List[Mention]:
     """'1B-101 to 1B-105', '1B-101至105' (even/odd, 双号/单号, gerade/ungerade): every
     room numbered in the range, not just its ends."""
+    lettered = _lettered_ranges(lexicon, words, ms)
+    if lettered is not None:
+        return lettered
     rooms = [m for m in ms if m.kind in ("room_number", "name") and
              words[m.end - 1].isdigit() and m.end - m.start >= 2]
     if not rooms:
@@ -516,6 +519,30 @@ def _ranges(lexicon: PlaceLexicon, words: List[str], ms: List[Mention]) -> List[
         out.append(Mention(" ".join(words[a.start:end]), "room_number", frozenset(areas),
                            False, a.start, end))
     return sorted(out, key=lambda m: m.start)
+
+
+def _lettered_ranges(lexicon: PlaceLexicon, words: List[str], ms: List[Mention]
+                     ) -> Optional[List[Mention]]:
+    """'1D-103.A 至 1D-103.E': every room of a suite lettered in the range (None when the
+    text holds no such range)."""
+    for a in ms:
+        b = next((m for m in ms if m.start == a.end + 1), None)
+        if a.kind != "room_number" or b is None or b.kind != "room_number" or \
+                words[a.end] not in _RANGE_WORDS:
+            continue
+        lo, hi = words[a.end - 1], words[b.end - 1]
+        prefix = "".join(words[a.start:a.end - 1])
+        if not (re.fullmatch("[a-z]", lo) and re.fullmatch("[a-z]", hi) and lo < hi and
+                "".join(words[b.start:b.end - 1]) == prefix):
+            continue
+        areas: Set[str] = set()
+        for c in range(ord(lo), ord(hi) + 1):
+            areas |= lexicon.rooms.get(prefix + chr(c), set())
+        rest = [m for m in ms if m is not a and m is not b]
+        return sorted(rest + [Mention(" ".join(words[a.start:b.end]), "room_number",
+                                      frozenset(areas), False, a.start, b.end)],
+                      key=lambda m: m.start)
+    return None
 
 
 def _drop_qualifiers(ms: List[Mention]) -> List[Mention]:

@@ -144,7 +144,7 @@ _DE_ZH: Dict[str, Tuple[str, ...]] = {
     "safety": (r"uebung", r"evakuier\w*", r"brand\w*", r"feueralarm", r"wasserschaden",
                r"gefahr\w*", r"notfall", "演练", "疏散", "火灾", "火警", "漏水", "泄漏",
                "渗水", "积水", "危险", "应急", "有毒", "熏蒸", "消杀", "灭虫", "漏电"),
-    "prohibition": (r"nicht betreten", r"betreten verboten", r"nicht (?:benutzen|benutzt)",
+    "prohibition": (r"nicht (?:zu )?betreten", r"betreten verboten", r"nicht (?:benutzen|benutzt)",
                     r"verboten", r"untersagt", "禁止", "请勿进入", "请勿通行", "不得进入",
                     "不得通行", "严禁", "勿入", "不要进入", "不要通行", "请勿使用", "不得使用",
                     "闲人免进", "非请勿入", "谢绝入内", "谢绝进入"),
@@ -386,9 +386,14 @@ def end_cue(text: str) -> Optional[str]:
     """The end cue of a normalised sentence: not in the future tense, not the condition
     of an 'until' ('closed until the works are completed' is no end)."""
     end = find(END, text) if not re.search(FUTURE, compact(text)) else None
+    joined = compact(text)
     if end and re.search(rf"(?:\b(?:until|till|bis|before|unless|once)\b|直到|直至|待)"
-                         rf"[^,;，；]{{0,60}}{re.escape(end)}", compact(text)):
+                         rf"[^,;，；]{{0,60}}{re.escape(end)}", joined):
         return None
+    if end and "已" not in joined and re.search(
+            rf"(?:下午|上午|晚上|今晚|明天|明日|后天|下周|之后|以后|届时|(?<!\w)\d{{1,2}}点|"
+            rf"(?<!\w)\d{{1,2}} \d{{2}})(?:起|后)?\s?{re.escape(compact(end))}", joined):
+        return None                # '房间禁止进入，下午恢复正常': the restriction's end time
     return end
 
 
