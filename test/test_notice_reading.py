@@ -588,3 +588,9 @@ def test_a_lettered_suite_range_and_an_end_time_that_is_no_end(paper_map, demo_m
     from osmag_copilot.copilot.notices import notice_semantics as ns
     assert ns.end_cue(canonical("所有电梯已于10:40恢复正常运行。"))          # a past end
     assert ns.end_cue(canonical("房间禁止进入，下午恢复正常。")) is None
+
+
+def test_a_suite_number_stands_for_its_lettered_rooms(paper_map):
+    _, hard, _, _ = judged(paper_map, "二楼D区1D-203套间周二起吊顶改造，施工期间禁止进入。"
+                                      "D区二层走廊不受影响。")
+    assert hard == {"E1d-F2-08", "E1d-F2-09", "E1d-F2-10", "E1d-F2-11", "E1d-F2-12"}

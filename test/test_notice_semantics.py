@@ -136,10 +136,12 @@ def test_the_scores_can_fail(demo_map, monkeypatch):
 
 
 def test_the_cli_offers_every_split_and_dev_holds_no_blind_split_still_unscored():
-    """bench-copilot's --split choices are the splits; test and test6 stay out of dev."""
+    """bench-copilot's --split choices are the splits; the first blind split stays out of
+    dev, each later one joined it after its single scoring."""
     from osmag_copilot.cli import build_parser
     action = next(a for a in build_parser()._subparsers._group_actions[0].choices[
         "bench-copilot"]._actions if a.dest == "split")
     assert set(action.choices) == set(jb.SPLITS)
     dev_dirs = {p.parent.name for p in jb.SPLITS["dev"][0]}
-    assert "test" not in dev_dirs and "test6" not in dev_dirs and "test5" in dev_dirs
+    assert "test" not in dev_dirs
+    assert {"test2", "test3", "test4", "test5", "test6"} <= dev_dirs

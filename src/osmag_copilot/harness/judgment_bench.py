@@ -52,10 +52,11 @@ WINDOW_TOLERANCE = timedelta(minutes=1)
 OPEN_END = timedelta(days=30)        # "until further notice": at least this long
 CJK_LANGUAGES = frozenset({"zh", "mixed"})
 EVAL_DIR = Path(__file__).resolve().parents[3] / "config" / "eval"
-# dev: tuned on (the own set, the writers' dev sets, and the blind splits test2-test5, each
-# of which joined dev after its single blind scoring); test and test6: blind, scored once
+# dev: tuned on (the own set, the writers' dev sets, and the blind splits test2-test6, each
+# of which joined dev after its single blind scoring); test: the first blind split, scored
+# once on an older reader and kept apart. A new blind split gets the next name (test7).
 BLIND_SPLITS = ("test", "test2", "test3", "test4", "test5", "test6")
-_JOINED_DEV = ("test2", "test3", "test4", "test5")
+_JOINED_DEV = ("test2", "test3", "test4", "test5", "test6")
 _DEV_NOTICES = ("notices.yaml", "dev/notices.yaml", "dev/notices2.yaml", "dev/notices3.yaml",
                 *(f"{name}/notices.yaml" for name in _JOINED_DEV))
 _DEV_INSTRUCTIONS = ("instructions.yaml", "dev/instructions.yaml", "dev/instructions2.yaml",

@@ -305,6 +305,15 @@ class PlaceLexicon:
             if words not in self.phrases:
                 self.phrases[words] = ("name", areas)
 
+    def suite(self, key: str) -> Set[str]:
+        """The rooms lettered under a room number the map does not hold itself ('1d203':
+        1D-203.A … 1D-203.E), else nothing."""
+        if not re.fullmatch(r"\d*[a-z]+\d{3,}|[a-z]+\d[a-z]?\d{3,}", key) or key in self.rooms:
+            return set()
+        return {a for k, areas in self.rooms.items()
+                if len(k) == len(key) + 1 and k.startswith(key) and k[-1].isalpha()
+                for a in areas}
+
     def floor_leaves(self, number: int) -> Tuple[str, Set[str]]:
         """Leaves of the level whose value is ``number`` (or the number-th level)."""
         levels = self.map.levels
@@ -371,6 +380,10 @@ def find_mentions(lexicon: PlaceLexicon, text: str) -> List[Mention]:
             if joined in lexicon.rooms and re.search(r"\d", joined) and \
                     re.search(r"[a-z]", joined):
                 claim(i, i + n, "room_number", lexicon.rooms[joined])
+                break
+            suite = lexicon.suite(joined)               # '1D-203': its rooms 1D-203.A-E
+            if suite and n >= 2:
+                claim(i, i + n, "room_number", suite)
                 break
     free = " ".join(w if not t else "_" for w, t in zip(words, taken))
     for m in _SECTOR_RE.finditer(free):

@@ -227,7 +227,10 @@ DENIAL = (r"rumou?rs?", r"not true", r"untrue", r"false (?:alarm|report|informat
           r"stimmt nicht", "辟谣", "不实", "谣言", "假消息", "不属实", "误传")
 REPORTED = DENIAL + (r"(?:it is|it was|was|were|has been) (?:said|claimed|reported)",
                      r"reports? (?:that|say\w*)", r"circulat\w*", r"heisst es",
-                     "有消息说", "有消息称", "传言", "据传", "网传", "有人说")
+                     "有消息说", "有消息称", "传言", "据传", "网传", "有人说",
+                     r"(?:mail|e mail|message|notice|notification)s? (?:about|regarding)",
+                     r"(?:yesterday|earlier|previous|last) s? (?:mail|e mail|message|notice)",
+                     "之前的通知", "昨天的通知", "此前通知", "上一条通知")
 # roles of a clause's places besides "restricted"
 ALTERNATIVE = (r"instead", r"please use", r"detour", r"alternative\w*",
                r"(?:go|walk|drive|pass|detour|route\w*|leave|exit|evacuate) (?:via|through|"
