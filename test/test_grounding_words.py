@@ -26,6 +26,14 @@ def test_query_words_gloss_chinese_and_german_compounds():
     ("样品请送计算机视觉实验室", None, "SBc-F1-06"),             # a name glossed word by word
     ("Take the slides to the computer vison lab", None, "SBc-F1-06"),   # a typo
     ("Bring die Tassen in die Kueche", None, "SBc-F1-08"),     # German usage
+    ("送到网络实验室", None, "SBc-F2-02"),                        # a lab's field, glossed
+    ("送到人机交互实验室", None, "SBc-F2-06"),
+    ("Bring die Kiste ins Labor fuer Mensch-Roboter-Interaktion.", None, "SBc-F2-06"),
+    ("请把文件送到陈美老师办公室", "SBb-F1-COR", "SBb-F1-02"),      # a name in pinyin
+    ("把这个送到 2B 二零三", None, "SBb-F2-03"),                  # digits spelt in Chinese
+    ("the washroom on this floor", "SBa-F2-COR", "SBa-F2-05"),  # the robot's own floor
+    ("送到同一层的会议室", "SBb-F2-COR", "SBb-F2-03"),
+    ("Bitte zu Lena Hoffmann im zweiten Stock bringen.", "SBa-F1-COR", "SBb-F2-06"),
 ])
 def test_instructions_in_other_languages(demo_map, text, frm, goal):
     g = ground_goal(demo_map, text, demo_map.resolve_area(frm) if frm else None)
@@ -50,21 +58,6 @@ def test_nothing_in_the_map_is_a_refusal(demo_map, text):
 
 def test_a_generic_word_alone_matches_no_label(demo_map):
     assert label_match(demo_map, "the room on the floor") is None
-
-
-@pytest.mark.parametrize("text,frm,goal", [
-    ("送到网络实验室", None, "SBc-F2-02"),                        # a lab's field, glossed
-    ("送到人机交互实验室", None, "SBc-F2-06"),
-    ("Bring die Kiste ins Labor fuer Mensch-Roboter-Interaktion.", None, "SBc-F2-06"),
-    ("请把文件送到陈美老师办公室", "SBb-F1-COR", "SBb-F1-02"),      # a name in pinyin
-    ("把这个送到 2B 二零三", None, "SBb-F2-03"),                  # digits spelt in Chinese
-    ("the washroom on this floor", "SBa-F2-COR", "SBa-F2-05"),  # the robot's own floor
-    ("送到同一层的会议室", "SBb-F2-COR", "SBb-F2-03"),
-    ("Bitte zu Lena Hoffmann im zweiten Stock bringen.", "SBa-F1-COR", "SBb-F2-06"),
-])
-def test_fields_names_digits_and_floors_in_other_languages(demo_map, text, frm, goal):
-    g = ground_goal(demo_map, text, demo_map.resolve_area(frm) if frm else None)
-    assert demo_map.display(g.goal_area) == goal, g.explanation
 
 
 @pytest.mark.parametrize("text", ["送到三楼的会议室", "Take it to the meeting room on the "
