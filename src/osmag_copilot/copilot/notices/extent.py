@@ -1,0 +1,186 @@
+"""The extent of a place a notice names: a sector on its floors ('B区二楼', 'on both
+floors', 'including the main hall'), a floor qualifying the places of its clause or naming
+nothing ('一楼报告厅', 'the 2nd floor windows'), and the shafts a floor of a sector holds."""
+from __future__ import annotations
+
+import re
+from typing import List
+
+from ...map.area import VerticalKind
+from ...map.osmag_map import OsmAgMap
+from .mentions import USAGE_WORDS, Mention, PlaceLexicon, canonical, same_on_other_floors
+from . import notice_semantics as ns
+from .segment import CJK, word_tag
+
+CJK_RE = re.compile(f"[{CJK}]")
+
+
+def _norm(text: str) -> str:
+    return canonical(text)
+
+
+# words saying a sector or floor is meant whole ('the whole C sector', 'B区一楼整层')
+WHOLE = re.compile(r"\b(?:whole|entire|gesamte\w*|ganze\w*)\b|整层|全层|整个|全部区域|所有区域")
+
+
+def sector_qualifies(places: List[Mention], sentence: str = "") -> List[Mention]:
+    """'rooms 1D-104 and 1D-106 (ground floor, D sector)': beside precise places a
+    sector only says where they are (unless the sentence says it is meant whole, or that
+    it includes them: 'im C-Sektor (Räume 2C-201 bis 2C-208 inkl. Flur)')."""
+    if WHOLE.search(_norm(sentence)) or WHOLE.search(sentence) or \
+            INCLUDING.search(_norm(sentence)):
+        return places
+    if any(p.kind in ("name", "room_number", "occupant") for p in places):
+        return [p for p in places if p.kind != "sector"]
+    return places
+
+
+def by_sector(found: List[Mention], lexicon: PlaceLexicon) -> List[Mention]:
+    """'the B sector corridor', 'B区二楼教室': a sector narrows the other places of its
+    clause to those inside it (on any floor: a floor of the clause picks one), and then
+    names no place of its own."""
+    sectors = [m for m in found if m.kind == "sector"]
+    inside = frozenset().union(*(frozenset(lexicon.sector_floors.get(
+        s.phrase.replace("sector", "").strip(), ())) | s.areas for s in sectors))
+    others = [m for m in found if m.kind not in ("sector", "floor") and m.areas & inside]
+    precise = [m for m in found if m.kind in ("name", "room_number", "occupant")]
+    if sectors and precise and not others:
+        return [m for m in found if m.kind != "sector"]     # 'D区 1D-201': a qualifier
+    if not sectors or not others:
+        return found
+    out = []
+    for m in found:
+        if m.kind == "sector":
+            continue
+        if m.kind != "floor" and m.areas & inside:
+            m = Mention(m.phrase, m.kind, m.areas & inside, m.vague, m.start, m.end, m.level)
+        out.append(m)
+    return out
+
+
+# 'B sector (including the main hall)': the sector is meant whole, the place is a part
+INCLUDING = re.compile(r"\b(?:including|incl|inkl|inklusive|einschliesslich|samt)\b|包括|包含")
+
+
+# 'on both floors', '各楼层': a sector on every floor it spans
+ALL_FLOORS = re.compile(r"\b(?:both|all|every|each) (?:floors?|levels?|storeys?|stories)\b|"
+                        r"\b(?:allen|beiden) (?:etagen|stockwerken|geschossen)\b|"
+                        r"两层|各层|各楼层|每层|所有楼层|全部楼层|每一层")
+
+
+def on_all_floors(found: List[Mention], lexicon: PlaceLexicon) -> List[Mention]:
+    """The sectors of a clause saying 'on both floors' with their parts on every floor."""
+    return [Mention(m.phrase, m.kind, frozenset(lexicon.sector_floors.get(
+        m.phrase.replace("sector", "").strip(), m.areas)) | m.areas, m.vague, m.start, m.end,
+        m.level) if m.kind == "sector" else m for m in found]
+
+
+def includes_a_place(low: str, found: List[Mention]) -> bool:
+    """'including the main hall': an including word right before a place (not '包括送货机器人',
+    'including carts')."""
+    m = INCLUDING.search(low)
+    if m is None:
+        return False
+    at = len(low[:m.end()].split())
+    return any(at <= p.start <= at + 3 and p.kind not in ("sector", "floor") for p in found)
+
+
+def sectors_of(low: str, found: List[Mention], lexicon: PlaceLexicon) -> List[Mention]:
+    """A clause's places with its sectors read: on all floors when it says so, narrowing
+    its other places unless it includes them ('B sector, including the hall')."""
+    if ALL_FLOORS.search(low):
+        found = on_all_floors(found, lexicon)
+    narrowed = by_sector(found, lexicon)
+    if includes_a_place(low, found):    # the sector itself stays, whole
+        narrowed += [m for m in found if m.kind == "sector" and m not in narrowed]
+    return narrowed
+
+
+PLACE_NOUNS = {w for group in USAGE_WORDS for w in group} | {
+    "hall", "halls", "room", "rooms", "area", "areas", "door", "doors", "entrance", "exit",
+    "wing", "门", "侧门", "大门", "入口", "出口", "区域", "房间", "halle", "raum", "raeume",
+    "eingang", "ausgang", "bereich"}
+
+
+# parts and fittings of a building: a floor or sector right before one ('the 2nd floor
+# windows', '二楼的窗户') only says where they are, and they are not places
+# words for 'a place' as such: after a floor they mean the floor's places ('二楼全部区域')
+SOME_PLACE = {"区域", "area", "areas", "bereich", "bereiche", "范围", "部分", "地方", "places"}
+
+
+PART_NOUNS = {"window", "windows", "wall", "walls", "ceiling", "ceilings", "light",
+              "lights", "lighting", "carpet", "carpets", "glass", "facade", "roof", "pipes",
+              "窗", "窗户", "玻璃", "墙", "墙面", "天花板", "灯", "照明", "地毯", "管道",
+              "fenster", "wand", "waende", "decke", "beleuchtung", "teppich", "dach"}
+
+
+BETWEEN = {"all", "the", "of", "its", "所有", "全部", "的", "alle", "aller"}
+
+
+def floor_qualifiers(words_text: str, found: List[Mention]) -> List[Mention]:
+    """'一楼大厅', 'the ground floor hall': a floor (or sector) right before a place noun
+    qualifies that place; when the place is not in this map, or is a part of the
+    building ('the 2nd floor windows'), the floor names nothing."""
+    words = words_text.split()
+    out = []
+    for m in found:
+        if m.kind in ("floor", "sector"):
+            i = m.end
+            while i < len(words) and words[i] in BETWEEN:
+                i += 1
+            noun = words[i] if i < len(words) else ""
+            unnamed = not any(o.start == i for o in found)
+            later = any(o.start >= i and o.kind not in ("floor", "sector") for o in found)
+            placeish = (noun in PLACE_NOUNS or unknown_noun(noun)) and \
+                noun not in SOME_PLACE          # '一楼报告厅'; '二楼全部区域': the floor
+            if noun in PART_NOUNS or m.kind == "floor" and placeish and unnamed \
+                    and not later:               # '二楼全部房间及走廊': the corridors too
+                continue
+        out.append(m)
+    return out
+
+
+def unknown_noun(word: str) -> bool:
+    """A Chinese noun no map phrase holds ('报告厅' where the map names it otherwise): a
+    floor right before it qualifies a place, it does not stand for the whole floor."""
+    return bool(CJK_RE.match(word)) and word_tag(word).startswith("n") and \
+        not ns.restricting_cue(word) and not ns.find(ns.SERVICES, word, asserted=False) and \
+        word not in PART_NOUNS
+
+
+def qualify_floors(places: List[Mention], lexicon: PlaceLexicon) -> List[Mention]:
+    """'the B sector corridor on the second floor': the floor narrows the other places;
+    a floor alone ('the second floor is closed') stands for the whole floor."""
+    floors = {p.level for p in places if p.kind == "floor"}
+    others = [p for p in places if p.kind != "floor"]
+    if not floors or not others:
+        return places
+    out = []
+    osm_map = lexicon.map
+    for p in others:
+        areas = p.areas
+        if p.kind == "sector":               # 'D区二楼': the sector's part on that floor
+            areas = frozenset(lexicon.sector_floors.get(p.phrase.replace("sector", "")
+                                                        .strip(), set())) or areas
+        narrowed = frozenset(a for a in areas if floors & set(osm_map.levels_of(a)) and not (
+            p.kind == "sector" and shaft(osm_map, a) and osm_map.areas[a].level not in floors))
+        if not narrowed and p.kind in ("usage", "alias", "name"):
+            # 'D sector main corridor' tagged on floor 1 only, named with '2F': the
+            # area named like it on that floor
+            narrowed = frozenset(a for a in same_on_other_floors(osm_map, set(p.areas))
+                                 if floors & set(osm_map.levels_of(a)))
+        out.append(Mention(p.phrase, p.kind, narrowed or p.areas, p.vague, p.start, p.end))
+    return out
+
+
+def shaft(osm_map: OsmAgMap, area: str) -> bool:
+    """An elevator or a staircase that is one area on several floors: a sector on a floor
+    holds it only on the floor its own level tag names ('D区二楼': not the D shafts tagged
+    on floor 1)."""
+    return osm_map.areas[area].vertical is not VerticalKind.NONE and \
+        len(osm_map.levels_of(area)) > 1
+
+
+__all__ = ["WHOLE", "sector_qualifies", "by_sector", "INCLUDING", "ALL_FLOORS", "on_all_floors",
+           "includes_a_place", "sectors_of", "PLACE_NOUNS", "SOME_PLACE", "PART_NOUNS",
+           "BETWEEN", "floor_qualifiers", "unknown_noun", "qualify_floors", "shaft"]
