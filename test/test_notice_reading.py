@@ -594,3 +594,15 @@ def test_a_suite_number_stands_for_its_lettered_rooms(paper_map):
     _, hard, _, _ = judged(paper_map, "二楼D区1D-203套间周二起吊顶改造，施工期间禁止进入。"
                                       "D区二层走廊不受影响。")
     assert hard == {"E1d-F2-08", "E1d-F2-09", "E1d-F2-10", "E1d-F2-11", "E1d-F2-12"}
+
+
+def test_ends_said_early_halls_of_a_kind_numbered_lifts_and_other_centres(demo_map, paper_map):
+    from osmag_copilot.copilot.notices import notice_semantics as ns
+    assert ns.end_cue(canonical("A区一楼灭虫作业已提前完成，现在可以正常通行。"))
+    assert ns.end_cue(canonical("1D-203套间施工提前完成"))
+    _, hard, _, _ = judged(paper_map, "周四07:00-09:00 二楼大厅（电梯厅）深度清洁、地面打蜡，期间请勿通行。")
+    assert hard == {"E1-F2-COR-01"}            # the elevators' hall, not the elevators
+    _, hard, _, _ = judged(demo_map, "1号电梯周四9:00-16:00检修停运，2号电梯正常运行，请大家使用2号电梯。")
+    assert hard == {"SB-E1-F1", "SB-E1-F2"}
+    decision, hard, _, _ = judged(demo_map, "学生活动中心 (Student Activity Center) 1号电梯周二维修停运。")
+    assert not decision.relevant and not hard

@@ -83,6 +83,7 @@ _LANDMARK_BEFORE = {"by", "near", "beside", "towards", "toward", "opposite", "be
                     "past", "neben", "bei", "gegenueber", "zum", "zur", "vor", "通往", "靠近",
                     "对面", "前往", "通向", "连接", "去", "到达"}
 _LANDMARK_AFTER = {"旁", "旁边", "附近", "门口", "对面", "前", "外", "一侧", "方向", "那一段",
+                   "厅", "口",                     # '电梯厅', '电梯口': the hall of it
                    "那", "那头", "那边", "那侧", "这边", "这头", "一头", "门前", "门外",
                    "那段", "之间", "尽头", "边"}
 _FILLERS = {"the", "a", "an", "main", "der", "die", "dem", "den", "das", "des", "west",
@@ -475,7 +476,8 @@ class EventJudge:
                 continue
             other = [p for p in found if _sub_kind(low, p) or _organisation(clause, p)]
             found = sectors_of(low, [p for p in found if not p.vague and p not in other and
-                                     not any(o.start - 1 <= p.end <= o.start for o in other)],
+                                     not (p.kind not in ("name", "room_number", "occupant") and
+                                          any(o.start - 1 <= p.end <= o.start for o in other))],
                                self.lexicon)
             found = self._coded(low, apposed(low, floor_qualifiers(low, found), refs))
             learn_references(found, refs, resolved)

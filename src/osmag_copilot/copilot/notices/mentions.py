@@ -83,6 +83,7 @@ def canonical(text: str) -> str:
     text = re.sub(r"(?<=\d)\s*[~～–—]\s*(?=\d|[A-Za-z]\w*\d)", " to ", text)
     w = " " + normalize_text(text) + " "
     w = re.sub(r" ([a-z]) ?区 ", r" sector \1 ", w)
+    w = re.sub(r" (\d{1,2}) ?号 ?(?:电梯|梯|客梯) ", r" 电梯 \1 ", w)     # '1号电梯': elevator 1
     w = re.sub(r" (?:sektor|sektors|bereich|trakt) ([a-z]) ", r" sector \1 ", w)
     w = re.sub(r" ([a-z]) (?:sektor|sektors|bereich|trakt|trakts|wing|fluegel|fluegels) ",
                r" sector \1 ", w)

@@ -123,6 +123,7 @@ _FOREIGN_EN = (r"canteens?", r"cafeterias?", r"dining halls?", r"restaurants?",
                r"dormitor(?:y|ies)", r"dorms?", r"residence halls?", r"residences?",
                r"student (?:centre|center)s?", r"gym(?:nasium)?s?", r"stadiums?",
                r"sports? (?:centre|center|field|hall|ground)s?", r"athletic (?:centre|center)s?",
+               r"(?:student )?activity (?:centre|center)s?",
                r"swimming pools?", r"(?:badminton|tennis|basketball) courts?",
                r"(?:university )?librar(?:y|ies)", r"clinics?", r"hospitals?", r"car parks?",
                r"parking (?:lot|area|garage)s?", r"administration building", r"other campus\w*",
@@ -189,7 +190,8 @@ END: Tuple[str, ...] = _END_EN + (
     r"wieder (?:geoeffnet|offen|in betrieb|freigegeben|frei)",
     "完工", "竣工", r"aufgehoben", r"abgesagt",
     r"beendet", r"abgeschlossen", "恢复开放", "重新开放", "恢复使用", "恢复正常", "已修复",
-    "已完成", "已结束", "已取消", "取消", "解除", "恢复运行", "恢复通行", "已恢复")
+    "已完成", "已结束", "已取消", "取消", "解除", "恢复运行", "恢复通行", "已恢复",
+    "已?提前(?:结束|完成|完工)", "已(?:提前)?(?:完工|完成|结束|完毕)")
 FUTURE = r"\b(?:will|shall|going to|wird|werden)\b|将|预计"
 AVAILABLE: Tuple[str, ...] = _AVAILABLE_EN + (
     r"nicht betroffen", r"wie gewohnt", r"(?:bleibt|bleiben|weiterhin) (?:offen|geoeffnet|"
@@ -202,7 +204,7 @@ SERVICES: Tuple[str, ...] = _SERVICES_EN + (
     "打印", "电话", "系统", "服务器", "网速", "热水", "冷水", "供水")
 FOREIGN: Tuple[str, ...] = _FOREIGN_EN + (
     r"mensa", r"wohnheim\w*", r"bibliothek", r"turnhalle", r"parkplatz", "食堂", "宿舍",
-    "体育馆", "图书馆", "医院", "停车场", "校医院", "其他校区",
+    "体育馆", "图书馆", "医院", "停车场", "校医院", "其他校区", "学生活动中心", "活动中心",
     r"verwaltungsgebaeude", r"nachbargebaeude", r"gebaeude \d+",
     r"(?:other|neighbou?ring|next|adjacent) building", "行政楼", "行政中心楼", "行政大楼",
     "[0-9一二三四五六七八九十]+号楼", "隔壁楼", "对面楼", "其他楼", "另一栋")
@@ -243,7 +245,8 @@ ALTERNATIVE = (r"instead", r"please use", r"detour", r"alternative\w*",
                r"divert\w*", r"reroute\w*", r"stattdessen", r"ausweich\w*", r"umleitung",
                r"bitte (?:den|die|das) \w+ (?:benutzen|nutzen)", "请走", "改走", "绕行至",
                "绕道", "请使用", "改用", "可使用", "可走", "改道", "请从", "经由", "请改",
-               "改乘", "请乘坐", "可乘坐", r"(?:please )?take the \w+ instead", r"use the",
+               "改乘", "请乘坐", "可乘坐", "请[^，。；]{0,4}(?:使用|乘坐|改走)",
+               r"(?:please )?take the \w+ instead", r"use the",
                "疏散至", "疏散到", "撤离至", r"evacuated to", r"evakuiert (?:in|nach|zum|zur)")
 LOCATION = (r"collect\w*", r"pick(?:ed)? up", r"hand(?:ed)? out", r"sign in",
             r"assembly point", r"meeting point", r"sammelplatz", r"treffpunkt", "集合点",
@@ -266,7 +269,7 @@ _NEGATED_EN = re.compile(r"\b(?:not|no|never|nor|without|nicht|kein\w*|nie|(?:is
 _NEGATED_ZH = re.compile(r"(?:不|未|无需|没有|并未|不会|不再|不在|并不|非)$")
 _REFERENCE_EN = re.compile(r"\b(?:during|throughout|waehrend)\s+(?:the\s+|der\s+|den\s+|"
                            r"die\s+|these\s+|this\s+)?(?:\w+\s+)?$")
-_REFERENCE_ZH = re.compile(r"^(?:期间|时期|过程中|结束|完成|完毕)")
+_REFERENCE_ZH = re.compile(r"^(?:期间|时期|过程中|已?(?:提前)?(?:结束|完成|完毕|完工))")
 # a cue whose object is a time, not a place ('请避开该时段', 'avoid these hours')
 _TIME_OBJECT = re.compile(r"^\s*(?:(?:the|this|that|these|those|peak|rush|busy)\s+)*"
                           r"(?:hours?|times?|period|slot)\b|^(?:该|此|这个|这段|上述|高峰)?"
