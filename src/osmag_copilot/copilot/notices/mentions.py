@@ -152,6 +152,7 @@ class PlaceLexicon:
         self.map = osm_map
         self.phrases: Dict[Tuple[str, ...], Tuple[str, Set[str]]] = {}
         self.rooms: Dict[str, Set[str]] = {}
+        self._suites: Optional[Dict[str, Set[str]]] = None
         self.people: Dict[str, Set[str]] = {}
         add_words(a.name or "" for a in osm_map.areas.values())
         add_words(w for group in USAGE_WORDS for w in group)
@@ -309,11 +310,13 @@ class PlaceLexicon:
     def suite(self, key: str) -> Set[str]:
         """The rooms lettered under a room number the map does not hold itself ('1d203':
         1D-203.A … 1D-203.E), else nothing."""
-        if not re.fullmatch(r"\d*[a-z]+\d{3,}|[a-z]+\d[a-z]?\d{3,}", key) or key in self.rooms:
-            return set()
-        return {a for k, areas in self.rooms.items()
-                if len(k) == len(key) + 1 and k.startswith(key) and k[-1].isalpha()
-                for a in areas}
+        if self._suites is None:                 # built once, on first use
+            suites: Dict[str, Set[str]] = {}
+            for k, areas in self.rooms.items():
+                if k[-1:].isalpha() and re.search(r"\d{3,}[a-z]$", k) and k[:-1] not in self.rooms:
+                    suites.setdefault(k[:-1], set()).update(areas)
+            self._suites = suites
+        return self._suites.get(key, set())
 
     def floor_leaves(self, number: int) -> Tuple[str, Set[str]]:
         """Leaves of the level whose value is ``number`` (or the number-th level)."""
