@@ -50,6 +50,9 @@ def record_from_msg(m: RecordMsg) -> TraversalRecord:
                                       "success": m.success, "time": m.time, "note": m.note})
 
 
+SERVICE_WAIT_S = 1.0      # wall seconds a hand-over waits for the fleet's services
+
+
 class FleetLink:
     """A robot's side: the fleet's state in, its records and held notifications out."""
 
@@ -116,14 +119,18 @@ class FleetLink:
                                                  f"retrying: {log_safe(str(err))}")
 
     def flush(self) -> None:
-        """Hand over unacknowledged records and held notifications (each once)."""
+        """Hand over unacknowledged records and held notifications (each once). A fleet
+        node that has just gone away raises ROSException from the wait (retried, warned
+        once in 10 s) instead of rospy's ERROR line for a service with no provider."""
         pending = self.member.unsent()
         if pending:
+            rospy.wait_for_service(self.record_srv.resolved_name, timeout=SERVICE_WAIT_S)
             res = self.record_srv(records=[record_to_msg(r) for r in pending])
             self.member.acknowledged(res.accepted)
         with self._lock:
             held = list(self._held)
         if held:
+            rospy.wait_for_service(self.forward_srv.resolved_name, timeout=SERVICE_WAIT_S)
             self.forward_srv(notifications=held)
             with self._lock:
                 self._held = self._held[len(held):]
