@@ -28,10 +28,9 @@ from .extent import (ALL_FLOORS, BETWEEN, PART_NOUNS, WHOLE, floor_qualifiers, q
                      sector_qualifies, sectors_of)
 from .references import (apposed, each_of_part, learn_references, listed, moved_to,
                          resolve_references)
-from .segment import CJK, clauses, compact, sentences, word_tag
+from .segment import CJK_RE, clauses, compact, sentences, word_tag
 from .time_window import END_OF_DAY, FURTHER_NOTICE, first_day, has_time, time_window
 
-CJK_RE = re.compile(f"[{CJK}]")
 UNIVERSAL = r"\b(?:the )?(?:whole|entire) building\b|\b(?:all|every) (?:areas?|rooms?|" \
             r"places?|floors?)\b"
 

@@ -10,13 +10,7 @@ from ...map.area import VerticalKind
 from ...map.osmag_map import OsmAgMap
 from .mentions import USAGE_WORDS, Mention, PlaceLexicon, canonical, same_on_other_floors
 from . import notice_semantics as ns
-from .segment import CJK, word_tag
-
-CJK_RE = re.compile(f"[{CJK}]")
-
-
-def _norm(text: str) -> str:
-    return canonical(text)
+from .segment import CJK_RE, word_tag
 
 
 # words saying a sector or floor is meant whole ('the whole C sector', 'B区一楼整层')
@@ -27,8 +21,8 @@ def sector_qualifies(places: List[Mention], sentence: str = "") -> List[Mention]
     """'rooms 1D-104 and 1D-106 (ground floor, D sector)': beside precise places a
     sector only says where they are (unless the sentence says it is meant whole, or that
     it includes them: 'im C-Sektor (Räume 2C-201 bis 2C-208 inkl. Flur)')."""
-    if WHOLE.search(_norm(sentence)) or WHOLE.search(sentence) or \
-            INCLUDING.search(_norm(sentence)):
+    low = canonical(sentence)
+    if WHOLE.search(low) or WHOLE.search(sentence) or INCLUDING.search(low):
         return places
     if any(p.kind in ("name", "room_number", "occupant") for p in places):
         return [p for p in places if p.kind != "sector"]

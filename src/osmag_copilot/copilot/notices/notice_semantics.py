@@ -35,7 +35,7 @@ import re
 from dataclasses import dataclass
 from typing import Dict, Optional, Tuple
 
-from .segment import CJK, compact
+from .segment import CJK, CJK_RE, compact
 
 HARD, SOFT = "hard", "soft"
 
@@ -258,9 +258,6 @@ RESTRICTING = (CLOSURE, RENOVATION, SAFETY, PROHIBITION, OUTAGE, CROWD, WORKS, C
 KEPT_WITH_SERVICE = (CLOSURE, RENOVATION, SAFETY, PROHIBITION)
 
 
-_CJK_CUE = re.compile(f"[{CJK}]")
-
-
 # a cue right after a negation is denied ('not closed', '不封闭', 'nicht gesperrt', 'no
 # longer closed'); a cue after 'during' or before '期间' only dates another statement
 # ('during the works the Wi-Fi may drop', '施工期间'): neither asserts its category
@@ -318,8 +315,8 @@ def _combined(patterns: Tuple[str, ...]
     Chinese cues, compiled once per list."""
     hit = _COMBINED.get(patterns)
     if hit is None:
-        latin = [p for p in patterns if not _CJK_CUE.search(p)]
-        chinese = [p for p in patterns if _CJK_CUE.search(p)]
+        latin = [p for p in patterns if not CJK_RE.search(p)]
+        chinese = [p for p in patterns if CJK_RE.search(p)]
         hit = _COMBINED[patterns] = (
             re.compile(r"\b(?:" + "|".join(f"(?:{p})" for p in latin) + r")\b") if latin
             else None,
@@ -331,7 +328,7 @@ def _compiled(p: str) -> Tuple["re.Pattern[str]", bool]:
     """A cue's compiled pattern (whole words unless Chinese), compiled once."""
     hit = _COMPILED.get(p)
     if hit is None:
-        cjk = bool(_CJK_CUE.search(p))
+        cjk = bool(CJK_RE.search(p))
         hit = _COMPILED[p] = (re.compile(p if cjk else rf"\b(?:{p})\b"), cjk)
     return hit
 

@@ -7,9 +7,7 @@ import re
 from typing import Dict, FrozenSet, List, Optional, Set, Tuple
 
 from .mentions import Mention
-from .segment import CJK, compact
-
-CJK_RE = re.compile(f"[{CJK}]")
+from .segment import CJK_RE, compact
 
 
 _CONJUNCTIONS = {"and", "or", "to", "und", "oder", "bis", "和", "及", "与", "或", "至", "到",

@@ -20,7 +20,8 @@ _UMLAUTS = str.maketrans({"ä": "ae", "ö": "oe", "ü": "ue", "ß": "ss"})
 _PLAIN = str.maketrans({"ä": "a", "ö": "o", "ü": "u", "ß": "ss"})
 CJK = "\u3400-\u4dbf\u4e00-\u9fff\uf900-\ufaff"
 _CJK_RUN = re.compile(f"[{CJK}]+")
-_HAS_CJK = re.compile(f"[{CJK}]")
+CJK_RE = re.compile(f"[{CJK}]")          # one Chinese character
+_HAS_CJK = CJK_RE
 _JIEBA: Optional[Any] = None
 _LOCK = threading.Lock()
 _ADDED: set = set()
@@ -192,5 +193,5 @@ _GUARD_RE = re.compile(r",|，|、|\b(?:and|und|And|Und)\b")
 _UNGUARD_RE = re.compile("[\ue000-\ue006]")
 
 
-__all__ = ["fold", "fold_plain", "has_cjk", "pinyin", "add_words", "cut_cjk", "words", "compact",
-           "sentences", "clauses", "CJK"]
+__all__ = ["CJK_RE", "fold", "fold_plain", "has_cjk", "pinyin", "add_words", "cut_cjk", "words",
+           "compact",            "sentences", "clauses", "CJK"]
