@@ -16,6 +16,7 @@
   <exec_depend>message_runtime</exec_depend>
 
   <depend>rospy</depend>
+  <exec_depend>rosgraph</exec_depend>
   <depend>actionlib</depend>
   <depend>actionlib_msgs</depend>
   <depend>std_msgs</depend>

@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""A node whose shutdown leaves a thread that never ends still exits (checks.start_node
+"""A node whose shutdown leaves a thread that never ends still exits (node_start.start_node
 arms a watchdog on shutdown): no orphan outlives its launch."""
 import subprocess
 import sys
@@ -12,10 +12,10 @@ pytest.importorskip("rospy")
 
 SCRIPT = textwrap.dedent("""
     import threading
-    from osmag_copilot.ros import checks
-    checks.EXIT_GRACE_S = 0.5
+    from osmag_copilot.ros import node_start
+    node_start.EXIT_GRACE_S = 0.5
     threading.Thread(target=threading.Event().wait, name="stuck", daemon=False).start()
-    checks._exit_watchdog("probe")
+    node_start._exit_watchdog("probe")
     print("main returned", flush=True)
 """)
 

@@ -1,5 +1,6 @@
 """Two `copilot_sim.launch` on one master: the second one's nodes refuse to replace the
-running ones (one fatal line each, the launch ends), the first goes on; and a node that
+running ones (one fatal line each, the launch ends; a node the ending launch stops
+before its check says so in one line), the first goes on; and a node that
 is replaced all the same ends in one clear line, without a traceback."""
 import os
 import re
@@ -96,8 +97,10 @@ def test_a_second_launch_refuses_and_the_first_goes_on(env, tmp_path):
         second = _launch(env, tmp_path / "second.log")
         second.wait(90)                           # it ends: its required stage_sim refused
         out = (tmp_path / "second.log").read_text()
-        for node in NODES:
-            assert f"a node named {node} is already running on this master" in out, out
+        refused = {n for n in NODES if f"a node named {n} is already running" in out}
+        assert "/stage_sim" in refused, out            # the required node refused: the end
+        for node in set(NODES) - refused:              # ended by the launch before its check
+            assert f"{node[1:]}: stopped while starting" in out, out
         assert "Traceback" not in out, out
         assert first.poll() is None, (tmp_path / "first.log").read_text()[-3000:]
         assert {n: _pid(env, n) for n in NODES} == pids        # the very same processes

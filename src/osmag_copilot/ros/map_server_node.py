@@ -13,7 +13,8 @@ from osmag_copilot.map.loader import load
 from osmag_copilot.errors import OsmAgError
 from osmag_copilot.copilot.messages import log_safe
 from osmag_copilot.planning.map_server import MapServerCore
-from osmag_copilot.ros.checks import guarded, start_node
+from osmag_copilot.ros.checks import guarded
+from osmag_copilot.ros.node_start import start_node
 from osmag_copilot.ros.convert import grid_to_msg, markers_to_msg, metadata, strings
 from osmag_copilot.srv import (ResetMap, ResetMapResponse, RestrictMap,
                                RestrictMapResponse, SetLevel, SetLevelResponse)

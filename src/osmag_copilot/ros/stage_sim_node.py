@@ -33,7 +33,7 @@ from osmag_copilot.map.elevation import (DEFAULT_FLOOR_HEIGHT, elevation, floor_
 from osmag_copilot.planning.d_ij import ROBOT_CLEARANCE
 from osmag_copilot.planning.map_server import ROBOT_MARKER_SIZE, robot_markers
 from osmag_copilot.copilot.messages import log_safe
-from osmag_copilot.ros import checks
+from osmag_copilot.ros import checks, node_start
 from osmag_copilot.ros.checks import guarded
 from osmag_copilot.ros.convert import (grid_from_msg, markers_to_msg, path_to_msg, pose,
                                        quaternion_to_yaw, yaw_to_quaternion)
@@ -575,7 +575,7 @@ WORLD_HINT = ("; pass world:=<a world file of this map> (docs/SIMULATOR.md), or 
 
 
 def main() -> int:
-    if not checks.start_node("stage_sim"):     # its name is taken by a live node
+    if not node_start.start_node("stage_sim"):     # its name is taken by a live node
         return 1
     try:
         node = StageSimNode()
