@@ -606,3 +606,31 @@ def test_ends_said_early_halls_of_a_kind_numbered_lifts_and_other_centres(demo_m
     assert hard == {"SB-E1-F1", "SB-E1-F2"}
     decision, hard, _, _ = judged(demo_map, "学生活动中心 (Student Activity Center) 1号电梯周二维修停运。")
     assert not decision.relevant and not hard
+
+
+@pytest.mark.parametrize("text,start,end", [
+    ("closed tomorrow 2 to 4 pm", datetime(2025, 3, 4, 14), datetime(2025, 3, 4, 16)),
+    ("repaired this morning 9–11", datetime(2025, 3, 3, 9), datetime(2025, 3, 3, 11)),
+    ("tomorrow afternoon 2-5", datetime(2025, 3, 4, 14), datetime(2025, 3, 4, 17)),
+    ("Mar 5-6 closed", datetime(2025, 3, 5), datetime(2025, 3, 6, 23, 59, 59)),
+    ("3月5日至6日暂停使用", datetime(2025, 3, 5), datetime(2025, 3, 6, 23, 59, 59)),
+    ("am 5.3. zwischen 10:00 und 10:45 Uhr", datetime(2025, 3, 5, 10),
+     datetime(2025, 3, 5, 10, 45)),
+    ("周三、周四两天，早8点到晚6点", datetime(2025, 3, 5, 8), datetime(2025, 3, 6, 18)),
+])
+def test_bare_hours_beside_a_part_of_the_day_day_ranges_and_lists_of_days(text, start, end):
+    assert time_window(text, SENT, SENT)[:2] == (start, end), english(text)
+
+
+def test_bare_numbers_are_hours_only_beside_a_part_of_the_day():
+    s, e, _ = time_window("rooms 1 to 5 are closed this morning", SENT, SENT)
+    assert (s.hour, e.date()) == (0, s.date())            # the day, not 01:00-05:00
+
+
+def test_a_whole_day_restriction_takes_the_notice_s_clock_range_of_that_day(demo_map):
+    _, hard, _, events = judged(demo_map, "Subject: Kitchen 1C-108 unavailable Wednesday\n\n"
+                                          "The kitchen 1C-108 gets a new floor on Wednesday, "
+                                          "8:00–17:00. The room is closed.")
+    assert hard == {"SBc-F1-08"}
+    assert [(e.start, e.end) for e in events] == [(datetime(2025, 3, 5, 8),
+                                                   datetime(2025, 3, 5, 17))]

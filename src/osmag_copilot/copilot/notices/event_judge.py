@@ -608,7 +608,11 @@ class EventJudge:
         ev = verdict.event
         if ev is None:
             return replace(verdict, mentions=tuple(roles))
-        general = time_window(_body(msg.subject + "\n" + msg.text), msg.send_time, now)[:2]
+        body = time_window(_body(msg.subject + "\n" + msg.text), msg.send_time, now)[:2]
+        roles = [replace(r, start=timed[0], end=timed[1]) if r.role == "restricted" and
+                 r.start and r.end and (timed := _clock_within_day((r.start, r.end), body))
+                 else r for r in roles]  # 'closed Tuesday' + 'on Tuesday, 8:00-17:00'
+        general = body
         dated = [(r.start, r.end) for r in roles if r.role == "restricted" and r.start and r.end]
         if dated:                  # 'Während der Reinigung …': the dated restriction's time
             general = dated[0]

@@ -142,12 +142,38 @@ def _clock(text: str, day: datetime) -> Optional[datetime]:
         return None
 
 
+_LATE = ("afternoon", "evening", "tonight", "night")
+
+
+def _hours(m: "re.Match[str]", text: str) -> Tuple[str, str]:
+    """A range's two ends as clock times: '2 to 4 pm' takes the end's 'pm' for both;
+    bare hours beside a part of the day ('this morning 9-11', 'afternoon 2-5') are
+    hours of it."""
+    a, b = m.group("a").strip(), m.group("b").strip()
+    suffix = re.search(r"(am|pm|a\.m\.|p\.m\.)$", b, re.IGNORECASE)
+    if suffix and not re.search(r":|am|pm|m\.$", a, re.IGNORECASE):
+        return f"{a} {suffix.group(1)}", b
+    bare = re.fullmatch(r"\d{1,2}", a) and re.fullmatch(r"\d{1,2}", b)
+    before = re.search(r"\b(?P<p>morning|afternoon|evening|tonight|night)[\s,:]*(?:from|"
+                       r"between)?\s*$", text[max(0, m.start() - 30):m.start()], re.IGNORECASE)
+    part = before or re.match(r"\s*(?:in the\s+)?(?P<p>morning|afternoon|evening|night)\b",
+                              text[m.end():], re.IGNORECASE)
+    if bare and part and int(a) < 24 and int(b) < 24:
+        late = 12 if part.group("p").lower() in _LATE else 0
+        ha, hb = (h + late if h < 12 and late else h for h in (int(a), int(b)))
+        return f"{ha % 24}:00", f"{hb % 24}:00"
+    return a, b
+
+
 def _clock_range(text: str, day: datetime) -> Optional[Tuple[datetime, datetime]]:
     for m in _CLOCK_RANGE_RE.finditer(text):
-        ta, tb = _clock(m.group("a"), day), _clock(m.group("b"), day)
+        a, b = _hours(m, text)
+        ta, tb = _clock(a, day), _clock(b, day)
         if ta is None or tb is None:
             continue
-        if tb <= ta:                            # '2 to 4 pm'; '22:00-02:00' ends next day
+        if tb <= ta and a.endswith("pm") and ta.hour >= 12:
+            ta -= timedelta(hours=12)           # '11 to 1 pm': from 11 am
+        if tb <= ta:                            # '22:00-02:00' ends the next day
             tb += timedelta(hours=12) if tb.hour < 12 and ta.hour < 12 else timedelta(days=1)
         return ta, tb
     for m in _CLOCK_FROM_RE.finditer(text):
@@ -246,6 +272,11 @@ def english(text: str) -> str:
     t = re.sub(r"下周", " next week ", t)
     t = re.sub(r"(?<=\d)\s*[日号]", " ", t)
     t = re.sub(r"至|到|~|～|—|–", " to ", t)
+    t = re.sub(rf"\b({_MONTHS})\.?\s+(\d{{1,2}})\s*(-|to|until|through)\s*(\d{{1,2}})\b"
+               r"(?!\s*(?::|\.\d|am|pm|a\.m|p\.m|uhr|h\b|o'clock))",   # 'Oct 15-16'
+               lambda m: f"{m.group(1)} {m.group(2)} {'to' if m.group(3) == '-' else m.group(3)} "
+               f"{m.group(1)} {m.group(4)}" if int(m.group(2)) < int(m.group(4)) <= 31
+               else m.group(0), t, flags=re.IGNORECASE)
     t = re.sub(r"(\d{1,2})\.\s*(" + "|".join(_DE_MONTHS) + r")\b(?!\s+\d{1,2}\b)",
                lambda m: f" {_EN_MONTHS[_DE_MONTHS[m.group(2).lower()] - 1]} {m.group(1)} ",
                t.replace("ä", "ae"), flags=re.IGNORECASE)
@@ -267,6 +298,7 @@ def english(text: str) -> str:
     t = re.sub(r"\b(\d{1,2})(?::(\d{2}))?\s*uhr\b",
                lambda m: f" {int(m.group(1)):02d}:{m.group(2) or '00'} ", t, flags=re.IGNORECASE)
     t = re.sub(r"\bzwischen\b", " between ", t, flags=re.IGNORECASE)
+    t = re.sub(r"\bund\b", " and ", t, flags=re.IGNORECASE)
     t = re.sub(r"\bab\b", " from ", t, flags=re.IGNORECASE)
     t = re.sub(r"\bbis\b", " until ", t, flags=re.IGNORECASE)
     t = re.sub(r"\bvon\b", " from ", t, flags=re.IGNORECASE)
@@ -287,7 +319,8 @@ def _dated_clocks(text: str, base: datetime) -> List[Tuple[datetime, datetime]]:
     out: List[Tuple[datetime, datetime]] = []
     day0 = datetime.combine(base.date(), time())
     date_end = -10
-    for m in _ANCHOR_RE.finditer(text):
+    anchors = list(_ANCHOR_RE.finditer(text))
+    for i, m in enumerate(anchors):
         if m.group("wd") and m.start() - date_end <= 4:
             continue                            # 'July 25 (Friday)': the same day
         if not (m.group("wd") or m.group("rel")):
@@ -302,7 +335,10 @@ def _dated_clocks(text: str, base: datetime) -> List[Tuple[datetime, datetime]]:
                 if rel == "the next day" else day0
         else:
             d = _date_of(m, base)
-        c = re.match(r"[^0-9:]{0,24}?(\d{1,2}:\d{2})", text[m.end():])
+        same = m.group("wd") is None and m.group("rel") is None   # 'July 25 (Friday)'
+        stop = next((a.start() for a in anchors[i + 1:]
+                     if not (same and a.group("wd") and a.start() - m.end() <= 4)), len(text))
+        c = re.match(r"[^0-9:]{0,24}?(\d{1,2}:\d{2})", text[m.end():stop])  # not the next day's
         if d is not None and c:
             hh, mm = (int(x) for x in c.group(1).split(":"))
             if hh < 24 and mm < 60:
