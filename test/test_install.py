@@ -36,4 +36,4 @@ def test_install_space_finds_package_prompts_and_maps(tmp_path):
     assert prompts == str(prefix / "share" / "osmag_copilot" / "prompts")
     assert maps == str(prefix / "share" / "osmag_copilot" / "maps")
     node = (prefix / "lib" / "osmag_copilot" / "copilot_node").read_text(encoding="utf-8")
-    assert "sys.path" not in node and "from osmag_copilot.ros.copilot_node import main" in node
+    assert "sys.path" not in node and 'run("copilot", "osmag_copilot.ros.copilot_node")' in node

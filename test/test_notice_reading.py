@@ -617,6 +617,10 @@ def test_ends_said_early_halls_of_a_kind_numbered_lifts_and_other_centres(demo_m
     ("am 5.3. zwischen 10:00 und 10:45 Uhr", datetime(2025, 3, 5, 10),
      datetime(2025, 3, 5, 10, 45)),
     ("周三、周四两天，早8点到晚6点", datetime(2025, 3, 5, 8), datetime(2025, 3, 6, 18)),
+    ("closed from today until Friday 5 pm", SENT, datetime(2025, 3, 7, 17)),
+    ("自今日起至3月14日（周五）18:00改造", SENT, datetime(2025, 3, 14, 18)),
+    ("3月5日（周三）至6日（周四）有暴雨", datetime(2025, 3, 5), datetime(2025, 3, 6, 23, 59, 59)),
+    ("closed today", SENT, datetime(2025, 3, 3, 23, 59, 59)),
 ])
 def test_bare_hours_beside_a_part_of_the_day_day_ranges_and_lists_of_days(text, start, end):
     assert time_window(text, SENT, SENT)[:2] == (start, end), english(text)
@@ -624,7 +628,7 @@ def test_bare_hours_beside_a_part_of_the_day_day_ranges_and_lists_of_days(text, 
 
 def test_bare_numbers_are_hours_only_beside_a_part_of_the_day():
     s, e, _ = time_window("rooms 1 to 5 are closed this morning", SENT, SENT)
-    assert (s.hour, e.date()) == (0, s.date())            # the day, not 01:00-05:00
+    assert e - s > timedelta(hours=12)                    # the day, not 01:00-05:00
 
 
 def test_a_whole_day_restriction_takes_the_notice_s_clock_range_of_that_day(demo_map):

@@ -145,3 +145,16 @@ def test_the_cli_offers_every_split_and_dev_holds_no_blind_split_still_unscored(
     dev_dirs = {p.parent.name for p in jb.SPLITS["dev"][0]}
     assert "test" not in dev_dirs
     assert {"test2", "test3", "test4", "test5", "test6"} <= dev_dirs
+    assert "test7" not in dev_dirs and "test7" in jb.SPLITS          # blind, not yet scored
+
+
+def test_a_window_is_compared_from_the_send_time(demo_map):
+    """'Closed today' labelled from 00:00 and read from the send time is one window: before
+    its notice was sent it restricted no one. A wrong end still fails."""
+    def case(end):
+        return jb.NoticeCase("k", "demo", "closure", parse_message(
+            "k", "The kitchen 1C-108 is closed today.", "2025-03-03 09:00"), True,
+            hard=("SBc-F1-08",), window=("2025-03-03 00:00", end))
+    right = jb.judge_notices({"demo": demo_map}, [case("2025-03-03 23:59:59")])
+    wrong = jb.judge_notices({"demo": demo_map}, [case("2025-03-03 18:00")])
+    assert right["window_accuracy"] == 1.0 and wrong["window_accuracy"] == 0.0

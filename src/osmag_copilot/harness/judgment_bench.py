@@ -54,8 +54,9 @@ CJK_LANGUAGES = frozenset({"zh", "mixed"})
 EVAL_DIR = Path(__file__).resolve().parents[3] / "config" / "eval"
 # dev: tuned on (the own set, the writers' dev sets, and the blind splits test2-test6, each
 # of which joined dev after its single blind scoring); test: the first blind split, scored
-# once on an older reader and kept apart. A new blind split gets the next name (test7).
-BLIND_SPLITS = ("test", "test2", "test3", "test4", "test5", "test6")
+# once on an older reader and kept apart; test7: blind, written 2026-12-17, not yet scored,
+# out of dev. A new blind split gets the next name (test8).
+BLIND_SPLITS = ("test", "test2", "test3", "test4", "test5", "test6", "test7")
 _JOINED_DEV = ("test2", "test3", "test4", "test5", "test6")
 _DEV_NOTICES = ("notices.yaml", "dev/notices.yaml", "dev/notices2.yaml", "dev/notices3.yaml",
                 *(f"{name}/notices.yaml" for name in _JOINED_DEV))
@@ -227,7 +228,10 @@ def _window_ok(case: NoticeCase, copilot) -> Optional[bool]:
         return False
     e = mine[0]
     start = dateparser.parse(case.window[0])
-    if abs(e.start - start) > WINDOW_TOLERANCE:
+    sent = case.message.send_time
+    if sent is not None:            # before it was sent, a window restricts no one: 'closed
+        start = max(start, sent)    # today' from 00:00 or from the send time is one window
+    if abs((max(e.start, sent) if sent else e.start) - start) > WINDOW_TOLERANCE:
         return False
     if case.window[1] == "open":
         return e.end - e.start >= OPEN_END

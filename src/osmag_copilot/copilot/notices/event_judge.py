@@ -317,11 +317,12 @@ def _clock_within_day(day: Tuple[datetime, datetime], clock: Tuple[datetime, dat
                       ) -> Optional[Tuple[datetime, datetime]]:
     """``clock`` when ``day`` is whole days (dates read without a time: '周六', '下周一至周三')
     in which it starts."""
-    def dates_only(w: Tuple[datetime, datetime]) -> bool:
-        return w[0].time() == datetime.min.time() and w[1].hour == 23 and w[1].minute == 59
+    def dates_only(w: Tuple[datetime, datetime]) -> bool:   # from 00:00 or the send time
+        return w[1].time() == END_OF_DAY
 
     whole = dates_only(day) and not dates_only(clock) and clock[1] <= day[1] + timedelta(days=1)
-    return clock if whole and day[0] <= clock[0] <= day[1] and \
+    return clock if whole and datetime.combine(day[0].date(), datetime.min.time()) <= \
+        clock[0] <= day[1] and \
         clock != day else None          # '周六 … 晚20:00到周日凌晨2:00' starts that day
 
 

@@ -272,7 +272,8 @@ def english(text: str) -> str:
     t = re.sub(r"下周", " next week ", t)
     t = re.sub(r"(?<=\d)\s*[日号]", " ", t)
     t = re.sub(r"至|到|~|～|—|–", " to ", t)
-    t = re.sub(rf"\b({_MONTHS})\.?\s+(\d{{1,2}})\s*(-|to|until|through)\s*(\d{{1,2}})\b"
+    t = re.sub(rf"\b({_MONTHS})\.?\s+(\d{{1,2}})(?:\s*\(\s*[a-z]+\s*\))?\s*(-|to|until|through)\s*"
+               r"(\d{1,2})\b"
                r"(?!\s*(?::|\.\d|am|pm|a\.m|p\.m|uhr|h\b|o'clock))",   # 'Oct 15-16'
                lambda m: f"{m.group(1)} {m.group(2)} {'to' if m.group(3) == '-' else m.group(3)} "
                f"{m.group(1)} {m.group(4)}" if int(m.group(2)) < int(m.group(4)) <= 31
@@ -338,9 +339,11 @@ def _dated_clocks(text: str, base: datetime) -> List[Tuple[datetime, datetime]]:
         same = m.group("wd") is None and m.group("rel") is None   # 'July 25 (Friday)'
         stop = next((a.start() for a in anchors[i + 1:]
                      if not (same and a.group("wd") and a.start() - m.end() <= 4)), len(text))
-        c = re.match(r"[^0-9:]{0,24}?(\d{1,2}:\d{2})", text[m.end():stop])  # not the next day's
+        c = re.match(r"[^0-9:]{0,24}?(\d{1,2}):(\d{2})|[^0-9:]{0,24}?\b(\d{1,2})\s*([ap])\.?m\b",
+                     text[m.end():stop], re.IGNORECASE)           # not the next day's clock
         if d is not None and c:
-            hh, mm = (int(x) for x in c.group(1).split(":"))
+            hh, mm = (int(c.group(1)), int(c.group(2))) if c.group(1) else \
+                (int(c.group(3)) % 12 + (12 if c.group(4).lower() == "p" else 0), 0)
             if hh < 24 and mm < 60:
                 out.append((d, d.replace(hour=hh, minute=mm)))
     return out
@@ -423,9 +426,16 @@ def time_window(text: str, sent: Optional[datetime], now: datetime
                 end = datetime.combine(last.date(), rng[1].time())
                 return rng[0], end, f"{rng[0]:%Y-%m-%d %H:%M} to {end:%Y-%m-%d %H:%M} " \
                                     f"(daily hours)"
+        last_day = (until or last).date()
+        ends = [c for d, c in _dated_clocks(text, base) if d.date() == last_day]
+        if last_day > first.date() and ends:         # '… until Friday 5 pm': its clock ends it
+            start = base if first.date() == base.date() and first < base else first
+            return start, ends[-1], f"{start:%Y-%m-%d %H:%M} to {ends[-1]:%Y-%m-%d %H:%M}"
         end = datetime.combine((until or last).date(), END_OF_DAY)
         if len(dates) == 1 and duration is not None and duration > timedelta(days=1):
             end = first + duration
+        if first.date() == base.date() and first < base:    # 'closed today': from now on
+            return base, end, f"from {base:%Y-%m-%d %H:%M} to {end:%Y-%m-%d %H:%M}"
         return first, end, f"{first:%Y-%m-%d} to {end:%Y-%m-%d %H:%M}"
     rng = _clock_range(text, base)
     if rng and rng[1] > base:            # 'this afternoon from 13:00 to about 19:00'
