@@ -638,3 +638,23 @@ def test_a_whole_day_restriction_takes_the_notice_s_clock_range_of_that_day(demo
     assert hard == {"SBc-F1-08"}
     assert [(e.start, e.end) for e in events] == [(datetime(2025, 3, 5, 8),
                                                    datetime(2025, 3, 5, 17))]
+
+
+@pytest.mark.parametrize("text", [
+    "All odd-numbered rooms on the second floor of the A sector are closed on Friday.",
+    "A区二楼单号房间周五关闭。",
+])
+def test_a_parity_of_rooms_in_a_sector_and_floor_names_only_those_rooms(demo_map, text):
+    _, hard, _, _ = judged(demo_map, text)
+    assert hard == {"SBa-F2-01", "SBa-F2-03", "SBa-F2-05", "SBa-F2-07"}
+
+
+def test_a_cue_word_inside_a_surname_and_a_place_the_crew_does_not_use(demo_map):
+    _, hard, soft, _ = judged(demo_map, "Both server rooms (1B-190 and 2B-290) are restricted "
+                                        "to IT staff: robots must not enter. Deliveries for IT "
+                                        "go to Lukas Brandt's office.")
+    assert hard == {"SBb-F1-UT", "SBb-F2-UT"} and not soft        # 'Brandt' is no fire
+    _, hard, _, _ = judged(demo_map, "The B sector corridor on the 2nd floor is fenced off "
+                                     "today: do not pass. The lobby downstairs is not used by "
+                                     "the crew.")
+    assert hard == {"SBb-F2-COR"}

@@ -24,8 +24,8 @@ from ..judges import Judgement, PlaceRole
 from .mentions import Mention, PlaceLexicon, canonical, find_mentions
 from ..messages import Message
 from .profile import RobotProfile
-from .extent import (ALL_FLOORS, BETWEEN, PART_NOUNS, WHOLE, floor_qualifiers, qualify_floors,
-                     sector_qualifies, sectors_of)
+from .extent import (ALL_FLOORS, BETWEEN, PARITY, PART_NOUNS, WHOLE, by_parity, floor_qualifiers,
+                     qualify_floors, sector_qualifies, sectors_of)
 from .references import (apposed, each_of_part, learn_references, listed, moved_to,
                          resolve_references)
 from .segment import CJK_RE, clauses, compact, sentences, word_tag
@@ -122,7 +122,8 @@ def _floors_in_context(read: List[Tuple[str, List[Mention]]], subject: bool = Fa
     out = []
     for i, (sentence, places) in enumerate(read):
         kinds = ("floor", "sector") if i == 0 and subject else ("floor",)
-        if places and all(p.kind in kinds for p in places) and \
+        if places and all(p.kind in kinds or i == 0 and subject and PARITY.match(p.phrase)
+                          for p in places) and \
                 all(p.areas & named for p in places) and not WHOLE.search(sentence):
             places = []
         out.append((sentence, places))
@@ -479,6 +480,7 @@ class EventJudge:
                                      not (p.kind not in ("name", "room_number", "occupant") and
                                           any(o.start - 1 <= p.end <= o.start for o in other))],
                                self.lexicon)
+            found = by_parity(low, found, self.lexicon)
             found = self._coded(low, apposed(low, floor_qualifiers(low, found), refs))
             learn_references(found, refs, resolved)
             landmarks = listed(low.split(), found, _landmarks(low, found), adjacent=False)

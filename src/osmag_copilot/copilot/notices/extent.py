@@ -178,3 +178,37 @@ def shaft(osm_map: OsmAgMap, area: str) -> bool:
 __all__ = ["WHOLE", "sector_qualifies", "by_sector", "INCLUDING", "ALL_FLOORS", "on_all_floors",
            "includes_a_place", "sectors_of", "PLACE_NOUNS", "SOME_PLACE", "PART_NOUNS",
            "BETWEEN", "floor_qualifiers", "unknown_noun", "qualify_floors", "shaft"]
+
+
+# 'all odd-numbered rooms on the second floor of the A sector', 'A区二楼双号房间': the
+# numbered rooms of the clause's sector or floor whose number has that parity
+PARITY = re.compile(r"\b(?P<w>odd|even|ungerade\w*|gerade\w*)(?: numbered| nummerierte\w*)? "
+                    r"(?:rooms?|offices?|labs?|raeume\w*|zimmer|buero\w*)\b|"
+                    r"(?P<z>单号|双号|单数|双数)(?:房间|办公室|实验室|教室)?")
+
+
+def by_parity(low: str, found: List[Mention], lexicon: PlaceLexicon) -> List[Mention]:
+    """Rooms with a parity of their numbers ('单号教室', 'odd-numbered rooms on the second
+    floor of the A sector', '双号的1A房间'): the numbered rooms of the clause's kind (else
+    of its sector and floor) with that parity, and a room-number prefix of the clause
+    ('1A'), as one mention in place of the kind, sector and floor (a range with a parity
+    is read by the mentions)."""
+    m = PARITY.search(low) or PARITY.search(low.replace(" ", ""))
+    scope = [p for p in found if p.kind in ("sector", "floor", "usage", "alias")]
+    if m is None or not scope or any(p.kind == "room_number" for p in found):
+        return found
+    odd = (m.group("w") or m.group("z")).startswith(("odd", "ungerade", "单"))
+    areas = frozenset.intersection(*(frozenset(p.areas) | (frozenset(lexicon.sector_floors.get(
+        p.phrase.replace("sector", "").strip(), ())) if p.kind == "sector" else frozenset())
+        for p in scope))
+    prefixes = tuple(w for w in low.split() if re.fullmatch(r"\d[a-z]", w))
+
+    def numbered(area: str) -> bool:
+        number = re.sub(r"[^0-9a-z]", "", (lexicon.map.areas[area].room_number or "").lower())
+        digits = re.search(r"(\d+)\D*$", number)
+        return digits is not None and int(digits.group(1)) % 2 == (1 if odd else 0) and \
+            (not prefixes or number.startswith(prefixes))
+
+    rooms = Mention(m.group(0), "room_number", frozenset(a for a in areas if numbered(a)),
+                    False, min(p.start for p in scope), max(p.end for p in scope))
+    return sorted([p for p in found if p not in scope] + [rooms], key=lambda p: p.start)
