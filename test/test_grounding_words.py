@@ -65,3 +65,16 @@ def test_a_generic_word_alone_matches_no_label(demo_map):
 def test_a_floor_the_map_lacks_is_a_refusal(demo_map, text):
     with pytest.raises(GroundingError, match="no floor"):
         ground_goal(demo_map, text)
+
+
+@pytest.mark.parametrize("text", ["Bring this to the washroom next to Priya Raman's office",
+                                  "把这个送到Priya Raman办公室旁边的卫生间"])
+def test_a_place_beside_another_is_the_goal_nearest_it(demo_map, text):
+    """The person's office only locates the goal: the washroom beside it, not the office."""
+    g = ground_goal(demo_map, text)
+    assert demo_map.display(g.goal_area) == "SBc-F1-04", g.explanation
+
+
+def test_a_place_after_to_is_still_the_goal(demo_map):
+    g = ground_goal(demo_map, "Bring this to Priya Raman's office")
+    assert demo_map.display(g.goal_area) == "SBc-F1-01", g.explanation

@@ -7,7 +7,7 @@ import pytest
 
 from osmag_copilot.copilot.messages import parse_message
 from osmag_copilot.copilot.navigation_event_monitor import NavigationEventMonitor
-from osmag_copilot.copilot.notices import segment
+from osmag_copilot.copilot.notices import landmarks, segment
 from osmag_copilot.copilot.notices.event_judge import EventJudge
 from osmag_copilot.copilot.notices.mentions import (Mention, PlaceLexicon, canonical,
                                                     find_mentions)
@@ -233,11 +233,10 @@ def test_open_ends_tied_to_a_condition(text):
     assert s == SENT and e - s > (datetime(2025, 6, 1) - SENT)
 
 
-def test_a_repeated_name_beside_a_landmark_is_the_one_nearest_it(demo_map, lexicon):
-    judge = EventJudge(lexicon)
+def test_a_repeated_name_beside_a_landmark_is_the_one_nearest_it(demo_map):
     lobby = {demo_map.resolve_area("SB-F1-LOBBY")}
     far = Mention("x", "name", frozenset({demo_map.resolve_area("SBa-F2-08")}) | lobby)
-    near = judge._nearest(far, frozenset(demo_map.resolve_area(a) for a in ("SBb-F1-COR",)))
+    near = landmarks.nearest(demo_map, far, frozenset(demo_map.resolve_area(a) for a in ("SBb-F1-COR",)))
     assert near.areas == frozenset(lobby)
 
 

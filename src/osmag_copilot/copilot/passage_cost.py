@@ -19,7 +19,9 @@ from .memory.experience import Experience
 from .grounding_words import (LabelMatch, asks_for_person, label_match, relative_step,
                               same_floor)
 from .judges import GoalGrounder, GoalGrounding
-from .notices.mentions import Mention, PlaceLexicon, find_mentions, floor_numbers, floor_of
+from .notices.landmarks import landmarks, name_parts, nearest
+from .notices.mentions import (Mention, PlaceLexicon, canonical, find_mentions,
+                               floor_numbers, floor_of)
 from ..map.osmag_map import OsmAgMap, level_value
 from ..map.passage import PassageType
 
@@ -75,6 +77,8 @@ def ground_goal(osm_map: OsmAgMap, instruction: str, current_area: Optional[str]
         return _same_room(osm_map, current_area, level)
     places = [m for m in mentions if m.kind != "floor" and not m.vague] or \
         [m for m in mentions if m.kind != "floor"]
+    located = _beside(osm_map, instruction, mentions, places)  # 'the washroom next to X'
+    beside, places = located is not places, located
     step = relative_step(instruction) if not floor_of(mentions) else 0
     labelled = label_match(osm_map, instruction)
     if not places:
@@ -82,21 +86,21 @@ def ground_goal(osm_map: OsmAgMap, instruction: str, current_area: Optional[str]
             return _labelled_goal(osm_map, labelled, current_area, level, step)
         return _fuzzy_goal(osm_map, instruction, current_area, level)
     best = min(places, key=lambda m: (_SPECIFIC.get(m.kind, 5), len(m.areas)))
-    if labelled is not None and _SPECIFIC.get(best.kind, 5) >= 1 and \
+    if labelled is not None and not beside and _SPECIFIC.get(best.kind, 5) >= 1 and \
             labelled.matched > len(best.phrase.split()) and \
             (labelled.areas & best.areas or best.kind in ("usage", "alias")):
         # 'VIP会议室', 'computer vision lab': a label covers more than the generic word
         if labelled.exact < labelled.matched or not places[1:]:
             return _labelled_goal(osm_map, labelled, current_area, level, step)
         best = Mention(labelled.label, labelled.kind, labelled.areas)
-    if best.kind in ("usage", "alias") and asks_for_person(instruction):
+    if best.kind in ("usage", "alias") and asks_for_person(instruction) and not beside:
         try:        # "王磊老师办公室": a person's office, not any office
             return _fuzzy_goal(osm_map, instruction, current_area, level, strict=True)
         except GroundingError:
             raise GroundingError(f"no occupant of the map is the person named in "
                                  f"{instruction!r}") from None
     best = _within(osm_map, best, places, level)
-    if _SPECIFIC.get(best.kind, 5) >= 1 and len(best.areas) > 1:
+    if _SPECIFIC.get(best.kind, 5) >= 1 and len(best.areas) > 1 and not beside:
         # "the computer vison lab": a generic word matched, a misspelt name may be meant
         try:
             fuzzy = _fuzzy_goal(osm_map, instruction, current_area, level, strict=True)
@@ -105,6 +109,20 @@ def ground_goal(osm_map: OsmAgMap, instruction: str, current_area: Optional[str]
         if fuzzy is not None:
             return fuzzy
     return choose_goal(osm_map, best, current_area, level, step)
+
+
+def _beside(osm_map: OsmAgMap, instruction: str, mentions: List[Mention],
+            places: List[Mention]) -> List[Mention]:
+    """'the washroom next to Priya Raman's office', 'E2电梯厅旁边的开水间': a place named
+    beside another only locates the goal, which is the one of its areas nearest it."""
+    low = canonical(instruction)
+    marks = landmarks(low, mentions + name_parts(osm_map, low, mentions), beside=True)
+    rest = [m for m in places if m not in marks]
+    if not marks or not rest:
+        return places
+    precise = [m for m in marks if m.kind in ("occupant", "name", "room_number")]
+    near = frozenset().union(*(m.areas for m in precise or marks))
+    return [nearest(osm_map, m, near) for m in rest]
 
 
 def _missing_floor(osm_map: OsmAgMap, instruction: str) -> Optional[int]:

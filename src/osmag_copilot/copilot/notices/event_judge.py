@@ -28,6 +28,7 @@ from .extent import (ALL_FLOORS, BETWEEN, PARITY, PART_NOUNS, WHOLE, by_parity, 
                      qualify_floors, sector_qualifies, sectors_of)
 from .references import (apposed, each_of_part, learn_references, listed, moved_to,
                          resolve_references)
+from .landmarks import landmarks, name_parts, nearest
 from .segment import CJK_RE, clauses, compact, sentences, word_tag
 from .time_window import END_OF_DAY, FURTHER_NOTICE, first_day, has_time, time_window
 
@@ -74,42 +75,6 @@ def _narrow(m: Mention, specific: List[Mention]) -> Mention:
         return m
     return Mention(m.phrase, m.kind, frozenset().union(*named), m.vague, m.start, m.end,
                    m.level)
-
-
-# words that make the next place a landmark locating another ('the corridor by the
-# stairs', '通往楼梯的走廊', 'neben dem Aufzug'), and Chinese words after a landmark
-_LANDMARK_BEFORE = {"by", "near", "beside", "towards", "toward", "opposite", "behind",
-                    "past", "neben", "bei", "gegenueber", "zum", "zur", "vor", "通往", "靠近",
-                    "对面", "前往", "通向", "连接", "去", "到达"}
-_LANDMARK_AFTER = {"旁", "旁边", "附近", "门口", "对面", "前", "外", "一侧", "方向", "那一段",
-                   "厅", "口",                     # '电梯厅', '电梯口': the hall of it
-                   "那", "那头", "那边", "那侧", "这边", "这头", "一头", "门前", "门外",
-                   "那段", "之间", "尽头", "边"}
-_FILLERS = {"the", "a", "an", "main", "der", "die", "dem", "den", "das", "des", "west",
-            "room", "rooms", "raum", "raeume", "raeumen", "房间",
-            "east", "north", "south", "small", "side", "big", "old", "new", "front", "back",
-            "号"}
-_LANDMARK_PAIRS = {("end", "of"), ("next", "to"),
-                   ("leading", "to"), ("close", "to"), ("in", "front"),
-                   ("exit", "to"), ("the", "exit"), ("with", "the")}
-
-
-def _landmarks(words_text: str, found: List[Mention]) -> List[Mention]:
-    """The places of a clause only named to locate another place (dropped when the
-    sentence names some other place)."""
-    words = words_text.split()
-
-    def landmark(m: Mention) -> bool:
-        i = m.start
-        while i > 0 and (words[i - 1] in _FILLERS or words[i - 1].isdigit()):
-            i -= 1
-        before = words[max(0, i - 2):i]
-        after = words[m.end:m.end + 1]
-        return bool(before and before[-1] in _LANDMARK_BEFORE or
-                    len(before) == 2 and tuple(before) in _LANDMARK_PAIRS or
-                    after and after[0] in _LANDMARK_AFTER)
-
-    return [m for m in found if m.kind != "floor" and landmark(m)]
 
 
 def _floors_in_context(read: List[Tuple[str, List[Mention]]], subject: bool = False
@@ -483,7 +448,8 @@ class EventJudge:
             found = by_parity(low, found, self.lexicon)
             found = self._coded(low, apposed(low, floor_qualifiers(low, found), refs))
             learn_references(found, refs, resolved)
-            landmarks = listed(low.split(), found, _landmarks(low, found), adjacent=False)
+            found = found + name_parts(self.lexicon.map, low, found)
+            located = listed(low.split(), found, landmarks(low, found), adjacent=False)
             if local is None:
                 local = [q for q in find_mentions(self.lexicon, sentence)
                          if q.kind in ("name", "room_number", "occupant")]
@@ -495,12 +461,12 @@ class EventJudge:
                 narrowed = _narrow(p, local)          # the sentence's own places first
                 wide = p.kind not in ("sector", "floor")  # a sector: by its own sentence
                 out.append(narrowed if narrowed is not p or not wide else _narrow(p, specific))
-                marks.append(p in landmarks)
+                marks.append(p in located)
         if any(marks) and not all(m for m, p in zip(marks, out) if p.kind != "floor"):
             near = frozenset().union(*(p.areas for p, m in zip(out, marks) if m))
             role_log += [PlaceRole(p.phrase, tuple(sorted(p.areas)), "location")
                          for p, m in zip(out, marks) if m]
-            out = [self._nearest(p, near) for p, m in zip(out, marks) if not m]
+            out = [nearest(self.lexicon.map, p, near) for p, m in zip(out, marks) if not m]
         out = sector_qualifies(out, sentence)
         if re.search(UNIVERSAL, _norm(sentence)):
             out.append(Mention("the whole building", "universal", self.all_leaves))
@@ -536,27 +502,6 @@ class EventJudge:
                            r"\b(?:building|gebaeude) ([a-z]\d+)\b", low)
         named = {a or b for a, b in codes}
         return bool(named) and not named & self.codes
-
-    def _nearest(self, m: Mention, landmarks: FrozenSet[str]) -> Mention:
-        """A name shared by several areas ('开水间') beside a landmark ('理论与计算研究室
-        旁边那间'): the one of them nearest the landmark."""
-        if m.kind not in ("name", "usage") or len(m.areas) < 2 or not landmarks:
-            return m
-        osm_map = self.lexicon.map
-        marks = [osm_map.areas[a] for a in landmarks if a in osm_map.areas]
-        if not marks:
-            return m
-
-        def gap(a: str) -> float:
-            """Metres to the nearest landmark on the same floor."""
-            area = osm_map.areas[a]
-            return min((area.polygon.distance(p.polygon) for p in marks
-                        if p.level == area.level), default=float("inf"))
-
-        best = min(sorted(m.areas), key=gap)
-        if gap(best) > 5.0:                      # metres: nothing of it is beside the landmark
-            return m
-        return Mention(m.phrase, m.kind, frozenset({best}), m.vague, m.start, m.end, m.level)
 
     def _restrictions(self, sentence: str, places: List[Mention], reading: ns.Reading
                       ) -> List[Tuple[str, FrozenSet[str], str]]:

@@ -1,0 +1,107 @@
+"""Landmarks: places a text names only to locate another ('the corridor by the stairs',
+'E2电梯厅旁边的开水间', 'the washroom next to Priya Raman's office'), and the one of a
+shared name's areas nearest them. Read by the notice judge and the goal grounding."""
+from __future__ import annotations
+
+import re
+from typing import FrozenSet, List
+
+from ...map.osmag_map import OsmAgMap
+from .mentions import Mention, canonical
+from .segment import CJK_RE
+
+
+# words that make the next place a landmark locating another ('the corridor by the
+# stairs', '通往楼梯的走廊', 'neben dem Aufzug'), and Chinese words after a landmark
+_LANDMARK_BEFORE = {"by", "near", "beside", "towards", "toward", "opposite", "behind",
+                    "past", "neben", "bei", "gegenueber", "zum", "zur", "vor", "通往", "靠近",
+                    "对面", "前往", "通向", "连接", "去", "到达"}
+_LANDMARK_AFTER = {"旁", "旁边", "附近", "门口", "对面", "前", "外", "一侧", "方向", "那一段",
+                   "厅", "口",                     # '电梯厅', '电梯口': the hall of it
+                   "那", "那头", "那边", "那侧", "这边", "这头", "一头", "门前", "门外",
+                   "那段", "之间", "尽头", "边", "隔壁", "边上", "旁的"}
+_FILLERS = {"the", "a", "an", "main", "der", "die", "dem", "den", "das", "des", "west",
+            "room", "rooms", "raum", "raeume", "raeumen", "房间",
+            "east", "north", "south", "small", "side", "big", "old", "new", "front", "back",
+            "号"}
+_LANDMARK_PAIRS = {("end", "of"), ("next", "to"),
+                   ("leading", "to"), ("close", "to"), ("in", "front"),
+                   ("exit", "to"), ("the", "exit"), ("with", "the")}
+
+
+# the words of a place beside another, not of a way to it ('next to', '隔壁'; not '去',
+# 'towards'): in an instruction, the place after '去' is the goal
+_BESIDE_BEFORE = {"by", "near", "beside", "opposite", "behind", "neben", "bei", "gegenueber",
+                  "靠近", "对面"}
+_BESIDE_AFTER = {"旁", "旁边", "附近", "对面", "一侧", "隔壁", "边上", "旁的", "边", "那边",
+                 "这边", "那头"}
+_BESIDE_PAIRS = {("next", "to"), ("close", "to"), ("in", "front")}
+
+
+def landmarks(words_text: str, found: List[Mention], beside: bool = False) -> List[Mention]:
+    """The places of a clause only named to locate another place (dropped when the
+    sentence names some other place); with ``beside``, only those named as beside
+    another (an instruction's goal may follow 'to')."""
+    words = words_text.split()
+    before_words, after_words, pairs = (_BESIDE_BEFORE, _BESIDE_AFTER, _BESIDE_PAIRS) \
+        if beside else (_LANDMARK_BEFORE, _LANDMARK_AFTER, _LANDMARK_PAIRS)
+
+    def landmark(m: Mention) -> bool:
+        i = m.start
+        while i > 0 and (words[i - 1] in _FILLERS or words[i - 1].isdigit()):
+            i -= 1
+        before = words[max(0, i - 2):i]
+        after = words[m.end:m.end + 1]
+        return bool(before and before[-1] in before_words or
+                    len(before) == 2 and tuple(before) in pairs or
+                    after and after[0] in after_words)
+
+    marks = [m for m in found if m.kind != "floor" and landmark(m)]
+    return marks + [q for q in found if q not in marks and any(   # 'Priya Raman 办公室 旁边'
+        q.end == m.start and q.kind in ("occupant", "name", "room_number") and
+        m.kind in ("usage", "alias") for m in marks)]
+
+
+def name_parts(osm_map: OsmAgMap, low: str, found: List[Mention]) -> List[Mention]:
+    """Landmarks named by a part of a compound area name ('E2电梯厅旁边的开水间' on
+    a map whose hall is '电梯厅 门厅 客梯 E2-F1-01 客梯'): the one to three areas
+    whose names hold every word before a landmark word that no mention claims."""
+    words = low.split()
+    claimed = {i for m in found for i in range(m.start, m.end)}
+    out: List[Mention] = []
+    for i, w in enumerate(words):
+        if w not in _LANDMARK_AFTER or i == 0 or i - 1 in claimed:
+            continue
+        j = i
+        while j > 0 and i - j < 2 and j - 1 not in claimed and \
+                re.fullmatch(r"[a-z]\d|[\u3400-\u9fff]{2,}", words[j - 1]):
+            j -= 1
+        parts = words[j:i]
+        if not parts or not any(CJK_RE.match(x) for x in parts):
+            continue
+        areas = frozenset(a for a, area in osm_map.areas.items()
+                          if area.name and all(x in canonical(area.name) for x in parts))
+        if 1 <= len(areas) <= 3:
+            out.append(Mention(" ".join(parts), "name", areas, False, j, i))
+    return out
+
+
+def nearest(osm_map: OsmAgMap, m: Mention, near: FrozenSet[str]) -> Mention:
+    """A name shared by several areas ('开水间') beside a landmark ('理论与计算研究室
+    旁边那间'): the one of them nearest the landmark."""
+    if m.kind not in ("name", "usage") or len(m.areas) < 2 or not near:
+        return m
+    marks = [osm_map.areas[a] for a in near if a in osm_map.areas]
+    if not marks:
+        return m
+
+    def gap(a: str) -> float:
+        """Metres to the nearest landmark on the same floor."""
+        area = osm_map.areas[a]
+        return min((area.polygon.distance(p.polygon) for p in marks
+                    if p.level == area.level), default=float("inf"))
+
+    best = min(sorted(m.areas), key=gap)
+    if gap(best) > 5.0:                      # metres: nothing of it is beside the landmark
+        return m
+    return Mention(m.phrase, m.kind, frozenset({best}), m.vague, m.start, m.end, m.level)
