@@ -657,3 +657,28 @@ def test_a_cue_word_inside_a_surname_and_a_place_the_crew_does_not_use(demo_map)
                                      "today: do not pass. The lobby downstairs is not used by "
                                      "the crew.")
     assert hard == {"SBb-F2-COR"}
+
+
+def test_upper_storeys_counted_from_the_ground_on_a_two_floor_map(demo_map):
+    """'2. OG' is the 3rd floor; the demo building has two, so the writer meant the 2nd."""
+    _, hard, _, _ = judged(demo_map, "Morgen werden alle Waschraeume im 2. OG saniert und sind "
+                                     "gesperrt. Die Waschraeume im EG bleiben geoeffnet.")
+    assert hard == {"SBa-F2-05", "SBb-F2-05", "SBc-F2-04"}
+
+
+def test_each_clause_keeps_its_own_cue(demo_map):
+    """Works in the server room (hard) and no Wi-Fi on the B sector's 2nd floor (soft)."""
+    _, hard, soft, _ = judged(demo_map, "Wegen Umbauarbeiten im Serverraum 2B-290 gibt es "
+                                        "heute, 18:00 bis 22:00 Uhr, im gesamten B-Sektor im "
+                                        "2. OG kein WLAN.")
+    assert hard == {"SBb-F2-UT"} and "SBb-F2-COR" in soft and "SBb-F2-COR" not in hard
+
+
+@pytest.mark.parametrize("text,hard", [
+    ("After the storm the paths around the building are under water: stay off the outdoor "
+     "areas today.", {"outside"}),
+    ("厨房1C-108今天消杀，请勿开门进入。", {"SBc-F1-08"}),
+    ("今天下午人员将经“SBb-F1-COR”疏散，请勿在“SBb-F1-COR”内停留。", {"SBb-F1-COR"}),
+])
+def test_more_orders_and_a_quoted_name(demo_map, text, hard):
+    assert judged(demo_map, text)[1] == hard

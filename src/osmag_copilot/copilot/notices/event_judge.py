@@ -21,7 +21,7 @@ from ...map.area import AreaType, VerticalKind
 from . import notice_semantics as ns
 from ..memory.events import Event
 from ..judges import Judgement, PlaceRole
-from .mentions import Mention, PlaceLexicon, canonical, find_mentions
+from .mentions import Mention, PlaceLexicon, canonical, find_mentions, storeys_from_ground
 from ..messages import Message
 from .profile import RobotProfile
 from .extent import (ALL_FLOORS, BETWEEN, PARITY, PART_NOUNS, WHOLE, by_parity, floor_qualifiers,
@@ -166,9 +166,11 @@ _QUOTED = re.compile(r"[“\"「『](?P<q>[^”\"」』\n]{2,80})[”\"」』]")
 
 
 def _unquoted(sentence: str) -> str:
-    """The sentence without quoted words: a notice quoting a rumour or a sign
-    ('关于"一楼大厅明天封闭"的消息') reports those words; it does not say them."""
-    return _QUOTED.sub(" ", sentence)
+    """The sentence without quoted statements: a notice quoting a rumour or a sign
+    ('关于"一楼大厅明天封闭"的消息') reports those words; it does not say them. A quoted
+    name ('经“通道 M1528”疏散') stays: it holds no cue of its own."""
+    return _QUOTED.sub(lambda m: " " if ns.restricting_cue(_norm(m.group("q"))) or
+                       ns.end_cue(_norm(m.group("q"))) else f" {m.group('q')} ", sentence)
 
 
 def _weather_restricts(sentence: str) -> bool:
@@ -334,6 +336,8 @@ class EventJudge:
         """The rules' reading of one message against the tracked ``events``."""
         if msg.is_time_update:
             return self._time_update(msg)
+        msg = replace(msg, subject=storeys_from_ground(self.lexicon, msg.subject),
+                      text=storeys_from_ground(self.lexicon, msg.text))   # '2. OG', 2 floors
         whole = msg.subject + "\n" + msg.text
         specific = [p for p in find_mentions(self.lexicon, whole)
                     if p.kind in ("name", "room_number", "occupant")]
@@ -373,7 +377,8 @@ class EventJudge:
                     named += [p.phrase for p in places]
                     cues.append(f"end: {reading.end}")
                 continue
-            for target, areas, why in self._restrictions(sentence, places, reading):
+            for target, areas, why in self._clause_restrictions(said, sentence, places,
+                                                                reading):
                 (hard if target == ns.HARD else soft).update(areas)
                 restricting.append(sentence)
                 roles += self._restricted(msg, now, sentence, places, areas, target, why,
@@ -502,6 +507,28 @@ class EventJudge:
                            r"\b(?:building|gebaeude) ([a-z]\d+)\b", low)
         named = {a or b for a, b in codes}
         return bool(named) and not named & self.codes
+
+    def _clause_restrictions(self, said: str, sentence: str, places: List[Mention],
+                             reading: ns.Reading) -> List[Tuple[str, FrozenSet[str], str]]:
+        """The sentence's restrictions, clause by clause when its places stand in
+        clauses that each hold a cue of their own ('Wegen Umbauarbeiten im Serverraum
+        2B-290 …, im gesamten B-Sektor … kein WLAN': works in the one, no Wi-Fi in the
+        other); else the sentence's reading for all its places."""
+        parts = [(c, [p for p in places if p.phrase and re.search(
+            rf"(?<!\S){re.escape(p.phrase)}(?!\S)", _norm(c))]) for c in _clauses(said)]
+        parts = [(c, ps) for c, ps in parts if ps]
+        owned = {id(p) for _, ps in parts for p in ps}
+        if len(parts) < 2 or len(owned) < len(places) or sum(len(ps) for _, ps in parts) \
+                != len(owned):
+            return self._restrictions(sentence, places, reading)
+        readings = [ns.read(_norm(c), _blank(c, ps)) for c, ps in parts]
+        if not all(r.effect_of(False)[0] or r.service and ns.find(ns.NETWORK, r.service)
+                   for r in readings):
+            return self._restrictions(sentence, places, reading)
+        out: List[Tuple[str, FrozenSet[str], str]] = []
+        for (clause, ps), r in zip(parts, readings):
+            out += self._restrictions(clause, ps, r)
+        return out
 
     def _restrictions(self, sentence: str, places: List[Mention], reading: ns.Reading
                       ) -> List[Tuple[str, FrozenSet[str], str]]:

@@ -24,7 +24,8 @@ USAGE_WORDS: Tuple[Tuple[str, ...], ...] = (
      "fahrstuhl"),
     ("stairs", "staircase", "stairwell", "楼梯", "楼梯间", "treppe", "treppen", "treppenhaus"),
     ("toilet", "toilets", "restroom", "restrooms", "washroom", "washrooms", "lavatory",
-     "lavatories", "卫生间", "厕所", "洗手间", "toilette", "toiletten", "wc"),
+     "lavatories", "卫生间", "厕所", "洗手间", "toilette", "toiletten", "wc", "waschraum",
+     "waschraeume"),
     ("shower", "showers", "shower room", "淋浴", "淋浴间", "dusche", "duschen"),
     ("lobby", "foyer", "entrance hall", "大厅", "门厅", "eingangshalle"),
     ("main corridor", "main corridors", "主走廊", "主通道", "hauptflur", "hauptkorridor"),
@@ -352,9 +353,26 @@ def _looks_like_person(text: str) -> bool:
                                              r"centre|group|team)\b", text, re.IGNORECASE)
 
 
+_STOREY_RE = re.compile(r"\b(?:(\d)(\s*\.?\s*)(og|obergeschoss)|(erste|zweite|dritte|vierte)"
+                        r"([nrs]?\s+)(og|obergeschoss|stock))\b", re.IGNORECASE)
+_DE_ORD_WORD = {n: w for w, n in _DE_ORD.items()}
+
+
+def storeys_from_ground(lexicon: PlaceLexicon, text: str) -> str:
+    """'2. OG', 'im zweiten Stock' count upper floors (the 3rd floor); on a map without
+    that floor the writer counted from the ground floor (the 2nd): rewritten so."""
+    def fix(m: "re.Match[str]") -> str:
+        n = int(m.group(1)) if m.group(1) else _DE_ORD[m.group(4).lower()]
+        if n < 2 or lexicon.floor_leaves(n + 1)[1] or not lexicon.floor_leaves(n)[1]:
+            return m.group(0)
+        return f"{n - 1}{m.group(2)}{m.group(3)}" if m.group(1) else \
+            f"{_DE_ORD_WORD[n - 1]}{m.group(5)}{m.group(6)}"
+    return _STOREY_RE.sub(fix, text)
+
+
 def find_mentions(lexicon: PlaceLexicon, text: str) -> List[Mention]:
     """Places named in ``text``, longest phrase first, no two overlapping."""
-    norm = canonical(text)
+    norm = canonical(storeys_from_ground(lexicon, text))
     norm = _OF_SECTOR_RE.sub(lambda m: f"{m.group(2)} sector {m.group(1)}", norm)
     words = _spelt_digits([_digits(w) for w in norm.split()])
     taken = [False] * len(words)

@@ -66,7 +66,7 @@ SAFETY = Category("safety", HARD, (
 PROHIBITION = Category("prohibition", HARD, (
     r"(?:do|must|should|may) not (?:take|use|enter|go|cross|pass|walk|drive)",
     r"don t (?:take|use|enter|go|cross|pass|walk|drive)", r"never (?:enter|use|take)",
-    r"keep (?:away|out)", r"stay (?:away|out)", r"not (?:be )?(?:used|allowed)"))
+    r"keep (?:away|out|off)", r"stay (?:away|out|off)", r"not (?:be )?(?:used|allowed)"))
 OUTAGE = Category("outage", HARD, (
     r"out of (?:service|order|operation)", r"outages?",
     r"not (?:be )?(?:in service|in operation|operat\w*|work\w*|running|run|available)",
@@ -151,6 +151,7 @@ _DE_ZH: Dict[str, Tuple[str, ...]] = {
     "prohibition": (r"nicht (?:zu )?betreten", r"betreten verboten", r"nicht (?:benutzen|benutzt)",
                     r"verboten", r"untersagt", "禁止", "请勿进入", "请勿通行", "不得进入",
                     "不得通行", "严禁", "勿入", "不要进入", "不要通行", "请勿使用", "不得使用",
+                    "(?:请勿|不要|不得)[^，。；]{1,4}进入",          # '请勿开门进入'
                     "闲人免进", "非请勿入", "谢绝入内", "谢绝进入"),
     "outage": (r"ausser betrieb", r"defekt", r"gestoert", r"nicht in betrieb", r"ausfall\w*",
                "停用", "停运", "暂停使用", "故障", "停止运行", "无法使用", "不能使用",
