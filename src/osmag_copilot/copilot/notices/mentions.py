@@ -8,6 +8,7 @@ category named vaguely ("some classrooms", "your office") is reported but marked
 from __future__ import annotations
 
 import re
+from functools import lru_cache
 from dataclasses import dataclass
 from typing import Callable, Dict, FrozenSet, Iterable, List, Optional, Set, Tuple
 
@@ -77,6 +78,7 @@ def floor_numbers(text: str) -> List[int]:
     return out
 
 
+@lru_cache(maxsize=8192)            # a notice's clauses are read by several stages
 def canonical(text: str) -> str:
     """Words of ``text`` with floors and sectors of other languages in English form:
     '二楼', '2层', 'F2', '2. OG', 'Erdgeschoss' -> 'floor N'; 'B区', 'Sektor B' ->
@@ -151,6 +153,8 @@ class PlaceLexicon:
 
     def __init__(self, osm_map: OsmAgMap) -> None:
         self.map = osm_map
+        self.levels: List[str] = list(osm_map.levels)      # read once: a map's floors
+        self.found: Dict[str, Tuple[Mention, ...]] = {}   # find_mentions, by text
         self.phrases: Dict[Tuple[str, ...], Tuple[str, Set[str]]] = {}
         self.rooms: Dict[str, Set[str]] = {}
         self._suites: Optional[Dict[str, Set[str]]] = None
@@ -321,7 +325,7 @@ class PlaceLexicon:
 
     def floor_leaves(self, number: int) -> Tuple[str, Set[str]]:
         """Leaves of the level whose value is ``number`` (or the number-th level)."""
-        levels = self.map.levels
+        levels = self.levels
         exact = [lv for lv in levels if level_value(lv) == number]
         level = exact[0] if exact else (levels[number - 1] if 0 < number <= len(levels)
                                         else "")
@@ -370,8 +374,20 @@ def storeys_from_ground(lexicon: PlaceLexicon, text: str) -> str:
     return _STOREY_RE.sub(fix, text)
 
 
+FOUND_CACHE = 4096       # texts whose mentions a lexicon keeps (a notice's clauses, re-read)
+
+
 def find_mentions(lexicon: PlaceLexicon, text: str) -> List[Mention]:
     """Places named in ``text``, longest phrase first, no two overlapping."""
+    found = lexicon.found.get(text)
+    if found is None:
+        if len(lexicon.found) >= FOUND_CACHE:
+            lexicon.found.clear()
+        found = lexicon.found[text] = tuple(_find_mentions(lexicon, text))
+    return list(found)
+
+
+def _find_mentions(lexicon: PlaceLexicon, text: str) -> List[Mention]:
     norm = canonical(storeys_from_ground(lexicon, text))
     norm = _OF_SECTOR_RE.sub(lambda m: f"{m.group(2)} sector {m.group(1)}", norm)
     words = _spelt_digits([_digits(w) for w in norm.split()])
@@ -469,7 +485,7 @@ _LOWER_RE = re.compile(r"\b(?:lower|bottom) (?:floor|level|storey)\b|\bdownstair
 
 def _upper_or_lower(lexicon: PlaceLexicon, norm: str) -> List[Mention]:
     """Floor mentions for 'upper floor' / 'downstairs' when the map has two floors."""
-    levels = sorted(lexicon.map.levels, key=level_value)
+    levels = sorted(lexicon.levels, key=level_value)
     if len(levels) != 2:
         return []
     out = []
