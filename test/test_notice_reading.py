@@ -227,7 +227,8 @@ def test_windows_across_midnight(text, start, end):
 
 
 @pytest.mark.parametrize("text", ["The room is closed until the repair is done.",
-                                  "待漏水修复后再开放", "gesperrt bis zur Reparatur"])
+                                  "待漏水修复后再开放", "gesperrt bis zur Reparatur",
+                                  "即日起暂停使用，维修完成后恢复", "修好之前请勿使用"])
 def test_open_ends_tied_to_a_condition(text):
     s, e, _ = time_window(text, SENT, SENT)
     assert s == SENT and e - s > (datetime(2025, 6, 1) - SENT)
@@ -620,6 +621,7 @@ def test_ends_said_early_halls_of_a_kind_numbered_lifts_and_other_centres(demo_m
     ("自今日起至3月14日（周五）18:00改造", SENT, datetime(2025, 3, 14, 18)),
     ("3月5日（周三）至6日（周四）有暴雨", datetime(2025, 3, 5), datetime(2025, 3, 6, 23, 59, 59)),
     ("closed today", SENT, datetime(2025, 3, 3, 23, 59, 59)),
+    ("今天中午12点到明早8点有强降雨", datetime(2025, 3, 3, 12), datetime(2025, 3, 4, 8)),
 ])
 def test_bare_hours_beside_a_part_of_the_day_day_ranges_and_lists_of_days(text, start, end):
     assert time_window(text, SENT, SENT)[:2] == (start, end), english(text)

@@ -63,8 +63,9 @@ _CONDITION_RE = re.compile(
     r"freigabe)\b|"
     r"\bbis zur (?:reparatur|behebung|freigabe|klaerung)\b|"
     r"\bbis\b[^.\n\d]{0,40}\b(?:geprueft|geprüft|repariert|behoben|erledigt|abgeschlossen)\b|"
-    r"待.{0,12}(?:修复|处理完毕|完成|合格|解除)|(?:修复|处理完毕)(?:前|为止)|"
-    r"(?:直到|直至)[^，。；\d]{0,12}(?:完成|修复|结束|恢复|处理完毕)|(?:完成|修好)(?:前|为止)|"
+    r"待.{0,12}(?:修复|处理完毕|完成|合格|解除)|(?:修复|处理完毕)(?:之前|前|为止)|"
+    r"(?:直到|直至)[^，。；\d]{0,12}(?:完成|修复|结束|恢复|处理完毕)|(?:完成|修好)(?:之前|前|为止)|"
+    r"(?:修复|修好|完成)后(?:恢复|再开放|开放|另行通知)|"
     r"\bsobald\b[^.\n]{0,40}\bwieder\b",
     re.IGNORECASE)
 _WORDS = {"one": 1, "a": 1, "two": 2, "three": 3, "four": 4, "five": 5, "six": 6,
@@ -247,7 +248,8 @@ def english(text: str) -> str:
                f"{', ' + m.group(1) if m.group(1) else ''} "
                if 1 <= int(m.group(2)) <= 12 else m.group(0), t)
     t = re.sub(r"(?:周|星期|礼拜)([一二三四五六日天])", lambda m: f" {_ZH_WEEKDAY[m.group(1)]} ", t)
-    t = re.sub(r"(?P<part>上午|下午|晚上|傍晚|中午|早上|凌晨|晚)?\s*(?P<h>\d{1,2}|[一二两三四五六七八九十]+)"
+    t = re.sub(r"明早|明晨|明天早上", " tomorrow 早上", t)             # '到明早8点'
+    t = re.sub(r"(?P<part>上午|下午|晚上|傍晚|中午|早上|早晨|凌晨|早|晚)?\s*(?P<h>\d{1,2}|[一二两三四五六七八九十]+)"
                r"\s*[点點时](?P<mm>半|\d{1,2}分?)?", lambda m: _zh_clock(m, hours), t)
     t = re.sub(r"(上午|早上|凌晨)\s*(\d{1,2}:\d{2})", r" \2 ", t)
     t = re.sub(r"(下午|晚上|傍晚)\s*(\d{1,2}):(\d{2})",
