@@ -684,3 +684,35 @@ def test_each_clause_keeps_its_own_cue(demo_map):
 ])
 def test_more_orders_and_a_quoted_name(demo_map, text, hard):
     assert judged(demo_map, text)[1] == hard
+
+
+def test_all_rooms_of_a_sector_on_a_floor_are_not_the_whole_building(demo_map):
+    _, hard, _, _ = judged(demo_map, "Pest control will treat sector B on the second floor (all "
+                                     "rooms and the corridor) today. Do not enter.")
+    assert "SBb-F2-COR" in hard and "SBb-F2-03" in hard
+    assert not hard & {"SBa-F2-01", "SBb-F1-COR", "SB-F1-LOBBY"}
+
+
+def test_a_place_in_front_of_which_a_corridor_lies_is_a_landmark(paper_map):
+    judge = EventJudge(PlaceLexicon(paper_map))
+    mon = NavigationEventMonitor(paper_map, judge, now=SENT)
+    mon.receive(parse_message("n", "The main corridor of the D sector on the ground floor (in "
+                                   "front of rooms 1D-101 to 1D-108) is closed today.",
+                              "2025-03-03 08:00"))
+    hard = {paper_map.display(a) for e in mon.events.values() for a in e.areas}
+    assert hard == {"E1d-F1-COR-01"}
+
+
+def test_a_clause_that_ends_its_own_place_lifts_it(demo_map):
+    mon = NavigationEventMonitor(demo_map, EventJudge(PlaceLexicon(demo_map)), now=SENT)
+    mon.receive(parse_message("a", "Elevators 1 and 2 are out of service today.",
+                              "2025-03-03 08:00"))
+    mon.receive(parse_message("b", "Update: elevator 2 stays out of service until tomorrow, "
+                                   "elevator 1 is running again.", "2025-03-03 10:00"))
+    hard = {demo_map.display(a) for e in mon.active() for a in e.areas}
+    assert hard & {"SB-E2-F1"} and not hard & {"SB-E1-F1", "SB-E1-F2"}
+
+
+def test_a_day_range_before_its_month():
+    assert time_window("refurbishment (4-6 Mar)", SENT, SENT)[:2] == (
+        datetime(2025, 3, 4), datetime(2025, 3, 6, 23, 59, 59))

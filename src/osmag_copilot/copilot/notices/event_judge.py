@@ -377,6 +377,10 @@ class EventJudge:
                     named += [p.phrase for p in places]
                     cues.append(f"end: {reading.end}")
                 continue
+            ended, places = self._clause_ends(said, places)   # '…, P3 is back'
+            if ended:
+                lifted |= ended
+                cues.append("end: a clause")
             for target, areas, why in self._clause_restrictions(said, sentence, places,
                                                                 reading):
                 (hard if target == ns.HARD else soft).update(areas)
@@ -473,9 +477,22 @@ class EventJudge:
                          for p, m in zip(out, marks) if m]
             out = [nearest(self.lexicon.map, p, near) for p, m in zip(out, marks) if not m]
         out = sector_qualifies(out, sentence)
-        if re.search(UNIVERSAL, _norm(sentence)):
-            out.append(Mention("the whole building", "universal", self.all_leaves))
+        every = re.search(UNIVERSAL, _norm(sentence))
+        if every:
+            scope = None if "building" in every.group(0) else self._scope(sentence)
+            out.append(Mention(every.group(0), "sector", scope) if scope else
+                       Mention("the whole building", "universal", self.all_leaves))
         return qualify_floors(out, self.lexicon)
+
+    def _scope(self, sentence: str) -> Optional[FrozenSet[str]]:
+        """The sector and floor a sentence names ('sector B on the second floor (all
+        rooms and the corridor)'): where its 'all rooms' are; None when it names neither."""
+        found = [m for m in find_mentions(self.lexicon, sentence) if m.kind in ("sector", "floor")]
+        if not found:
+            return None
+        return frozenset.intersection(*(frozenset(m.areas) | (frozenset(
+            self.lexicon.sector_floors.get(m.phrase.replace("sector", "").strip(), ()))
+            if m.kind == "sector" else frozenset()) for m in found)) or None
 
     def _coded(self, low: str, found: List[Mention]) -> List[Mention]:
         """'E2客梯', 'the E1c lifts': a building or wing code right before a kind word
@@ -507,6 +524,23 @@ class EventJudge:
                            r"\b(?:building|gebaeude) ([a-z]\d+)\b", low)
         named = {a or b for a, b in codes}
         return bool(named) and not named & self.codes
+
+    def _clause_ends(self, said: str, places: List[Mention]
+                     ) -> Tuple[Set[str], List[Mention]]:
+        """(areas lifted, places left) of a sentence some of whose clauses end a
+        restriction of their own places and hold no restricting cue ('P4 is still out of
+        service until Thursday, P3 is back')."""
+        lifted: Set[str] = set()
+        left = list(places)
+        for clause in _clauses(said):
+            low = _norm(clause)
+            mine = [p for p in left if p.phrase and re.search(
+                rf"(?<!\S){re.escape(p.phrase)}(?!\S)", low)]
+            r = ns.read(low, _blank(clause, mine))
+            if mine and r.end and not r.effect_of(False)[0] and len(mine) < len(left):
+                lifted |= self._ended(mine, clause)
+                left = [p for p in left if p not in mine]
+        return lifted, left
 
     def _clause_restrictions(self, said: str, sentence: str, places: List[Mention],
                              reading: ns.Reading) -> List[Tuple[str, FrozenSet[str], str]]:

@@ -24,7 +24,7 @@ _FILLERS = {"the", "a", "an", "main", "der", "die", "dem", "den", "das", "des", 
             "room", "rooms", "raum", "raeume", "raeumen", "房间",
             "east", "north", "south", "small", "side", "big", "old", "new", "front", "back",
             "号"}
-_LANDMARK_PAIRS = {("end", "of"), ("next", "to"),
+_LANDMARK_PAIRS = {("end", "of"), ("next", "to"), ("front", "of"),
                    ("leading", "to"), ("close", "to"), ("in", "front"),
                    ("exit", "to"), ("the", "exit"), ("with", "the")}
 
@@ -35,7 +35,7 @@ _BESIDE_BEFORE = {"by", "near", "beside", "opposite", "behind", "neben", "bei", 
                   "靠近", "对面"}
 _BESIDE_AFTER = {"旁", "旁边", "附近", "对面", "一侧", "隔壁", "边上", "旁的", "边", "那边",
                  "这边", "那头"}
-_BESIDE_PAIRS = {("next", "to"), ("close", "to"), ("in", "front")}
+_BESIDE_PAIRS = {("next", "to"), ("close", "to"), ("in", "front"), ("front", "of")}
 
 
 def landmarks(words_text: str, found: List[Mention], beside: bool = False) -> List[Mention]:

@@ -389,7 +389,8 @@ def find_mentions(lexicon: PlaceLexicon, text: str) -> List[Mention]:
 
 def _find_mentions(lexicon: PlaceLexicon, text: str) -> List[Mention]:
     norm = canonical(storeys_from_ground(lexicon, text))
-    norm = _OF_SECTOR_RE.sub(lambda m: f"{m.group(2)} sector {m.group(1)}", norm)
+    norm = _OF_SECTOR_RE.sub(lambda m: " ".join([m.group(2), "sector", m.group(1)] + ["_"] * (
+        len(m.group(0).split()) - len(m.group(1).split()) - 2)), norm)   # same word count
     words = _spelt_digits([_digits(w) for w in norm.split()])
     taken = [False] * len(words)
     out: List[Mention] = []

@@ -100,6 +100,7 @@ _END_EN = (r"re ?open(?:s|ed|ing)?", r"(?:is|are) open again", r"open again",
            r"(?:is|are|was|were) (?:now )?(?:complete|completed|finished|over|lifted|restored)",
            r"completed", r"finished",
            r"no longer (?:closed|restricted|in effect)", r"resumed", r"all[- ]clear",
+           r"(?:is|are) (?:running|working|operating) again", r"(?:is|are) (?:now )?back\b(?! to)",
            r"entwarnung")
 FUTURE = r"\b(?:will|shall|going to)\b"
 _AVAILABLE_EN = (r"can (?:still )?be (?:accessed|used|reached|entered)", r"remains? open",

@@ -274,6 +274,9 @@ def english(text: str) -> str:
     t = re.sub(r"下周", " next week ", t)
     t = re.sub(r"(?<=\d)\s*[日号]", " ", t)
     t = re.sub(r"至|到|~|～|—|–", " to ", t)
+    t = re.sub(rf"\b(\d{{1,2}})\s*(?:-|to)\s*(\d{{1,2}})\s+({_MONTHS})\b",         # '24-26 Nov'
+               lambda m: f"{m.group(3)} {m.group(1)} to {m.group(3)} {m.group(2)}"
+               if int(m.group(1)) < int(m.group(2)) <= 31 else m.group(0), t, flags=re.IGNORECASE)
     t = re.sub(rf"\b({_MONTHS})\.?\s+(\d{{1,2}})(?:\s*\(\s*[a-z]+\s*\))?\s*(-|to|until|through)\s*"
                r"(\d{1,2})\b"
                r"(?!\s*(?::|\.\d|am|pm|a\.m|p\.m|uhr|h\b|o'clock))",   # 'Oct 15-16'
