@@ -54,8 +54,9 @@ CJK_LANGUAGES = frozenset({"zh", "mixed"})
 EVAL_DIR = Path(__file__).resolve().parents[3] / "config" / "eval"
 # dev: tuned on (the own set, the writers' dev sets, and the blind splits test2-test7, each
 # of which joined dev after its single blind scoring); test: the first blind split, scored
-# once on an older reader and kept apart; test8: blind, written 2026-12-17, not yet scored,
-# out of dev. A new blind split gets the next name (test9).
+# once on an older reader and kept apart; test8: blind, written 2026-12-17, scored once at
+# d346f36, not yet tuned on,
+# so out of dev. A new blind split gets the next name (test9).
 BLIND_SPLITS = ("test", "test2", "test3", "test4", "test5", "test6", "test7", "test8")
 _JOINED_DEV = ("test2", "test3", "test4", "test5", "test6", "test7")
 _DEV_NOTICES = ("notices.yaml", "dev/notices.yaml", "dev/notices2.yaml", "dev/notices3.yaml",
