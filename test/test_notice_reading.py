@@ -237,7 +237,7 @@ def test_open_ends_tied_to_a_condition(text):
 def test_a_repeated_name_beside_a_landmark_is_the_one_nearest_it(demo_map):
     lobby = {demo_map.resolve_area("SB-F1-LOBBY")}
     far = Mention("x", "name", frozenset({demo_map.resolve_area("SBa-F2-08")}) | lobby)
-    near = landmarks.nearest(demo_map, far, frozenset(demo_map.resolve_area(a) for a in ("SBb-F1-COR",)))
+    near = landmarks.nearest(demo_map, far, frozenset({demo_map.resolve_area("SBb-F1-COR")}))
     assert near.areas == frozenset(lobby)
 
 
