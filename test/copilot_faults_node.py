@@ -30,6 +30,7 @@ MAP = str(Path(__file__).resolve().parents[1] / "maps" / "demo_building.osm")
 LOBBY = (37.5, 6.0, "1")
 CLOSURE = "The B sector main corridor on the first floor is closed today for painting."
 FLOOD = 20000
+FLOOD_WAIT_S = 540.0     # wall: liveness only; on 2026-12-17 the flood took up to ~300 s
 MAX_RSS_MB = 250.0
 
 
@@ -163,7 +164,8 @@ class CopilotFaults(unittest.TestCase):
                     f"Room {room} is closed on January {1 + i % 28}, 2031 for works.",
                     f"Menu of day {i}: noodles."][i % 5]
             self.c.pub.publish(Notification(source=f"flood{i % 7}", body=body))
-        self.assertTrue(wall_wait(lambda: self.c.events().messages >= n0 + FLOOD, 300.0, 1.0),
+        self.assertTrue(wall_wait(lambda: self.c.events().messages >= n0 + FLOOD, FLOOD_WAIT_S,
+                                  1.0),
                         "the flood was not consumed")
         reply = self.c.events()
         doc = json.loads(reply.json)

@@ -434,13 +434,10 @@ def time_window(text: str, sent: Optional[datetime], now: datetime
         last_day = (until or last).date()
         ends = [c for d, c in _dated_clocks(text, base) if d.date() == last_day]
         if last_day > first.date() and ends:         # '… until Friday 5 pm': its clock ends it
-            start = base if first.date() == base.date() and first < base else first
-            return start, ends[-1], f"{start:%Y-%m-%d %H:%M} to {ends[-1]:%Y-%m-%d %H:%M}"
+            return first, ends[-1], f"{first:%Y-%m-%d %H:%M} to {ends[-1]:%Y-%m-%d %H:%M}"
         end = datetime.combine((until or last).date(), END_OF_DAY)
         if len(dates) == 1 and duration is not None and duration > timedelta(days=1):
             end = first + duration
-        if first.date() == base.date() and first < base:    # 'closed today': from now on
-            return base, end, f"from {base:%Y-%m-%d %H:%M} to {end:%Y-%m-%d %H:%M}"
         return first, end, f"{first:%Y-%m-%d} to {end:%Y-%m-%d %H:%M}"
     rng = _clock_range(text, base)
     if rng and rng[1] > base:            # 'this afternoon from 13:00 to about 19:00'
