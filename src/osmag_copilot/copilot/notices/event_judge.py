@@ -25,7 +25,7 @@ from .mentions import Mention, PlaceLexicon, canonical, find_mentions, storeys_f
 from ..messages import Message
 from .profile import RobotProfile
 from .extent import (ALL_FLOORS, BETWEEN, PARITY, PART_NOUNS, WHOLE, by_parity, floor_qualifiers,
-                     qualify_floors, sector_qualifies, sectors_of)
+                     qualify_floors, scope_areas, sector_qualifies, sectors_of)
 from .references import (apposed, each_of_part, learn_references, listed, moved_to,
                          resolve_references)
 from .landmarks import landmarks, name_parts, nearest
@@ -185,6 +185,12 @@ def _weather_restricts(sentence: str) -> bool:
     return False
 
 
+def _named_in(low: str, places: Sequence[Mention]) -> List[Mention]:
+    """The places whose phrase a normalised clause holds as whole words."""
+    padded = f" {low} "
+    return [p for p in places if p.phrase and f" {p.phrase} " in padded]
+
+
 def _blank(text: str, places: Sequence[Mention]) -> str:
     """Normalised ``text`` with its place phrases blanked (for service/facility words)."""
     out = _norm(text)
@@ -285,7 +291,7 @@ def _clock_within_day(day: Tuple[datetime, datetime], clock: Tuple[datetime, dat
                       ) -> Optional[Tuple[datetime, datetime]]:
     """``clock`` when ``day`` is whole days (dates read without a time: '周六', '下周一至周三')
     in which it starts."""
-    def dates_only(w: Tuple[datetime, datetime]) -> bool:   # from 00:00 or the send time
+    def dates_only(w: Tuple[datetime, datetime]) -> bool:   # ends at a day's end
         return w[1].time() == END_OF_DAY
 
     whole = dates_only(day) and not dates_only(clock) and clock[1] <= day[1] + timedelta(days=1)
@@ -488,11 +494,7 @@ class EventJudge:
         """The sector and floor a sentence names ('sector B on the second floor (all
         rooms and the corridor)'): where its 'all rooms' are; None when it names neither."""
         found = [m for m in find_mentions(self.lexicon, sentence) if m.kind in ("sector", "floor")]
-        if not found:
-            return None
-        return frozenset.intersection(*(frozenset(m.areas) | (frozenset(
-            self.lexicon.sector_floors.get(m.phrase.replace("sector", "").strip(), ()))
-            if m.kind == "sector" else frozenset()) for m in found)) or None
+        return (scope_areas(found, self.lexicon) or None) if found else None
 
     def _coded(self, low: str, found: List[Mention]) -> List[Mention]:
         """'E2客梯', 'the E1c lifts': a building or wing code right before a kind word
@@ -534,8 +536,7 @@ class EventJudge:
         left = list(places)
         for clause in _clauses(said):
             low = _norm(clause)
-            mine = [p for p in left if p.phrase and re.search(
-                rf"(?<!\S){re.escape(p.phrase)}(?!\S)", low)]
+            mine = _named_in(low, left)
             r = ns.read(low, _blank(clause, mine))
             if mine and r.end and not r.effect_of(False)[0] and len(mine) < len(left):
                 lifted |= self._ended(mine, clause)
@@ -548,8 +549,7 @@ class EventJudge:
         clauses that each hold a cue of their own ('Wegen Umbauarbeiten im Serverraum
         2B-290 …, im gesamten B-Sektor … kein WLAN': works in the one, no Wi-Fi in the
         other); else the sentence's reading for all its places."""
-        parts = [(c, [p for p in places if p.phrase and re.search(
-            rf"(?<!\S){re.escape(p.phrase)}(?!\S)", _norm(c))]) for c in _clauses(said)]
+        parts = [(c, _named_in(_norm(c), places)) for c in _clauses(said)]
         parts = [(c, ps) for c, ps in parts if ps]
         owned = {id(p) for _, ps in parts for p in ps}
         if len(parts) < 2 or len(owned) < len(places) or sum(len(ps) for _, ps in parts) \

@@ -4,7 +4,7 @@ nothing ('一楼报告厅', 'the 2nd floor windows'), and the shafts a floor of 
 from __future__ import annotations
 
 import re
-from typing import List
+from typing import FrozenSet, List
 
 from ...map.area import VerticalKind
 from ...map.osmag_map import OsmAgMap
@@ -177,7 +177,8 @@ def shaft(osm_map: OsmAgMap, area: str) -> bool:
 
 __all__ = ["WHOLE", "sector_qualifies", "by_sector", "INCLUDING", "ALL_FLOORS", "on_all_floors",
            "includes_a_place", "sectors_of", "PLACE_NOUNS", "SOME_PLACE", "PART_NOUNS",
-           "BETWEEN", "floor_qualifiers", "unknown_noun", "qualify_floors", "shaft"]
+           "BETWEEN", "floor_qualifiers", "unknown_noun", "qualify_floors", "shaft", "PARITY",
+           "scope_areas", "by_parity"]
 
 
 # 'all odd-numbered rooms on the second floor of the A sector', 'A区二楼双号房间': the
@@ -185,6 +186,14 @@ __all__ = ["WHOLE", "sector_qualifies", "by_sector", "INCLUDING", "ALL_FLOORS", 
 PARITY = re.compile(r"\b(?P<w>odd|even|ungerade\w*|gerade\w*)(?: numbered| nummerierte\w*)? "
                     r"(?:rooms?|offices?|labs?|raeume\w*|zimmer|buero\w*)\b|"
                     r"(?P<z>单号|双号|单数|双数)(?:房间|办公室|实验室|教室)?")
+
+
+def scope_areas(scope: List[Mention], lexicon: PlaceLexicon) -> FrozenSet[str]:
+    """The areas all of ``scope`` (sectors with every floor they span, floors, kinds)
+    hold: 'sector B on the second floor' is the B sector's second floor."""
+    return frozenset.intersection(*(frozenset(p.areas) | (frozenset(lexicon.sector_floors.get(
+        p.phrase.replace("sector", "").strip(), ())) if p.kind == "sector" else frozenset())
+        for p in scope))
 
 
 def by_parity(low: str, found: List[Mention], lexicon: PlaceLexicon) -> List[Mention]:
@@ -198,9 +207,7 @@ def by_parity(low: str, found: List[Mention], lexicon: PlaceLexicon) -> List[Men
     if m is None or not scope or any(p.kind == "room_number" for p in found):
         return found
     odd = (m.group("w") or m.group("z")).startswith(("odd", "ungerade", "单"))
-    areas = frozenset.intersection(*(frozenset(p.areas) | (frozenset(lexicon.sector_floors.get(
-        p.phrase.replace("sector", "").strip(), ())) if p.kind == "sector" else frozenset())
-        for p in scope))
+    areas = scope_areas(scope, lexicon)
     prefixes = tuple(w for w in low.split() if re.fullmatch(r"\d[a-z]", w))
 
     def numbered(area: str) -> bool:
