@@ -726,3 +726,95 @@ def test_closed_today_holds_at_once_on_a_clock_a_little_behind_the_sender(demo_m
                                  now=datetime(2025, 3, 3, 8, 58))
     mon.receive(parse_message("k", "The kitchen 1C-108 is closed today.", "2025-03-03 09:00"))
     assert {demo_map.display(a) for e in mon.active() for a in e.areas} == {"SBc-F1-08"}
+
+
+# --- session 6: tuned on test8 (joined dev) -----------------------------------------------
+def test_a_chat_line_ending_in_an_emoji_ends_its_sentence():
+    assert len(segment.sentences("Flur B wird morgen gestrichen 🎨\nbitte über A ausweichen 🙏")) == 2
+    assert len(segment.sentences("lobby is packed :)\nplease avoid it")) == 2
+
+
+def test_nothing_is_closed_but_avoid_is_soft(demo_map):
+    _, hard, soft, _ = judged(demo_map, "Career fair in the main hall on Monday 10:00-15:00. "
+                                        "Nothing is closed, but please avoid the main hall "
+                                        "if you can.")
+    assert soft == {"SB-F1-LOBBY"} and not hard
+
+
+def test_instead_makes_the_alternative_even_beside_the_rest_of():
+    assert role("please take the corridor sbb f1 cor to reach the rest of the sector "
+                "instead") == "alternative"
+
+
+def test_a_kind_word_of_the_subject_never_stands_for_the_alternative(demo_map):
+    _, hard, _, _ = judged(demo_map, "Subject: corridor closed\n\nThe A sector main corridor "
+                                     "on the ground floor is fenced off on Monday from 9:00 "
+                                     "to 12:00. Please take the corridor SBb-F1-COR instead.")
+    assert hard == {"SBa-F1-COR"}
+
+
+def test_please_go_to_another_place_is_the_alternative(demo_map):
+    _, hard, _, _ = judged(demo_map, "会议室 1A-103 周三关闭，请大家到 1A-108 开会。")
+    assert hard == {"SBa-F1-03"}
+    decision, hard, soft, _ = judged(demo_map, "体育馆周三闭馆维修，请大家去一楼大厅集合。")
+    assert not decision.relevant and not hard and not soft
+
+
+def test_people_evacuate_by_the_stairs_which_stay_open(demo_map):
+    _, hard, _, _ = judged(demo_map, "周三10:00消防演练，所有电梯停止运行，人员从楼梯疏散。")
+    assert hard == {"SB-E1-F1", "SB-E1-F2", "SB-E2-F1", "SB-E2-F2"}
+
+
+def test_busy_after_an_alarm_is_a_crowd_not_the_alarm(demo_map):
+    _, hard, soft, _ = judged(demo_map, "Monday 10:00-10:30: the A sector main corridor on "
+                                        "the ground floor will be busy after the alarm.")
+    assert soft == {"SBa-F1-COR"} and not hard
+
+
+def test_german_painting_is_works_and_not_available_on_any_floor_is_out(demo_map):
+    _, hard, soft, _ = judged(demo_map, "Am Montag wird der Flur im C-Sektor im EG "
+                                        "gestrichen, bitte nach Möglichkeit ausweichen.")
+    assert soft == {"SBc-F1-COR"} and not hard
+    _, hard, _, _ = judged(demo_map, "Aufzug 2 steht am Montag von 8 bis 12 Uhr auf keiner "
+                                     "Etage zur Verfügung.")
+    assert hard == {"SB-E2-F1", "SB-E2-F2"}
+
+
+def test_two_floors_listed_before_one_floor_word(demo_map):
+    assert "floor 1 和 floor 2" in canonical("一、二楼的走廊")
+    _, hard, _, _ = judged(demo_map, "The A sector corridors (1st and 2nd floor) are closed "
+                                     "on Monday.")
+    assert hard == {"SBa-F1-COR", "SBa-F2-COR"}
+
+
+def test_no_sector_doubled_before_a_corridor():
+    assert canonical("可以从 C 区走廊绕行") == "可以 从 sector c 走廊 绕行"
+
+
+def test_a_room_inside_a_suite_restricts_only_the_room(paper_map):
+    _, hard, _, _ = judged(paper_map, "今天 10:00-18:00 一楼 1D-103 套间里的 1D-103.C "
+                                      "在做设备调试，请勿进入。")
+    assert hard == {"E1d-F1-10"}
+
+
+def test_an_end_lifts_what_was_restricted_not_its_landmarks(paper_map):
+    judge = EventJudge(PlaceLexicon(paper_map))
+    mon = NavigationEventMonitor(paper_map, judge, now=SENT)
+    mon.receive(parse_message("a", "The corridor E1d-F1-COR-03 is closed until further "
+                                   "notice.", "2025-03-03 08:00"))
+    end = parse_message("b", "The corridor E1d-F1-COR-03 outside the 1D-103 suite is open "
+                             "again.", "2025-03-03 10:00")
+    lifts = judge.judge(end, SENT, list(mon.events.values())).lifts
+    assert set(lifts) == {paper_map.resolve_area("E1d-F1-COR-03")}
+    assert judge.judge(end, SENT).lifts             # with nothing tracked: what it names
+
+
+def test_a_letter_code_inside_a_compound_name_names_it():
+    from conftest import build_xml, rect
+    from osmag_copilot import parse
+    m = parse(build_xml([("通道 M1528", rect(0, 0, 10, 2), {"osmAG:areaType": "corridor"}),
+                         ("教学实验室 E1c-F1-01", rect(0, 2, 10, 8), {})],
+                        [("d", (4, 2), (6, 2), "通道 M1528", "教学实验室 E1c-F1-01", {})]))
+    found = find_mentions(PlaceLexicon(m), "The passage M1528 near the labs is closed")
+    assert any(f.kind == "room_number" and f.areas == {m.resolve_area("通道 M1528")}
+               for f in found)

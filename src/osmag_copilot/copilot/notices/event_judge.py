@@ -345,8 +345,10 @@ class EventJudge:
         msg = replace(msg, subject=storeys_from_ground(self.lexicon, msg.subject),
                       text=storeys_from_ground(self.lexicon, msg.text))   # '2. OG', 2 floors
         whole = msg.subject + "\n" + msg.text
+        offered = self._alternatives(whole)
         specific = [p for p in find_mentions(self.lexicon, whole)
-                    if p.kind in ("name", "room_number", "occupant")]
+                    if p.kind in ("name", "room_number", "occupant") and
+                    not (p.areas and p.areas <= offered)]
         hard: Set[str] = set()
         soft: Set[str] = set()
         lifted: Set[str] = set()
@@ -410,6 +412,9 @@ class EventJudge:
                     for a in r.areas} - hard
         soft -= hard
         lifted -= hard | soft
+        tracked = {a for ev in events for a in (*ev.areas, *ev.soft_areas)}
+        if lifted & tracked:         # an end lifts what was restricted, not its landmarks
+            lifted &= tracked        # ('the corridor outside the 1D-103 suite is open')
         verdict = self._verdict(msg, now, (hard, soft, lifted), named, cues, seen,
                                 restricting)
         return self._by_window(msg, now, verdict, roles)
@@ -428,7 +433,8 @@ class EventJudge:
         ends = ns.end_cue(_norm(sentence))     # '已修复，现恢复正常使用': an end, not 'as usual'
         roles = [None if r == "unaffected" and ends else r for r in map(ns.role, lows)]
         for i in range(len(parts) - 2, -1, -1):      # 'X and Y are not affected'
-            if roles[i] is None and roles[i + 1] and not ns.restricting_cue(lows[i]) and \
+            if roles[i] is None and roles[i + 1] == "unaffected" and \
+                    not ns.restricting_cue(lows[i]) and \
                     not ns.find(ns.SERVICES, lows[i + 1], asserted=False):  # '有线网络不受影响
                 roles[i] = roles[i + 1]
         marks: List[bool] = []
@@ -447,7 +453,7 @@ class EventJudge:
                 said = apposed(low, said, refs)
                 learn_references(said, refs, resolved)
                 if why == "alternative":
-                    said = moved_to(low, said)
+                    said = [] if ns.foreign(_blank(clause, found)) else moved_to(low, said)
                 role_log += [PlaceRole(p.phrase, tuple(sorted(p.areas)), why, start=when[0],
                                        end=when[1],
                                        kind=p.kind)
@@ -489,6 +495,18 @@ class EventJudge:
             out.append(Mention(every.group(0), "sector", scope) if scope else
                        Mention("the whole building", "universal", self.all_leaves))
         return qualify_floors(out, self.lexicon)
+
+    def _alternatives(self, text: str) -> FrozenSet[str]:
+        """The places named in a notice's clauses that offer an alternative ('use the side
+        corridor E1c-F1-COR-02 instead'): a kind word of the notice never stands for
+        them ('Robot competition - corridor closed')."""
+        out: Set[str] = set()
+        for sentence in _sentences(text):
+            for clause in _clauses(sentence):
+                if ns.role(_norm(clause)) == "alternative":
+                    out.update(a for m in find_mentions(self.lexicon, clause)
+                               if m.kind in ("name", "room_number", "occupant") for a in m.areas)
+        return frozenset(out)
 
     def _scope(self, sentence: str) -> Optional[FrozenSet[str]]:
         """The sector and floor a sentence names ('sector B on the second floor (all

@@ -14,16 +14,23 @@ from .segment import CJK_RE
 # words that make the next place a landmark locating another ('the corridor by the
 # stairs', '通往楼梯的走廊', 'neben dem Aufzug'), and Chinese words after a landmark
 _LANDMARK_BEFORE = {"by", "near", "beside", "towards", "toward", "opposite", "behind",
-                    "past", "neben", "bei", "gegenueber", "zum", "zur", "vor", "通往", "靠近",
+                    "past", "outside", "ausserhalb", "neben", "bei", "gegenueber", "zum",
+                    "zur", "vor", "通往", "靠近",
                     "对面", "前往", "通向", "连接", "去", "到达"}
 _LANDMARK_AFTER = {"旁", "旁边", "附近", "门口", "对面", "前", "外", "一侧", "方向", "那一段",
                    "厅", "口",                     # '电梯厅', '电梯口': the hall of it
                    "那", "那头", "那边", "那侧", "这边", "这头", "一头", "门前", "门外",
-                   "那段", "之间", "尽头", "边", "隔壁", "边上", "旁的"}
+                   "那段", "之间", "尽头", "边", "隔壁", "边上", "旁的", "外面", "外边", "外侧"}
 _FILLERS = {"the", "a", "an", "main", "der", "die", "dem", "den", "das", "des", "west",
             "room", "rooms", "raum", "raeume", "raeumen", "房间",
             "east", "north", "south", "small", "side", "big", "old", "new", "front", "back",
-            "号"}
+            "号", "suite", "套间", "套房"}
+# place names that are also prepositions ('the corridor outside the 1D-103 suite'): one
+# followed by another place only locates
+_PREPOSITION_NAMES = {"outside", "draussen", "外面"}
+# words before a place that holds the place named just before ('1D-103.C in the suite')
+_WITHIN = {"in", "inside", "within", "of", "im", "innerhalb"}
+_IN_AFTER = {"里", "内", "中", "里面", "里的", "内的"}     # "套间里的 1D-103.C"
 _LANDMARK_PAIRS = {("end", "of"), ("next", "to"), ("front", "of"),
                    ("leading", "to"), ("close", "to"), ("in", "front"),
                    ("exit", "to"), ("the", "exit"), ("with", "the")}
@@ -47,14 +54,28 @@ def landmarks(words_text: str, found: List[Mention], beside: bool = False) -> Li
         if beside else (_LANDMARK_BEFORE, _LANDMARK_AFTER, _LANDMARK_PAIRS)
 
     def landmark(m: Mention) -> bool:
-        i = m.start
+        i, j = m.start, m.end
         while i > 0 and (words[i - 1] in _FILLERS or words[i - 1].isdigit()):
             i -= 1
+        while j < len(words) - 1 and words[j] in _FILLERS:
+            j += 1
         before = words[max(0, i - 2):i]
-        after = words[m.end:m.end + 1]
+        after = words[j:j + 1]
         return bool(before and before[-1] in before_words or
                     len(before) == 2 and tuple(before) in pairs or
-                    after and after[0] in after_words)
+                    after and after[0] in after_words or
+                    not beside and (_container(m) or m.phrase in _PREPOSITION_NAMES and
+                                    any(0 <= q.start - m.end <= 1 for q in found)))
+
+    def _container(m: Mention) -> bool:
+        """A place holding a room that the clause names right after it ('1D-103 套间里的
+        1D-103.C', '1D-103 suite, room 1D-103.C') or right before it with 'in' ('1D-103.C
+        in the 1D-103 suite')."""
+        return m.kind in ("name", "room_number") and len(m.areas) > 1 and any(
+            q.kind in ("name", "room_number") and q.areas and q.areas < m.areas and
+            (0 <= q.start - m.end <= 4 and (q.phrase.startswith(m.phrase + " ") or
+                                            _IN_AFTER & set(words[m.end:q.start])) or
+             0 <= m.start - q.end <= 2 and words[q.end] in _WITHIN) for q in found)
 
     marks = [m for m in found if m.kind != "floor" and landmark(m)]
     return marks + [q for q in found if q not in marks and any(   # 'Priya Raman 办公室 旁边'

@@ -84,13 +84,18 @@ def canonical(text: str) -> str:
     '二楼', '2层', 'F2', '2. OG', 'Erdgeschoss' -> 'floor N'; 'B区', 'Sektor B' ->
     'sector b'."""
     text = re.sub(r"(?<=\d)\s*[~～–—]\s*(?=\d|[A-Za-z]\w*\d)", " to ", text)
+    text = re.sub(r"([一二三四五六])\s*(?:、|和|及|与|/)\s*([一二三四五六])\s*(楼|层)",
+                  r"\1\3和\2\3", text)                # '一、二楼': both floors
     w = " " + normalize_text(text) + " "
+    w = re.sub(r" (1st|2nd|3rd|4th|first|second|third|fourth|ground) (and|or|und|&) "
+               r"(1st|2nd|3rd|4th|first|second|third|fourth) (floors?) ",
+               r" \1 floor \2 \3 floor ", w)        # 'the 1st and 2nd floor': both
     w = re.sub(r" ([a-z]) ?区 ", r" sector \1 ", w)
     w = re.sub(r" (\d{1,2}) ?号 ?(?:电梯|梯|客梯) ", r" 电梯 \1 ", w)     # '1号电梯': elevator 1
     w = re.sub(r" (?:sektor|sektors|bereich|trakt) ([a-z]) ", r" sector \1 ", w)
     w = re.sub(r" ([a-z]) (?:sektor|sektors|bereich|trakt|trakts|wing|fluegel|fluegels) ",
                r" sector \1 ", w)
-    w = re.sub(r" ([a-z]) (flur|flurs|korridor|走廊) ", r" sector \1 \2 ", w)
+    w = re.sub(r"(?<!sector) ([a-z]) (flur|flurs|korridor|走廊) ", r" sector \1 \2 ", w)
     w = re.sub(r" (corridor|flur|korridor) ([a-z]) (?!sector)", r" sector \2 \1 ", w)
     w = re.sub(r"(同|这|那|每|下|上|本) ?(一 ?层|一 ?楼)", lambda m: m.group(1) +
                m.group(2).replace(" ", ""), w)      # '同一层', '下一层': no floor number
@@ -248,7 +253,8 @@ class PlaceLexicon:
         and its Chinese part, each a name of its own."""
         folded = fold(name)
         numbers = re.findall(r"[a-z]+\d*[a-z]?(?:-[a-z]*\d+[a-z]?)+|\b\d+[a-z]-?\d+\b", folded)
-        for n in numbers:
+        codes = re.findall(r"\b[a-z]{1,2}\d{3,5}\b", folded)       # '通道 M1528': its code
+        for n in numbers + codes:
             if re.search(r"\d", n) and re.search(r"[a-z]", n):
                 self.rooms.setdefault(room_key(n), set()).update(leaves)
         rest = re.sub(r"[(（][^)）]*[)）]", " ", folded)       # '报告厅（363人）': a note

@@ -76,6 +76,7 @@ CROWD = Category("crowd", SOFT, (
     r"part(?:y|ies)", r"celebrat\w*", r"ceremon\w*", r"reception(?!\s+desk)",
     r"gathering\w*", r"crowd\w*", r"exhibition\w*", r"fairs?", r"festival\w*",
     r"concerts?", r"tours?", r"touring", r"visitors", r"open day", r"guests",
+    r"poster sessions?",
     r"queue\w*", r"busy"))
 WORKS = Category("works", SOFT, (
     r"maintenance", r"maintain\w*", r"repair\w*", r"technicians?", r"electricians?",
@@ -154,7 +155,8 @@ _DE_ZH: Dict[str, Tuple[str, ...]] = {
                     "不得通行", "严禁", "勿入", "不要进入", "不要通行", "请勿使用", "不得使用",
                     "(?:请勿|不要|不得)[^，。；]{1,4}进入",          # '请勿开门进入'
                     "闲人免进", "非请勿入", "谢绝入内", "谢绝进入"),
-    "outage": (r"ausser betrieb", r"defekt", r"gestoert", r"nicht in betrieb", r"ausfall\w*",
+    "outage": (r"ausser betrieb", r"defekt", r"nicht zur verfuegung",
+               r"kein\w* (?:\w+ )?zur verfuegung", r"gestoert", r"nicht in betrieb", r"ausfall\w*",
                "停用", "停运", "暂停使用", "故障", "停止运行", "无法使用", "不能使用",
                "停止使用", "暂停运行", "中断"),
     "crowd": (r"feier\w*", r"veranstaltung\w*", r"tag der offenen tuer", r"empfang",
@@ -162,10 +164,11 @@ _DE_ZH: Dict[str, Tuple[str, ...]] = {
               r"ausstellung\w*", r"fuehrung\w*", r"andrang", r"(?:sehr |ueber)voll",
               r"packed", r"full of people", "人很多", "人员密集", "聚会", "典礼", "仪式", "展览",
               "参观", "访客", "来宾", "嘉宾", "人多", "拥挤", "招聘会", "开放日",
-              "晚会", "庆祝", "人流", "排队", "大型活动", "人[会将]?(?:非常|很|较|特别|比较)?多",
+              "晚会", "庆祝", "人流", "排队", "大型活动", "很挤", "挤满", "比较挤", "会挤", "人[会将]?(?:非常|很|较|特别|比较)?多",
               "摊位"),
     "works": (r"wartung\w*", r"reparatur\w*", r"handwerker\w*", r"techniker\w*",
-              r"geruest\w*", r"malerarbeiten", r"laerm\w*", r"arbeiten", "维修", "检修",
+              r"geruest\w*", r"malerarbeiten", r"laerm\w*", r"arbeiten", r"(?:ge)?strichen",
+              r"streicharbeiten", r"anstrich\w*", "维修", "检修",
               "维护", "保养", "维保", "工人", "梯子", "脚手架", "粉刷", "油漆", "噪音", "作业",
               "安装", "布线", "割接", "调试"),
     "cleaning": (r"reinigung\w*", r"gereinigt", r"gewachst", r"nass", r"rutschig",
@@ -244,6 +247,7 @@ ALTERNATIVE = (r"instead", r"please use", r"detour", r"alternative\w*",
                r"by way of)",
                "从[^，。；]{1,16}绕行", "经[^，。；]{1,16}绕行",
                "经[^，。；]{1,12}(?:疏散|撤离)", "沿[^，。；]{1,12}(?:疏散|撤离)",
+               "从[^，。；]{1,12}(?:疏散|撤离)",
                "走[^，。；]{1,16}(?:过去|通过|绕过去)", "绕行(?=\\s?[^，。；！？\\s])",
                r"(?:moved|move|moves|relocated) to", r"verlegt", r"ausweichen (?:auf|in)",
                "改到", "改在", "移至", "搬到", "改至",
@@ -251,12 +255,16 @@ ALTERNATIVE = (r"instead", r"please use", r"detour", r"alternative\w*",
                r"bitte (?:den|die|das) \w+ (?:benutzen|nutzen)", "请走", "改走", "绕行至",
                "绕道", "请使用", "改用", "可使用", "可走", "改道", "请从", "经由", "请改",
                "改乘", "请乘坐", "可乘坐", "请[^，。；]{0,4}(?:使用|乘坐|改走)",
+               "请(?!勿|不)[^，。；勿不]{0,5}(?:到|去|前往)", "请(?!勿|不)[^，。；勿不]{0,10}走(?!廊|道)",
                r"(?:please )?take the \w+ instead", r"use the",
                "疏散至", "疏散到", "撤离至", r"evacuated to", r"evakuiert (?:in|nach|zum|zur)")
+_INSTEAD = (r"instead", r"stattdessen", "改为", "改走", "改用", "改乘")
 LOCATION = (r"collect\w*", r"pick(?:ed)? up", r"hand(?:ed)? out", r"sign in",
             r"assembly point", r"meeting point", r"sammelplatz", r"treffpunkt", "集合点",
             r"register\w*", r"abhol\w*", r"abgeholt", r"ausgegeben", "领取", "取件",
-            "签到", "报名", "取回", "登记", "集合", "暂存", "寄存")
+            "签到", "报名", "取回", "登记", "集合", "暂存", "寄存",
+            r"(?:parcels?|packages?|deliveries|mail|post|pakete?) (?:\w+ ){0,5}(?:at|held|kept|"
+            r"stored|left|waiting)\b")
 
 RESTRICTING = (CLOSURE, RENOVATION, SAFETY, PROHIBITION, OUTAGE, CROWD, WORKS, CLEANING,
                AVOIDANCE)
@@ -265,11 +273,13 @@ KEPT_WITH_SERVICE = (CLOSURE, RENOVATION, SAFETY, PROHIBITION)
 
 # a cue right after a negation is denied ('not closed', '不封闭', 'nicht gesperrt', 'no
 # longer closed'); a cue after 'during' or before '期间' only dates another statement
-# ('during the works the Wi-Fi may drop', '施工期间'): neither asserts its category
-_NEGATED_EN = re.compile(r"\b(?:not|no|never|nor|without|nicht|kein\w*|nie|(?:isn|aren|"
-                         r"wasn|won|don|doesn|didn) t)\s+(?:\w+\s+)?$")
+# ('during the works the Wi-Fi may drop', 'busy after the alarm', '施工期间'): neither
+# asserts its category
+_NEGATED_EN = re.compile(r"\b(?:not|no|nothing|never|nor|without|nicht|nichts|kein\w*|nie|"
+                         r"(?:isn|aren|wasn|won|don|doesn|didn) t)\s+(?:\w+\s+)?$")
 _NEGATED_ZH = re.compile(r"(?:不|未|无需|没有|并未|不会|不再|不在|并不|非)$")
-_REFERENCE_EN = re.compile(r"\b(?:during|throughout|waehrend)\s+(?:the\s+|der\s+|den\s+|"
+_REFERENCE_EN = re.compile(r"\b(?:during|throughout|waehrend|after|before)\s+"
+                           r"(?:the\s+|der\s+|den\s+|"
                            r"die\s+|these\s+|this\s+)?(?:\w+\s+)?$")
 _REFERENCE_ZH = re.compile(r"^(?:期间|时期|过程中|已?(?:提前)?(?:结束|完成|完毕|完工))")
 # a cue whose object is a time, not a place ('请避开该时段', 'avoid these hours')
@@ -435,9 +445,12 @@ def restricting_cue(text: str) -> Optional[str]:
 def role(text: str) -> Optional[str]:
     """A clause's role for its places when not restricted: 'unaffected', 'alternative'
     (use X instead) or 'location' (where something is collected), else None."""
+    instead = find(ALTERNATIVE, text)
+    if instead and find(_INSTEAD, text):      # 'use X to reach the rest of … instead'
+        return "alternative"
     if find(AVAILABLE, text, asserted=False):
         return "unaffected"
-    if find(ALTERNATIVE, text):
+    if instead:
         return "alternative"
     if find(LOCATION, text):
         return "location"

@@ -145,7 +145,9 @@ def compact(text: str) -> str:
 
 _SENTENCE_RE = re.compile(r"(?<=[.!?;])(?<![^\d:]\d\.)(?<![^\d:]\d\d\.)\s+|(?<=[。！？；!?;])|\n\s*\n|"
                           r"\n(?=\s*(?:\d+\s*[.)、]|[-*•·]\s|[（(]?\d+[)）]))|(?<!\d)\s+-\s+(?!\d)|"
-                          r"\n(?=\s*[【\[])|(?<=[】\]])\s*\n")
+                          r"\n(?=\s*[【\[])|(?<=[】\]])\s*\n|"
+                          r"(?<=[\u2600-\u27bf\U0001f300-\U0001faff])[\ufe0f\s]*\n|"
+                          r"(?<=[:;]\))\s*\n|(?<=[:;]D)\s*\n|(?<=\^_\^)\s*\n")
 # 'and'/'und' split clauses, but not 'first and second', 'B and C', '1 und 2' (a list)
 _PAIR = r"(?:first|second|third|fourth|ground|1st|2nd|3rd|4th|[a-z]|\d+|erste\w*|zweite\w*)"
 _CLAUSE_RE = re.compile(r",(?!\s*[A-Za-z]\s*(?:,|\band\b|\bund\b|\bor\b))|[，：]|:(?=\s)|"
