@@ -818,3 +818,33 @@ def test_a_letter_code_inside_a_compound_name_names_it():
     found = find_mentions(PlaceLexicon(m), "The passage M1528 near the labs is closed")
     assert any(f.kind == "room_number" and f.areas == {m.resolve_area("通道 M1528")}
                for f in found)
+
+
+def test_a_range_of_days_with_their_weekdays_keeps_its_daily_hours():
+    assert time_window("from Tuesday 4 to Thursday 6 March, every evening 19:00-23:00",
+                       SENT, SENT)[:2] == (datetime(2025, 3, 4, 19), datetime(2025, 3, 6, 23))
+
+
+def test_ab_sofort_bis_a_day_and_its_clock():
+    assert time_window("Die Küche ist ab sofort bis Freitag, 7.3., 16:00 Uhr gesperrt.",
+                       SENT, SENT)[:2] == (SENT, datetime(2025, 3, 7, 16))
+
+
+def test_until_a_weekday_and_date_ends_at_its_clock():
+    assert time_window("stays locked until Friday 7 March 17:00", SENT, SENT)[:2] == (
+        SENT, datetime(2025, 3, 7, 17))
+
+
+def test_a_week_range_reads_forward_from_a_late_send_day():
+    thursday = datetime(2025, 3, 6, 9)
+    assert time_window("closed from Monday to Friday", thursday, thursday)[:2] == (
+        datetime(2025, 3, 10), datetime(2025, 3, 14, 23, 59, 59))
+
+
+def test_chinese_ends_tomorrow_morning_and_after_the_repair():
+    assert time_window("阳台禁止进入到明早", SENT, SENT)[:2] == (SENT, datetime(2025, 3, 4, 8))
+    assert time_window("今天全天禁止进入，明早视天气情况再开放。", SENT, SENT)[1] == \
+        datetime(2025, 3, 4, 8)
+    start, end, _ = time_window("大家尽量绕一下，修好再通知", SENT, SENT)
+    assert start == SENT and end - start >= timedelta(days=30)
+    assert time_window("明天早上第一节课照常", SENT, SENT)[1] == datetime(2025, 3, 4, 23, 59, 59)

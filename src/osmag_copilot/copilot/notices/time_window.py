@@ -51,7 +51,8 @@ _DURATION_RE = re.compile(r"\b(?:about|around|approximately|roughly|for|last(?:s
                           r"lasting|next)?\s*(?P<n>\d+(?:\.\d+)?|one|two|three|four|five|"
                           r"six|seven|eight|nine|ten|half\s+a|a)\s+(?P<u>hour|hours|day|"
                           r"days|week|weeks|minute|minutes)\b", re.IGNORECASE)
-_UNTIL_RE = re.compile(r"\b(?:until|till|through|up to)\s*$", re.IGNORECASE)
+_UNTIL_RE = re.compile(rf"\b(?:until|till|through|up to)\s*(?:(?:{'|'.join(_WEEKDAYS)}),?\s*)?$",
+                       re.IGNORECASE)               # 'until Friday 19 Dec'
 _DEADLINE_RE = re.compile(r"\b(?:before|by)\s*$", re.IGNORECASE)
 _FURTHER_RE = re.compile(r"\buntil (?:further|next) notice\b|\bindefinitely\b|"
                          r"\bwe will (?:inform|notify|let) you\b|\bwir informieren\b",
@@ -87,7 +88,8 @@ def _date_of(m: "re.Match[str]", base: datetime) -> Optional[datetime]:
 
 def _weekdays(text: str, base: datetime) -> List[Tuple[datetime, int]]:
     """Weekday names as the next such day on or after ``base`` ('next week': the week
-    after base's week), with their offsets in the text."""
+    after base's week), with their offsets in the text; each on or after the one named
+    before it ('from Monday to Friday', sent on a Thursday: the next week's)."""
     out = []
     next_week = bool(re.search(r"\bnext week\b", text, re.IGNORECASE))
     monday = base.date() - timedelta(days=base.weekday())
@@ -97,6 +99,8 @@ def _weekdays(text: str, base: datetime) -> List[Tuple[datetime, int]]:
             day = monday + timedelta(days=7 + wd)
         else:
             day = base.date() + timedelta(days=(wd - base.weekday()) % 7)
+        if out and day < out[-1][0].date():
+            day += timedelta(days=7)
         out.append((datetime.combine(day, time()), m.start()))
     return out
 
@@ -117,7 +121,9 @@ def _dates(text: str, base: datetime) -> Tuple[List[datetime], Optional[datetime
         hit = re.search(pattern, low)
         if hit:
             found.append((day, hit.start()))
-    until = [d for d, at in found if _UNTIL_RE.search(text[max(0, at - 12):at])]
+    first_at = min((at for _, at in found), default=-1)      # '关闭到明早': 'to' first
+    until = [d for d, at in found if _UNTIL_RE.search(text[max(0, at - 24):at]) or
+             at == first_at and re.search(r"\bto\s*$", text[max(0, at - 6):at])]
     kept = [d for d, at in found if not _DEADLINE_RE.search(text[max(0, at - 8):at])]
     dates = sorted(set(kept or [d for d, _ in found]) - set(until))
     return dates, (max(until) if until else None)
@@ -249,13 +255,16 @@ def english(text: str) -> str:
                if 1 <= int(m.group(2)) <= 12 else m.group(0), t)
     t = re.sub(r"(?:周|星期|礼拜)([一二三四五六日天])", lambda m: f" {_ZH_WEEKDAY[m.group(1)]} ", t)
     t = re.sub(r"明早|明晨|明天早上", " tomorrow 早上", t)             # '到明早8点'
+    t = re.sub(r"(tomorrow 早上|明天|tomorrow)([^,，。；\d]{0,12}?)(?:再|重新|恢复)(?:开放|使用|通行)",
+               r" until \1 ", t)                         # '明早视天气情况再开放': its end'
     t = re.sub(r"(?P<part>上午|下午|晚上|傍晚|中午|早上|早晨|凌晨|早|晚)?\s*(?P<h>\d{1,2}|[一二两三四五六七八九十]+)"
                r"\s*[点點时](?P<mm>半|\d{1,2}分?)?", lambda m: _zh_clock(m, hours), t)
     t = re.sub(r"(上午|早上|凌晨)\s*(\d{1,2}:\d{2})", r" \2 ", t)
     t = re.sub(r"(下午|晚上|傍晚)\s*(\d{1,2}):(\d{2})",
                lambda m: f" {int(m.group(2)) + (12 if int(m.group(2)) < 12 else 0)}:"
                f"{m.group(3)} ", t)
-    t = re.sub(r"直至另行通知|另行通知|另行通知为止|恢复时间另行通知|暂定无限期|bis auf weiteres",
+    t = re.sub(r"直至另行通知|另行通知|另行通知为止|恢复时间另行通知|暂定无限期|bis auf weiteres|"
+               r"(?:修好|修复|处理好|恢复)后?再(?:行)?通知",
                " until further notice ", t, flags=re.IGNORECASE)
     t = re.sub(r"\b(?:ca|approx|circa|etwa)\.?\s+(?=\d)|(?:大约|约)(?=\s*\d)", " ", t,
                flags=re.IGNORECASE)                      # 'bis ca. 16:30', '约 8:30'
@@ -266,6 +275,11 @@ def english(text: str) -> str:
                lambda m: f" {_EN_MONTHS[int(m.group(1)) - 1]} {int(m.group(2))} "
                if 1 <= int(m.group(1)) <= 12 and 1 <= int(m.group(2)) <= 31 else m.group(0), t)
     t = re.sub(r"今天|今日|今晚|今早|今晨", " today ", t)
+    t = re.sub(rf"(\buntil|\bto|到|至)\s*tomorrow 早上(?!\s*(?:\d|(?:{_MONTHS})\b))",
+               r" \1 tomorrow 08:00 ", t, flags=re.IGNORECASE)     # '到明早' with no hour
+    t = re.sub(rf"\b(until|till|to|bis)\s+(tomorrow|{'|'.join(_WEEKDAYS)})\s+morning\b",
+               r"\1 \2 08:00", t, flags=re.IGNORECASE)   # 'until tomorrow morning'
+
     t = re.sub(r"(\d{1,2}:\d{2})\s*(?:开始|起)", r" from \1 ", t)     # '14:00开始 … 16:30结束'
     t = re.sub(r"(\d{1,2}:\d{2})\s*(?:结束|为止|止)", r" until \1 ", t)
     t = re.sub(r"次日", " the next day ", t)
@@ -274,6 +288,10 @@ def english(text: str) -> str:
     t = re.sub(r"下周", " next week ", t)
     t = re.sub(r"(?<=\d)\s*[日号]", " ", t)
     t = re.sub(r"至|到|~|～|—|–", " to ", t)
+    t = re.sub(rf"\b(?:{'|'.join(_WEEKDAYS)}),?\s+(\d{{1,2}})\s*(-|to|until)\s*"   # 'Monday 15
+               rf"(?:(?:{'|'.join(_WEEKDAYS)}),?\s+)(\d{{1,2}})\s+(?=(?:{_MONTHS})\b)",  # to Friday
+               r"\1 \2 \3 ", t, flags=re.IGNORECASE)                               # 19 Dec'
+    t = re.sub(r"\bab (?:sofort|jetzt)\b|\bsofort\b", " from now ", t, flags=re.IGNORECASE)
     t = re.sub(rf"\b(\d{{1,2}})\s*(?:-|to)\s*(\d{{1,2}})\s+({_MONTHS})\b",         # '24-26 Nov'
                lambda m: f"{m.group(3)} {m.group(1)} to {m.group(3)} {m.group(2)}"
                if int(m.group(1)) < int(m.group(2)) <= 31 else m.group(0), t, flags=re.IGNORECASE)
@@ -383,7 +401,18 @@ def has_time(text: str) -> bool:
 
 def time_window(text: str, sent: Optional[datetime], now: datetime
                 ) -> Tuple[datetime, datetime, str]:
-    """(start, end, how it was read) of what a notification announces."""
+    """(start, end, how it was read) of what a notification announces; an end weekday
+    before the start weekday is the next week's ('from Monday until Friday', sent on a
+    Friday)."""
+    start, end, how = _window(text, sent, now)
+    if start - timedelta(days=7) < end < start and _WEEKDAY_RE.search(english(text)):
+        end += timedelta(days=7)
+        how = f"{start:%Y-%m-%d %H:%M} to {end:%Y-%m-%d %H:%M} (the next such weekday)"
+    return start, end, how
+
+
+def _window(text: str, sent: Optional[datetime], now: datetime
+            ) -> Tuple[datetime, datetime, str]:
     base = sent or now
     original, text = text, english(text)
     dates, until = _dates(text, base)
@@ -411,8 +440,9 @@ def time_window(text: str, sent: Optional[datetime], now: datetime
     if timed:
         return timed[0], timed[1], f"{timed[0]:%Y-%m-%d %H:%M} to {timed[1]:%Y-%m-%d %H:%M}"
     if until is not None and not dates:
-        end = datetime.combine(until.date(), END_OF_DAY)
-        return base, end, f"until {end:%Y-%m-%d}"
+        ends = [c for d, c in _dated_clocks(text, base) if d.date() == until.date()]
+        end = ends[-1] if ends and ends[-1] > base else datetime.combine(until.date(), END_OF_DAY)
+        return base, end, f"until {end:%Y-%m-%d %H:%M}"     # 'until Dec 19 17:00': its clock
     if dates:
         first, last = dates[0], dates[-1]
         if len(dates) == 1:
