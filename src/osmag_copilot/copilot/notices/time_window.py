@@ -90,7 +90,7 @@ def _weekdays(text: str, base: datetime) -> List[Tuple[datetime, int]]:
     """Weekday names as the next such day on or after ``base`` ('next week': the week
     after base's week), with their offsets in the text; each on or after the one named
     before it ('from Monday to Friday', sent on a Thursday: the next week's)."""
-    out = []
+    out: List[Tuple[datetime, int]] = []
     next_week = bool(re.search(r"\bnext week\b", text, re.IGNORECASE))
     monday = base.date() - timedelta(days=base.weekday())
     for m in _WEEKDAY_RE.finditer(text):
