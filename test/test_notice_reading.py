@@ -848,3 +848,14 @@ def test_chinese_ends_tomorrow_morning_and_after_the_repair():
     start, end, _ = time_window("大家尽量绕一下，修好再通知", SENT, SENT)
     assert start == SENT and end - start >= timedelta(days=30)
     assert time_window("明天早上第一节课照常", SENT, SENT)[1] == datetime(2025, 3, 4, 23, 59, 59)
+
+
+def test_a_chinese_repair_done_lifts_and_a_clarification_denies(demo_map):
+    mon = NavigationEventMonitor(demo_map, EventJudge(PlaceLexicon(demo_map)), now=SENT)
+    mon.receive(parse_message("a", "1A-103 漏水，暂停使用。", "2025-03-03 08:00"))
+    assert mon.active()
+    mon.receive(parse_message("b", "1A-103 修好了，可以正常用了 👍", "2025-03-03 09:00"))
+    assert not mon.active()
+    decision, hard, _, _ = judged(demo_map, "有传言说 2 号电梯本周停运，特此澄清：本周所有电梯均正常"
+                                            "运行。")
+    assert not decision.relevant and not hard

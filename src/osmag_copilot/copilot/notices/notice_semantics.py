@@ -199,7 +199,8 @@ END: Tuple[str, ...] = _END_EN + (
     "完工", "竣工", r"aufgehoben", r"abgesagt",
     r"beendet", r"abgeschlossen", "恢复开放", "重新开放", "恢复使用", "恢复正常", "已修复",
     "已完成", "已结束", "已取消", "取消", "解除", "恢复运行", "恢复通行", "已恢复",
-    "已?提前(?:结束|完成|完工)", "已(?:提前)?(?:完工|完成|结束|完毕)")
+    "已?提前(?:结束|完成|完工)", "已(?:提前)?(?:完工|完成|结束|完毕)",
+    "已?(?:修好|修复|弄好|处理好|搞定)了", "已修好", "(?:可以|能)正常(?:走|用|使用|通行)了")
 FUTURE = r"\b(?:will|shall|going to|wird|werden)\b|将|预计"
 AVAILABLE: Tuple[str, ...] = _AVAILABLE_EN + (
     r"nicht betroffen", r"wie gewohnt", r"(?:bleibt|bleiben|weiterhin) (?:offen|geoeffnet|"
@@ -234,7 +235,8 @@ FOR_VISITORS = (r"(?:for|to) (?:the )?(?:visitors|guests|the public|public|outsi
 # sentences that report or deny it restrict nothing
 DENIAL = (r"rumou?rs?", r"not true", r"untrue", r"false (?:alarm|report|information|news)",
           r"fake news", r"misinformation", r"geruecht\w*", r"falschmeldung\w*",
-          r"stimmt nicht", "辟谣", "不实", "谣言", "假消息", "不属实", "误传")
+          r"stimmt nicht", "辟谣", "不实", "谣言", "假消息", "不属实", "误传", "澄清",
+          r"clarif(?:y|ies|ication)", r"klarstellung")
 REPORTED = DENIAL + (r"(?:it is|it was|was|were|has been) (?:said|claimed|reported)",
                      r"reports? (?:that|say\w*)", r"circulat\w*", r"heisst es",
                      "有消息说", "有消息称", "传言", "据传", "网传", "有人说",
