@@ -859,3 +859,14 @@ def test_a_chinese_repair_done_lifts_and_a_clarification_denies(demo_map):
     decision, hard, _, _ = judged(demo_map, "有传言说 2 号电梯本周停运，特此澄清：本周所有电梯均正常"
                                             "运行。")
     assert not decision.relevant and not hard
+
+
+def test_a_qualified_landmark_and_a_group_only_entry(demo_map, paper_map):
+    _, hard, _, _ = judged(paper_map, "Thursday 13:00-17:00: elevator E1-P1 next to the "
+                                      "C-sector lobby will be out of service.")
+    assert hard == {"E1-P1"}
+    _, hard, _, _ = judged(demo_map, "Monday 9:00-12:00: only registered teams may enter "
+                                     "the classroom 1A-108.")
+    assert hard == {"SBa-F1-08"}
+    _, hard, _, _ = judged(demo_map, "Boiler service in 2B-290 on Monday. Technicians only.")
+    assert hard == {"SBb-F2-UT"}

@@ -55,8 +55,15 @@ def landmarks(words_text: str, found: List[Mention], beside: bool = False) -> Li
 
     def landmark(m: Mention) -> bool:
         i, j = m.start, m.end
-        while i > 0 and (words[i - 1] in _FILLERS or words[i - 1].isdigit()):
-            i -= 1
+        while i > 0:
+            pair = words[max(0, i - 2):i]          # 'next to the C-sector lobby', '2F'
+            if len(pair) == 2 and (pair[0] in ("sector", "floor") and len(pair[1]) == 1 or
+                                   pair[1] == "sector" and len(pair[0]) == 1):
+                i -= 2
+            elif words[i - 1] in _FILLERS or words[i - 1].isdigit():
+                i -= 1
+            else:
+                break
         while j < len(words) - 1 and words[j] in _FILLERS:
             j += 1
         before = words[max(0, i - 2):i]

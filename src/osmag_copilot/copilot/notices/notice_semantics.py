@@ -55,7 +55,9 @@ CLOSURE = Category("closure", HARD, (
     r"out of bounds", r"restricted", r"forbidden", r"prohibited", r"sealed(?: off)?",
     r"cordon\w*", r"barricad\w*", r"fenced off", r"blocked",
     r"only (?:for )?(?:authori[sz]ed|badge holders)",
-    r"authori[sz]ed (?:personnel|persons|staff) only"))
+    r"only (?:\w+ ){1,3}(?:may|can|are allowed to|is allowed to) (?:enter|use|access|pass)",
+    r"(?:authori[sz]ed|registered) (?:\w+ )?only",
+    r"(?:authori[sz]ed (?:personnel|persons|staff)|technicians|workers|crews?) only"))
 RENOVATION = Category("renovation", HARD, (
     r"renovat\w*", r"construct\w*", r"refurbish\w*", r"rebuil\w*", r"demoli\w*",
     r"remodel\w*", r"build", r"builds", r"being built"))
@@ -263,7 +265,7 @@ ALTERNATIVE = (r"instead", r"please use", r"detour", r"alternative\w*",
 _INSTEAD = (r"instead", r"stattdessen", "改为", "改走", "改用", "改乘")
 LOCATION = (r"collect\w*", r"pick(?:ed)? up", r"hand(?:ed)? out", r"sign in",
             r"assembly point", r"meeting point", r"sammelplatz", r"treffpunkt", "集合点",
-            r"register\w*", r"abhol\w*", r"abgeholt", r"ausgegeben", "领取", "取件",
+            r"register(?!ed\b)\w*", r"abhol\w*", r"abgeholt", r"ausgegeben", "领取", "取件",
             "签到", "报名", "取回", "登记", "集合", "暂存", "寄存",
             r"(?:parcels?|packages?|deliveries|mail|post|pakete?) (?:\w+ ){0,5}(?:at|held|kept|"
             r"stored|left|waiting)\b")
