@@ -870,3 +870,13 @@ def test_a_qualified_landmark_and_a_group_only_entry(demo_map, paper_map):
     assert hard == {"SBa-F1-08"}
     _, hard, _, _ = judged(demo_map, "Boiler service in 2B-290 on Monday. Technicians only.")
     assert hard == {"SBb-F2-UT"}
+
+
+def test_ends_within_the_day_by_a_deadline_and_tonight_past_midnight():
+    assert time_window("closed, the works are finished by 15:00", SENT, SENT)[:2] == (
+        SENT, datetime(2025, 3, 3, 15))
+    assert time_window("明早8点前完成施工", SENT, SENT)[:2] == (SENT, datetime(2025, 3, 4, 8))
+    assert time_window("施工到今晚10点", SENT, SENT)[:2] == (SENT, datetime(2025, 3, 3, 22))
+    assert time_window("the lobby is closed tonight until 2 am", SENT, SENT)[1] == \
+        datetime(2025, 3, 4, 2)
+    assert time_window("tomorrow until 20:00", SENT, SENT)[0] == datetime(2025, 3, 4)

@@ -255,6 +255,8 @@ def english(text: str) -> str:
                if 1 <= int(m.group(2)) <= 12 else m.group(0), t)
     t = re.sub(r"(?:周|星期|礼拜)([一二三四五六日天])", lambda m: f" {_ZH_WEEKDAY[m.group(1)]} ", t)
     t = re.sub(r"明早|明晨|明天早上", " tomorrow 早上", t)             # '到明早8点'
+    t = re.sub(r"今晚(?=\s*[\d一二两三四五六七八九十])", " today 晚", t)   # '到今晚10点'
+    t = re.sub(r"明晚(?=\s*[\d一二两三四五六七八九十])", " tomorrow 晚", t)
     t = re.sub(r"(tomorrow 早上|明天|tomorrow)([^,，。；\d]{0,12}?)(?:再|重新|恢复)(?:开放|使用|通行)",
                r" until \1 ", t)                         # '明早视天气情况再开放': its end'
     t = re.sub(r"(?P<part>上午|下午|晚上|傍晚|中午|早上|早晨|凌晨|早|晚)?\s*(?P<h>\d{1,2}|[一二两三四五六七八九十]+)"
@@ -450,8 +452,13 @@ def _window(text: str, sent: Optional[datetime], now: datetime
             if rng:
                 return rng[0], rng[1], f"{first:%b %d} {rng[0]:%H:%M}-{rng[1]:%H:%M}"
             stop = _clock_end(text, first)
+            if stop is not None and stop.hour < 12 and re.search(r"\btonight\b", text,
+                                                                 re.IGNORECASE):
+                stop += timedelta(days=1)       # 'tonight until 2 am': the next morning
             if stop is not None and stop > max(first, base):    # 'today until 20:00'
-                start = max(first, base)
+                deadline = re.search(r"\b(?:before|by)\s+\S*\d|\d{1,2}:\d{2}\s*(?:前|之前)",
+                                     text, re.IGNORECASE)
+                start = base if deadline else max(first, base)   # '明早8点前完成': from now
                 return start, stop, f"{start:%Y-%m-%d %H:%M} until {stop:%H:%M}"
         if len(dates) >= 2 and last.date() > first.date():
             rng = _clock_range(text, first)     # 'July 8 to July 11, daily 8:00-18:00'
@@ -472,6 +479,9 @@ def _window(text: str, sent: Optional[datetime], now: datetime
     rng = _clock_range(text, base)
     if rng and rng[1] > base:            # 'this afternoon from 13:00 to about 19:00'
         return rng[0], rng[1], f"{rng[0]:%Y-%m-%d %H:%M} to {rng[1]:%H:%M} (the send day)"
+    stop = _clock_end(text, datetime.combine(base.date(), time()))
+    if stop is not None and stop > base:  # 'works finished by 15:00': the send day
+        return base, stop, f"{base:%Y-%m-%d %H:%M} until {stop:%H:%M} (the send day)"
     start = base
     end = start + (duration or DEFAULT_DURATION)
     how = f"no date: from {'the send time' if sent else 'now'} for " \
