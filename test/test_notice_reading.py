@@ -880,3 +880,12 @@ def test_ends_within_the_day_by_a_deadline_and_tonight_past_midnight():
     assert time_window("the lobby is closed tonight until 2 am", SENT, SENT)[1] == \
         datetime(2025, 3, 4, 2)
     assert time_window("tomorrow until 20:00", SENT, SENT)[0] == datetime(2025, 3, 4)
+
+
+def test_a_chinese_kitchen_and_german_nothing_closed_and_many_people(demo_map):
+    _, hard, _, _ = judged(demo_map, "C区一楼厨房周一上午10点到12点更换设备，期间厨房关闭。")
+    assert hard == {"SBc-F1-08"}
+    _, hard, soft, _ = judged(demo_map, "Am Montag ab 15 Uhr werden in der Küche 1C-108 viele "
+                                        "Leute stehen, bitte wenn möglich ausweichen. "
+                                        "Gesperrt ist nichts.")
+    assert soft == {"SBc-F1-08"} and not hard

@@ -164,7 +164,8 @@ _DE_ZH: Dict[str, Tuple[str, ...]] = {
     "crowd": (r"feier\w*", r"veranstaltung\w*", r"tag der offenen tuer", r"empfang",
               r"besucher\w*", r"gaeste\w*",
               r"ausstellung\w*", r"fuehrung\w*", r"andrang", r"(?:sehr |ueber)voll",
-              r"packed", r"full of people", "人很多", "人员密集", "聚会", "典礼", "仪式", "展览",
+              r"packed", r"full of people", r"viele (?:leute|menschen|personen|besucher)",
+              r"menschenmenge\w*", r"gedraenge", "人很多", "人员密集", "聚会", "典礼", "仪式", "展览",
               "参观", "访客", "来宾", "嘉宾", "人多", "拥挤", "招聘会", "开放日",
               "晚会", "庆祝", "人流", "排队", "大型活动", "很挤", "挤满", "比较挤", "会挤", "人[会将]?(?:非常|很|较|特别|比较)?多",
               "摊位"),
@@ -281,6 +282,7 @@ KEPT_WITH_SERVICE = (CLOSURE, RENOVATION, SAFETY, PROHIBITION)
 # asserts its category
 _NEGATED_EN = re.compile(r"\b(?:not|no|nothing|never|nor|without|nicht|nichts|kein\w*|nie|"
                          r"(?:isn|aren|wasn|won|don|doesn|didn) t)\s+(?:\w+\s+)?$")
+_DENIED_AFTER = re.compile(r"^\s*(?:ist|sind|wird|werden|is|are)\s+(?:nichts|nothing)\b")
 _NEGATED_ZH = re.compile(r"(?:不|未|无需|没有|并未|不会|不再|不在|并不|非)$")
 _REFERENCE_EN = re.compile(r"\b(?:during|throughout|waehrend|after|before)\s+"
                            r"(?:the\s+|der\s+|den\s+|"
@@ -301,6 +303,8 @@ def _asserted(text: str, m: "re.Match[str]", cjk: bool) -> bool:
         return not (_NEGATED_ZH.search(before.rstrip()) or
                     _REFERENCE_ZH.search(after.lstrip()))
     order = re.match(r"(?:not|nicht|do|don|must|may|keep|stay|never|no|kein)\b", m.group(0))
+    if _DENIED_AFTER.match(after):                  # 'Gesperrt ist nichts.'
+        return False
     return not (_NEGATED_EN.search(before) or       # 'during the exam, do not enter': an
                 not order and _REFERENCE_EN.search(before))   # order after 'during' holds
 
