@@ -889,3 +889,10 @@ def test_a_chinese_kitchen_and_german_nothing_closed_and_many_people(demo_map):
                                         "Leute stehen, bitte wenn möglich ausweichen. "
                                         "Gesperrt ist nichts.")
     assert soft == {"SBc-F1-08"} and not hard
+
+
+def test_a_kind_the_named_sector_does_not_hold_names_nothing(demo_map):
+    decision, hard, soft, _ = judged(demo_map, "Die Teeküche im A-Sektor ist heute geschlossen.")
+    assert not decision.relevant and not hard and not soft      # the kitchen is in C
+    _, hard, _, _ = judged(demo_map, "The C sector kitchen is closed today.")
+    assert hard == {"SBc-F1-08"}

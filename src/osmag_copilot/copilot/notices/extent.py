@@ -32,7 +32,9 @@ def sector_qualifies(places: List[Mention], sentence: str = "") -> List[Mention]
 def by_sector(found: List[Mention], lexicon: PlaceLexicon) -> List[Mention]:
     """'the B sector corridor', 'B区二楼教室': a sector narrows the other places of its
     clause to those inside it (on any floor: a floor of the clause picks one), and then
-    names no place of its own."""
+    names no place of its own; a kind right beside it with none inside it ('die Teeküche
+    im A-Sektor', on a map whose only kitchen is in C) is not in this map, and neither
+    names a place."""
     sectors = [m for m in found if m.kind == "sector"]
     inside = frozenset().union(*(frozenset(lexicon.sector_floors.get(
         s.phrase.replace("sector", "").strip(), ())) | s.areas for s in sectors))
@@ -40,6 +42,11 @@ def by_sector(found: List[Mention], lexicon: PlaceLexicon) -> List[Mention]:
     precise = [m for m in found if m.kind in ("name", "room_number", "occupant")]
     if sectors and precise and not others:
         return [m for m in found if m.kind != "sector"]     # 'D区 1D-201': a qualifier
+    if sectors and not others:
+        beside = [m for m in found if m.kind in ("usage", "alias") and any(
+            0 <= m.start - s.end <= 3 or 0 <= s.start - m.end <= 3 for s in sectors)]
+        if beside:
+            return [m for m in found if m.kind != "sector" and m not in beside]
     if not sectors or not others:
         return found
     out = []
