@@ -137,8 +137,29 @@ def floor_qualifiers(words_text: str, found: List[Mention]) -> List[Mention]:
             if noun in PART_NOUNS or m.kind == "floor" and placeish and unnamed \
                     and not later:               # '二楼全部房间及走廊': the corridors too
                 continue
+            if m.kind == "floor" and _locates_unknown(words, m, found):
+                continue
         out.append(m)
     return out
+
+
+_LOCATING = {"on", "in", "im", "auf", "at", "am"}
+_GENERIC = {"room", "rooms", "area", "areas", "raum", "raeume", "place", "places", "zimmer"}
+
+
+def _locates_unknown(words: List[str], floor: Mention, found: List[Mention]) -> bool:
+    """'the print room on floor 2', 'der Serverraum im 1. OG': a floor after a particular
+    place noun that the map does not hold only says where that place is (not the whole
+    floor); 'the rooms on floor 2' means the floor's rooms."""
+    i = floor.start - 1
+    if i < 1 or words[i] not in _LOCATING or any(o.start <= i - 1 < o.end for o in found):
+        return False
+    head = words[i - 1]
+    compound = head.endswith(("raum", "zimmer", "room")) and head not in _GENERIC
+    placeish = head in PLACE_NOUNS or compound
+    modifier = i >= 2 and words[i - 2] not in BETWEEN | {"a", "an", "every", "each", "jeder",
+                                                         "die", "der", "das", "den"}
+    return placeish and (compound or head not in _GENERIC or modifier)
 
 
 def unknown_noun(word: str) -> bool:

@@ -123,7 +123,9 @@ _AVAILABLE_EN = (r"can (?:still )?be (?:accessed|used|reached|entered)", r"remai
 _SERVICES_EN = (r"wi ?fi", r"wireless", r"network\w*", r"internet", r"e ?mails?", r"printers?",
                 r"printing", r"copiers?", r"payroll", r"telephones?", r"phones?", r"hot water",
                 r"water supply", r"boilers?", r"software", r"systems?", r"servers?",
-                r"websites?", r"portal", r"vpn", r"accounts?", r"projectors?", r"databases?")
+                r"websites?", r"portal", r"vpn", r"accounts?", r"projectors?", r"databases?",
+                r"(?:copy|coffee|vending|washing) machines?", r"microwaves?", r"fridges?",
+                r"water dispensers?", r"photocopiers?")
 _FOREIGN_EN = (r"canteens?", r"cafeterias?", r"dining halls?", r"restaurants?",
                r"dormitor(?:y|ies)", r"dorms?", r"residence halls?", r"residences?",
                r"student (?:centre|center)s?", r"gym(?:nasium)?s?", r"stadiums?",
@@ -212,7 +214,8 @@ AVAILABLE: Tuple[str, ...] = _AVAILABLE_EN + (
     "可通行", "可以正常", "正常通过", r"nicht gesperrt",
     r"not (?:be )?closed", r"(?:remains?|stays?) (?:passable|accessible|usable)")
 SERVICES: Tuple[str, ...] = _SERVICES_EN + (
-    r"netzwerk\w*", r"wlan", r"drucker\w*", r"warmwasser", "网络", "无线", "断网", "邮件",
+    r"netzwerk\w*", r"wlan", r"drucker\w*", r"warmwasser", r"kaffeemaschine\w*", r"kopierer\w*",
+    r"kuehlschrank\w*", r"mikrowelle\w*", "网络", "无线", "断网", "邮件",
     "打印", "电话", "系统", "服务器", "网速", "热水", "冷水", "供水")
 FOREIGN: Tuple[str, ...] = _FOREIGN_EN + (
     r"mensa", r"wohnheim\w*", r"bibliothek", r"turnhalle", r"parkplatz", "食堂", "宿舍",
