@@ -906,3 +906,11 @@ def test_a_floor_that_locates_a_place_the_map_lacks_is_not_the_floor(demo_map):
         assert not hard and not soft, text
     _, hard, _, _ = judged(demo_map, "The rooms on floor 2 are closed today.")
     assert "SBa-F2-01" in hard and "SBa-F1-01" not in hard
+
+
+def test_a_sector_and_floor_before_a_room_kind_the_map_lacks_name_nothing(demo_map):
+    for text in ("B区二楼东头的储物间今天清理，请勿进入。", "B区二楼报告厅今天关闭。"):
+        decision, hard, soft, _ = judged(demo_map, text)
+        assert not hard and not soft, text
+    _, hard, _, _ = judged(demo_map, "B区二楼全部房间今天关闭。")
+    assert "SBb-F2-01" in hard and not {"SBb-F1-01", "SBa-F2-01"} & hard

@@ -8,6 +8,7 @@ from typing import FrozenSet, List
 
 from ...map.area import VerticalKind
 from ...map.osmag_map import OsmAgMap
+from .glossary import ZH_GLOSS
 from .mentions import USAGE_WORDS, Mention, PlaceLexicon, canonical, same_on_other_floors
 from . import notice_semantics as ns
 from .segment import CJK_RE, word_tag
@@ -106,7 +107,8 @@ PLACE_NOUNS = {w for group in USAGE_WORDS for w in group} | {
 # parts and fittings of a building: a floor or sector right before one ('the 2nd floor
 # windows', '二楼的窗户') only says where they are, and they are not places
 # words for 'a place' as such: after a floor they mean the floor's places ('二楼全部区域')
-SOME_PLACE = {"区域", "area", "areas", "bereich", "bereiche", "范围", "部分", "地方", "places"}
+SOME_PLACE = {"区域", "area", "areas", "bereich", "bereiche", "范围", "部分", "地方", "places",
+              "房间", "rooms", "raeume", "zimmer"}
 
 
 PART_NOUNS = {"window", "windows", "wall", "walls", "ceiling", "ceilings", "light",
@@ -127,15 +129,23 @@ def floor_qualifiers(words_text: str, found: List[Mention]) -> List[Mention]:
     for m in found:
         if m.kind in ("floor", "sector"):
             i = m.end
-            while i < len(words) and words[i] in BETWEEN:
-                i += 1
+            while i < len(words):
+                nxt = next((o for o in found if o.start == i and o.kind in ("floor", "sector")),
+                           None)                 # 'B区二楼东头的储物间': past the floor
+                if nxt is not None:
+                    i = nxt.end
+                elif words[i] in BETWEEN or words[i] in _SIDES:
+                    i += 1
+                else:
+                    break
             noun = words[i] if i < len(words) else ""
             unnamed = not any(o.start == i for o in found)
             later = any(o.start >= i and o.kind not in ("floor", "sector") for o in found)
-            placeish = (noun in PLACE_NOUNS or unknown_noun(noun)) and \
+            placeish = (noun in PLACE_NOUNS or noun in ZH_GLOSS or unknown_noun(noun)) and \
                 noun not in SOME_PLACE          # '一楼报告厅'; '二楼全部区域': the floor
-            if noun in PART_NOUNS or m.kind == "floor" and placeish and unnamed \
-                    and not later:               # '二楼全部房间及走廊': the corridors too
+            foreign = (noun in ZH_GLOSS or unknown_noun(noun)) and noun not in PLACE_NOUNS
+            if noun in PART_NOUNS or placeish and unnamed and not later and (
+                    m.kind == "floor" or foreign):   # '二楼全部房间及走廊': the corridors too
                 continue
             if m.kind == "floor" and _locates_unknown(words, m, found):
                 continue
@@ -144,6 +154,9 @@ def floor_qualifiers(words_text: str, found: List[Mention]) -> List[Mention]:
 
 
 _LOCATING = {"on", "in", "im", "auf", "at", "am"}
+# sides and ends of a floor or sector ('B区二楼东头的储物间'): the place after them is meant
+_SIDES = {"东头", "西头", "南头", "北头", "东侧", "西侧", "南侧", "北侧", "东边", "西边", "尽头",
+          "东面", "西面", "一侧", "那头", "这头"}
 _GENERIC = {"room", "rooms", "area", "areas", "raum", "raeume", "place", "places", "zimmer"}
 
 

@@ -15,7 +15,7 @@ from typing import Callable, Dict, FrozenSet, Iterable, List, Optional, Set, Tup
 from ...map.area import AreaType, VerticalKind
 from ...map.osmag_map import OsmAgMap, level_value
 from ...map.semantic_index import room_key
-from .glossary import in_chinese
+from .glossary import ZH_GLOSS, in_chinese
 from .segment import CJK, add_words, fold, pinyin, words as normalize_text
 
 # usage words of one kind of place in each language a map may use (en, de, zh); a map
@@ -167,6 +167,7 @@ class PlaceLexicon:
         self.people: Dict[str, Set[str]] = {}
         add_words(a.name or "" for a in osm_map.areas.values())
         add_words(w for group in USAGE_WORDS for w in group)
+        add_words(ZH_GLOSS)                     # '储物间' stays one word, a place noun
         for area in osm_map.areas.values():
             leaves = set(osm_map.leaves_under(area.id)) or {area.id}
             for kind, text in (("name", area.name), ("usage", area.usage),
