@@ -914,3 +914,18 @@ def test_a_sector_and_floor_before_a_room_kind_the_map_lacks_name_nothing(demo_m
         assert not hard and not soft, text
     _, hard, _, _ = judged(demo_map, "B区二楼全部房间今天关闭。")
     assert "SBb-F2-01" in hard and not {"SBb-F1-01", "SBa-F2-01"} & hard
+
+
+def test_a_count_that_reaches_every_place_of_its_kind_names_them_all(demo_map):
+    _, hard, _, _ = judged(demo_map, "两部电梯今天都停用检修。")
+    assert hard == {"SB-E1-F1", "SB-E1-F2", "SB-E2-F1", "SB-E2-F2"}
+
+
+def test_the_other_places_of_an_update_are_not_the_ones_it_reopens(demo_map):
+    mon = NavigationEventMonitor(demo_map, EventJudge(PlaceLexicon(demo_map)), now=SENT)
+    mon.receive(parse_message("a", "Rooms 1A-101, 1A-102 and 1A-104 are closed today.",
+                              "2025-03-03 08:00"))
+    mon.receive(parse_message("b", "Update: 1A-102 is finished and open again; the other two "
+                                   "stay closed.", "2025-03-03 09:00"))
+    hard = {demo_map.display(a) for e in mon.active() for a in e.areas}
+    assert hard == {"SBa-F1-01", "SBa-F1-04"}

@@ -100,6 +100,10 @@ def _floors_in_context(read: List[Tuple[str, List[Mention]]], subject: bool = Fa
 _ANAPHORA = {"both", "these", "those", "they", "them", "it", "rooms", "room", "area",
              "areas", "beide", "beiden", "diese", "dieser", "diesen", "sie", "raeume", "raum",
              "bereich", "该", "上述", "这些", "此", "两间", "该区域", "房间", "期间", "dort", "there"}
+# words of a sentence about the places other than those named before ('the other two stay
+# closed', '其余房间照常'): it does not refer back to them
+_OTHERS = {"other", "others", "remaining", "rest", "übrigen", "uebrigen", "anderen", "其余",
+           "其他", "其它", "另外", "剩下"}
 
 
 def _follow_up(sentence: str) -> bool:
@@ -120,6 +124,7 @@ def _anaphora(read: List[Tuple[str, List[Mention]]], text: str
         if places:
             last = places
         elif last and (_ANAPHORA & set(_norm(sentence).split()) or _follow_up(sentence)) and \
+                not _OTHERS & set(_norm(sentence).split()) and \
                 not re.search(r"\n\s*\n|\n\s*\d+\s*[.)、]", sentence):
             precise = [p for p in last if p.kind in ("name", "room_number", "occupant") or
                        p.kind in ("usage", "alias") and len(p.areas) <= 2]

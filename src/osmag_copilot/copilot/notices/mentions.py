@@ -417,7 +417,8 @@ def _find_mentions(lexicon: PlaceLexicon, text: str) -> List[Mention]:
                 (lexicon.phrases[k] for k in _singulars(key) if k in lexicon.phrases), None)
             if hit:
                 vague = i > 0 and hit[0] in ("usage", "alias") and \
-                    (words[i - 1] in _VAGUE or _counted(words, i))
+                    (words[i - 1] in _VAGUE or _counted(words, i) and
+                     _count(words[i - 1]) < _units(lexicon, hit[1]))
                 claim(i, i + n, hit[0], hit[1], vague)
     for i in range(len(words)):                       # room numbers in any spelling
         for n in (5, 4, 3, 2, 1):
@@ -633,6 +634,25 @@ def _counted(words: List[str], i: int) -> bool:
     if prev.isdigit():
         return i < 2 or words[i - 2] not in ("floor", "sector", "level")
     return prev in _NUMBER_WORDS or bool(_CN_COUNT.match(prev))
+
+
+_COUNTS = {"two": 2, "three": 3, "four": 4, "five": 5, "six": 6, "seven": 7, "eight": 8,
+           "nine": 9, "ten": 10, "zwei": 2, "drei": 3, "vier": 4, "fuenf": 5, "一": 1, "二": 2,
+           "两": 2, "三": 3, "四": 4, "五": 5, "六": 6, "七": 7, "八": 8, "九": 9, "十": 10}
+
+
+def _count(word: str) -> int:
+    """The number a count word says ('two', '4', '两部'), 0 if none."""
+    head = re.match(r"\d+|[一二两三四五六七八九十]", word)
+    if head is None:
+        return _COUNTS.get(word, 0)
+    return int(head.group(0)) if head.group(0).isdigit() else _COUNTS[head.group(0)]
+
+
+def _units(lexicon: PlaceLexicon, areas: Set[str]) -> int:
+    """How many places of a kind the map holds, a shaft on several floors counted once
+    ('两部电梯' on a map of two elevators drawn on two floors each: both of them)."""
+    return len({re.sub(r"(?i)-?f\d+\b", "", lexicon.map.areas[a].name or a) for a in areas})
 
 
 def _singulars(words: Tuple[str, ...]) -> List[Tuple[str, ...]]:
