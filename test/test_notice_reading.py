@@ -1,6 +1,7 @@
 """Reading a notice, stage by stage (issue 22): segmenting, place mentions, roles,
 categories and the robot profile, windows; made-up examples in English, German, Chinese."""
 import time
+from dataclasses import replace
 from datetime import datetime, timedelta
 
 import pytest
@@ -929,3 +930,12 @@ def test_the_other_places_of_an_update_are_not_the_ones_it_reopens(demo_map):
                                    "stay closed.", "2025-03-03 09:00"))
     hard = {demo_map.display(a) for e in mon.active() for a in e.areas}
     assert hard == {"SBa-F1-01", "SBa-F1-04"}
+
+
+def test_a_sentence_with_its_own_sector_does_not_borrow_the_subjects_place(demo_map):
+    judge = EventJudge(PlaceLexicon(demo_map))
+    msg = parse_message("n", "Die Teeküche im A-Sektor ist heute geschlossen.",
+                        "2025-03-03 08:00")
+    assert not judge.judge(replace(msg, subject="Teeküche"), SENT).relevant
+    msg = parse_message("n", "Die Küche im C-Sektor ist heute geschlossen.", "2025-03-03 08:00")
+    assert judge.judge(replace(msg, subject="Küche"), SENT).relevant

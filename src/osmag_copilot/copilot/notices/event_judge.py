@@ -114,17 +114,19 @@ def _follow_up(sentence: str) -> bool:
                                            ns.find(ns.CLOSURE.cues, low))
 
 
-def _anaphora(read: List[Tuple[str, List[Mention]]], text: str
-              ) -> List[Tuple[str, List[Mention]]]:
+def _anaphora(read: List[Tuple[str, List[Mention]]], text: str,
+              located: FrozenSet[str] = frozenset()) -> List[Tuple[str, List[Mention]]]:
     """A sentence naming no place that refers back ('Both rooms are closed that day.')
-    stands for the places of the sentence before it in the same paragraph or item."""
+    stands for the places of the sentence before it in the same paragraph or item; one
+    that names its own sector (``located``: 'die Teeküche im A-Sektor', none
+    there) does not refer back."""
     out: List[Tuple[str, List[Mention]]] = []
     last: List[Mention] = []
     for sentence, places in read:
         if places:
             last = places
         elif last and (_ANAPHORA & set(_norm(sentence).split()) or _follow_up(sentence)) and \
-                not _OTHERS & set(_norm(sentence).split()) and \
+                not _OTHERS & set(_norm(sentence).split()) and sentence not in located and \
                 not re.search(r"\n\s*\n|\n\s*\d+\s*[.)、]", sentence):
             precise = [p for p in last if p.kind in ("name", "room_number", "occupant") or
                        p.kind in ("usage", "alias") and len(p.areas) <= 2]
@@ -370,8 +372,10 @@ class EventJudge:
         located = _floors_in_context(read, bool(msg.subject))
         dated: Optional[str] = None           # a newsletter item's last sentence with a date
         item = False
+        located_own = frozenset(s for s, _ in located if any(   # "die Teeküche im A-Sektor"
+            m.kind == "sector" for m in find_mentions(self.lexicon, s)))
         for sentence, places in _anaphora(_narrowed_in_notice(located),
-                                          msg.text):
+                                          msg.text, located_own):
             if _ITEM.search(sentence):
                 dated, item = None, True      # a new newsletter item
             if item and has_time(sentence):
