@@ -141,9 +141,10 @@ def floor_qualifiers(words_text: str, found: List[Mention]) -> List[Mention]:
             noun = words[i] if i < len(words) else ""
             unnamed = not any(o.start == i for o in found)
             later = any(o.start >= i and o.kind not in ("floor", "sector") for o in found)
-            placeish = (noun in PLACE_NOUNS or noun in ZH_GLOSS or unknown_noun(noun)) and \
+            unknown = noun in ZH_GLOSS or unknown_noun(noun)     # a room word of no map
+            placeish = (noun in PLACE_NOUNS or unknown) and \
                 noun not in SOME_PLACE          # '一楼报告厅'; '二楼全部区域': the floor
-            foreign = (noun in ZH_GLOSS or unknown_noun(noun)) and noun not in PLACE_NOUNS
+            foreign = unknown and noun not in PLACE_NOUNS
             if noun in PART_NOUNS or placeish and unnamed and not later and (
                     m.kind == "floor" or foreign):   # '二楼全部房间及走廊': the corridors too
                 continue

@@ -46,7 +46,8 @@ NAME_CODES = {"wr": "toilet", "mr": "toilet", "wc": "toilet", "bal": "balcony",
               "cor": "corridor", "shower": "shower"}
 OUTDOOR_WORDS = ("outdoor area", "outdoor areas", "outdoors", "室外", "室外区域", "户外",
                  "楼外", "aussengelaende", "aussenbereich", "im freien")
-_CN_NUM = {"一": 1, "二": 2, "两": 2, "三": 3, "四": 4, "五": 5, "六": 6, "首": 1}
+_CN_NUM = {"一": 1, "二": 2, "两": 2, "三": 3, "四": 4, "五": 5, "六": 6, "首": 1, "七": 7,
+           "八": 8, "九": 9, "十": 10}
 _DE_ORD = {"erste": 1, "zweite": 2, "dritte": 3, "vierte": 4}
 
 
@@ -621,8 +622,8 @@ def _drop_qualifiers(ms: List[Mention]) -> List[Mention]:
     return out
 
 
-_NUMBER_WORDS = {"two", "three", "four", "five", "six", "seven", "eight", "nine", "ten",
-                 "zwei", "drei", "vier", "fuenf"}
+_NUMBER_WORDS = {"two": 2, "three": 3, "four": 4, "five": 5, "six": 6, "seven": 7,
+                 "eight": 8, "nine": 9, "ten": 10, "zwei": 2, "drei": 3, "vier": 4, "fuenf": 5}
 _CN_COUNT = re.compile(r"^[一二两三四五六七八九十\d]+[间个座部台处套]$")
 
 
@@ -636,17 +637,12 @@ def _counted(words: List[str], i: int) -> bool:
     return prev in _NUMBER_WORDS or bool(_CN_COUNT.match(prev))
 
 
-_COUNTS = {"two": 2, "three": 3, "four": 4, "five": 5, "six": 6, "seven": 7, "eight": 8,
-           "nine": 9, "ten": 10, "zwei": 2, "drei": 3, "vier": 4, "fuenf": 5, "一": 1, "二": 2,
-           "两": 2, "三": 3, "四": 4, "五": 5, "六": 6, "七": 7, "八": 8, "九": 9, "十": 10}
-
-
 def _count(word: str) -> int:
     """The number a count word says ('two', '4', '两部'), 0 if none."""
     head = re.match(r"\d+|[一二两三四五六七八九十]", word)
     if head is None:
-        return _COUNTS.get(word, 0)
-    return int(head.group(0)) if head.group(0).isdigit() else _COUNTS[head.group(0)]
+        return _NUMBER_WORDS.get(word, 0)
+    return int(head.group(0)) if head.group(0).isdigit() else _CN_NUM[head.group(0)]
 
 
 def _units(lexicon: PlaceLexicon, areas: Set[str]) -> int:

@@ -33,6 +33,7 @@ from __future__ import annotations
 
 import re
 from dataclasses import dataclass
+from functools import lru_cache
 from typing import Dict, Optional, Tuple
 
 from .segment import CJK, CJK_RE, compact
@@ -453,6 +454,7 @@ def restricting_cue(text: str) -> Optional[str]:
     return None
 
 
+@lru_cache(maxsize=4096)          # the judge asks for a notice's clauses twice
 def role(text: str) -> Optional[str]:
     """A clause's role for its places when not restricted: 'unaffected', 'alternative'
     (use X instead) or 'location' (where something is collected), else None."""
