@@ -939,3 +939,65 @@ def test_a_sentence_with_its_own_sector_does_not_borrow_the_subjects_place(demo_
     assert not judge.judge(replace(msg, subject="Teeküche"), SENT).relevant
     msg = parse_message("n", "Die Küche im C-Sektor ist heute geschlossen.", "2025-03-03 08:00")
     assert judge.judge(replace(msg, subject="Küche"), SENT).relevant
+
+
+# --- added in session 7 ---------------------------------------------------------------
+def test_rooms_in_front_of_which_a_corridor_is_worked_on_only_locate_it(demo_map, paper_map):
+    _, hard, _, _ = judged(demo_map, "明天上午保洁将对B区一楼走廊（1B-101至1B-104门前）"
+                                     "进行打蜡，期间禁止通行。")
+    assert hard == {"SBb-F1-COR"}
+    _, hard, _, _ = judged(paper_map, "今晚保洁会给 E1c 二楼主走廊（1A-201 ~ 1A-211 门口这条）"
+                                      "打蜡，期间请勿通行。")
+    assert hard == {"E1c-F2-COR-01"}
+
+
+def test_a_chinese_clause_ending_in_normal_is_unaffected_and_a_question_asserts_nothing(
+        demo_map):
+    _, hard, _, _ = judged(demo_map, "今天C区一楼走廊封闭，B区一楼走廊正常。")
+    assert hard == {"SBc-F1-COR"}
+    decision, hard, _, _ = judged(demo_map, "有同事询问周五C区一楼走廊是否封闭。特此说明："
+                                            "C区一楼走廊周五正常开放。")
+    assert not decision.relevant and not hard
+    decision, hard, _, _ = judged(demo_map, "Someone asked whether the C sector main "
+                                            "corridor is closed on Friday. It is open as usual.")
+    assert not hard
+
+
+def test_a_whole_floor_listed_by_its_parts_stays_whole_but_a_whole_day_does_not(demo_map):
+    _, hard, _, _ = judged(demo_map, "周六B区二楼整层（2B-201至2B-204及走廊）封闭，禁止进入。")
+    assert {"SBb-F2-05", "SBb-F2-09", "SBb-F2-UT", "SBb-F2-COR"} <= hard
+    assert not any(a.startswith("SBb-F1") for a in hard)
+    _, hard, _, _ = judged(demo_map, "Room 1C-103 (ground floor, C sector) will be sealed "
+                                     "today for the whole day. No entry.")
+    assert hard == {"SBc-F1-03"}
+
+
+def test_german_plural_corridors_on_named_floors(demo_map):
+    _, hard, soft, _ = judged(demo_map, "Heute Nacht werden sämtliche Flure im Erdgeschoss "
+                                        "wie im Obergeschoss gereinigt und dürfen nicht "
+                                        "betreten werden. Büros sind nicht betroffen.")
+    assert hard == {"SBa-F1-COR", "SBb-F1-COR", "SBc-F1-COR", "SBa-F2-COR", "SBb-F2-COR",
+                    "SBc-F2-COR"}
+
+
+def test_a_correction_lifts_the_place_it_rejects_and_keeps_the_new_one(demo_map):
+    judge = EventJudge(PlaceLexicon(demo_map))
+    mon = NavigationEventMonitor(demo_map, judge, now=SENT)
+    mon.receive(parse_message("n1", "Tomorrow the office 2C-205 is closed for painting.",
+                              "2025-03-03 08:00"))
+    mon.receive(parse_message(
+        "n2", "Correction: the painting is in office 1C-105, not in 2C-205. Sorry!",
+        "2025-03-03 09:00"))
+    kept = {demo_map.display(a) for e in mon.events.values() for a in (*e.areas, *e.soft_areas)}
+    assert kept == {"SBc-F1-05"}                 # painting: soft; 2C-205 lifted
+
+
+def test_a_suite_range_with_a_tilde_and_a_title_that_reports_a_repair(demo_map, paper_map):
+    _, _, soft, _ = judged(paper_map, "明天下午更换无线 AP 的是 1D-103.A ~ 1D-103.C。")
+    assert soft == {"E1d-F1-08", "E1d-F1-09", "E1d-F1-10"}
+    judge = EventJudge(PlaceLexicon(demo_map))
+    mon = NavigationEventMonitor(demo_map, judge, now=SENT)
+    mon.receive(parse_message("n1", "Elevator E1 is out of service today.", "2025-03-03 08:00"))
+    assert mon.active()
+    mon.receive(parse_message("n2", "Elevator E1 repaired", "2025-03-03 11:00"))
+    assert not mon.active()

@@ -798,10 +798,10 @@ def build_parser() -> argparse.ArgumentParser:
                     help="labelled instructions (config/eval/instructions.yaml), several "
                          "as one set")
     sp.add_argument("--split", choices=("dev", "test", "test2", "test3", "test4", "test5",
-                                        "test6", "test7", "test8", "test9"),
+                                        "test6", "test7", "test8", "test9", "test10"),
                     help="the evaluation split's files (config/eval: dev = the own set, "
-                         "dev/, test2/-test8/; test, test2-test9: blind, each scored once, "
-                         "test2-test8 then joined dev)")
+                         "dev/, test2/-test9/; test, test2-test10: blind, each scored once, "
+                         "test2-test9 then joined dev)")
     sp.add_argument("--eval-map", action="append", metavar="KEY=PATH",
                     help="override a map the evaluation file names")
     llm_opts(sp)

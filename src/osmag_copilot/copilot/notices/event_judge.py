@@ -420,8 +420,10 @@ class EventJudge:
             soft = {a for r in roles if r.role == "restricted" and r.strength == ns.SOFT
                     for a in r.areas} - hard
         soft -= hard
-        lifted -= hard | soft
         tracked = {a for ev in events for a in (*ev.areas, *ev.soft_areas)}
+        if open_ & tracked and ns.find(ns.CORRECTION, _norm(whole), asserted=False):
+            lifted |= open_ & tracked      # 'Correction: … 2C-207 is not affected'
+        lifted -= hard | soft
         if lifted & tracked:         # an end lifts what was restricted, not its landmarks
             lifted &= tracked        # ('the corridor outside the 1D-103 suite is open')
         verdict = self._verdict(msg, now, (hard, soft, lifted), named, cues, seen,
@@ -443,6 +445,7 @@ class EventJudge:
         roles = [None if r == "unaffected" and ends else r for r in map(ns.role, lows)]
         for i in range(len(parts) - 2, -1, -1):      # 'X and Y are not affected'
             if roles[i] is None and roles[i + 1] == "unaffected" and \
+                    not ns.rejected(lows[i + 1]) and \
                     not ns.restricting_cue(lows[i]) and \
                     not ns.find(ns.SERVICES, lows[i + 1], asserted=False):  # '有线网络不受影响
                 roles[i] = roles[i + 1]

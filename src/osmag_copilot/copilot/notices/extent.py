@@ -15,7 +15,10 @@ from .segment import CJK_RE, word_tag
 
 
 # words saying a sector or floor is meant whole ('the whole C sector', 'B区一楼整层')
-WHOLE = re.compile(r"\b(?:whole|entire|gesamte\w*|ganze\w*)\b|整层|全层|整个|全部区域|所有区域")
+WHOLE = re.compile(r"\b(?:whole|entire|gesamte\w*|ganze\w*)\b(?! (?:day|days|week|weekend|"
+                   r"night|morning|afternoon|evening|time|period|tag|woche|nacht|vormittag|"
+                   r"nachmittag|zeit)\b)|整层|全层|整个(?!上午|下午|晚上|白天|周末|期间|时段)|"
+                   r"全部区域|所有区域")    # not 'for the whole day
 
 
 def sector_qualifies(places: List[Mention], sentence: str = "") -> List[Mention]:
@@ -93,7 +96,8 @@ def sectors_of(low: str, found: List[Mention], lexicon: PlaceLexicon) -> List[Me
     if ALL_FLOORS.search(low):
         found = on_all_floors(found, lexicon)
     narrowed = by_sector(found, lexicon)
-    if includes_a_place(low, found):    # the sector itself stays, whole
+    if includes_a_place(low, found) or WHOLE.search(low):   # the sector itself stays, whole
+        # ('D区二楼整层（1D-201至1D-208及走廊）封闭': the places only list its parts)
         narrowed += [m for m in found if m.kind == "sector" and m not in narrowed]
     return narrowed
 

@@ -7,7 +7,7 @@ import re
 from typing import FrozenSet, List
 
 from ...map.osmag_map import OsmAgMap
-from .mentions import Mention, canonical
+from .mentions import Mention, canonical, same_on_other_floors
 from .segment import CJK_RE
 
 
@@ -123,13 +123,22 @@ def nearest(osm_map: OsmAgMap, m: Mention, near: FrozenSet[str]) -> Mention:
     if not marks:
         return m
 
+    levels = {p.level for p in marks}
+    # a kind read on another floor than its landmarks ('二楼主走廊（1A-201~1A-211门口）',
+    # the kind found on floor 1 before the floor narrows it): its namesakes on theirs
+    areas = m.areas if any(osm_map.areas[a].level in levels for a in m.areas) else \
+        frozenset(a for a in same_on_other_floors(osm_map, set(m.areas))
+                  if osm_map.areas[a].level in levels)
+
     def gap(a: str) -> float:
         """Metres to the nearest landmark on the same floor."""
         area = osm_map.areas[a]
         return min((area.polygon.distance(p.polygon) for p in marks
                     if p.level == area.level), default=float("inf"))
 
-    best = min(sorted(m.areas), key=gap)
+    if not areas:
+        return m
+    best = min(sorted(areas), key=gap)
     if gap(best) > 5.0:                      # metres: nothing of it is beside the landmark
         return m
     return Mention(m.phrase, m.kind, frozenset({best}), m.vague, m.start, m.end, m.level)

@@ -30,7 +30,8 @@ USAGE_WORDS: Tuple[Tuple[str, ...], ...] = (
     ("shower", "showers", "shower room", "淋浴", "淋浴间", "dusche", "duschen"),
     ("lobby", "foyer", "entrance hall", "大厅", "门厅", "eingangshalle"),
     ("main corridor", "main corridors", "主走廊", "主通道", "hauptflur", "hauptkorridor"),
-    ("corridor", "corridors", "hallway", "走廊", "通道", "过道", "flur", "korridor"),
+    ("corridor", "corridors", "hallway", "hallways", "走廊", "通道", "过道", "flur", "flure",
+     "fluren", "korridor", "korridore"),
     ("kitchen", "kitchens", "pantry", "tea room", "开水间", "茶水间", "厨房", "茶水室", "kueche",
      "teekueche", "kaffeekueche"),
     ("laboratory", "lab", "labs", "实验室", "labor", "labore"),
@@ -85,7 +86,8 @@ def canonical(text: str) -> str:
     """Words of ``text`` with floors and sectors of other languages in English form:
     '二楼', '2层', 'F2', '2. OG', 'Erdgeschoss' -> 'floor N'; 'B区', 'Sektor B' ->
     'sector b'."""
-    text = re.sub(r"(?<=\d)\s*[~～–—]\s*(?=\d|[A-Za-z]\w*\d)", " to ", text)
+    text = re.sub(r"(?:(?<=\d)|(?<=\d\.[A-Za-z]))\s*[~～–—]\s*(?=\d|[A-Za-z]\w*\d)", " to ",
+                  text)                              # '1A-201 ~ 1A-211', '1D-103.A ~ 1D-103.E'
     text = re.sub(r"([一二三四五六])\s*(?:、|和|及|与|/)\s*([一二三四五六])\s*(楼|层)",
                   r"\1\3和\2\3", text)                # '一、二楼': both floors
     w = " " + normalize_text(text) + " "

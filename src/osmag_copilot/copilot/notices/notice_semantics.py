@@ -104,7 +104,10 @@ _END_EN = (r"re ?open(?:s|ed|ing)?", r"(?:is|are) open again", r"open again",
            r"(?:is|are|was|were) (?:now )?(?:complete|completed|finished|over|lifted|restored)",
            r"completed", r"finished",
            r"no longer (?:closed|restricted|in effect)", r"resumed", r"all[- ]clear",
-           r"(?:is|are) (?:running|working|operating) again", r"(?:is|are) (?:now )?back\b(?! to)",
+           r"(?:is|are) (?:running|working|operating)(?: normally)? again",
+           r"(?:is|are) (?:now )?back\b(?! to)",
+           r"(?:is|are|was|were) (?:now )?(?:repaired|fixed)",
+           r"(?<!be )(?<!been )(?:repaired|fixed)$",        # a title: 'Lift E2 repaired'
            r"entwarnung")
 FUTURE = r"\b(?:will|shall|going to)\b"
 _AVAILABLE_EN = (r"can (?:still )?be (?:accessed|used|reached|entered)", r"remains? open",
@@ -213,6 +216,7 @@ AVAILABLE: Tuple[str, ...] = _AVAILABLE_EN + (
     r"nutzbar|zugaenglich|erreichbar)", r"normal geoeffnet", "不受影响", "照常", "正常开放", "正常使用", "正常运行",
     "仍可", "仍然开放", "如常", "不影响", "不封闭", "不关闭", "正常通行", "可正常", "可以通行",
     "可通行", "可以正常", "正常通过", r"nicht gesperrt",
+    "(?<!恢复)(?<!不)正常$", "(?<!恢复)一切正常",       # '二楼大厅和D区走廊正常': a clause ending so
     r"not (?:be )?closed", r"(?:remains?|stays?) (?:passable|accessible|usable)")
 SERVICES: Tuple[str, ...] = _SERVICES_EN + (
     r"netzwerk\w*", r"wlan", r"drucker\w*", r"warmwasser", r"kaffeemaschine\w*", r"kopierer\w*",
@@ -244,6 +248,10 @@ DENIAL = (r"rumou?rs?", r"not true", r"untrue", r"false (?:alarm|report|informat
           r"fake news", r"misinformation", r"geruecht\w*", r"falschmeldung\w*",
           r"stimmt nicht", "辟谣", "不实", "谣言", "假消息", "不属实", "误传", "澄清",
           r"clarif(?:y|ies|ication)", r"klarstellung")
+# a notice correcting an earlier one ('Correction: …', '更正', 'Korrektur'): what it says
+# is not affected after all is no longer restricted
+CORRECTION = (r"correct(?:ion|ed|ing)", r"korrektur\w*", r"berichtigung\w*", r"korrigiert\w*",
+              "更正", "纠正", "修正")
 REPORTED = DENIAL + (r"(?:it is|it was|was|were|has been) (?:said|claimed|reported)",
                      r"reports? (?:that|say\w*)", r"circulat\w*", r"heisst es",
                      "有消息说", "有消息称", "传言", "据传", "网传", "有人说",
@@ -287,7 +295,9 @@ KEPT_WITH_SERVICE = (CLOSURE, RENOVATION, SAFETY, PROHIBITION)
 _NEGATED_EN = re.compile(r"\b(?:not|no|nothing|never|nor|without|nicht|nichts|kein\w*|nie|"
                          r"(?:isn|aren|wasn|won|don|doesn|didn) t)\s+(?:\w+\s+)?$")
 _DENIED_AFTER = re.compile(r"^\s*(?:ist|sind|wird|werden|is|are)\s+(?:nichts|nothing)\b")
-_NEGATED_ZH = re.compile(r"(?:不|未|无需|没有|并未|不会|不再|不在|并不|非)$")
+_NEGATED_ZH = re.compile(r"(?:不|未|无需|没有|并未|不会|不再|不在|并不|非|"
+                         r"是否会?|是不是|有没有|会不会)$")     # a question: '是否封闭'
+_QUESTION_EN = re.compile(r"\b(?:whether|ob)\s+(?:\w+\s+){0,7}$")   # 'asked whether … is closed'
 _REFERENCE_EN = re.compile(r"\b(?:during|throughout|waehrend|after|before)\s+"
                            r"(?:the\s+|der\s+|den\s+|"
                            r"die\s+|these\s+|this\s+)?(?:\w+\s+)?$")
@@ -309,8 +319,9 @@ def _asserted(text: str, m: "re.Match[str]", cjk: bool) -> bool:
     order = re.match(r"(?:not|nicht|do|don|must|may|keep|stay|never|no|kein)\b", m.group(0))
     if _DENIED_AFTER.match(after):                  # 'Gesperrt ist nichts.'
         return False
-    return not (_NEGATED_EN.search(before) or       # 'during the exam, do not enter': an
-                not order and _REFERENCE_EN.search(before))   # order after 'during' holds
+    return not (_NEGATED_EN.search(before) or _QUESTION_EN.search(before) or
+                not order and _REFERENCE_EN.search(before))   # 'during the exam, do not
+    #                                                         enter': an order holds
 
 
 def find(patterns: Tuple[str, ...], text: str, asserted: bool = True) -> Optional[str]:
@@ -454,10 +465,23 @@ def restricting_cue(text: str) -> Optional[str]:
     return None
 
 
+# a clause that opens by rejecting a place ('X, not Y', '是 X，不是 Y', 'nicht im Y')
+_REJECTED = re.compile(r"^\W*(?:(?:and|but|und|aber) )?(?:not|nicht|而不是|不是|并非|并不是)"
+                       r"(?: (?:in|into|at|on|the|im|in der|auf))*\b(?! (?:only|nur)\b)"
+                       r"|^\W*(?:而不是|不是|并非|并不是)")
+
+
+def rejected(text: str) -> bool:
+    """A clause opening by rejecting its places ('…, not the 2nd floor')."""
+    return bool(_REJECTED.match(text))
+
+
 @lru_cache(maxsize=4096)          # the judge asks for a notice's clauses twice
 def role(text: str) -> Optional[str]:
     """A clause's role for its places when not restricted: 'unaffected', 'alternative'
     (use X instead) or 'location' (where something is collected), else None."""
+    if rejected(text):                        # '…是一楼的 1D-103，不是二楼的 1D-203'
+        return "unaffected"
     instead = find(ALTERNATIVE, text)
     if instead and find(_INSTEAD, text):      # 'use X to reach the rest of … instead'
         return "alternative"
@@ -492,5 +516,6 @@ def foreign(text: str) -> Optional[str]:
     return None
 
 
-__all__ = ["Category", "Reading", "read", "end_cue", "available", "role", "foreign", "find",
+__all__ = ["Category", "Reading", "read", "end_cue", "available", "role", "rejected",
+           "foreign", "find",
            "HARD", "SOFT"]

@@ -49,7 +49,7 @@ def apposed(low: str, found: List[Mention],
     for m in found:
         if m.kind in ("usage", "alias"):
             before = [q for q in found if q.kind in ("room_number", "name") and
-                      (q.end == m.start or q.start == m.end or q.end + 1 == m.start and
+                      not _locating(words, q) and (q.end == m.start or q.start == m.end or q.end + 1 == m.start and
                        (words[q.end] in ("的", "of", "the") or
                         words[q.end] not in _CONJUNCTIONS and
                         (CJK_RE.match(words[q.end]) or
@@ -65,6 +65,20 @@ def apposed(low: str, found: List[Mention],
                 m = Mention(m.phrase, m.kind, inside, m.vague, m.start, m.end, m.level)
         out.append(m)
     return out
+
+
+# words saying precise places only locate the kind beside them ('走廊（2A-201至2A-208门前）',
+# 'the corridor in front of rooms 1A-201 to 1A-211'): the part of it by them, not them
+_BY_AFTER = {"门口", "门前", "门外", "旁", "旁边", "附近", "对面", "外", "外面", "隔壁", "边上"}
+_BY_BEFORE = (("in", "front", "of"), ("outside",), ("next", "to"), ("vor",), ("by",),
+              ("along",), ("entlang",))
+
+
+def _locating(words: List[str], q: Mention) -> bool:
+    """Precise places named as where a part of another place is (before a 'by' word)."""
+    before = tuple(w for w in words[max(0, q.start - 4):q.start] if w not in ("the", "rooms"))
+    return q.end < len(words) and words[q.end] in _BY_AFTER or \
+        any(before[-len(b):] == b for b in _BY_BEFORE)
 
 
 # words pointing back at a place named before ('该会议室', '这几段走廊', 'these rooms')
