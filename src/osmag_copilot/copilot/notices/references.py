@@ -49,7 +49,8 @@ def apposed(low: str, found: List[Mention],
     for m in found:
         if m.kind in ("usage", "alias"):
             before = [q for q in found if q.kind in ("room_number", "name") and
-                      not _locating(words, q) and (q.end == m.start or q.start == m.end or q.end + 1 == m.start and
+                      not _locating(words, q) and
+                      (q.end == m.start or q.start == m.end or q.end + 1 == m.start and
                        (words[q.end] in ("的", "of", "the") or
                         words[q.end] not in _CONJUNCTIONS and
                         (CJK_RE.match(words[q.end]) or
