@@ -1001,3 +1001,33 @@ def test_a_suite_range_with_a_tilde_and_a_title_that_reports_a_repair(demo_map, 
     assert mon.active()
     mon.receive(parse_message("n2", "Elevator E1 repaired", "2025-03-03 11:00"))
     assert not mon.active()
+
+
+def test_rooms_in_apposition_after_a_corridor_are_along_it_and_an_ellipsis_is_a_range(
+        demo_map):
+    _, hard, _, _ = judged(demo_map, "WET FLOOR\nB sector ground-floor corridor "
+                                     "(1B-101 ... 1B-104) being mopped.\nToday. KEEP OFF.")
+    assert hard == {"SBb-F1-COR"}
+
+
+def test_places_that_only_say_where_counted_things_are_restrict_nothing(demo_map):
+    _, hard, _, _ = judged(demo_map, "今天所有电梯停运，包括A区一部和C区一部。")
+    assert hard == {"SB-E1-F1", "SB-E1-F2", "SB-E2-F1", "SB-E2-F2"}
+    _, hard, _, _ = judged(demo_map, "今天C区二楼 2C-205 至 2C-208 四个房间封闭。")
+    assert hard == {"SBc-F2-05", "SBc-F2-06", "SBc-F2-07", "SBc-F2-08"}
+
+
+def test_do_not_go_through_is_an_order_and_please_try_not_to_is_a_request(demo_map):
+    _, hard, _, _ = judged(demo_map, "今天下午千万别从 2B-203 走！！")
+    assert hard == {"SBb-F2-03"}
+    _, hard, soft, _ = judged(demo_map, "今天上午C区二楼走廊有活动，麻烦大家尽量别从这条走廊过。")
+    assert not hard and soft == {"SBc-F2-COR"}
+
+
+def test_an_afternoon_range_keeps_both_ends_in_the_afternoon_and_a_flourish_is_no_range():
+    sent = datetime(2026, 1, 14, 9)
+    assert time_window("今天下午 1:30–3:00 搬设备", sent, sent)[:2] == (
+        datetime(2026, 1, 14, 13, 30), datetime(2026, 1, 14, 15))
+    sent = datetime(2026, 1, 13, 21, 30)
+    assert time_window("大家好～明天上午 10:00–12:00 做测试", sent, sent)[:2] == (
+        datetime(2026, 1, 14, 10), datetime(2026, 1, 14, 12))

@@ -33,6 +33,19 @@ def sector_qualifies(places: List[Mention], sentence: str = "") -> List[Mention]
     return places
 
 
+# a count with its measure word after a place ('包括大厅三部和D区两部'): the place only says
+# where that many things of the clause's kind are
+_COUNTED = re.compile(r"[一二两三四五六七八九十几\d]+(?:部|台|个|座|处)")
+
+
+def counted_at(words: List[str], m: Mention) -> bool:
+    """Whether a count of things follows the place ``m`` ('D 区两部'; not '2C-205 至
+    2C-208 四个房间', where the count is of the places named)."""
+    after = words[m.end + 1] if m.end + 1 < len(words) else ""
+    return m.end < len(words) and bool(_COUNTED.fullmatch(words[m.end])) and \
+        not (CJK_RE.match(after) and after not in ("和", "及", "与", "以及", "或"))
+
+
 def by_sector(found: List[Mention], lexicon: PlaceLexicon) -> List[Mention]:
     """'the B sector corridor', 'B区二楼教室': a sector narrows the other places of its
     clause to those inside it (on any floor: a floor of the clause picks one), and then
@@ -93,6 +106,8 @@ def includes_a_place(low: str, found: List[Mention]) -> bool:
 def sectors_of(low: str, found: List[Mention], lexicon: PlaceLexicon) -> List[Mention]:
     """A clause's places with its sectors read: on all floors when it says so, narrowing
     its other places unless it includes them ('B sector, including the hall')."""
+    words = low.split()
+    found = [m for m in found if not counted_at(words, m)]     # '包括大厅三部和D区两部'
     if ALL_FLOORS.search(low):
         found = on_all_floors(found, lexicon)
     narrowed = by_sector(found, lexicon)
@@ -221,7 +236,8 @@ def shaft(osm_map: OsmAgMap, area: str) -> bool:
         len(osm_map.levels_of(area)) > 1
 
 
-__all__ = ["WHOLE", "sector_qualifies", "by_sector", "INCLUDING", "ALL_FLOORS", "on_all_floors",
+__all__ = ["WHOLE", "sector_qualifies", "counted_at", "by_sector", "INCLUDING", "ALL_FLOORS",
+           "on_all_floors",
            "includes_a_place", "sectors_of", "PLACE_NOUNS", "SOME_PLACE", "PART_NOUNS",
            "BETWEEN", "floor_qualifiers", "unknown_noun", "qualify_floors", "shaft", "PARITY",
            "scope_areas", "by_parity"]

@@ -138,7 +138,15 @@ def nearest(osm_map: OsmAgMap, m: Mention, near: FrozenSet[str]) -> Mention:
 
     if not areas:
         return m
-    best = min(sorted(areas), key=gap)
+
+    def touching(a: str) -> int:
+        """How many of the landmarks touch it ('the corridor in front of 2C-201 to 2C-208':
+        the one along all of them, not a neighbour touching one)."""
+        area = osm_map.areas[a]
+        return sum(area.polygon.distance(p.polygon) < 1.0 for p in marks if p.level == area.level)
+
+    along = len(marks) >= 3                  # a row of rooms, not one place's areas
+    best = min(sorted(areas), key=lambda a: (-touching(a) if along else 0, gap(a)))
     if gap(best) > 5.0:                      # metres: nothing of it is beside the landmark
         return m
     return Mention(m.phrase, m.kind, frozenset({best}), m.vague, m.start, m.end, m.level)

@@ -162,7 +162,9 @@ _DE_ZH: Dict[str, Tuple[str, ...]] = {
                     r"verboten", r"untersagt", "禁止", "请勿进入", "请勿通行", "不得进入",
                     "不得通行", "严禁", "勿入", "不要进入", "不要通行", "请勿使用", "不得使用",
                     "(?:请勿|不要|不得)[^，。；]{1,4}进入",          # '请勿开门进入'
-                    "闲人免进", "非请勿入", "谢绝入内", "谢绝进入"),
+                    "闲人免进", "非请勿入", "谢绝入内", "谢绝进入",
+                    # '千万别从 M1528 走' (not the hedged '尽量别从这条走廊过')
+                    "(?<!尽量)(?<!最好)(?:别|不要|不准|不许|请勿)从[^，。；]{1,16}(?:走|过|经过|通过)"),
     "outage": (r"ausser betrieb", r"defekt", r"nicht zur verfuegung",
                r"kein\w* (?:\w+ )?zur verfuegung", r"gestoert", r"nicht in betrieb", r"ausfall\w*",
                "停用", "停运", "暂停使用", "故障", "停止运行", "无法使用", "不能使用",
@@ -183,7 +185,7 @@ _DE_ZH: Dict[str, Tuple[str, ...]] = {
     "cleaning": (r"reinigung\w*", r"gereinigt", r"gewachst", r"nass", r"rutschig",
                  "清洁", "保洁", "打蜡", "拖地", "清洗", "湿滑", "地滑", "消毒", "地面湿"),
     "avoidance": (r"meiden", r"vermeiden", r"umgehen", "绕行", "避开", "尽量不要", "尽量避免",
-                  "避免", "减少通行", "绕开"),
+                  "避免", "减少通行", "绕开", "(?:尽量|最好)(?:别|不要)"),
 }
 _GERMAN_COMPOUND = re.compile(r"^[a-z]")      # German cues also end a compound word
 

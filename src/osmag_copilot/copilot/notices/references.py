@@ -46,6 +46,7 @@ def apposed(low: str, found: List[Mention],
     described, for a later 'this room' ('该会议室')."""
     words = low.split()
     out = []
+    along: List[Mention] = []
     for m in found:
         if m.kind in ("usage", "alias"):
             before = [q for q in found if q.kind in ("room_number", "name") and
@@ -61,11 +62,20 @@ def apposed(low: str, found: List[Mention],
                 if refs is not None:
                     refs[m.phrase] = described
                 inside = described & m.areas
-                if not inside:
+                after = all(q.start >= m.end for q in before)
+                if not inside and m.phrase in _PASSAGES and after:
+                    along.extend(before)     # 'corridor (1D-101 … 1D-108)': rooms along it
+                elif not inside:
                     continue
-                m = Mention(m.phrase, m.kind, inside, m.vague, m.start, m.end, m.level)
+                else:
+                    m = Mention(m.phrase, m.kind, inside, m.vague, m.start, m.end, m.level)
         out.append(m)
-    return out
+    return [m for m in out if m not in along]
+
+
+# kind words of passages: rooms named in apposition after one are the rooms along it
+_PASSAGES = {"corridor", "corridors", "main corridor", "hallway", "走廊", "主走廊", "通道",
+             "过道", "flur", "korridor", "hauptflur"}
 
 
 # words saying precise places only locate the kind beside them ('走廊（2A-201至2A-208门前）',

@@ -162,11 +162,13 @@ _ABBREVIATIONS = re.compile(r"\b(?:ca|approx|e\.g|i\.e|z\.b|bzw|inkl|ggf|evtl|us
                             r"prof|st|mo|di|mi|do|fr|sa|so|mon|tue|wed|thu|fri|sat|sun|vs|u\.a)"
                             r"\.(?=\s|,)", re.IGNORECASE)
 _STOP = "\u2024"                    # a one-dot leader stands for an abbreviation's dot
+_ELLIPSIS_RANGE = re.compile(r"(?<=\d)\s*(?:\.{2,}|…)\s*(?=[A-Za-z]{0,3}-?\d)")
 
 
 def sentences(text: str) -> List[str]:
     """The sentences of a text (kept as written)."""
     guarded = _ABBREVIATIONS.sub(lambda m: m.group(0)[:-1] + _STOP, text)
+    guarded = _ELLIPSIS_RANGE.sub(" ~ ", guarded)   # '(1D-101 ... 1D-108)': one range
     return [p.strip().replace(_STOP, ".") for p in _SENTENCE_RE.split(guarded)
             if p and p.strip()]
 

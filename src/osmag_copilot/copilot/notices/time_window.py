@@ -242,6 +242,20 @@ def _zh_clock(m: "re.Match[str]", last: List[int]) -> str:
     return f" {hour:02d}:{minute:02d} "
 
 
+def _zh_pm_clocks(m: "re.Match[str]") -> str:
+    """'下午 1:30' -> 13:30, and an end right after it earlier than 12 ('下午 1:30–3:00')
+    in the afternoon too."""
+    hour = int(m.group(2))
+    start = hour + (12 if hour < 12 else 0)
+    out = f" {start}:{m.group(3)} "
+    if m.group(5) is not None:
+        end = int(m.group(5))
+        if end < 12 and end + 12 > start:
+            end += 12
+        out += f" to {end}:{m.group(6)} "
+    return out
+
+
 def english(text: str) -> str:
     """Chinese and German date and time forms rewritten in the English forms read below:
     '7月8日' -> 'July 8', '周一至周五' -> 'monday to friday', '下午3点半' -> '15:30',
@@ -262,9 +276,8 @@ def english(text: str) -> str:
     t = re.sub(r"(?P<part>上午|下午|晚上|傍晚|中午|早上|早晨|凌晨|早|晚)?\s*(?P<h>\d{1,2}|[一二两三四五六七八九十]+)"
                r"\s*[点點时](?P<mm>半|\d{1,2}分?)?", lambda m: _zh_clock(m, hours), t)
     t = re.sub(r"(上午|早上|凌晨)\s*(\d{1,2}:\d{2})", r" \2 ", t)
-    t = re.sub(r"(下午|晚上|傍晚)\s*(\d{1,2}):(\d{2})",
-               lambda m: f" {int(m.group(2)) + (12 if int(m.group(2)) < 12 else 0)}:"
-               f"{m.group(3)} ", t)
+    t = re.sub(r"(下午|晚上|傍晚)\s*(\d{1,2}):(\d{2})(?:(\s*[-–—~～至到]\s*)(\d{1,2}):(\d{2}))?",
+               _zh_pm_clocks, t)                # '下午 1:30–3:00': both ends afternoon
     t = re.sub(r"直至另行通知|另行通知|另行通知为止|恢复时间另行通知|暂定无限期|bis auf weiteres|"
                r"(?:修好|修复|处理好|恢复)后?再(?:行)?通知",
                " until further notice ", t, flags=re.IGNORECASE)
@@ -289,7 +302,9 @@ def english(text: str) -> str:
     t = re.sub(r"即日起|即日|自即日起", " from now ", t)
     t = re.sub(r"下周", " next week ", t)
     t = re.sub(r"(?<=\d)\s*[日号]", " ", t)
-    t = re.sub(r"至|到|~|～|—|–", " to ", t)
+    t = re.sub(r"(?<=[\d)）a-zA-Z])\s*[~～]|[~～](?=\s*\d)", " to ", t)
+    t = re.sub(r"至|到|—|–", " to ", t)
+    t = re.sub(r"[~～]", " ", t)                # '大家好～明天…': a flourish, not a range
     t = re.sub(rf"\b(?:{'|'.join(_WEEKDAYS)}),?\s+(\d{{1,2}})\s*(-|to|until)\s*"   # 'Monday 15
                rf"(?:(?:{'|'.join(_WEEKDAYS)}),?\s+)(\d{{1,2}})\s+(?=(?:{_MONTHS})\b)",  # to Friday
                r"\1 \2 \3 ", t, flags=re.IGNORECASE)                               # 19 Dec'
