@@ -1031,3 +1031,42 @@ def test_an_afternoon_range_keeps_both_ends_in_the_afternoon_and_a_flourish_is_n
     sent = datetime(2026, 1, 13, 21, 30)
     assert time_window("大家好～明天上午 10:00–12:00 做测试", sent, sent)[:2] == (
         datetime(2026, 1, 14, 10), datetime(2026, 1, 14, 12))
+
+
+def test_open_ends_tied_to_a_lifted_warning_and_starting_at_their_own_clock():
+    sent = datetime(2026, 1, 16, 7, 45)
+    start, end, _ = time_window("Until the warning is lifted, the balconies are closed.",
+                                sent, sent)
+    assert start == sent and end - start > timedelta(days=30)
+    start, end, _ = time_window("预警解除前，阳台关闭。", sent, sent)
+    assert end - start > timedelta(days=30)
+    sent = datetime(2026, 1, 13, 17, 45)
+    start, end, _ = time_window("from tomorrow morning (Wed 14 Jan) 8:00, until the work is "
+                                "done", sent, sent)
+    assert start == datetime(2026, 1, 14, 8) and end - start > timedelta(days=30)
+
+
+def test_an_expected_repair_clock_ends_the_window_and_ende_and_starts_at_are_read():
+    sent = datetime(2026, 1, 15, 9, 20)
+    assert time_window("预计下午3点前修好，修好前请不要进入。", sent, sent)[:2] == (
+        sent, datetime(2026, 1, 15, 15))
+    assert time_window("The lift should be fixed by 25:00, until it is repaired keep out.",
+                       sent, sent)[1] - sent > timedelta(days=30)      # a bad clock: open
+    sent = datetime(2026, 1, 12, 9)
+    assert time_window("am Freitag, 16.01., ab 17:00 Uhr (Ende ca. 20:00 Uhr) im Foyer",
+                       sent, sent)[:2] == (datetime(2026, 1, 16, 17), datetime(2026, 1, 16, 20))
+    assert time_window("The party starts at 17:00 and ends at about 21:00 on Friday.",
+                       sent, sent)[:2] == (datetime(2026, 1, 16, 17), datetime(2026, 1, 16, 21))
+    sent = datetime(2026, 1, 15, 12, 30)
+    assert time_window("即日13:00起至明天早上8:00，机器人暂停在室外运行", sent, sent)[:2] == (
+        datetime(2026, 1, 15, 13), datetime(2026, 1, 16, 8))
+
+
+def test_a_room_that_reopens_later_is_closed_until_then_and_robots_paused_outdoors(demo_map):
+    decision, hard, _, _ = judged(demo_map, "Friday 09:00-11:00: carpet cleaning in room "
+                                            "2B-203. The room is closed during the cleaning, "
+                                            "so it reopens at 12:00.")
+    assert decision.relevant and hard == {"SBb-F2-03"}
+    decision, hard, _, _ = judged(demo_map, "暴雨预警：今天所有配送机器人暂停在室外运行，"
+                                            "楼内配送不受影响。")
+    assert decision.relevant and hard == {"outside"}          # hard, not the weather's soft

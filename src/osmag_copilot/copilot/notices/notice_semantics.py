@@ -204,7 +204,7 @@ WEATHER = Category("weather", SOFT, WEATHER.cues + (
     "高温", "寒潮", "大风", "雾霾", "大雾", "下雨", "降雨", "冰雹"))
 STAY_IN: Tuple[str, ...] = _STAY_IN_EN + (
     r"drinnen bleiben", r"nicht ins freie", "留在室内", "不要外出", "避免外出", "减少外出",
-    "请勿外出", "暂停户外", "停止户外", "暂停室外", "停止室外", "不得外出", "禁止外出", "不得驶出")
+    "请勿外出", "(?:暂停|停止)(?:在|于)?(?:户外|室外)", "不得外出", "禁止外出", "不得驶出")
 END: Tuple[str, ...] = _END_EN + (
     r"wieder (?:geoeffnet|offen|in betrieb|freigegeben|frei)",
     "完工", "竣工", r"aufgehoben", r"abgesagt",
@@ -437,6 +437,10 @@ def end_cue(text: str) -> Optional[str]:
             rf"(?:下午|上午|晚上|今晚|明天|明日|后天|下周|之后|以后|届时|(?<!\w)\d{{1,2}}点|"
             rf"(?<!\w)\d{{1,2}} \d{{2}})(?:起|后)?\s?{re.escape(compact(end))}", joined):
         return None                # '房间禁止进入，下午恢复正常': the restriction's end time
+    if end and not end.endswith("ed") and re.search(
+            rf"\b{re.escape(end)}\s+(?:again\s+)?(?:at|from|after|on|by|tomorrow|um|ab|am|"
+            rf"morgen)\b", text):
+        return None                # 'the room is closed …, so it reopens at 12:00'
     return end
 
 

@@ -61,11 +61,12 @@ _FURTHER_RE = re.compile(r"\buntil (?:further|next) notice\b|\bindefinitely\b|"
 _CONDITION_RE = re.compile(
     r"\b(?:until|till)\b(?![^.]*\d)[^.]{0,50}?\b(?:done|complete|completed|finished|"
     r"repaired|cleared|fixed|resolved|restored|over|all[- ]clear|reparatur|behebung|"
-    r"freigabe)\b|"
+    r"freigabe|lifted|cancel+ed|withdrawn|removed)\b|"
+    r"\bbis\b[^.\n\d]{0,40}\baufgehoben\b|(?:解除)(?:之前|前|为止)|"
     r"\bbis zur (?:reparatur|behebung|freigabe|klaerung)\b|"
     r"\bbis\b[^.\n\d]{0,40}\b(?:geprueft|geprüft|repariert|behoben|erledigt|abgeschlossen)\b|"
     r"待.{0,12}(?:修复|处理完毕|完成|合格|解除)|(?:修复|处理完毕)(?:之前|前|为止)|"
-    r"(?:直到|直至)[^，。；\d]{0,12}(?:完成|修复|结束|恢复|处理完毕)|(?:完成|修好)(?:之前|前|为止)|"
+    r"(?:直到|直至)[^，。；\d]{0,12}(?:完成|修复|结束|恢复|处理完毕|解除)|(?:完成|修好)(?:之前|前|为止)|"
     r"(?:修复|修好|完成)后(?:恢复|再开放|开放|另行通知)|"
     r"\bsobald\b[^.\n]{0,40}\bwieder\b",
     re.IGNORECASE)
@@ -281,6 +282,10 @@ def english(text: str) -> str:
     t = re.sub(r"直至另行通知|另行通知|另行通知为止|恢复时间另行通知|暂定无限期|bis auf weiteres|"
                r"(?:修好|修复|处理好|恢复)后?再(?:行)?通知",
                " until further notice ", t, flags=re.IGNORECASE)
+    t = re.sub(r"\b(?:starts?|starting|begins?|beginning|beginnt)\s+(?:at|um|ab)\s+(?=\d)",
+               " from ", t, flags=re.IGNORECASE)           # 'starts at 17:00 and ends at 21:00'
+    t = re.sub(r"\b(?:ende|ends?|ending)\s+(?:(?:ca|gegen|um|at|about|around|approx)\.?\s+)*"
+               r"(?=\d{1,2}(?::\d{2}|\s*uhr))", " until ", t, flags=re.IGNORECASE)  # 'Ende ca. 20 Uhr'
     t = re.sub(r"\b(?:ca|approx|circa|etwa)\.?\s+(?=\d)|(?:大约|约)(?=\s*\d)", " ", t,
                flags=re.IGNORECASE)                      # 'bis ca. 16:30', '约 8:30'
     t = re.sub(r"\b(?:noon|midday|mittag)\b|中午(?!\s*\d)", " 12:00 ", t, flags=re.IGNORECASE)
@@ -299,6 +304,7 @@ def english(text: str) -> str:
     t = re.sub(r"(\d{1,2}:\d{2})\s*(?:结束|为止|止)", r" until \1 ", t)
     t = re.sub(r"次日", " the next day ", t)
     t = re.sub(r"明天|明日|明早|明晨", " tomorrow ", t)
+    t = re.sub(r"(?:自|从)?即日(?=\s*(?:from\s+)?\d{1,2}:\d{2})", " today ", t)   # "即日13:00起"
     t = re.sub(r"即日起|即日|自即日起", " from now ", t)
     t = re.sub(r"下周", " next week ", t)
     t = re.sub(r"(?<=\d)\s*[日号]", " ", t)
@@ -428,6 +434,26 @@ def time_window(text: str, sent: Optional[datetime], now: datetime
     return start, end, how
 
 
+# an expected end of a repair by a clock ('预计下午3点前修好', 'should be fixed by 15:00')
+_REPAIR_BY = re.compile(r"(\d{1,2}):(\d{2})\s*(?:前|之前|以前)\s*(?:修好|修复|完成|完工|处理好)|"
+                        r"\b(?:fixed|repaired|done|completed|finished) by (\d{1,2}):(\d{2})\b")
+
+
+def _open_start(text: str, dates: List[datetime], base: datetime) -> datetime:
+    """The start of an open-ended window: its date and clock ('from July 8, 9:00 until
+    further notice', 'from tomorrow morning 8:00 … until the work is done'), else now."""
+    start = dates[0] if dates else base
+    since = _clock_range(text, start) if dates else None
+    clocks = re.findall(r"\b(\d{1,2}):(\d{2})\b", text) if dates else []
+    if since:
+        start = since[0]              # 'from July 8, 9:00 until further notice'
+    elif len(clocks) == 1 and int(clocks[0][0]) < 24:   # 'Starting Thursday, 08:00'
+        start = start.replace(hour=int(clocks[0][0]), minute=int(clocks[0][1]))
+    elif start.date() == base.date() and start < base:
+        start = base                  # since this morning ... until further notice
+    return start
+
+
 def _window(text: str, sent: Optional[datetime], now: datetime
             ) -> Tuple[datetime, datetime, str]:
     base = sent or now
@@ -435,19 +461,18 @@ def _window(text: str, sent: Optional[datetime], now: datetime
     dates, until = _dates(text, base)
     duration = _duration(text)
     if _FURTHER_RE.search(text):
-        start = dates[0] if dates else base
-        since = _clock_range(text, start) if dates else None
-        clocks = re.findall(r"\b(\d{1,2}):(\d{2})\b", text) if dates else []
-        if since:
-            start = since[0]              # 'from July 8, 9:00 until further notice'
-        elif len(clocks) == 1 and int(clocks[0][0]) < 24:   # 'Starting Thursday, 08:00'
-            start = start.replace(hour=int(clocks[0][0]), minute=int(clocks[0][1]))
-        elif start.date() == base.date() and start < base:
-            start = base                  # since this morning ... until further notice
+        start = _open_start(text, dates, base)
         return start, start + FURTHER_NOTICE, f"from {start:%Y-%m-%d %H:%M} until further " \
                                               f"notice"
     if _CONDITION_RE.search(text) or _CONDITION_RE.search(original):
-        return base, base + FURTHER_NOTICE, "until a condition is met (open)"
+        start = _open_start(text, dates, base)
+        by = _REPAIR_BY.search(original) or _REPAIR_BY.search(text)
+        hour, minute = (int(g) for g in by.groups() if g is not None) if by else (99, 0)
+        if hour < 24 and minute < 60 and not dates:   # '预计下午3点前修好，修好前请不要进入'
+            end = start.replace(hour=hour, minute=minute)
+            if end > start:
+                return start, end, f"until {end:%Y-%m-%d %H:%M} (the expected repair)"
+        return start, start + FURTHER_NOTICE, "until a condition is met (open)"
     if re.search(r"\bfrom now\b", text, re.IGNORECASE) and dates:
         clocks = _dated_clocks(text, base)
         end = clocks[-1][1] if clocks else datetime.combine(dates[-1].date(), END_OF_DAY)
