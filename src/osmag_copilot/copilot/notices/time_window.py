@@ -284,8 +284,9 @@ def english(text: str) -> str:
                " until further notice ", t, flags=re.IGNORECASE)
     t = re.sub(r"\b(?:starts?|starting|begins?|beginning|beginnt)\s+(?:at|um|ab)\s+(?=\d)",
                " from ", t, flags=re.IGNORECASE)           # 'starts at 17:00 and ends at 21:00'
+    # '(Ende ca. 20:00 Uhr)', 'ends at about 21:00': the end
     t = re.sub(r"\b(?:ende|ends?|ending)\s+(?:(?:ca|gegen|um|at|about|around|approx)\.?\s+)*"
-               r"(?=\d{1,2}(?::\d{2}|\s*uhr))", " until ", t, flags=re.IGNORECASE)  # 'Ende ca. 20 Uhr'
+               r"(?=\d{1,2}(?::\d{2}|\s*uhr))", " until ", t, flags=re.IGNORECASE)
     t = re.sub(r"\b(?:ca|approx|circa|etwa)\.?\s+(?=\d)|(?:大约|约)(?=\s*\d)", " ", t,
                flags=re.IGNORECASE)                      # 'bis ca. 16:30', '约 8:30'
     t = re.sub(r"\b(?:noon|midday|mittag)\b|中午(?!\s*\d)", " 12:00 ", t, flags=re.IGNORECASE)
