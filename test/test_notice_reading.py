@@ -1070,3 +1070,11 @@ def test_a_room_that_reopens_later_is_closed_until_then_and_robots_paused_outdoo
     decision, hard, _, _ = judged(demo_map, "暴雨预警：今天所有配送机器人暂停在室外运行，"
                                             "楼内配送不受影响。")
     assert decision.relevant and hard == {"outside"}          # hard, not the weather's soft
+
+
+def test_a_part_of_a_sector_is_its_areas_by_the_landmark_or_else_its_corridors(demo_map):
+    _, hard, _, _ = judged(demo_map, "The entrance of C sector next to room 1C-105 is "
+                                     "cordoned off today. Do not approach it.")
+    assert hard and hard <= {"SBc-F1-COR", "SB-STC-F1"} and len(hard) < 3
+    _, hard, _, _ = judged(demo_map, "C-sector side entrance cordoned off today.")
+    assert hard == {"SBc-F1-COR", "SBc-F2-COR"}

@@ -28,7 +28,7 @@ from .extent import (ALL_FLOORS, BETWEEN, PARITY, PART_NOUNS, WHOLE, by_parity, 
                      qualify_floors, scope_areas, sector_qualifies, sectors_of)
 from .references import (apposed, each_of_part, learn_references, listed, moved_to,
                          resolve_references)
-from .landmarks import landmarks, name_parts, nearest
+from .landmarks import landmarks, name_parts, nearest, part_by, part_of
 from .segment import CJK_RE, clauses, compact, sentences, word_tag
 from .time_window import END_OF_DAY, FURTHER_NOTICE, first_day, has_time, time_window
 
@@ -340,6 +340,9 @@ class EventJudge:
         self.levels = frozenset(str(lv) for a in m.leaf_ids for lv in m.levels_of(a))
         self.vertical = frozenset(a for a in m.leaf_ids
                                   if m.areas[a].vertical is not VerticalKind.NONE)
+        kind = find_mentions(lexicon, "corridor")
+        self.corridors = frozenset(a for a in m.leaf_ids if m.areas[a].area_type is
+                                   AreaType.CORRIDOR) | (kind[0].areas if kind else frozenset())
         # building codes the map's names start with ('E1d-F1-13', 'SBa-F1-01': e1, sb)
         self.codes = frozenset(c.lower() for a in m.areas.values()
                                for c in re.findall(r"^([A-Za-z]+\d*)", a.name or ""))
@@ -450,6 +453,7 @@ class EventJudge:
                     not ns.find(ns.SERVICES, lows[i + 1], asserted=False):  # '有线网络不受影响
                 roles[i] = roles[i + 1]
         marks: List[bool] = []
+        parted: List[bool] = []                      # a sector named by a part of it
         refs = {} if refs is None else refs          # what the notice's kind words named
         local: Optional[List[Mention]] = None        # the sentence's own precise places
         for clause, low, why in zip(parts, lows, roles):
@@ -490,16 +494,25 @@ class EventJudge:
                 if (p.phrase, p.start) in resolved:   # 'this room': the one named before
                     out.append(p)
                     marks.append(False)
+                    parted.append(False)
                     continue
-                narrowed = _narrow(p, local)          # the sentence's own places first
+                part = p.kind == "sector" and part_of(low, p)
+                narrowed = p if part else _narrow(p, local)   # the sentence's own places
                 wide = p.kind not in ("sector", "floor")  # a sector: by its own sentence
                 out.append(narrowed if narrowed is not p or not wide else _narrow(p, specific))
                 marks.append(p in located)
+                parted.append(part)
         if any(marks) and not all(m for m, p in zip(marks, out) if p.kind != "floor"):
             near = frozenset().union(*(p.areas for p, m in zip(out, marks) if m))
             role_log += [PlaceRole(p.phrase, tuple(sorted(p.areas)), "location")
                          for p, m in zip(out, marks) if m]
-            out = [nearest(self.lexicon.map, p, near) for p, m in zip(out, marks) if not m]
+            out = [part_by(self.lexicon.map, p, near, self.corridors) if part else
+                   nearest(self.lexicon.map, p, near)
+                   for p, m, part in zip(out, marks, parted) if not m]
+        elif any(parted):                 # 'C-sector side entrance cordoned off': no
+            out = [Mention(p.phrase, "name", p.areas & self.corridors, p.vague, p.start,
+                           p.end, p.level) if part and p.areas & self.corridors else p
+                   for p, part in zip(out, parted)]     # landmark: the sector's corridors
         out = sector_qualifies(out, sentence)
         every = re.search(UNIVERSAL, _norm(sentence))
         if every:

@@ -9,6 +9,7 @@ from typing import FrozenSet, List
 from ...map.area import VerticalKind
 from ...map.osmag_map import OsmAgMap
 from .glossary import ZH_GLOSS
+from .landmarks import part_of
 from .mentions import USAGE_WORDS, Mention, PlaceLexicon, canonical, same_on_other_floors
 from . import notice_semantics as ns
 from .segment import CJK_RE, word_tag
@@ -111,9 +112,11 @@ def sectors_of(low: str, found: List[Mention], lexicon: PlaceLexicon) -> List[Me
     if ALL_FLOORS.search(low):
         found = on_all_floors(found, lexicon)
     narrowed = by_sector(found, lexicon)
-    if includes_a_place(low, found) or WHOLE.search(low):   # the sector itself stays, whole
-        # ('D区二楼整层（1D-201至1D-208及走廊）封闭': the places only list its parts)
-        narrowed += [m for m in found if m.kind == "sector" and m not in narrowed]
+    whole = includes_a_place(low, found) or WHOLE.search(low)   # the sector stays, whole
+    # ('D区二楼整层（1D-201至1D-208及走廊）封闭': the places only list its parts), and so
+    # does a sector named by a part of it ('the entrance of C sector next to 1C-105')
+    narrowed += [m for m in found if m.kind == "sector" and m not in narrowed and
+                 (whole or part_of(low, m))]
     return narrowed
 
 

@@ -150,3 +150,45 @@ def nearest(osm_map: OsmAgMap, m: Mention, near: FrozenSet[str]) -> Mention:
     if gap(best) > 5.0:                      # metres: nothing of it is beside the landmark
         return m
     return Mention(m.phrase, m.kind, frozenset({best}), m.vague, m.start, m.end, m.level)
+
+
+# parts of a sector ('the side entrance of C sector next to E1-ST-02', 'C区入口'): with a
+# landmark, only the sector's areas by it are meant
+_PART_BEFORE = {"entrance", "exit", "end", "corner", "eingang", "ausgang", "ende", "ecke"}
+_PART_AFTER = {"entrance", "exit", "入口", "出口", "门口", "尽头", "拐角", "eingang", "ausgang"}
+
+
+def part_of(low: str, m: Mention) -> bool:
+    """Whether a part word names a part of the sector ``m`` ('entrance of C sector',
+    'C区入口')."""
+    words = low.split()
+    before = words[max(0, m.start - 3):m.start]
+    after = words[m.end:m.end + 2]
+    if after and after[0] in _SIDE_WORDS:
+        after = after[1:]                     # 'C-sector side entrance'
+    return bool(len(before) >= 2 and before[-1] in ("of", "to", "des", "von") and
+                before[-2] in _PART_BEFORE or after and after[0] in _PART_AFTER)
+
+
+_SIDE_WORDS = {"side", "main", "back", "rear", "front", "north", "south", "east", "west",
+               "侧", "东", "西", "南", "北", "后", "前", "主"}
+
+
+def part_by(osm_map: OsmAgMap, m: Mention, near: FrozenSet[str],
+            passages: FrozenSet[str] = frozenset()) -> Mention:
+    """A sector named by a part of it beside landmarks: its areas nearest them (within a
+    metre, on their floors; its ``passages`` among them, if any: an entrance is a way in),
+    or the whole sector when none is so near."""
+    marks = [osm_map.areas[a] for a in near if a in osm_map.areas]
+
+    def gap(a: str) -> float:
+        area = osm_map.areas[a]
+        return min((area.polygon.distance(p.polygon) for p in marks
+                    if p.level == area.level), default=float("inf"))
+
+    gaps = {a: gap(a) for a in m.areas if a not in near}
+    best = min(gaps.values(), default=float("inf"))
+    if best > 1.0:
+        return m
+    by = frozenset(a for a, g in gaps.items() if g <= best + 0.05)
+    return Mention(m.phrase, "name", by & passages or by, m.vague, m.start, m.end, m.level)
