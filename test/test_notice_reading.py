@@ -1078,3 +1078,15 @@ def test_a_part_of_a_sector_is_its_areas_by_the_landmark_or_else_its_corridors(d
     assert hard and hard <= {"SBc-F1-COR", "SB-STC-F1"} and len(hard) < 3
     _, hard, _, _ = judged(demo_map, "C-sector side entrance cordoned off today.")
     assert hard == {"SBc-F1-COR", "SBc-F2-COR"}
+
+
+def test_a_hedged_german_request_is_soft_and_a_persons_floor_picks_their_office(
+        paper_map, demo_map):
+    _, hard, soft, _ = judged(demo_map, "Bitte den Flur im C-Bereich heute möglichst nicht "
+                                        "benutzen.")
+    assert not hard and soft == {"SBc-F1-COR", "SBc-F2-COR"}
+    _, hard, _, _ = judged(demo_map, "Der Flur im C-Bereich ist heute gesperrt, bitte nicht "
+                                     "betreten.")
+    assert hard == {"SBc-F1-COR", "SBc-F2-COR"}
+    _, hard, _, _ = judged(paper_map, "Pest control in Prof. Kneip's ground-floor office today")
+    assert hard == {"E1b-F1-07"}

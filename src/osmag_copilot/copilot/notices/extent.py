@@ -167,7 +167,9 @@ def floor_qualifiers(words_text: str, found: List[Mention]) -> List[Mention]:
             placeish = (noun in PLACE_NOUNS or unknown) and \
                 noun not in SOME_PLACE          # '一楼报告厅'; '二楼全部区域': the floor
             foreign = unknown and noun not in PLACE_NOUNS
-            if noun in PART_NOUNS or placeish and unnamed and not later and (
+            owner = any(o.kind == "occupant" and m.start - 2 <= o.end <= m.start
+                        for o in found)        # "Prof. Kneip's ground-floor office"
+            if noun in PART_NOUNS or placeish and unnamed and not later and not owner and (
                     m.kind == "floor" or foreign):   # '二楼全部房间及走廊': the corridors too
                 continue
             if m.kind == "floor" and _locates_unknown(words, m, found):

@@ -97,7 +97,7 @@ def canonical(text: str) -> str:
     w = re.sub(r" ([a-z]) ?区 ", r" sector \1 ", w)
     w = re.sub(r" (\d{1,2}) ?号 ?(?:电梯|梯|客梯) ", r" 电梯 \1 ", w)     # '1号电梯': elevator 1
     w = re.sub(r" (?:sektor|sektors|bereich|bereichs|trakt|trakts) ([a-z]) ", r" sector \1 ", w)
-    w = re.sub(r" ([a-z]) (?:sektor|sektors|bereich|trakt|trakts|wing|fluegel|fluegels) ",
+    w = re.sub(r" ([a-z]) (?:sektor|sektors|bereich|bereichs|trakt|trakts|wing|fluegel|fluegels) ",
                r" sector \1 ", w)
     w = re.sub(r"(?<!sector) ([a-z]) (flur|flurs|korridor|走廊) ", r" sector \1 \2 ", w)
     w = re.sub(r" (corridor|flur|korridor) ([a-z]) (?!sector)", r" sector \2 \1 ", w)

@@ -184,7 +184,9 @@ _DE_ZH: Dict[str, Tuple[str, ...]] = {
               "安装", "布线", "割接", "调试"),
     "cleaning": (r"reinigung\w*", r"gereinigt", r"gewachst", r"nass", r"rutschig",
                  "清洁", "保洁", "打蜡", "拖地", "清洗", "湿滑", "地滑", "消毒", "地面湿"),
-    "avoidance": (r"meiden", r"vermeiden", r"umgehen", "绕行", "避开", "尽量不要", "尽量避免",
+    "avoidance": (r"meiden", r"vermeiden", r"umgehen", r"(?:moeglichst|nach moeglichkeit|wenn "
+                  r"moeglich) nicht (?:zu )?(?:benutzen|nutzen|betreten|durchqueren)",
+                  "绕行", "避开", "尽量不要", "尽量避免",
                   "避免", "减少通行", "绕开", "(?:尽量|最好)(?:别|不要)"),
 }
 _GERMAN_COMPOUND = re.compile(r"^[a-z]")      # German cues also end a compound word
