@@ -1090,3 +1090,29 @@ def test_a_hedged_german_request_is_soft_and_a_persons_floor_picks_their_office(
     assert hard == {"SBc-F1-COR", "SBc-F2-COR"}
     _, hard, _, _ = judged(paper_map, "Pest control in Prof. Kneip's ground-floor office today")
     assert hard == {"E1b-F1-07"}
+
+
+def test_a_kind_word_that_is_one_part_of_a_compound_name_names_the_area():
+    from conftest import build_xml, rect
+    from osmag_copilot import parse
+    from osmag_copilot.copilot.passage_cost import ground_goal
+    m = parse(build_xml([("残卫 清洁间", rect(0, 0, 4, 4), {}),
+                         ("女卫生间", rect(4, 0, 8, 4), {}),
+                         ("电梯厅 空调机房 大厅 E1d-F1-01", rect(0, 4, 8, 10), {})],
+                        [("d1", (1, 4), (3, 4), "残卫 清洁间", "电梯厅 空调机房 大厅 E1d-F1-01", {}),
+                         ("d2", (5, 4), (7, 4), "女卫生间", "电梯厅 空调机房 大厅 E1d-F1-01", {})]))
+    assert m.display(ground_goal(m, "Please take this to the accessible toilet.").goal_area) \
+        == "残卫 清洁间"
+    assert m.display(ground_goal(m, "送到大堂").goal_area) == "电梯厅 空调机房 大厅 E1d-F1-01"
+
+
+def test_instructions_read_dative_titles_turkish_letters_and_a_denied_floor(demo_map,
+                                                                            paper_map):
+    from osmag_copilot.copilot.passage_cost import GroundingError, ground_goal
+    assert demo_map.display(ground_goal(demo_map, "Bitte ins Buero von Frau Yılmaz.")
+                            .goal_area) == "SBc-F1-05"
+    with pytest.raises(GroundingError):
+        ground_goal(demo_map, "Bitte zum Büro von Herrn Niemand bringen.")
+    assert paper_map.display(ground_goal(
+        paper_map, "Paket fuer Herrn Fujing Xie, sein Buero im ersten Stock (nicht EG)."
+    ).goal_area) == "E1b-F2-04"

@@ -31,7 +31,7 @@ _DOWN = re.compile(r"\bdownstairs\b|\b(?:one |a )?(?:floor|level|storey) (?:down
 # words that alone name no place ('room 3D-301': a room of some number)
 GENERIC = frozenset({"room", "area", "space", "zone", "place", "floor", "level", "building",
                      "hall", "raum", "zimmer", "房间", "地方"})
-_PERSON = re.compile(r"老师|教授|先生|女士|同学|博士|\bprof\b|\bdr\b|\bherr\b|\bfrau\b|"
+_PERSON = re.compile(r"老师|教授|先生|女士|同学|博士|\bprof\b|\bdr\b|\bherrn?\b|\bfrau\b|"
                      r"\bmr\b|\bms\b|\bmrs\b|[a-z]'s\b", re.IGNORECASE)
 _KINDS = ("occupant", "name", "alias", "usage")
 

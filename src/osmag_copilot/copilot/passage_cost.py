@@ -68,7 +68,7 @@ def ground_goal(osm_map: OsmAgMap, instruction: str, current_area: Optional[str]
     if missing is not None and counted is None:
         raise GroundingError(f"the map has no floor {missing} ({instruction!r}); its floors "
                              f"are {', '.join(osm_map.levels)}")
-    mentions = find_mentions(lexicon, instruction)
+    mentions = _not_denied(instruction, find_mentions(lexicon, instruction))
     level = counted or floor_of(mentions) or relative_level(osm_map, instruction,
                                                             current_area)
     if _SAME.search(instruction):
@@ -123,6 +123,17 @@ def _beside(osm_map: OsmAgMap, instruction: str, mentions: List[Mention],
     precise = [m for m in marks if m.kind in ("occupant", "name", "room_number")]
     near = frozenset().union(*(m.areas for m in precise or marks))
     return [nearest(osm_map, m, near) for m in rest]
+
+
+_DENYING = {"not", "nicht", "kein", "keine", "不是", "非", "不在", "而不是"}
+
+
+def _not_denied(instruction: str, mentions: List[Mention]) -> List[Mention]:
+    """An instruction's floors without those it denies ('im ersten Stock (nicht EG)',
+    'upstairs, not the ground floor')."""
+    words = canonical(instruction).split()
+    return [m for m in mentions if not (m.kind == "floor" and 0 < m.start <= len(words) and
+                                        words[m.start - 1] in _DENYING)]
 
 
 def _missing_floor(osm_map: OsmAgMap, instruction: str) -> Optional[int]:

@@ -28,7 +28,9 @@ USAGE_WORDS: Tuple[Tuple[str, ...], ...] = (
      "lavatories", "卫生间", "厕所", "洗手间", "toilette", "toiletten", "wc", "waschraum",
      "waschraeume"),
     ("shower", "showers", "shower room", "淋浴", "淋浴间", "dusche", "duschen"),
-    ("lobby", "foyer", "entrance hall", "大厅", "门厅", "eingangshalle"),
+    ("lobby", "foyer", "entrance hall", "大厅", "门厅", "大堂", "eingangshalle"),
+    ("accessible toilet", "disabled toilet", "accessible restroom", "残卫", "无障碍卫生间",
+     "无障碍厕所", "behindertentoilette", "barrierefreie toilette"),
     ("main corridor", "main corridors", "主走廊", "主通道", "hauptflur", "hauptkorridor"),
     ("corridor", "corridors", "hallway", "hallways", "走廊", "通道", "过道", "flur", "flure",
      "fluren", "korridor", "korridore"),
@@ -271,13 +273,15 @@ class PlaceLexicon:
                 self.phrases[words] = ("usage", set(leaves))      # a kind shared by many
             elif words:
                 self.phrases[words][1].update(leaves)
-        for run in re.findall(f"[{CJK}]+", rest):
+        runs = re.findall(f"[{CJK}]+", rest)
+        for run in runs:
             for kind_words in USAGE_WORDS:
                 for w in kind_words:
                     # a kind word inside the run; an elevator word also as the whole run
-                    # ('货梯': that group of elevators, not every elevator)
+                    # ('货梯': that group of elevators, not every elevator), and so is a
+                    # part of a compound name ('残卫 清洁间', '… 空调机房 大厅 …')
                     if re.search(f"[{CJK}]", w) and w in run and \
-                            ((w,) != (run,) or kind_words is USAGE_WORDS[0]):
+                            ((w,) != (run,) or kind_words is USAGE_WORDS[0] or len(runs) > 1):
                         self.phrases.setdefault((w,), ("usage", set()))[1].update(leaves)
 
     def _add_usage_words(self) -> None:

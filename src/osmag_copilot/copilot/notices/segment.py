@@ -16,8 +16,10 @@ import threading
 import unicodedata
 from typing import Any, Dict, Iterable, List, Optional
 
-_UMLAUTS = str.maketrans({"ä": "ae", "ö": "oe", "ü": "ue", "ß": "ss"})
-_PLAIN = str.maketrans({"ä": "a", "ö": "o", "ü": "u", "ß": "ss"})
+# and the Turkish letters of names written on this campus ('Yılmaz', 'Şahin')
+_TURKISH = {"ı": "i", "ş": "s", "ğ": "g", "ç": "c"}
+_UMLAUTS = str.maketrans({"ä": "ae", "ö": "oe", "ü": "ue", "ß": "ss", **_TURKISH})
+_PLAIN = str.maketrans({"ä": "a", "ö": "o", "ü": "u", "ß": "ss", **_TURKISH})
 CJK = "\u3400-\u4dbf\u4e00-\u9fff\uf900-\ufaff"
 _CJK_RUN = re.compile(f"[{CJK}]+")
 CJK_RE = re.compile(f"[{CJK}]")          # one Chinese character
