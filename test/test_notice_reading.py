@@ -1116,3 +1116,18 @@ def test_instructions_read_dative_titles_turkish_letters_and_a_denied_floor(demo
     assert paper_map.display(ground_goal(
         paper_map, "Paket fuer Herrn Fujing Xie, sein Buero im ersten Stock (nicht EG)."
     ).goal_area) == "E1b-F2-04"
+
+
+def test_a_womens_toilet_is_no_person_and_a_close_spelling_keeps_its_numbers(paper_map):
+    from osmag_copilot.copilot.passage_cost import GroundingError, ground_goal
+    assert paper_map.display(ground_goal(paper_map, "Deliver to the women's toilet in the D "
+                                                    "sector").goal_area) in ("E1d-F1-WR",
+                                                                             "E1d-F1-MR")
+    from conftest import build_xml, rect
+    from osmag_copilot import parse
+    m = parse(build_xml([("测试实验研究室（湿） E1d-F1-14", rect(0, 0, 6, 6), {}),
+                         ("通道 M1528", rect(6, 0, 12, 6), {"osmAG:areaType": "corridor"})],
+                        [("d", (6, 2), (6, 4), "测试实验研究室（湿） E1d-F1-14", "通道 M1528", {})]))
+    assert m.display(ground_goal(m, "送到 E1d-F1-14").goal_area) == "测试实验研究室（湿） E1d-F1-14"
+    with pytest.raises(GroundingError):
+        ground_goal(m, "送到 E1d-F1-15")                # no such room: not E1d-F1-14

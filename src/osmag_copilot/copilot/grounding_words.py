@@ -32,7 +32,9 @@ _DOWN = re.compile(r"\bdownstairs\b|\b(?:one |a )?(?:floor|level|storey) (?:down
 GENERIC = frozenset({"room", "area", "space", "zone", "place", "floor", "level", "building",
                      "hall", "raum", "zimmer", "房间", "地方"})
 _PERSON = re.compile(r"老师|教授|先生|女士|同学|博士|\bprof\b|\bdr\b|\bherrn?\b|\bfrau\b|"
-                     r"\bmr\b|\bms\b|\bmrs\b|[a-z]'s\b", re.IGNORECASE)
+                     r"\bmr\b|\bms\b|\bmrs\b|"
+                     r"\b(?!(?:wo)?men'|children'|ladies')[a-z]+'s\b",
+                     re.IGNORECASE)                 # not "the women's toilet"
 _KINDS = ("occupant", "name", "alias", "usage")
 
 

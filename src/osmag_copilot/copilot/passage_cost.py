@@ -259,6 +259,12 @@ def _same_room(osm_map: OsmAgMap, current: str, level: Optional[str]) -> GoalGro
                          f"of {osm_map.display(current)}'s footprint")
 
 
+def _same_numbers(asked: List[str], key: str) -> bool:
+    """A close spelling keeps the numbers asked for: a room number is read exactly."""
+    have = re.findall(r"\d+", key)
+    return not asked or not have or set(asked) <= set(have)
+
+
 def _fuzzy_goal(osm_map: OsmAgMap, instruction: str, current: Optional[str],
                 level: Optional[str], strict: bool = False) -> GoalGrounding:
     tail = re.split(r"\b(?:to|into|towards|at|in)\b", instruction, flags=re.IGNORECASE)[-1]
@@ -266,6 +272,8 @@ def _fuzzy_goal(osm_map: OsmAgMap, instruction: str, current: Optional[str],
     kinds = ("occupant", "name", "room_number") if strict else \
         ("name", "room_number", "occupant", "usage", "alias", "sector")
     hits = osm_map.index.fuzzy(tail, kinds, cutoff=0.85 if strict else 0.8) if tail else []
+    asked = re.findall(r"\d+", tail)
+    hits = [h for h in hits if _same_numbers(asked, h[1].key)]   # 'E1d-F1-15' is not -14
     if not hits:
         raise GroundingError(f"no area of the map is named in {instruction!r}")
     ratio, match = hits[0]
