@@ -1131,3 +1131,27 @@ def test_a_womens_toilet_is_no_person_and_a_close_spelling_keeps_its_numbers(pap
     assert m.display(ground_goal(m, "送到 E1d-F1-14").goal_area) == "测试实验研究室（湿） E1d-F1-14"
     with pytest.raises(GroundingError):
         ground_goal(m, "送到 E1d-F1-15")                # no such room: not E1d-F1-14
+
+
+def test_a_correction_of_the_time_alone_moves_the_latest_closure_and_nothing_else(demo_map):
+    def events_after(*texts):
+        mon = NavigationEventMonitor(demo_map, EventJudge(PlaceLexicon(demo_map)), now=SENT)
+        for i, t in enumerate(texts):
+            mon.receive(parse_message(f"n{i}", t, "2025-03-03 08:00"))
+        return [(sorted(demo_map.display(a) for a in e.areas), e.start.date())
+                for e in mon.events.values()]
+    first = "周三B区一楼走廊封闭。"
+    assert events_after(first, "更正：封闭时间改为周四，不是周三。") == [
+        (["SBb-F1-COR"], datetime(2025, 3, 6).date())]
+    assert events_after(first, "Correction: the talk is on Thursday, not Wednesday.") == [
+        (["SBb-F1-COR"], datetime(2025, 3, 5).date())]       # not about the closure
+
+
+def test_a_rejected_day_is_no_end_and_an_expected_return_tomorrow_ends_then():
+    sent = datetime(2025, 3, 3, 10)
+    assert time_window("Die Sperrung ist am Donnerstag, nicht am Mittwoch.", sent, sent)[:2] == (
+        datetime(2025, 3, 6), datetime(2025, 3, 6, 23, 59, 59))
+    assert time_window("E2 仍在维修，预计明天恢复。", sent, sent)[:2] == (
+        sent, datetime(2025, 3, 4, 23, 59, 59))
+    assert time_window("E2 is still out of order and expected back tomorrow.", sent,
+                       sent)[1] == datetime(2025, 3, 4, 23, 59, 59)

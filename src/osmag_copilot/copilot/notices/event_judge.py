@@ -424,9 +424,20 @@ class EventJudge:
                     for a in r.areas} - hard
         soft -= hard
         tracked = {a for ev in events for a in (*ev.areas, *ev.soft_areas)}
-        if open_ & tracked and ns.find(ns.CORRECTION, _norm(whole), asserted=False):
+        correction = ns.find(ns.CORRECTION, _norm(whole), asserted=False)
+        if open_ & tracked and correction:
             lifted |= open_ & tracked      # 'Correction: … 2C-207 is not affected'
         lifted -= hard | soft
+        moved = self._rescheduled(msg, events, bool(correction and not (hard | soft | lifted)))
+        if moved is not None:              # 'Correction: the closure is on Thursday'
+            hard, soft = set(moved.areas), set(moved.soft_areas) - set(moved.areas)
+            lifted = hard | soft
+            restricting.append(_body(msg.subject + "\n" + msg.text))
+            named.append(f"the places of {moved.name}")
+            cues.append(f"a new time for {moved.name}")
+            roles += [PlaceRole(moved.name, tuple(sorted(areas)), "restricted", strength,
+                                "correction") for areas, strength in
+                      ((hard, ns.HARD), (soft, ns.SOFT)) if areas]
         if lifted & tracked:         # an end lifts what was restricted, not its landmarks
             lifted &= tracked        # ('the corridor outside the 1D-103 suite is open')
         verdict = self._verdict(msg, now, (hard, soft, lifted), named, cues, seen,
@@ -520,6 +531,18 @@ class EventJudge:
             out.append(Mention(every.group(0), "sector", scope) if scope else
                        Mention("the whole building", "universal", self.all_leaves))
         return qualify_floors(out, self.lexicon)
+
+    @staticmethod
+    def _rescheduled(msg: Message, events: Sequence[Event], correcting: bool
+                     ) -> Optional[Event]:
+        """The tracked event a correction that names no place but a new time moves
+        ('Correction: the closure is on Thursday, not Wednesday'): the latest one, when
+        the correction speaks of a restriction (not 'the talk is on Thursday')."""
+        text = msg.subject + " " + msg.text
+        if not correcting or not events or not has_time(text) or not any(
+                ns.find(cat.cues, _norm(text), asserted=False) for cat in ns.RESTRICTING):
+            return None                    # ('封闭时间改为周四': of the closure's time)
+        return max(events, key=lambda e: e.start)
 
     def _alternatives(self, text: str) -> FrozenSet[str]:
         """The places named in a notice's clauses that offer an alternative ('use the side

@@ -272,8 +272,11 @@ def english(text: str) -> str:
     t = re.sub(r"明早|明晨|明天早上", " tomorrow 早上", t)             # '到明早8点'
     t = re.sub(r"今晚(?=\s*[\d一二两三四五六七八九十])", " today 晚", t)   # '到今晚10点'
     t = re.sub(r"明晚(?=\s*[\d一二两三四五六七八九十])", " tomorrow 晚", t)
-    t = re.sub(r"(tomorrow 早上|明天|tomorrow)([^,，。；\d]{0,12}?)(?:再|重新|恢复)(?:开放|使用|通行)",
-               r" until \1 ", t)                         # '明早视天气情况再开放': its end'
+    t = re.sub(r"(tomorrow 早上|明天|tomorrow)([^,，。；\d]{0,12}?)(?:(?:再|重新|恢复)(?:开放|使用|"
+               r"通行)|恢复|修好|修复)",
+               r" until \1 ", t)                 # '明早视天气情况再开放', '预计明天恢复': its end
+    t = re.sub(r"\b(?:expected|should be|will be)\s+(?:back|fixed|repaired|reopened|open again)"
+               r"\s+(tomorrow|on \w+day)\b", r" until \1 ", t, flags=re.IGNORECASE)
     t = re.sub(r"(?P<part>上午|下午|晚上|傍晚|中午|早上|早晨|凌晨|早|晚)?\s*(?P<h>\d{1,2}|[一二两三四五六七八九十]+)"
                r"\s*[点點时](?P<mm>半|\d{1,2}分?)?", lambda m: _zh_clock(m, hours), t)
     t = re.sub(r"(上午|早上|凌晨)\s*(\d{1,2}:\d{2})", r" \2 ", t)
@@ -354,6 +357,11 @@ def english(text: str) -> str:
     t = re.sub(r"\bmorgen\b", " tomorrow ", t, flags=re.IGNORECASE)
     t = re.sub(r"(\d{1,2}:\d{2})\s+(tomorrow|the next day)(?:\s+morning)?", r" \2 \1 ", t,
                flags=re.IGNORECASE)                       # '04:00 tomorrow morning'
+    day = rf"(?:(?:{'|'.join(_WEEKDAYS)})\b(?:[ ,]+(?:{_MONTHS})\s+\d{{1,2}}\b)?|" \
+          rf"(?:{_MONTHS})\s+\d{{1,2}}\b|\d{{1,2}}\s+(?:{_MONTHS})\b)"
+    t = re.sub(rf"[,，]?\s*(?:\b(?:and|but|und|aber)\s+)?(?:\bnot|\bnicht|而?不是|并非)\s*"
+               rf"(?:(?:on|am)\s+)?{day}", " ", t,
+               flags=re.IGNORECASE)         # 'on Thursday, not Wednesday': not a range
     return re.sub(r"(?<=[\u3400-\u9fff])(?=\d)|(?<=\d)(?=[\u3400-\u9fff])", " ", t)   # '每天8:00'
 
 
