@@ -1155,3 +1155,33 @@ def test_a_rejected_day_is_no_end_and_an_expected_return_tomorrow_ends_then():
         sent, datetime(2025, 3, 4, 23, 59, 59))
     assert time_window("E2 is still out of order and expected back tomorrow.", sent,
                        sent)[1] == datetime(2025, 3, 4, 23, 59, 59)
+
+
+def test_a_partial_end_keeps_the_rest_in_its_new_window_in_three_languages(demo_map):
+    def events_after(first, second):
+        mon = NavigationEventMonitor(demo_map, EventJudge(PlaceLexicon(demo_map)), now=SENT)
+        mon.receive(parse_message("n0", first, "2025-03-03 08:00"))
+        mon.receive(parse_message("n1", second, "2025-03-03 09:00"))
+        return [(sorted(demo_map.display(a) for a in e.areas), e.end)
+                for e in mon.events.values()]
+    rest = ["SBa-F2-03", "SBa-F2-04", "SBa-F2-05"]
+    assert events_after("Rooms 2A-201 to 2A-205 are closed today for painting.",
+                        "Update: 2A-201 and 2A-202 are open again. The others stay closed "
+                        "until 17:00.") == [(rest, datetime(2025, 3, 3, 17))]
+    assert events_after("今天 2A-201 至 2A-205 房间粉刷，禁止进入。",
+                        "2A-201、2A-202 已完工，恢复开放；其余房间仍然封闭至下午5点。") == [
+        (rest, datetime(2025, 3, 3, 17))]
+    assert events_after("Heute sind die Räume 2A-201 bis 2A-205 gesperrt.",
+                        "2A-201 und 2A-202 sind wieder offen, die anderen bleiben noch "
+                        "gesperrt.") == [(rest, datetime(2025, 3, 3, 23, 59, 59))]   # no time
+
+
+def test_the_corridor_outside_a_room_and_a_german_device_working_again(demo_map):
+    _, hard, _, _ = judged(demo_map, "The corridor outside 2C-205 on the second floor is "
+                                     "blocked by boxes today. Please do not pass.")
+    assert hard == {"SBc-F2-COR"}
+    mon = NavigationEventMonitor(demo_map, EventJudge(PlaceLexicon(demo_map)), now=SENT)
+    mon.receive(parse_message("n0", "Aufzug E1 ist heute außer Betrieb.", "2025-03-03 08:00"))
+    mon.receive(parse_message("n1", "Der Aufzug E1 läuft seit 11 Uhr wieder.",
+                              "2025-03-03 11:30"))
+    assert not mon.active()

@@ -106,6 +106,20 @@ _OTHERS = {"other", "others", "remaining", "rest", "übrigen", "uebrigen", "ande
            "其他", "其它", "另外", "剩下"}
 
 
+# a sentence keeping the rest of a partly ended closure ('The others stay closed until
+# 17:00', '其余房间仍然封闭至下午5点', 'die anderen bleiben bis 17 Uhr gesperrt')
+_STAYS = re.compile(r"\b(?:stay|stays|remain|remains)\s+(?:\w+\s+)?(?:closed|shut|blocked|"
+                    r"locked|out of (?:service|order))\b|\bbleib\w*\s+(?:\w+\s+){0,4}"
+                    r"(?:gesperrt|geschlossen|zu|ausser betrieb)\b|(?:仍然?|依然|继续|还)"
+                    r"(?:处于)?(?:封闭|关闭|停用|施工|维修)")
+
+
+def _rest_kept(text: str) -> Optional[str]:
+    """The sentence of ``text`` that keeps the other places closed, if any."""
+    return next((s for s in _sentences(text) if _OTHERS & set(_norm(s).split()) and
+                 (_STAYS.search(_norm(s)) or _STAYS.search(compact(_norm(s))))), None)
+
+
 def _follow_up(sentence: str) -> bool:
     """An order with no place of its own right after a sentence naming places ('Please
     do not enter.', 'Bitte nicht betreten.', '请勿进入。'): it is about those places."""
@@ -428,6 +442,19 @@ class EventJudge:
         if open_ & tracked and correction:
             lifted |= open_ & tracked      # 'Correction: … 2C-207 is not affected'
         lifted -= hard | soft
+        kept = _rest_kept(msg.text) if lifted and not hard | soft else None
+        if kept and (has_time(kept) or re.search(r"\d:\d\d|\d\s*(?:点|uhr)", kept.lower())):
+            # 'The others stay closed until 17:00': the rest
+            for ev in events:              # of each event partly lifted, in its new window
+                if lifted & set(ev.areas + ev.soft_areas):
+                    hard |= set(ev.areas) - lifted
+                    soft |= set(ev.soft_areas) - lifted - set(ev.areas)
+            lifted |= hard | soft
+            restricting.append(kept)
+            cues.append("the rest stays restricted")
+            roles += [PlaceRole("the others", tuple(sorted(areas)), "restricted", strength,
+                                "closure") for areas, strength in
+                      ((hard, ns.HARD), (soft, ns.SOFT)) if areas]
         moved = self._rescheduled(msg, events, bool(correction and not (hard | soft | lifted)))
         if moved is not None:              # 'Correction: the closure is on Thursday'
             hard, soft = set(moved.areas), set(moved.soft_areas) - set(moved.areas)

@@ -208,7 +208,8 @@ STAY_IN: Tuple[str, ...] = _STAY_IN_EN + (
     r"drinnen bleiben", r"nicht ins freie", "留在室内", "不要外出", "避免外出", "减少外出",
     "请勿外出", "(?:暂停|停止)(?:在|于)?(?:户外|室外)", "不得外出", "禁止外出", "不得驶出")
 END: Tuple[str, ...] = _END_EN + (
-    r"wieder (?:geoeffnet|offen|in betrieb|freigegeben|frei)",
+    r"wieder (?:geoeffnet|offen|in betrieb|freigegeben|frei|verfuegbar|nutzbar|begehbar)",
+    r"(?:funktionier\w*|laeuft|laufen|geht|gehen) (?:\w+ ){0,4}wieder",   # 'funktioniert wieder'
     "完工", "竣工", r"aufgehoben", r"abgesagt",
     r"beendet", r"abgeschlossen", "恢复开放", "重新开放", "恢复使用", "恢复正常", "已修复",
     "已完成", "已结束", "已取消", "取消", "解除", "恢复运行", "恢复通行", "已恢复",

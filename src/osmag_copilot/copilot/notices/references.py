@@ -89,7 +89,8 @@ def _locating(words: List[str], q: Mention) -> bool:
     """Precise places named as where a part of another place is (before a 'by' word)."""
     before = tuple(w for w in words[max(0, q.start - 4):q.start] if w not in ("the", "rooms"))
     return q.end < len(words) and words[q.end] in _BY_AFTER or \
-        any(before[-len(b):] == b for b in _BY_BEFORE)
+        any(before[-len(b):] == b for b in _BY_BEFORE) or \
+        q.phrase in ("outside", "draussen", "外面")   # a place name that is a preposition
 
 
 # words pointing back at a place named before ('该会议室', '这几段走廊', 'these rooms')

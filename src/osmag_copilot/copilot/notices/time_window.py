@@ -357,6 +357,7 @@ def english(text: str) -> str:
     t = re.sub(r"\bmorgen\b", " tomorrow ", t, flags=re.IGNORECASE)
     t = re.sub(r"(\d{1,2}:\d{2})\s+(tomorrow|the next day)(?:\s+morning)?", r" \2 \1 ", t,
                flags=re.IGNORECASE)                       # '04:00 tomorrow morning'
+    t = re.sub(r"(^|[^\d\s:])(\s*)\bto\s+(?=\d{1,2}:\d{2})", r"\1\2 until ", t)   # '封闭至下午5点'
     day = rf"(?:(?:{'|'.join(_WEEKDAYS)})\b(?:[ ,]+(?:{_MONTHS})\s+\d{{1,2}}\b)?|" \
           rf"(?:{_MONTHS})\s+\d{{1,2}}\b|\d{{1,2}}\s+(?:{_MONTHS})\b)"
     t = re.sub(rf"[,，]?\s*(?:\b(?:and|but|und|aber)\s+)?(?:\bnot|\bnicht|而?不是|并非)\s*"
