@@ -1185,3 +1185,20 @@ def test_the_corridor_outside_a_room_and_a_german_device_working_again(demo_map)
     mon.receive(parse_message("n1", "Der Aufzug E1 läuft seit 11 Uhr wieder.",
                               "2025-03-03 11:30"))
     assert not mon.active()
+
+
+def _compound_names_map():
+    from conftest import build_xml, rect
+    from osmag_copilot import parse
+    names = ["E2-F1-13 微型教室", "E2-F1-14 微型教室", "E2-F1-15 空调机房", "E1c-F1-01 教学实验室",
+             "E1d-F1-05 教学实验室"]
+    areas = [(n, rect(6 * i, 0, 6 * i + 6, 6), {}) for i, n in enumerate(names)]
+    areas.append(("走道", rect(0, 6, 30, 9), {"osmAG:areaType": "corridor"}))
+    doors = [(f"d{i}", (6 * i + 2, 6), (6 * i + 4, 6), n, "走道", {})
+             for i, n in enumerate(names)]
+    return parse(build_xml(areas, doors))
+
+
+def test_a_wing_code_before_a_counted_kind_narrows_it():
+    _, _, soft, _ = judged(_compound_names_map(), "E1c 那几间教学实验室今天下午断网，WiFi 不可用。")
+    assert soft == {"E1c-F1-01 教学实验室"}

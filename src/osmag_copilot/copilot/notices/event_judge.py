@@ -120,6 +120,11 @@ def _rest_kept(text: str) -> Optional[str]:
                  (_STAYS.search(_norm(s)) or _STAYS.search(compact(_norm(s))))), None)
 
 
+# demonstratives and counts between a wing code and its kind ('E1c 那几间教学实验室')
+_POINTING = {"那", "这", "那几间", "这几间", "那些", "这些", "几间", "那几个", "这几个", "两间", "的那",
+             "那两间", "这两间", "those", "these", "the"}
+
+
 def _follow_up(sentence: str) -> bool:
     """An order with no place of its own right after a sentence naming places ('Please
     do not enter.', 'Bitte nicht betreten.', '请勿进入。'): it is about those places."""
@@ -595,7 +600,9 @@ class EventJudge:
         words = low.split()
         out = []
         for m in found:
-            i = m.start - 1 - (m.start >= 2 and words[m.start - 1] == "的")
+            i = m.start - 1
+            while i > 0 and (words[i] == "的" or words[i] in _POINTING):
+                i -= 1                          # 'E1c 那几间教学实验室', 'the E1c lifts'
             code = words[i] if m.kind in ("usage", "alias") and i >= 0 else ""
             if re.fullmatch(r"[a-z]\d[a-z]?", code):
                 names = self.lexicon.map.areas
