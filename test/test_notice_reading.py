@@ -1202,3 +1202,10 @@ def _compound_names_map():
 def test_a_wing_code_before_a_counted_kind_narrows_it():
     _, _, soft, _ = judged(_compound_names_map(), "E1c 那几间教学实验室今天下午断网，WiFi 不可用。")
     assert soft == {"E1c-F1-01 教学实验室"}
+
+
+def test_the_place_in_front_of_a_room_is_the_corridor_outside_it(paper_map):
+    for text in ("Boxes are piled up in front of 1B-209 today, please do not pass.",
+                 "1B-209 门口今天堆放纸箱，禁止通行。"):
+        _, hard, _, _ = judged(paper_map, text)
+        assert hard == {"E1b-F2-COR-01"}

@@ -28,7 +28,7 @@ from .extent import (ALL_FLOORS, BETWEEN, PARITY, PART_NOUNS, WHOLE, by_parity, 
                      qualify_floors, scope_areas, sector_qualifies, sectors_of)
 from .references import (apposed, each_of_part, learn_references, listed, moved_to,
                          resolve_references)
-from .landmarks import landmarks, name_parts, nearest, part_by, part_of
+from .landmarks import in_front, landmarks, name_parts, nearest, part_by, part_of
 from .segment import CJK_RE, clauses, compact, sentences, word_tag
 from .time_window import END_OF_DAY, FURTHER_NOTICE, first_day, has_time, time_window
 
@@ -497,6 +497,7 @@ class EventJudge:
                 roles[i] = roles[i + 1]
         marks: List[bool] = []
         parted: List[bool] = []                      # a sector named by a part of it
+        fronts: List[bool] = []                      # a place named by what is before it
         refs = {} if refs is None else refs          # what the notice's kind words named
         local: Optional[List[Mention]] = None        # the sentence's own precise places
         for clause, low, why in zip(parts, lows, roles):
@@ -538,6 +539,7 @@ class EventJudge:
                     out.append(p)
                     marks.append(False)
                     parted.append(False)
+                    fronts.append(False)
                     continue
                 part = p.kind == "sector" and part_of(low, p)
                 narrowed = p if part else _narrow(p, local)   # the sentence's own places
@@ -545,6 +547,7 @@ class EventJudge:
                 out.append(narrowed if narrowed is not p or not wide else _narrow(p, specific))
                 marks.append(p in located)
                 parted.append(part)
+                fronts.append(p in located and in_front(low, p))
         if any(marks) and not all(m for m, p in zip(marks, out) if p.kind != "floor"):
             near = frozenset().union(*(p.areas for p, m in zip(out, marks) if m))
             role_log += [PlaceRole(p.phrase, tuple(sorted(p.areas)), "location")
@@ -552,6 +555,9 @@ class EventJudge:
             out = [part_by(self.lexicon.map, p, near, self.corridors) if part else
                    nearest(self.lexicon.map, p, near)
                    for p, m, part in zip(out, marks, parted) if not m]
+        elif any(fronts) and all(m for m, p in zip(marks, out) if p.kind != "floor"):
+            out = [self._in_front_of(p) if front else p   # '1D-105 门口可能会有人围观'
+                   for p, front in zip(out, fronts)]
         elif any(parted):                 # 'C-sector side entrance cordoned off': no
             out = [Mention(p.phrase, "name", p.areas & self.corridors, p.vague, p.start,
                            p.end, p.level) if part and p.areas & self.corridors else p
@@ -563,6 +569,16 @@ class EventJudge:
             out.append(Mention(every.group(0), "sector", scope) if scope else
                        Mention("the whole building", "universal", self.all_leaves))
         return qualify_floors(out, self.lexicon)
+
+    def _in_front_of(self, m: Mention) -> Mention:
+        """The passages right outside a place ('1D-105 门口', 'in front of 2B-203'): the
+        corridors touching it on its floor, or the place itself when none does."""
+        osm_map = self.lexicon.map
+        touching = frozenset(c for c in self.corridors for a in m.areas if
+                             osm_map.areas[c].level == osm_map.areas[a].level and
+                             osm_map.areas[c].polygon.distance(osm_map.areas[a].polygon) < 0.5)
+        return Mention(m.phrase, "name", touching, m.vague, m.start, m.end, m.level) \
+            if touching and len(m.areas) <= 3 else m
 
     @staticmethod
     def _rescheduled(msg: Message, events: Sequence[Event], correcting: bool

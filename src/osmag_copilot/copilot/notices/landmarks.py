@@ -192,3 +192,16 @@ def part_by(osm_map: OsmAgMap, m: Mention, near: FrozenSet[str],
         return m
     by = frozenset(a for a, g in gaps.items() if g <= best + 0.05)
     return Mention(m.phrase, "name", by & passages or by, m.vague, m.start, m.end, m.level)
+
+
+# words naming the place right outside another ('1D-105 门口', 'in front of 2B-203')
+_FRONT_AFTER = {"门口", "门前", "门外", "外面", "外边"}
+_FRONT_BEFORE = (("in", "front", "of"), ("outside",), ("vor",), ("vor", "dem"))
+
+
+def in_front(low: str, m: Mention) -> bool:
+    """Whether the clause names the place right outside ``m`` rather than ``m``."""
+    words = low.split()
+    before = tuple(w for w in words[max(0, m.start - 4):m.start] if w not in ("the", "room"))
+    return m.end < len(words) and words[m.end] in _FRONT_AFTER or \
+        any(before[-len(b):] == b for b in _FRONT_BEFORE)
