@@ -517,7 +517,7 @@ def test_a_bracketed_list_stays_in_its_clause_and_includes_only_places(demo_map)
                                "labs, washroom and kitchen) is closed")) == 1
     _, hard, _, _ = judged(demo_map, "On Saturday the whole C sector on the ground floor "
                                      "(corridor, offices, labs, washroom and kitchen) is closed.")
-    assert hard and all(a.startswith("SBc-F1") for a in hard)
+    assert hard and all(a.startswith(("SBc-F1", "SB-STC-F1")) for a in hard)   # its stairs too
     _, hard, _, _ = judged(demo_map, "周五13:00-18:00 比赛场地用隔离带围起来，非参赛设备（包括送货机器人）"
                                      "严禁进入 C区二楼走廊。")
     assert hard == {"SBc-F2-COR"}             # 'including delivery robots' names no place
