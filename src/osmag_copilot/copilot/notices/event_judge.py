@@ -125,6 +125,14 @@ _POINTING = {"那", "这", "那几间", "这几间", "那些", "这些", "几间
              "那两间", "这两间", "those", "these", "the"}
 
 
+def _restricted_roles(place: str, hard: Set[str], soft: Set[str], category: str
+                      ) -> List[PlaceRole]:
+    """The restricted roles of places an end keeps or a correction moves (no phrase of
+    their own: ``place`` names them)."""
+    return [PlaceRole(place, tuple(sorted(areas)), "restricted", strength, category)
+            for areas, strength in ((hard, ns.HARD), (soft, ns.SOFT)) if areas]
+
+
 def _follow_up(sentence: str) -> bool:
     """An order with no place of its own right after a sentence naming places ('Please
     do not enter.', 'Bitte nicht betreten.', '请勿进入。'): it is about those places."""
@@ -457,9 +465,7 @@ class EventJudge:
             lifted |= hard | soft
             restricting.append(kept)
             cues.append("the rest stays restricted")
-            roles += [PlaceRole("the others", tuple(sorted(areas)), "restricted", strength,
-                                "closure") for areas, strength in
-                      ((hard, ns.HARD), (soft, ns.SOFT)) if areas]
+            roles += _restricted_roles("the others", hard, soft, "closure")
         moved = self._rescheduled(msg, events, bool(correction and not (hard | soft | lifted)))
         if moved is not None:              # 'Correction: the closure is on Thursday'
             hard, soft = set(moved.areas), set(moved.soft_areas) - set(moved.areas)
@@ -467,9 +473,7 @@ class EventJudge:
             restricting.append(_body(msg.subject + "\n" + msg.text))
             named.append(f"the places of {moved.name}")
             cues.append(f"a new time for {moved.name}")
-            roles += [PlaceRole(moved.name, tuple(sorted(areas)), "restricted", strength,
-                                "correction") for areas, strength in
-                      ((hard, ns.HARD), (soft, ns.SOFT)) if areas]
+            roles += _restricted_roles(moved.name, hard, soft, "correction")
         if lifted & tracked:         # an end lifts what was restricted, not its landmarks
             lifted &= tracked        # ('the corridor outside the 1D-103 suite is open')
         verdict = self._verdict(msg, now, (hard, soft, lifted), named, cues, seen,

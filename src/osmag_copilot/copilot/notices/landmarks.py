@@ -4,8 +4,9 @@ shared name's areas nearest them. Read by the notice judge and the goal groundin
 from __future__ import annotations
 
 import re
-from typing import FrozenSet, List
+from typing import AbstractSet, FrozenSet, List, Sequence, Tuple
 
+from ...map.area import Area
 from ...map.osmag_map import OsmAgMap
 from .mentions import Mention, canonical, same_on_other_floors
 from .segment import CJK_RE
@@ -114,6 +115,13 @@ def name_parts(osm_map: OsmAgMap, low: str, found: List[Mention]) -> List[Mentio
     return out
 
 
+def _gap(osm_map: OsmAgMap, a: str, marks: Sequence[Area]) -> float:
+    """Metres from area ``a`` to the nearest of ``marks`` on its floor."""
+    area = osm_map.areas[a]
+    return min((area.polygon.distance(p.polygon) for p in marks if p.level == area.level),
+               default=float("inf"))
+
+
 def nearest(osm_map: OsmAgMap, m: Mention, near: FrozenSet[str]) -> Mention:
     """A name shared by several areas ('开水间') beside a landmark ('理论与计算研究室
     旁边那间'): the one of them nearest the landmark."""
@@ -131,10 +139,7 @@ def nearest(osm_map: OsmAgMap, m: Mention, near: FrozenSet[str]) -> Mention:
                   if osm_map.areas[a].level in levels)
 
     def gap(a: str) -> float:
-        """Metres to the nearest landmark on the same floor."""
-        area = osm_map.areas[a]
-        return min((area.polygon.distance(p.polygon) for p in marks
-                    if p.level == area.level), default=float("inf"))
+        return _gap(osm_map, a, marks)
 
     if not areas:
         return m
@@ -180,13 +185,7 @@ def part_by(osm_map: OsmAgMap, m: Mention, near: FrozenSet[str],
     metre, on their floors; its ``passages`` among them, if any: an entrance is a way in),
     or the whole sector when none is so near."""
     marks = [osm_map.areas[a] for a in near if a in osm_map.areas]
-
-    def gap(a: str) -> float:
-        area = osm_map.areas[a]
-        return min((area.polygon.distance(p.polygon) for p in marks
-                    if p.level == area.level), default=float("inf"))
-
-    gaps = {a: gap(a) for a in m.areas if a not in near}
+    gaps = {a: _gap(osm_map, a, marks) for a in m.areas if a not in near}
     best = min(gaps.values(), default=float("inf"))
     if best > 1.0:
         return m
@@ -199,9 +198,16 @@ _FRONT_AFTER = {"门口", "门前", "门外", "外面", "外边"}
 _FRONT_BEFORE = (("in", "front", "of"), ("outside",), ("vor",), ("vor", "dem"))
 
 
+def framed(words: List[str], m: Mention, after: AbstractSet[str],
+           before: Sequence[Tuple[str, ...]]) -> bool:
+    """Whether one of ``after`` follows the place ``m``, or one of the word runs ``before``
+    ends right before it (articles and 'room(s)' between them left out)."""
+    lead = tuple(w for w in words[max(0, m.start - 4):m.start]
+                 if w not in ("the", "room", "rooms"))
+    return m.end < len(words) and words[m.end] in after or \
+        any(lead[-len(b):] == b for b in before)
+
+
 def in_front(low: str, m: Mention) -> bool:
     """Whether the clause names the place right outside ``m`` rather than ``m``."""
-    words = low.split()
-    before = tuple(w for w in words[max(0, m.start - 4):m.start] if w not in ("the", "room"))
-    return m.end < len(words) and words[m.end] in _FRONT_AFTER or \
-        any(before[-len(b):] == b for b in _FRONT_BEFORE)
+    return framed(low.split(), m, _FRONT_AFTER, _FRONT_BEFORE)

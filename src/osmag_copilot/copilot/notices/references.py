@@ -6,7 +6,8 @@ from __future__ import annotations
 import re
 from typing import Dict, FrozenSet, List, Optional, Set, Tuple
 
-from .mentions import Mention
+from .landmarks import framed
+from .mentions import USAGE_WORDS, Mention
 from .segment import CJK_RE, compact
 
 
@@ -73,9 +74,10 @@ def apposed(low: str, found: List[Mention],
     return [m for m in out if m not in along]
 
 
-# kind words of passages: rooms named in apposition after one are the rooms along it
-_PASSAGES = {"corridor", "corridors", "main corridor", "hallway", "走廊", "主走廊", "通道",
-             "过道", "flur", "korridor", "hauptflur"}
+# kind words of passages (the corridor groups of USAGE_WORDS): rooms named in apposition
+# after one are the rooms along it
+_PASSAGES = {w for group in USAGE_WORDS if {"corridor", "main corridor"} & set(group)
+             for w in group}
 
 
 # words saying precise places only locate the kind beside them ('走廊（2A-201至2A-208门前）',
@@ -87,9 +89,7 @@ _BY_BEFORE = (("in", "front", "of"), ("outside",), ("next", "to"), ("vor",), ("b
 
 def _locating(words: List[str], q: Mention) -> bool:
     """Precise places named as where a part of another place is (before a 'by' word)."""
-    before = tuple(w for w in words[max(0, q.start - 4):q.start] if w not in ("the", "rooms"))
-    return q.end < len(words) and words[q.end] in _BY_AFTER or \
-        any(before[-len(b):] == b for b in _BY_BEFORE) or \
+    return framed(words, q, _BY_AFTER, _BY_BEFORE) or \
         q.phrase in ("outside", "draussen", "外面")   # a place name that is a preposition
 
 
