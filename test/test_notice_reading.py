@@ -1209,3 +1209,140 @@ def test_the_place_in_front_of_a_room_is_the_corridor_outside_it(paper_map):
                  "1B-209 门口今天堆放纸箱，禁止通行。"):
         _, hard, _, _ = judged(paper_map, text)
         assert hard == {"E1b-F2-COR-01"}
+
+
+# --- added in session 8 (2026-12-17): each a general form, made-up examples -------------
+def test_switched_off_devices_and_the_grounds_restrict(demo_map):
+    for text in ("Lift E1 will be switched off today for its inspection.",
+                 "Der Aufzug E1 wird heute abgeschaltet."):
+        _, hard, _, _ = judged(demo_map, text)
+        assert hard and all(a.startswith("SB-E1") for a in hard), text
+    for text in ("The campus grounds are closed to all traffic tonight.",
+                 "Das Campusgelände ist heute gesperrt."):
+        _, hard, _, _ = judged(demo_map, text)
+        assert hard == {"outside"}, text
+
+
+def test_a_german_main_hall_and_keeping_a_corridor_free(demo_map):
+    _, _, soft, _ = judged(demo_map, "Heute Nachmittag führen wir Besucher durch die "
+                                     "Haupthalle. Bitte meiden Sie sie nach Möglichkeit.")
+    assert soft == {"SB-F1-LOBBY"}
+    _, _, soft, _ = judged(demo_map, "Bitte den Flur im C-Bereich (EG) heute möglichst "
+                                     "freihalten.")
+    assert soft == {"SBc-F1-COR"}
+
+
+def test_nothing_is_closed_denies_the_closure():
+    from osmag_copilot.copilot.notices import notice_semantics as ns
+    assert ns.find(ns.CLOSURE.cues, "nothing inside is closed") is None
+    assert ns.find(ns.CLOSURE.cues, "the room inside is closed") == "closed"
+
+
+def test_another_schools_building_is_elsewhere_the_own_one_is_not(demo_map, paper_map):
+    decision, hard, _, _ = judged(demo_map, "物理学院大楼一楼大厅今天封闭。")
+    assert not decision.relevant and not hard
+    decision, hard, _, _ = judged(demo_map, "信息学院大楼一楼大厅今天封闭。")
+    assert hard == {"SB-F1-LOBBY"}                       # the default site: SIST
+    decision, _, _, _ = judged(demo_map, "信息学院大楼一楼大厅今天封闭。",
+                               RobotProfile(site_names=("物理",)))
+    assert not decision.relevant                         # another site's robot
+    decision, _, _, _ = judged(demo_map, "The School of Life Science building lobby is "
+                                         "closed today.")
+    assert not decision.relevant
+    decision, _, _, _ = judged(paper_map, "3号楼电梯今天停运。")
+    assert not decision.relevant                         # the map's buildings are E1, E2
+    _, hard, _, _ = judged(paper_map, "1号楼B区二楼走廊今天封闭。")
+    assert hard and all(a.startswith("E1b-F2-COR") for a in hard)
+    profile = Settings(site_names="物理, Physics").robot_profile()
+    assert profile.site_names == ("物理", "Physics")
+
+
+def test_a_clause_denying_its_own_place_keeps_its_role_to_itself(demo_map):
+    _, hard, _, _ = judged(demo_map, "2A-201 和 2A-202 周三施工，2A-203 不施工，正常使用。")
+    assert hard == {"SBa-F2-01", "SBa-F2-02"}
+    decision, hard, _, _ = judged(demo_map, "周三装修：2A-201，2A-202，均不受影响。")
+    assert not hard
+
+
+def test_the_room_of_an_event_is_not_avoided_when_the_crowd_fills_a_passage(demo_map):
+    _, _, soft, _ = judged(demo_map, "周五上午在 2A-203 召开全体大会，会后B区二楼走廊人员密集，"
+                                     "请尽量避开。")
+    assert soft == {"SBb-F2-COR"}
+    _, _, soft, _ = judged(demo_map, "周五上午 2A-203 和B区二楼走廊人员密集，请尽量避开。")
+    assert soft == {"SBa-F2-03", "SBb-F2-COR"}            # the crowd in both
+
+
+def test_weather_that_closes_the_balconies_means_them_not_every_outdoor_area(paper_map):
+    _, hard, soft, _ = judged(paper_map, "Gale warning for today. The balconies on both "
+                                         "floors are locked.")
+    assert hard == {"E1b-F1-BAL", "E1b-F2-BAL"} and "outside" not in soft
+    _, _, soft, _ = judged(paper_map, "Gale warning for today: please avoid the outdoor "
+                                      "areas.")
+    assert soft == {"outside"}
+
+
+def test_a_floor_things_are_sent_to_does_not_pick_them(demo_map):
+    _, hard, _, _ = judged(demo_map, "During the drill both elevators are sent to the ground "
+                                     "floor and locked.")
+    assert hard == {"SB-E1-F1", "SB-E1-F2", "SB-E2-F1", "SB-E2-F2"}
+    _, hard, _, _ = judged(demo_map, "The elevators on the ground floor are locked today.")
+    assert hard == {"SB-E1-F1", "SB-E2-F1"}
+
+
+def test_routing_around_a_place_avoids_it(demo_map):
+    _, _, soft, _ = judged(demo_map, "If you can, please route trolleys around the B sector "
+                                     "corridor on the ground floor today.")
+    assert soft == {"SBb-F1-COR"}
+
+
+def test_moved_to_a_day_is_a_new_time_not_another_place():
+    from osmag_copilot.copilot.notices import notice_semantics as ns
+    assert ns.find(ns.ALTERNATIVE, "the works have been moved to wednesday") is None
+    assert ns.find(ns.ALTERNATIVE, "会议改到周三") is None
+    assert ns.find(ns.ALTERNATIVE, "the meeting has been moved to room 2a 203")
+    assert ns.find(ns.ALTERNATIVE, "会议改到2A-203")
+
+
+def _events_after(osm_map, *texts):
+    mon = NavigationEventMonitor(osm_map, EventJudge(PlaceLexicon(osm_map)), now=SENT)
+    for i, t in enumerate(texts):
+        mon.receive(parse_message(f"n{i}", t, f"2025-03-03 0{8 + i}:00"))
+    return [(sorted(osm_map.display(a) for a in e.areas), e.start.date())
+            for e in mon.events.values()]
+
+
+def test_a_correction_moving_its_places_to_a_new_day_or_to_a_new_room(demo_map):
+    rooms = ["SBa-F2-01", "SBa-F2-02", "SBa-F2-03", "SBa-F2-04"]
+    assert _events_after(demo_map, "Rooms 2A-201 to 2A-204 are closed on Tuesday.",
+                         "Correction: the floor works in 2A-201 to 2A-204 have been moved to "
+                         "Thursday. On Tuesday the rooms are open as usual.") == [
+        (rooms, datetime(2025, 3, 6).date())]
+    assert _events_after(demo_map, "Room 2A-201 is closed on Tuesday for new furniture.",
+                         "Correction: the furniture goes to room 2A-203, not to 2A-201. "
+                         "2A-201 stays open.") == [
+        (["SBa-F2-03"], datetime(2025, 3, 4).date())]
+
+
+def test_a_kind_after_a_demonstrative_is_the_range_just_named():
+    m = _compound_names_map()
+    for text in ("E2-F1-13 到 E2-F1-15 这几间微型教室今晚断网，WiFi 不可用。",
+                 "微型教室断网\nE2-F1-13 到 E2-F1-15 这几间微型教室今晚断网，WiFi 不可用。"):
+        _, _, soft, _ = judged(m, text)
+        assert soft == {"E2-F1-13 微型教室", "E2-F1-14 微型教室", "E2-F1-15 空调机房"}, text
+
+
+def test_a_list_of_days_and_an_open_end_pending_a_check():
+    sent = datetime(2025, 3, 3, 10)
+    assert time_window("Closed on Monday 10 and Tuesday 11 March (8:00-17:00 both days).",
+                       sent, sent)[:2] == (datetime(2025, 3, 10, 8), datetime(2025, 3, 11, 17))
+    for text in ("走廊已临时封锁，等待安保人员处理。",
+                 "The corridor is closed pending a safety inspection."):
+        start, end = time_window(text, sent, sent)[:2]
+        assert start == sent and end - start >= timedelta(days=30), text
+
+
+def test_a_clause_naming_only_a_sector_locates_the_next_clauses_places(paper_map):
+    _, hard, _, _ = judged(paper_map, "Floor waxing - D sector, ground floor main corridor. "
+                                      "Keep off until noon.")
+    assert hard and all(a.startswith("E1d-F1-COR") for a in hard), hard
+    assert len(hard) < 3

@@ -104,6 +104,23 @@ def test_a_lifted_area_never_restricted_is_not_asked_for(demo_map):
     assert not any("not lifted" in x for x in doc["misses"])
 
 
+def test_a_corrections_new_room_labelled_hard_is_no_false_hard_closure(demo_map):
+    """A correction moving a closure to another room closes that room: labelled hard, it
+    is right; an unlabelled new closure by an end notice still counts as false."""
+    close = jb.NoticeCase("c", "demo", "closure", parse_message(
+        "c", "Room 2A-201 is closed on Tuesday for new furniture.", "2025-03-03 08:00"),
+        True, hard=("SBa-F2-01",))
+    text = "Correction: the furniture goes to room 2A-203, not to 2A-201. 2A-201 stays open."
+
+    def correction(hard):
+        return jb.NoticeCase("e", "demo", "end", parse_message("e", text, "2025-03-03 10:00"),
+                             True, hard=hard, before=("c",), lifted=("SBa-F2-01",))
+    right = jb.judge_notices({"demo": demo_map}, [close, correction(("SBa-F2-03",))])
+    assert right["false_hard_rate"] == 0 and right["lifted_accuracy"] == 1.0, right["misses"]
+    wrong = jb.judge_notices({"demo": demo_map}, [close, correction(())])
+    assert wrong["false_hard_rate"] == 0.5
+
+
 def test_a_right_refusal_counts_and_a_missing_map_skips(demo_map, tmp_path):
     f = tmp_path / "i.yaml"
     f.write_text("maps: {demo: %s, gone: missing.osm}\ninstructions:\n"
@@ -144,8 +161,9 @@ def test_the_cli_offers_every_split_and_dev_holds_no_blind_split_still_unscored(
     assert set(action.choices) == set(jb.SPLITS)
     dev_dirs = {p.parent.name for p in jb.SPLITS["dev"][0]}
     assert "test" not in dev_dirs
-    assert {"test2", "test3", "test4", "test5", "test6", "test7", "test8", "test9"} <= dev_dirs
-    assert "test10" not in dev_dirs and "test10" in jb.SPLITS    # scored once, not tuned on
+    assert {"test2", "test3", "test4", "test5", "test6", "test7", "test8", "test9",
+            "test10"} <= dev_dirs
+    assert "test11" not in dev_dirs and "test11" in jb.SPLITS    # scored once, not tuned on
 
 
 def test_a_window_is_compared_from_the_send_time(demo_map):

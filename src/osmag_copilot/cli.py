@@ -22,6 +22,7 @@ from .copilot.clock import ScriptedClock, replay
 from .copilot.settings import Settings, SettingsError
 from .errors import MapError, OsmAgError, UnknownNameError
 from .harness import bench, campus, demo_building
+from .harness.judgment_bench import SPLITS
 from .map.defects import Severity
 from .map.loader import MapLoadError, load
 from .planning.d_ij import ROBOT_CLEARANCE, DijConfig
@@ -797,11 +798,10 @@ def build_parser() -> argparse.ArgumentParser:
     sp.add_argument("--instructions", metavar="FILE", nargs="+",
                     help="labelled instructions (config/eval/instructions.yaml), several "
                          "as one set")
-    sp.add_argument("--split", choices=("dev", "test", "test2", "test3", "test4", "test5",
-                                        "test6", "test7", "test8", "test9", "test10"),
+    sp.add_argument("--split", choices=tuple(SPLITS),
                     help="the evaluation split's files (config/eval: dev = the own set, "
-                         "dev/, test2/-test9/; test, test2-test10: blind, each scored once, "
-                         "test2-test9 then joined dev)")
+                         "dev/, test2/-test10/; test, test2-test11: blind, each scored once, "
+                         "test2-test10 then joined dev)")
     sp.add_argument("--eval-map", action="append", metavar="KEY=PATH",
                     help="override a map the evaluation file names")
     llm_opts(sp)

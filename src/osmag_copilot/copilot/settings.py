@@ -19,7 +19,7 @@ from ..planning.passage_graph import GraphConfig
 from ..planning.passage_planner import D_SOFT
 from .llm.backend import LLMConfig
 from .mission.loop import SOFT_DETOUR, MissionConfig
-from .notices.profile import RobotProfile
+from .notices.profile import SITE_NAMES, RobotProfile
 from .passage_cost import CostParams
 
 DEFAULT_EXPERIENCE_FILE = "~/.ros/osmag_copilot/experience.json"
@@ -52,6 +52,7 @@ class Settings:
     networked: bool = True                # needs the network: Wi-Fi works there are soft
     wheeled: bool = True                  # on wheels: wet or slippery floors are soft
     carries_payload: bool = True          # carries things: crowds are soft
+    site_names: str = ",".join(SITE_NAMES)   # the building's own names (comma-separated)
     # passage costs pc_i and d_soft
     d_soft: float = D_SOFT
     soft_detour: float = SOFT_DETOUR      # route around areas to try to avoid up to this ratio
@@ -117,7 +118,9 @@ class Settings:
 
     def robot_profile(self) -> RobotProfile:
         return RobotProfile(networked=self.networked, wheeled=self.wheeled,
-                            carries_payload=self.carries_payload, stairs=self.stairs_ok)
+                            carries_payload=self.carries_payload, stairs=self.stairs_ok,
+                            site_names=tuple(n.strip() for n in self.site_names.split(",")
+                                             if n.strip()))
 
     def mission_config(self) -> MissionConfig:
         return MissionConfig(approval_rounds=self.approval_rounds,

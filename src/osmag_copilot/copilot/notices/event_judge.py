@@ -15,7 +15,7 @@ from __future__ import annotations
 import re
 from dataclasses import replace
 from datetime import datetime, timedelta
-from typing import Dict, FrozenSet, List, Optional, Sequence, Set, Tuple
+from typing import AbstractSet, Dict, FrozenSet, List, Optional, Sequence, Set, Tuple
 
 from ...map.area import AreaType, VerticalKind
 from . import notice_semantics as ns
@@ -174,11 +174,13 @@ def _narrowed_in_notice(read: List[Tuple[str, List[Mention]]]
     for p in named:
         if p.kind in ("usage", "alias"):
             for q in named:                  # 'the corridor' after 'the D sector corridor'
-                if q.areas <= p.areas and (q.phrase.rstrip("s") == p.phrase.rstrip("s") or
-                                           q.kind in ("usage", "alias") and
-                                           (q.phrase.endswith(" " + p.phrase) or
-                                            CJK_RE.match(p.phrase) and q.phrase != p.phrase
-                                            and q.phrase.endswith(p.phrase))):
+                within = q.areas <= p.areas or q.phrase == p.phrase and \
+                    bool(q.areas & p.areas) and len(q.areas) < len(p.areas)
+                if within and (q.phrase.rstrip("s") == p.phrase.rstrip("s") or
+                               q.kind in ("usage", "alias") and
+                               (q.phrase.endswith(" " + p.phrase) or
+                                CJK_RE.match(p.phrase) and q.phrase != p.phrase
+                                and q.phrase.endswith(p.phrase))):
                     best = narrowest.get(p.phrase)
                     if best is None or len(q.areas) < len(best):
                         narrowest[p.phrase] = q.areas
@@ -188,8 +190,8 @@ def _narrowed_in_notice(read: List[Tuple[str, List[Mention]]]
         every_floor = bool(ALL_FLOORS.search(_norm(sentence)))
         for p in places:
             best = narrowest.get(p.phrase)
-            if p.kind in ("usage", "alias") and best is not None and best < p.areas and \
-                    not every_floor:
+            if p.kind in ("usage", "alias") and best is not None and best & p.areas and \
+                    best != p.areas and len(best) < len(p.areas) and not every_floor:
                 p = Mention(p.phrase, p.kind, best, p.vague, p.start, p.end, p.level)
             fixed.append(p)
         out.append((sentence, fixed))
@@ -370,9 +372,14 @@ class EventJudge:
         kind = find_mentions(lexicon, "corridor")
         self.corridors = frozenset(a for a in m.leaf_ids if m.areas[a].area_type is
                                    AreaType.CORRIDOR) | (kind[0].areas if kind else frozenset())
+        lobby = find_mentions(lexicon, "lobby")
+        self.passages = self.corridors | (lobby[0].areas if lobby else frozenset())
+        balcony = find_mentions(lexicon, "balcony")       # places open to the weather
+        self.exposed = balcony[0].areas if balcony else frozenset()
         # building codes the map's names start with ('E1d-F1-13', 'SBa-F1-01': e1, sb)
         self.codes = frozenset(c.lower() for a in m.areas.values()
                                for c in re.findall(r"^([A-Za-z]+\d*)", a.name or ""))
+        self.numbers = frozenset(re.sub(r"^[a-z]+", "", c) for c in self.codes) - {""}
 
     def judge(self, msg: Message, now: datetime, events: Sequence[Event] = ()
               ) -> Judgement:
@@ -442,8 +449,9 @@ class EventJudge:
             roles = [r for r in roles if r.role != "restricted"]
             hard, soft = set(), set()
         open_, instead = _kept_open(roles, "unaffected"), _kept_open(roles, "alternative")
-        if open_ or instead:           # 'the 2nd floor is closed; room 201 stays open'
-            roles = [_kept_out(r, open_, instead) for r in roles]
+        venues = self._superseded(roles, whole)
+        if open_ or instead or venues:   # 'the 2nd floor is closed; room 201 stays open'
+            roles = [_kept_out(r, open_, instead) for r in roles if r not in venues]
             roles = [r for r in roles if r.areas]
             hard = {a for r in roles if r.role == "restricted" and r.strength == ns.HARD
                     for a in r.areas}
@@ -454,6 +462,17 @@ class EventJudge:
         correction = ns.find(ns.CORRECTION, _norm(whole), asserted=False)
         if open_ & tracked and correction:
             lifted |= open_ & tracked      # 'Correction: … 2C-207 is not affected'
+            if not hard | soft:            # '… in room 1D-106, not in 1D-104': the new room
+                hard, soft, was = self._new_places(specific, roles, events, lifted, tracked)
+                if was is not None:        # in its own window, else in the corrected one's
+                    restricting.append(_body(msg.subject + "\n" + msg.text))
+                    named.append("the corrected places")
+                    cues.append("a correction's new place")
+                    timed = has_time(whole)
+                    roles += [replace(r, start=None if timed else was.start,
+                                      end=None if timed else was.end)
+                              for r in _restricted_roles("the corrected places", hard, soft,
+                                                         "correction")]
         lifted -= hard | soft
         kept = _rest_kept(msg.text) if lifted and not hard | soft else None
         if kept and (has_time(kept) or re.search(r"\d:\d\d|\d\s*(?:点|uhr)", kept.lower())):
@@ -466,12 +485,15 @@ class EventJudge:
             restricting.append(kept)
             cues.append("the rest stays restricted")
             roles += _restricted_roles("the others", hard, soft, "closure")
-        moved = self._rescheduled(msg, events, bool(correction and not (hard | soft | lifted)))
+        moved = self._rescheduled(msg, events, bool(correction and not (hard | soft)),
+                                  frozenset().union(*(p.areas for p in specific)))
         if moved is not None:              # 'Correction: the closure is on Thursday'
             hard, soft = set(moved.areas), set(moved.soft_areas) - set(moved.areas)
             lifted = hard | soft
-            restricting.append(_body(msg.subject + "\n" + msg.text))
-            named.append(f"the places of {moved.name}")
+            body = _body(msg.subject + "\n" + msg.text)
+            restricting.append(" ".join(t for t in _sentences(body) if has_time(t) and
+                                        not ns.available(_norm(t))) or body)
+            named.append(f"the places of {moved.name}")    # (not 'on Tuesday … open')
             cues.append(f"a new time for {moved.name}")
             roles += _restricted_roles(moved.name, hard, soft, "correction")
         if lifted & tracked:         # an end lifts what was restricted, not its landmarks
@@ -489,13 +511,14 @@ class EventJudge:
         with another role (the alternative, unaffected, where something is) and the
         landmarks go to ``role_log``."""
         out: List[Mention] = []
-        parts = _clauses(sentence)
+        parts = self._qualifiers_joined(_clauses(sentence))
         lows = [_norm(c) for c in parts]
         ends = ns.end_cue(_norm(sentence))     # '已修复，现恢复正常使用': an end, not 'as usual'
         roles = [None if r == "unaffected" and ends else r for r in map(ns.role, lows)]
         for i in range(len(parts) - 2, -1, -1):      # 'X and Y are not affected'
             if roles[i] is None and roles[i + 1] == "unaffected" and \
                     not ns.rejected(lows[i + 1]) and \
+                    not self._denies_own(parts[i + 1], lows[i + 1]) and \
                     not ns.restricting_cue(lows[i]) and \
                     not ns.find(ns.SERVICES, lows[i + 1], asserted=False):  # '有线网络不受影响
                 roles[i] = roles[i + 1]
@@ -523,7 +546,7 @@ class EventJudge:
                                        kind=p.kind)
                              for p in said if p.areas and p.kind != "floor"]
             if why or ns.foreign(_blank(clause, found)) or self._other_floor(low) or \
-                    self._other_building(low):
+                    self._other_building(low, clause):
                 continue
             other = [p for p in found if _sub_kind(low, p) or _organisation(clause, p)]
             found = sectors_of(low, [p for p in found if not p.vague and p not in other and
@@ -574,6 +597,43 @@ class EventJudge:
                        Mention("the whole building", "universal", self.all_leaves))
         return qualify_floors(out, self.lexicon)
 
+    def _qualifiers_joined(self, parts: List[str]) -> List[str]:
+        """Clauses that are only a sector or floor joined to the clause after them ('C
+        sector, 2nd floor main corridor'): they say where its places are."""
+        out: List[str] = []
+        for part in parts:
+            if out and self._only_where(out[-1]):
+                out[-1] = out[-1] + " " + part
+            else:
+                out.append(part)
+        return out
+
+    def _only_where(self, clause: str) -> bool:
+        """Whether every word of a clause is a sector or floor it names."""
+        words = _norm(clause).split()
+        found = find_mentions(self.lexicon, clause)
+        return bool(words) and bool(found) and all(m.kind in ("sector", "floor")
+                                                   for m in found) and \
+            sum(m.end - m.start for m in found) >= len(words)
+
+    def _superseded(self, roles: List[PlaceRole], whole: str) -> List[PlaceRole]:
+        """Restrictions the notice itself narrows: the room where a crowd's event is held
+        when another clause names the passages the crowd fills ('在报告厅召开大会，会后大厅
+        人员密集': only the passages are to be avoided), and every outdoor area for a
+        weather word when it closes the places open to the weather it means ('大风预警…
+        阳台临时关闭')."""
+        restricted = [r for r in roles if r.role == "restricted"]
+        crowd = [r for r in restricted if r.category == "crowd" and r.strength == ns.SOFT]
+        out: List[PlaceRole] = []
+        if any(set(r.areas) <= self.passages for r in crowd):
+            crowded = [c for c in map(_norm, _clauses(whole)) if ns.find(ns.CROWD.cues, c)]
+            out = [r for r in crowd if not set(r.areas) & self.passages and
+                   not any(f" {r.place} " in f" {c} " for c in crowded)]
+        if any(r.areas and set(r.areas) <= self.exposed for r in restricted):
+            out += [r for r in restricted if r.category == "weather" and
+                    frozenset(r.areas) == self.outdoor]
+        return out
+
     def _in_front_of(self, m: Mention) -> Mention:
         """The passages right outside a place ('1D-105 门口', 'in front of 2B-203'): the
         corridors touching it on its floor, or the place itself when none does."""
@@ -585,13 +645,32 @@ class EventJudge:
             if touching and len(m.areas) <= 3 else m
 
     @staticmethod
-    def _rescheduled(msg: Message, events: Sequence[Event], correcting: bool
-                     ) -> Optional[Event]:
-        """The tracked event a correction that names no place but a new time moves
-        ('Correction: the closure is on Thursday, not Wednesday'): the latest one, when
-        the correction speaks of a restriction (not 'the talk is on Thursday')."""
+    def _new_places(specific: List[Mention], roles: List[PlaceRole], events: Sequence[Event],
+                    lifted: AbstractSet[str], tracked: AbstractSet[str]
+                    ) -> Tuple[Set[str], Set[str], Optional[Event]]:
+        """(hard, soft, the event corrected): the precise places a correction names with
+        no role of their own when it lifts a tracked place ('the fume hood will be
+        replaced in room 1D-106, not in 1D-104'), with the strength the lifted place had."""
+        said = {a for r in roles for a in r.areas}
+        new = {a for p in specific for a in p.areas} - said - set(tracked)
+        ev = max((e for e in events if lifted & set(e.areas + e.soft_areas)),
+                 key=lambda e: e.start, default=None)
+        if not new or ev is None:
+            return set(), set(), None
+        return (new, set(), ev) if lifted & set(ev.areas) else (set(), new, ev)
+
+    @staticmethod
+    def _rescheduled(msg: Message, events: Sequence[Event], correcting: bool,
+                     named: AbstractSet[str] = frozenset()) -> Optional[Event]:
+        """The tracked event a correction that restricts nothing but gives a new time
+        moves ('Correction: the closure is on Thursday, not Wednesday'; 'the works in
+        2A-201 to 2A-204 have been moved to Wednesday; on Tuesday the rooms are open'):
+        the latest one of those whose places it names (``named``), when it names none
+        and speaks of a restriction (not 'the talk is on Thursday')."""
         text = msg.subject + " " + msg.text
-        if not correcting or not events or not has_time(text) or not any(
+        if named:                          # all of them places of one tracked event
+            events = [e for e in events if named <= set(e.areas + e.soft_areas)]
+        if not correcting or not events or not has_time(text) or not named and not any(
                 ns.find(cat.cues, _norm(text), asserted=False) for cat in ns.RESTRICTING):
             return None                    # ('封闭时间改为周四': of the closure's time)
         return max(events, key=lambda e: e.start)
@@ -639,13 +718,23 @@ class EventJudge:
         floors = {int(n) for n in re.findall(r"\bfloor (\d+)\b", low)}
         return bool(floors) and min(floors) > len(self.levels)   # floors counted from 1
 
-    def _other_building(self, low: str) -> bool:
+    def _denies_own(self, clause: str, low: str) -> bool:
+        """Whether a clause denies a restriction of a precise place of its own ('Z 不施工'):
+        what it says is of that place, not of the clauses before it."""
+        return any(ns.find(cat.cues, low, asserted=False) and not ns.find(cat.cues, low)
+                   for cat in ns.RESTRICTING) and \
+            any(m.kind in ("name", "room_number", "occupant")
+                for m in find_mentions(self.lexicon, clause))
+
+    def _other_building(self, low: str, clause: str) -> bool:
         """A clause about a building by a code the map's names do not start with ('E3楼',
-        'building E3', 'Gebäude E3'): its places are elsewhere."""
+        'building E3', 'Gebäude E3'), or about another school's building: its places are
+        elsewhere."""
         codes = re.findall(r"\b([a-z]\d+) ?(?:楼|号楼|building|gebaeude)|"
                            r"\b(?:building|gebaeude) ([a-z]\d+)\b", low)
         named = {a or b for a, b in codes}
-        return bool(named) and not named & self.codes
+        return bool(named) and not named & self.codes or \
+            ns.other_school(clause, self.profile.site_names, self.numbers) is not None
 
     def _clause_ends(self, said: str, places: List[Mention]
                      ) -> Tuple[Set[str], List[Mention]]:

@@ -172,10 +172,25 @@ def floor_qualifiers(words_text: str, found: List[Mention]) -> List[Mention]:
             if noun in PART_NOUNS or placeish and unnamed and not later and not owner and (
                     m.kind == "floor" or foreign):   # '二楼全部房间及走廊': the corridors too
                 continue
-            if m.kind == "floor" and _locates_unknown(words, m, found):
+            if m.kind == "floor" and (_locates_unknown(words, m, found) or
+                                      _destination(words, m)):
                 continue
         out.append(m)
     return out
+
+
+# a floor something is sent to ('both elevators are sent to the ground floor and locked',
+# '电梯迫降至一楼'): where it goes, not which of them is meant
+_SENT = {"sent", "moved", "brought", "returned", "lowered", "taken", "driven", "parked",
+         "go", "goes", "run", "runs", "gefahren", "geschickt", "迫降", "降", "返回", "回到",
+         "停靠", "停"}
+_TO = {"to", "down", "zum", "zur", "ins", "in", "至", "到", "于", "在"}
+
+
+def _destination(words: List[str], m: Mention) -> bool:
+    """Whether the floor ``m`` is where something is sent."""
+    lead = [w for w in words[max(0, m.start - 4):m.start] if w not in ("the", "das", "den")]
+    return len(lead) >= 2 and lead[-1] in _TO and lead[-2] in _SENT
 
 
 _LOCATING = {"on", "in", "im", "auf", "at", "am"}

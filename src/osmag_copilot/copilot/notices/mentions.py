@@ -28,7 +28,8 @@ USAGE_WORDS: Tuple[Tuple[str, ...], ...] = (
      "lavatories", "卫生间", "厕所", "洗手间", "toilette", "toiletten", "wc", "waschraum",
      "waschraeume"),
     ("shower", "showers", "shower room", "淋浴", "淋浴间", "dusche", "duschen"),
-    ("lobby", "foyer", "entrance hall", "大厅", "门厅", "大堂", "eingangshalle"),
+    ("lobby", "foyer", "entrance hall", "main hall", "大厅", "门厅", "大堂", "eingangshalle",
+     "haupthalle"),
     ("accessible toilet", "disabled toilet", "accessible restroom", "残卫", "无障碍卫生间",
      "无障碍厕所", "behindertentoilette", "barrierefreie toilette"),
     ("main corridor", "main corridors", "主走廊", "主通道", "hauptflur", "hauptkorridor"),
@@ -48,7 +49,8 @@ USAGE_WORDS: Tuple[Tuple[str, ...], ...] = (
 NAME_CODES = {"wr": "toilet", "mr": "toilet", "wc": "toilet", "bal": "balcony",
               "cor": "corridor", "shower": "shower"}
 OUTDOOR_WORDS = ("outdoor area", "outdoor areas", "outdoors", "室外", "室外区域", "户外",
-                 "楼外", "aussengelaende", "aussenbereich", "im freien")
+                 "楼外", "aussengelaende", "aussenbereich", "im freien", "the grounds",
+                 "campus grounds", "school grounds", "gelaende", "campusgelaende")
 _CN_NUM = {"一": 1, "二": 2, "两": 2, "三": 3, "四": 4, "五": 5, "六": 6, "首": 1, "七": 7,
            "八": 8, "九": 9, "十": 10}
 _DE_ORD = {"erste": 1, "zweite": 2, "dritte": 3, "vierte": 4}

@@ -34,7 +34,7 @@ from __future__ import annotations
 import re
 from dataclasses import dataclass
 from functools import lru_cache
-from typing import Dict, Optional, Tuple
+from typing import Dict, FrozenSet, Optional, Tuple
 
 from .segment import CJK, CJK_RE, compact
 
@@ -74,7 +74,7 @@ OUTAGE = Category("outage", HARD, (
     r"out of (?:service|order|operation)", r"outages?",
     r"not (?:be )?(?:in service|in operation|operat\w*|work\w*|running|run|available)",
     r"unavailable", r"stopped", r"suspended", r"interrupted", r"broken(?: down)?",
-    r"(?:is|are|be|go|goes) down", r"shut down"))
+    r"(?:is|are|be|go|goes) down", r"shut down", r"(?:switched|turned|powered) (?:off|down)"))
 CROWD = Category("crowd", SOFT, (
     r"part(?:y|ies)", r"celebrat\w*", r"ceremon\w*", r"reception(?!\s+desk)",
     r"gathering\w*", r"crowd\w*", r"exhibition\w*", r"fairs?", r"festival\w*",
@@ -88,7 +88,8 @@ WORKS = Category("works", SOFT, (
 CLEANING = Category("cleaning", SOFT, (
     r"clean\w*", r"wax\w*", r"polish\w*", r"mop\w*", r"wet floors?", r"wet", r"slippery"))
 AVOIDANCE = Category("avoidance", SOFT, (
-    r"avoid\w*", r"refrain\w*", r"stay clear", r"keep clear", r"minimi[sz]e"))
+    r"avoid\w*", r"refrain\w*", r"stay clear", r"keep clear", r"minimi[sz]e",
+    r"(?:route|steer|drive|go|walk|detour)\w* (?:\w+ ){0,5}around"))
 WEATHER = Category("weather", SOFT, (
     r"rain\w*", r"storm\w*", r"thunder\w*", r"lightning", r"typhoons?", r"hurricanes?",
     r"snow\w*", r"ic[ey]", r"hail\w*", r"blizzards?", r"gales?", r"strong winds?",
@@ -165,7 +166,8 @@ _DE_ZH: Dict[str, Tuple[str, ...]] = {
                     "闲人免进", "非请勿入", "谢绝入内", "谢绝进入",
                     # '千万别从 M1528 走' (not the hedged '尽量别从这条走廊过')
                     "(?<!尽量)(?<!最好)(?:别|不要|不准|不许|请勿)从[^，。；]{1,16}(?:走|过|经过|通过)"),
-    "outage": (r"ausser betrieb", r"defekt", r"nicht zur verfuegung",
+    "outage": (r"ausser betrieb", r"defekt", r"abgeschaltet", r"ausgeschaltet",
+               r"nicht zur verfuegung",
                r"kein\w* (?:\w+ )?zur verfuegung", r"gestoert", r"nicht in betrieb", r"ausfall\w*",
                "停用", "停运", "暂停使用", "故障", "停止运行", "无法使用", "不能使用",
                "停止使用", "暂停运行", "中断"),
@@ -187,7 +189,8 @@ _DE_ZH: Dict[str, Tuple[str, ...]] = {
     "avoidance": (r"meiden", r"vermeiden", r"umgehen", r"(?:moeglichst|nach moeglichkeit|wenn "
                   r"moeglich) nicht (?:zu )?(?:benutzen|nutzen|betreten|durchqueren)",
                   "绕行", "避开", "尽量不要", "尽量避免",
-                  "避免", "减少通行", "绕开", "(?:尽量|最好)(?:别|不要)"),
+                  "避免", "减少通行", "绕开", "(?:尽量|最好)(?:别|不要)", r"frei ?(?:zu ?)?halten",
+                  r"freizuhalten"),
 }
 _GERMAN_COMPOUND = re.compile(r"^[a-z]")      # German cues also end a compound word
 
@@ -264,6 +267,12 @@ REPORTED = DENIAL + (r"(?:it is|it was|was|were|has been) (?:said|claimed|report
                      r"(?:yesterday|earlier|previous|last) s? (?:mail|e mail|message|notice)",
                      "之前的通知", "昨天的通知", "此前通知", "上一条通知")
 # roles of a clause's places besides "restricted"
+# words of a day or time: a thing 'moved to Wednesday' is rescheduled, not relocated
+_DAY_WORDS = (r"monday|tuesday|wednesday|thursday|friday|saturday|sunday|tomorrow|today|"
+              r"tonight|next|later|\d|montag|dienstag|mittwoch|donnerstag|freitag|samstag|"
+              r"sonntag|morgen|naechste\w*|januar|februar|maerz|january|february|march|april|"
+              r"may|june|july|august|september|october|november|december")
+_DAY_WORDS_ZH = r"\s?(?:周|星期|礼拜|下周|明天|后天|今天|今晚|明晚|下午|上午|晚上|[0-9一二三四五六七八九十]+\s?[月日号点:：])"
 ALTERNATIVE = (r"instead", r"please use", r"detour", r"alternative\w*",
                r"(?:go|walk|drive|pass|detour|route\w*|leave|exit|evacuate) (?:via|through|"
                r"by way of)",
@@ -271,8 +280,10 @@ ALTERNATIVE = (r"instead", r"please use", r"detour", r"alternative\w*",
                "经[^，。；]{1,12}(?:疏散|撤离)", "沿[^，。；]{1,12}(?:疏散|撤离)",
                "从[^，。；]{1,12}(?:疏散|撤离)",
                "走[^，。；]{1,16}(?:过去|通过|绕过去)", "绕行(?=\\s?[^，。；！？\\s])",
-               r"(?:moved|move|moves|relocated) to", r"verlegt", r"ausweichen (?:auf|in)",
-               "改到", "改在", "移至", "搬到", "改至",
+               r"(?:moved|move|moves|relocated|postponed) to(?! (?:the )?(?:" + _DAY_WORDS + r"))",
+               r"verlegt(?! (?:auf|zum|zur|am|an) (?:den )?(?:" + _DAY_WORDS + r"))",
+               r"ausweichen (?:auf|in)",
+               "(?:改到|改在|移至|搬到|改至)(?!" + _DAY_WORDS_ZH + ")",
                r"divert\w*", r"reroute\w*", r"stattdessen", r"ausweich\w*", r"umleitung",
                r"bitte (?:den|die|das) \w+ (?:benutzen|nutzen)", "请走", "改走", "绕行至",
                "绕道", "请使用", "改用", "可使用", "可走", "改道", "请从", "经由", "请改",
@@ -284,7 +295,7 @@ _INSTEAD = (r"instead", r"stattdessen", "改为", "改走", "改用", "改乘")
 LOCATION = (r"collect\w*", r"pick(?:ed)? up", r"hand(?:ed)? out", r"sign in",
             r"assembly point", r"meeting point", r"sammelplatz", r"treffpunkt", "集合点",
             r"register(?!ed\b)\w*", r"abhol\w*", r"abgeholt", r"ausgegeben", "领取", "取件",
-            "签到", "报名", "取回", "登记", "集合", "暂存", "寄存",
+            "签到", "报名", "取回", "登记", "集合", "暂存", "寄存", "放在", "放到", "放于",
             r"(?:parcels?|packages?|deliveries|mail|post|pakete?) (?:\w+ ){0,5}(?:at|held|kept|"
             r"stored|left|waiting)\b")
 
@@ -298,7 +309,8 @@ KEPT_WITH_SERVICE = (CLOSURE, RENOVATION, SAFETY, PROHIBITION)
 # ('during the works the Wi-Fi may drop', 'busy after the alarm', '施工期间'): neither
 # asserts its category
 _NEGATED_EN = re.compile(r"\b(?:not|no|nothing|never|nor|without|nicht|nichts|kein\w*|nie|"
-                         r"(?:isn|aren|wasn|won|don|doesn|didn) t)\s+(?:\w+\s+)?$")
+                         r"(?:isn|aren|wasn|won|don|doesn|didn) t)\s+(?:\w+\s+)?$|"
+                         r"\b(?:nothing|nichts)\s+(?:\w+\s+){2}$")   # 'nothing inside is closed'
 _DENIED_AFTER = re.compile(r"^\s*(?:ist|sind|wird|werden|is|are)\s+(?:nichts|nothing)\b")
 _NEGATED_ZH = re.compile(r"(?:不|未|无需|没有|并未|不会|不再|不在|并不|非|"
                          r"是否会?|是不是|有没有|会不会)$")     # a question: '是否封闭'
@@ -513,6 +525,36 @@ _ORGANISATION = re.compile(r"^\W*(?:(?:and|&|und)\s+)?(?:\w+\s+){0,2}(?:cent(?:e
                            r"verwaltung|abteilung)\b|^\s*" + ORGANISATION_ZH)
 
 
+# a school of the campus named with its building or a part of it ('生命科学与技术学院（SLST）
+# 大楼', '物质学院一楼大厅', 'School of Life Science and Technology building'), and a
+# numbered building ('2号楼'): the school's name is kept to tell it from the map's own
+_SCHOOL_ZH = re.compile(f"([{CJK}]{{2,12}}?)学院(?=(?:[（(][^）)]{{1,12}}[）)])?(?:大楼|楼|"
+                        f"[0-9一二三四五六七八九十]+号楼|的|[一二三四五六七八九]楼|[一二三四五六七八九]层|"
+                        f"大厅|电梯|楼梯|走廊|门厅|大堂|实验室|教室|报告厅|会议室|卫生间|办公室))")
+_SCHOOL_EN = re.compile(r"\bschool of ((?:\w+ ){1,6}?)(?:\(\w+\) )?(?:building|bldg)\b")
+_NUMBERED_BUILDING = re.compile(f"(?:^|[^{CJK}a-z0-9])([{CJK}]{{0,12}}?)"
+                                f"([0-9]+|[一二三四五六七八九十])号楼(?![梯层])")
+_ZH_DIGITS = "一二三四五六七八九十"
+
+
+def other_school(text: str, site_names: Tuple[str, ...], numbers: FrozenSet[str] = frozenset()
+                 ) -> Optional[str]:
+    """The building of another school than the map's own (``site_names``) that the
+    clause ``text`` (as written) names, or a numbered building ('3号楼') whose number is
+    not one of the map's own buildings (``numbers``, 'E1' -> '1'), or None."""
+    low = text.lower()
+    own = [n.lower() for n in site_names]
+    for name in [m.group(1) for m in _SCHOOL_ZH.finditer(low)] + \
+            [m.group(1) for m in _SCHOOL_EN.finditer(low)]:
+        if not any(n in name for n in own):
+            return name.strip()
+    for m in _NUMBERED_BUILDING.finditer(low):
+        number = m.group(2) if m.group(2).isdigit() else str(_ZH_DIGITS.index(m.group(2)) + 1)
+        if number not in numbers and not any(n in m.group(1) for n in own):
+            return m.group(0).strip()       # not '信息学院1号楼D区' nor E1's '1号楼'
+    return None
+
+
 def foreign(text: str) -> Optional[str]:
     """A facility the notice names outside this map (in text with its map places blanked),
     unless it only names an organisation."""
@@ -526,5 +568,5 @@ def foreign(text: str) -> Optional[str]:
 
 
 __all__ = ["Category", "Reading", "read", "end_cue", "available", "role", "rejected",
-           "foreign", "find",
+           "foreign", "other_school", "find",
            "HARD", "SOFT"]

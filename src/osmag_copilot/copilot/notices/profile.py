@@ -10,10 +10,19 @@
   that takes none is not restricted by a closure of stairs, which it never uses.
 
 All default to true (``Settings.networked``, ``wheeled``, ``carries_payload``).
+
+- ``site_names``: the names the campus gives the building the map covers (its school's
+  name or short name, ``Settings.site_names``, comma-separated); a place qualified by the
+  building of another school ('生命科学与技术学院（SLST）大楼', 'School of Life Science
+  building') is elsewhere. The default names the paper's building, ShanghaiTech's School
+  of Information Science and Technology (SIST).
 """
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import Tuple
+
+SITE_NAMES: Tuple[str, ...] = ("SIST", "信息", "information science")
 
 
 @dataclass(frozen=True)
@@ -24,6 +33,7 @@ class RobotProfile:
     wheeled: bool = True
     carries_payload: bool = True
     stairs: bool = False
+    site_names: Tuple[str, ...] = SITE_NAMES
 
     def describe(self) -> str:
         """The profile in words (the LLM prompt's robot line)."""
@@ -37,4 +47,4 @@ class RobotProfile:
         return "; ".join(parts)
 
 
-__all__ = ["RobotProfile"]
+__all__ = ["RobotProfile", "SITE_NAMES"]

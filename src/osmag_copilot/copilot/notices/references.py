@@ -109,6 +109,18 @@ def _referring(words: List[str], m: Mention) -> bool:
     return i >= 0 and words[i] in _DEMONSTRATIVES
 
 
+def _just_named(words: List[str], m: Mention, found: List[Mention]
+                ) -> Optional[FrozenSet[str]]:
+    """The precise places named right before the demonstrative of the kind word ``m``
+    ('1B-101 to 1B-105, these rooms'), when the kind holds them."""
+    i = m.start - 1
+    if i >= 1 and words[i] in _MEASURES:
+        i -= 1
+    before = [q for q in found if q.kind in ("name", "room_number") and i - 1 <= q.end <= i]
+    areas = frozenset().union(*(q.areas for q in before)) if before else frozenset()
+    return areas if areas and areas & m.areas else None
+
+
 def resolve_references(low: str, found: List[Mention], refs: Dict[str, FrozenSet[str]]
                        ) -> Tuple[List[Mention], Set[Tuple[str, int]]]:
     """A clause's places with each kind word after a demonstrative standing for what the
@@ -122,8 +134,9 @@ def resolve_references(low: str, found: List[Mention], refs: Dict[str, FrozenSet
             kin = [areas for key, areas in refs.items()     # precise places of its kind
                    if key.startswith("#") and areas <= m.areas]
             several = m.phrase.endswith("s") or words[m.start - 1] in _MEASURES
-            meant = refs.get(m.phrase) or (frozenset().union(*kin) if several and kin
-                                           else kin[-1] if kin else None)
+            just = _just_named(words, m, found)     # 'E2-F1-08 到 E2-F1-12 这几间微型教室'
+            meant = just or refs.get(m.phrase) or (frozenset().union(*kin) if several and kin
+                                                   else kin[-1] if kin else None)
             if meant:
                 resolved.add((m.phrase, m.start))
                 m = Mention(m.phrase, m.kind, meant, False, m.start, m.end, m.level)

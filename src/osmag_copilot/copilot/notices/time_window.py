@@ -68,7 +68,8 @@ _CONDITION_RE = re.compile(
     r"待.{0,12}(?:修复|处理完毕|完成|合格|解除)|(?:修复|处理完毕)(?:之前|前|为止)|"
     r"(?:直到|直至)[^，。；\d]{0,12}(?:完成|修复|结束|恢复|处理完毕|解除)|(?:完成|修好)(?:之前|前|为止)|"
     r"(?:修复|修好|完成)后(?:恢复|再开放|开放|另行通知)|"
-    r"\bsobald\b[^.\n]{0,40}\bwieder\b",
+    r"\bsobald\b[^.\n]{0,40}\bwieder\b|(?:等待|等候)[^，。；\d]{0,12}(?:处理|排除|确认|检查|排查)|"
+    r"\bpending\b[^.\d]{0,30}\b(?:inspection|clearance|investigation|repair|check)\b",
     re.IGNORECASE)
 _WORDS = {"one": 1, "a": 1, "two": 2, "three": 3, "four": 4, "five": 5, "six": 6,
           "seven": 7, "eight": 8, "nine": 9, "ten": 10, "half a": 0.5}
@@ -358,6 +359,13 @@ def english(text: str) -> str:
     t = re.sub(r"(\d{1,2}:\d{2})\s+(tomorrow|the next day)(?:\s+morning)?", r" \2 \1 ", t,
                flags=re.IGNORECASE)                       # '04:00 tomorrow morning'
     t = re.sub(r"(^|[^\d\s:])(\s*)\bto\s+(?=\d{1,2}:\d{2})", r"\1\2 until ", t)   # '封闭至下午5点'
+    weekday = "|".join(_WEEKDAYS)
+    t = re.sub(rf"\b(\d{{1,2}})(?:st|nd|rd|th)?(\s+(?:and|&|or)\s+(?:(?:{weekday})\s+)?)"
+               rf"(?=\d{{1,2}}(?:st|nd|rd|th)?\s+(?:of\s+)?({_MONTHS})\b)",
+               lambda m: f"{m.group(1)} {m.group(3)}{m.group(2)}", t,
+               flags=re.IGNORECASE)                      # 'Monday 16 and Tuesday 17 February'
+    t = re.sub(r"\b(moved|postponed|rescheduled|put off|pushed back|verschoben|verlegt)\s+"
+               r"(?:to|until|auf)\b", r"\1 on", t, flags=re.IGNORECASE)   # not 'until'
     day = rf"(?:(?:{'|'.join(_WEEKDAYS)})\b(?:[ ,]+(?:{_MONTHS})\s+\d{{1,2}}\b)?|" \
           rf"(?:{_MONTHS})\s+\d{{1,2}}\b|\d{{1,2}}\s+(?:{_MONTHS})\b)"
     t = re.sub(rf"[,，]?\s*(?:\b(?:and|but|und|aber)\s+)?(?:\bnot|\bnicht|而?不是|并非)\s*"
