@@ -1191,7 +1191,7 @@ def _compound_names_map():
     from conftest import build_xml, rect
     from osmag_copilot import parse
     names = ["E2-F1-13 微型教室", "E2-F1-14 微型教室", "E2-F1-15 空调机房", "E1c-F1-01 教学实验室",
-             "E1d-F1-05 教学实验室"]
+             "E1d-F1-05 教学实验室", "E2-F1-16 微型教室"]
     areas = [(n, rect(6 * i, 0, 6 * i + 6, 6), {}) for i, n in enumerate(names)]
     areas.append(("走道", rect(0, 6, 30, 9), {"osmAG:areaType": "corridor"}))
     doors = [(f"d{i}", (6 * i + 2, 6), (6 * i + 4, 6), n, "走道", {})
@@ -1260,6 +1260,8 @@ def test_another_schools_building_is_elsewhere_the_own_one_is_not(demo_map, pape
 def test_a_clause_denying_its_own_place_keeps_its_role_to_itself(demo_map):
     _, hard, _, _ = judged(demo_map, "2A-201 和 2A-202 周三施工，2A-203 不施工，正常使用。")
     assert hard == {"SBa-F2-01", "SBa-F2-02"}
+    decision, _, _, _ = judged(demo_map, "更换家具的房间为 2A-201 和 2A-202，2A-203 不施工，正常使用。")
+    assert [(r.place, r.role) for r in decision.mentions] == [("2a 203", "unaffected")]
     decision, hard, _, _ = judged(demo_map, "周三装修：2A-201，2A-202，均不受影响。")
     assert not hard
 
@@ -1326,7 +1328,7 @@ def test_a_correction_moving_its_places_to_a_new_day_or_to_a_new_room(demo_map):
 def test_a_kind_after_a_demonstrative_is_the_range_just_named():
     m = _compound_names_map()
     for text in ("E2-F1-13 到 E2-F1-15 这几间微型教室今晚断网，WiFi 不可用。",
-                 "微型教室断网\nE2-F1-13 到 E2-F1-15 这几间微型教室今晚断网，WiFi 不可用。"):
+                 "E2-F1-13 到 E2-F1-15 这几间微型教室今晚断网。其他微型教室不受影响。"):
         _, _, soft, _ = judged(m, text)
         assert soft == {"E2-F1-13 微型教室", "E2-F1-14 微型教室", "E2-F1-15 空调机房"}, text
 

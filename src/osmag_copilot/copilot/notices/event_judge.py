@@ -175,7 +175,7 @@ def _narrowed_in_notice(read: List[Tuple[str, List[Mention]]]
         if p.kind in ("usage", "alias"):
             for q in named:                  # 'the corridor' after 'the D sector corridor'
                 within = q.areas <= p.areas or q.phrase == p.phrase and \
-                    bool(q.areas & p.areas) and len(q.areas) < len(p.areas)
+                    frozenset() < q.areas & p.areas < p.areas   # '这几间微型教室' of a range
                 if within and (q.phrase.rstrip("s") == p.phrase.rstrip("s") or
                                q.kind in ("usage", "alias") and
                                (q.phrase.endswith(" " + p.phrase) or
@@ -190,8 +190,8 @@ def _narrowed_in_notice(read: List[Tuple[str, List[Mention]]]
         every_floor = bool(ALL_FLOORS.search(_norm(sentence)))
         for p in places:
             best = narrowest.get(p.phrase)
-            if p.kind in ("usage", "alias") and best is not None and best & p.areas and \
-                    best != p.areas and len(best) < len(p.areas) and not every_floor:
+            if p.kind in ("usage", "alias") and best is not None and \
+                    frozenset() < best & p.areas < p.areas and not every_floor:
                 p = Mention(p.phrase, p.kind, best, p.vague, p.start, p.end, p.level)
             fixed.append(p)
         out.append((sentence, fixed))
