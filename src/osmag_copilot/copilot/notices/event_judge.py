@@ -611,8 +611,10 @@ class EventJudge:
     def _only_where(self, clause: str) -> bool:
         """Whether every word of a clause is a sector or floor it names."""
         words = _norm(clause).split()
+        if not words or len(words) > 6:          # a short clause, or no need to look
+            return False
         found = find_mentions(self.lexicon, clause)
-        return bool(words) and bool(found) and all(m.kind in ("sector", "floor")
+        return bool(found) and all(m.kind in ("sector", "floor")
                                                    for m in found) and \
             sum(m.end - m.start for m in found) >= len(words)
 
