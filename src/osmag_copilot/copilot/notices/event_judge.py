@@ -111,7 +111,7 @@ _OTHERS = {"other", "others", "remaining", "rest", "übrigen", "uebrigen", "ande
 _STAYS = re.compile(r"\b(?:stay|stays|remain|remains)\s+(?:\w+\s+)?(?:closed|shut|blocked|"
                     r"locked|out of (?:service|order))\b|\bbleib\w*\s+(?:\w+\s+){0,4}"
                     r"(?:gesperrt|geschlossen|zu|ausser betrieb)\b|(?:仍然?|依然|继续|还)"
-                    r"(?:处于)?(?:封闭|关闭|停用|施工|维修)")
+                    r"(?:在|处于)?(?:封闭|关闭|停用|施工|维修|检修|做|进行|打扫|清洁|保洁)")
 
 
 def _rest_kept(text: str) -> Optional[str]:
@@ -225,6 +225,33 @@ def _named_in(low: str, places: Sequence[Mention]) -> List[Mention]:
     """The places whose phrase a normalised clause holds as whole words."""
     padded = f" {low} "
     return [p for p in places if p.phrase and f" {p.phrase} " in padded]
+
+
+# a kind word right before another ('大厅的三部电梯', 'the lobby elevators'): it says where
+# those are; between them only '的' or a count with its measure word
+_BETWEEN_KINDS = r"\s*(?:的)?\s*(?:(?:[一二两三四五六七八九十]|\d+)\s*(?:部|个|台|间|座)\s*)?"
+
+
+def _raw(phrase: str) -> str:
+    """A normalised phrase as a pattern on the written text (its words apart or joined)."""
+    return r"[\s\-]*".join(re.escape(w) for w in phrase.split())
+
+
+# words after 'outside' that make it a preposition ('right outside his door'), not the
+# outdoor area
+_DOORS = {"his", "her", "their", "its", "my", "our", "your", "door", "doors", "room",
+          "office", "lab", "entrance", "seiner", "ihrer", "der", "dem", "门口"}
+
+
+def _before_a_door(low: str, m: Mention) -> bool:
+    """Whether the place name ``m`` is 'outside' before a door or a room's owner."""
+    words = low.split()
+    rest = [w for w in words[m.end:m.end + 3] if w != "the"]
+    return m.phrase in ("outside", "draussen", "外面") and bool(rest) and rest[0] in _DOORS
+
+
+# the key that marks, among a notice's references, that it named another building
+_ELSEWHERE = "@elsewhere"
 
 
 def _blank(text: str, places: Sequence[Mention]) -> str:
@@ -530,6 +557,8 @@ class EventJudge:
         for clause, low, why in zip(parts, lows, roles):
             found, resolved = resolve_references(
                 low, each_of_part(low, find_mentions(self.lexicon, clause)), refs)
+            found = [m for m in self._kind_located_by_kind(clause, found)
+                     if not _before_a_door(low, m)]
             if not why and _about_parts(low):
                 why = "location"                  # 'windows in the labs must be closed'
             if why:
@@ -545,8 +574,14 @@ class EventJudge:
                                        end=when[1],
                                        kind=p.kind)
                              for p in said if p.areas and p.kind != "floor"]
-            if why or ns.foreign(_blank(clause, found)) or self._other_floor(low) or \
-                    self._other_building(low, clause):
+            facility = self._foreign(_blank(clause, found))
+            if self._other_building(low, clause) or facility and re.search(
+                    r"gebaeude|building|楼", facility):
+                refs[_ELSEWHERE] = frozenset()    # the notice is about another building:
+                continue                          # its later clauses with no precise place
+            if why or facility or self._other_floor(low) or \
+                    _ELSEWHERE in refs and not any(   # of this map are about it too
+                        p.kind in ("name", "room_number", "occupant", "sector") for p in found):
                 continue
             other = [p for p in found if _sub_kind(low, p) or _organisation(clause, p)]
             found = sectors_of(low, [p for p in found if not p.vague and p not in other and
@@ -597,16 +632,56 @@ class EventJudge:
                        Mention("the whole building", "universal", self.all_leaves))
         return qualify_floors(out, self.lexicon)
 
+    def _foreign(self, blanked: str) -> Optional[str]:
+        """A facility outside this map the clause names, not one of the map's own
+        numbered buildings ('SIST building 1' of a map whose names start with E1)."""
+        facility = ns.foreign(blanked)
+        numbers = set(re.findall(r"\d+", facility or ""))
+        return None if numbers and numbers <= self.numbers else facility
+
+    def _kind_located_by_kind(self, clause: str, found: List[Mention]) -> List[Mention]:
+        """The places of a clause without the kind words that only locate the next one,
+        which then stands for those of its kind touching them, if any do."""
+        low = clause.lower()
+        kinds = [m for m in found if m.kind in ("usage", "alias")]
+        swap: Dict[int, Optional[Mention]] = {}
+        for p, q in zip(kinds, kinds[1:]):
+            if q.start - p.end <= 2 and not p.areas & q.areas and re.search(
+                    _raw(p.phrase) + _BETWEEN_KINDS + _raw(q.phrase), low):
+                near = self._touching(q.areas, p.areas)
+                swap[id(p)] = None
+                swap[id(q)] = replace(q, areas=near) if near else q
+        return [swap.get(id(m), m) for m in found if swap.get(id(m), m) is not None]
+
+    def _touching(self, areas: FrozenSet[str], near: FrozenSet[str]) -> FrozenSet[str]:
+        """The ``areas`` whose polygons touch one of ``near`` on its floor."""
+        osm_map = self.lexicon.map
+        return frozenset(a for a in areas for b in near
+                         if osm_map.areas[a].level == osm_map.areas[b].level and
+                         osm_map.areas[a].polygon.distance(osm_map.areas[b].polygon) < 0.5)
+
     def _qualifiers_joined(self, parts: List[str]) -> List[str]:
         """Clauses that are only a sector or floor joined to the clause after them ('C
         sector, 2nd floor main corridor'): they say where its places are."""
         out: List[str] = []
         for part in parts:
-            if out and self._only_where(out[-1]):
+            if out and (self._only_where(out[-1]) or self._sector_then_floor(out[-1], part)):
                 out[-1] = out[-1] + " " + part
             else:
                 out.append(part)
         return out
+
+    def _sector_then_floor(self, before: str, clause: str) -> bool:
+        """Whether a clause ending with a sector is followed by one opening with a floor
+        ('in D sector, 2nd floor (rooms 1D-201 to 1D-208)'): one place, said in two."""
+        if not re.match(r"\W*(?:floor \d|(?:ground|first|second|third|\d+(?:st|nd|rd|th)) "
+                        r"floor)", _norm(clause)):
+            return False
+        last = find_mentions(self.lexicon, before)
+        first = find_mentions(self.lexicon, clause)
+        return bool(last and first) and last[-1].kind == "sector" and \
+            last[-1].end == len(_norm(before).split()) and first[0].kind == "floor" and \
+            first[0].start == 0
 
     def _only_where(self, clause: str) -> bool:
         """Whether every word of a clause is a sector or floor it names."""
@@ -614,8 +689,7 @@ class EventJudge:
         if not words or len(words) > 6:          # a short clause, or no need to look
             return False
         found = find_mentions(self.lexicon, clause)
-        return bool(found) and all(m.kind in ("sector", "floor")
-                                                   for m in found) and \
+        return bool(found) and all(m.kind in ("sector", "floor") for m in found) and \
             sum(m.end - m.start for m in found) >= len(words)
 
     def _superseded(self, roles: List[PlaceRole], whole: str) -> List[PlaceRole]:
@@ -736,7 +810,8 @@ class EventJudge:
                            r"\b(?:building|gebaeude) ([a-z]\d+)\b", low)
         named = {a or b for a, b in codes}
         return bool(named) and not named & self.codes or \
-            ns.other_school(clause, self.profile.site_names, self.numbers) is not None
+            ns.other_school(clause, self.profile.site_names + tuple(self.codes),
+                            self.numbers) is not None
 
     def _clause_ends(self, said: str, places: List[Mention]
                      ) -> Tuple[Set[str], List[Mention]]:

@@ -74,7 +74,8 @@ OUTAGE = Category("outage", HARD, (
     r"out of (?:service|order|operation)", r"outages?",
     r"not (?:be )?(?:in service|in operation|operat\w*|work\w*|running|run|available)",
     r"unavailable", r"stopped", r"suspended", r"interrupted", r"broken(?: down)?",
-    r"(?:is|are|be|go|goes) down", r"shut down", r"(?:switched|turned|powered) (?:off|down)"))
+    r"(?:is|are|be|go|goes) down", r"shut down", r"(?:switched|turned|powered) (?:off|down)",
+    r"(?:is|are|be) off (?=on|from|between|during|for|until|today|tonight|tomorrow)"))
 CROWD = Category("crowd", SOFT, (
     r"part(?:y|ies)", r"celebrat\w*", r"ceremon\w*", r"reception(?!\s+desk)",
     r"gathering\w*", r"crowd\w*", r"exhibition\w*", r"fairs?", r"festival\w*",
@@ -163,7 +164,7 @@ _DE_ZH: Dict[str, Tuple[str, ...]] = {
                     r"verboten", r"untersagt", "禁止", "请勿进入", "请勿通行", "不得进入",
                     "不得通行", "严禁", "勿入", "不要进入", "不要通行", "请勿使用", "不得使用",
                     "(?:请勿|不要|不得)[^，。；]{1,4}进入",          # '请勿开门进入'
-                    "闲人免进", "非请勿入", "谢绝入内", "谢绝进入",
+                    "闲人免进", "非请勿入", "谢绝入内", "谢绝进入", "谢绝[^，。；]{1,12}(?:进入|入内)",
                     # '千万别从 M1528 走' (not the hedged '尽量别从这条走廊过')
                     "(?<!尽量)(?<!最好)(?:别|不要|不准|不许|请勿)从[^，。；]{1,16}(?:走|过|经过|通过)"),
     "outage": (r"ausser betrieb", r"defekt", r"abgeschaltet", r"ausgeschaltet",
@@ -212,12 +213,14 @@ STAY_IN: Tuple[str, ...] = _STAY_IN_EN + (
     "请勿外出", "(?:暂停|停止)(?:在|于)?(?:户外|室外)", "不得外出", "禁止外出", "不得驶出")
 END: Tuple[str, ...] = _END_EN + (
     r"wieder (?:geoeffnet|offen|in betrieb|freigegeben|frei|verfuegbar|nutzbar|begehbar)",
-    r"(?:funktionier\w*|laeuft|laufen|geht|gehen) (?:\w+ ){0,4}wieder",   # 'funktioniert wieder'
+    r"(?:funktionier\w*|laeuft|laufen|geht|gehen|faehrt|fahren) (?:\w+ ){0,4}wieder",
+    "(?:打扫|清扫|清洁|保洁|施工|维修|检修|安装|修)完(?:毕)?了", "已经?(?:装|修|弄|做|处理)好",
+    "(?:现在|已经?)(?:可以|能)(?:正常)?(?:进出|进入|使用|通行)", "现在(?:开放|恢复)",
     "完工", "竣工", r"aufgehoben", r"abgesagt",
     r"beendet", r"abgeschlossen", "恢复开放", "重新开放", "恢复使用", "恢复正常", "已修复",
     "已完成", "已结束", "已取消", "取消", "解除", "恢复运行", "恢复通行", "已恢复",
     "已?提前(?:结束|完成|完工)", "已(?:提前)?(?:完工|完成|结束|完毕)",
-    "已?(?:修好|修复|弄好|处理好|搞定)了", "已修好", "(?:可以|能)正常(?:走|用|使用|通行)了")
+    "已?(?:修好|修复|弄好|处理好|搞定)了", "已修好", "(?:可以|能)正常(?:走|用|使用|通行|进出|进入)了")
 FUTURE = r"\b(?:will|shall|going to|wird|werden)\b|将|预计"
 AVAILABLE: Tuple[str, ...] = _AVAILABLE_EN + (
     r"nicht betroffen", r"wie gewohnt", r"(?:bleibt|bleiben|weiterhin) (?:offen|geoeffnet|"
@@ -273,7 +276,8 @@ _DAY_WORDS = (r"monday|tuesday|wednesday|thursday|friday|saturday|sunday|tomorro
               r"sonntag|morgen|naechste\w*|januar|februar|maerz|january|february|march|april|"
               r"may|june|july|august|september|october|november|december")
 _DAY_WORDS_ZH = r"\s?(?:周|星期|礼拜|下周|明天|后天|今天|今晚|明晚|下午|上午|晚上|[0-9一二三四五六七八九十]+\s?[月日号点:：])"
-ALTERNATIVE = (r"instead", r"please use", r"detour", r"alternative\w*",
+ALTERNATIVE = (r"instead(?! of (?:the |in the )?(?:morning|afternoon|evening|night|weekend|"
+               + _DAY_WORDS + r"))", r"please use", r"detour", r"alternative\w*",
                r"(?:go|walk|drive|pass|detour|route\w*|leave|exit|evacuate) (?:via|through|"
                r"by way of)",
                "从[^，。；]{1,16}绕行", "经[^，。；]{1,16}绕行",
@@ -283,7 +287,8 @@ ALTERNATIVE = (r"instead", r"please use", r"detour", r"alternative\w*",
                r"(?:moved|move|moves|relocated|postponed) to(?! (?:the )?(?:" + _DAY_WORDS + r"))",
                r"verlegt(?! (?:auf|zum|zur|am|an) (?:den )?(?:" + _DAY_WORDS + r"))",
                r"ausweichen (?:auf|in)",
-               "(?:改到|改在|移至|搬到|改至)(?!" + _DAY_WORDS_ZH + ")",
+               "(?:改到|改在|移至|搬到|改至|调整到|调整至|调到|换到|移到)(?!" + _DAY_WORDS_ZH + ")",
+               "走[^，。；]{1,16}绕行",
                r"divert\w*", r"reroute\w*", r"stattdessen", r"ausweich\w*", r"umleitung",
                r"bitte (?:den|die|das) \w+ (?:benutzen|nutzen)", "请走", "改走", "绕行至",
                "绕道", "请使用", "改用", "可使用", "可走", "改道", "请从", "经由", "请改",
@@ -296,6 +301,7 @@ LOCATION = (r"collect\w*", r"pick(?:ed)? up", r"hand(?:ed)? out", r"sign in",
             r"assembly point", r"meeting point", r"sammelplatz", r"treffpunkt", "集合点",
             r"register(?!ed\b)\w*", r"abhol\w*", r"abgeholt", r"ausgegeben", "领取", "取件",
             "签到", "报名", "取回", "登记", "集合", "暂存", "寄存", "放在", "放到", "放于",
+            r"(?:hang|hangs|hung|mounted|located) (?:in|at|on|next to|beside|by)", "挂在", "位于",
             r"(?:parcels?|packages?|deliveries|mail|post|pakete?) (?:\w+ ){0,5}(?:at|held|kept|"
             r"stored|left|waiting)\b")
 
@@ -528,12 +534,15 @@ _ORGANISATION = re.compile(r"^\W*(?:(?:and|&|und)\s+)?(?:\w+\s+){0,2}(?:cent(?:e
 # a school of the campus named with its building or a part of it ('生命科学与技术学院（SLST）
 # 大楼', '物质学院一楼大厅', 'School of Life Science and Technology building'), and a
 # numbered building ('2号楼'): the school's name is kept to tell it from the map's own
-_SCHOOL_ZH = re.compile(f"([{CJK}]{{2,12}}?)学院(?=(?:[（(][^）)]{{1,12}}[）)])?(?:大楼|楼|"
-                        f"[0-9一二三四五六七八九十]+号楼|的|[一二三四五六七八九]楼|[一二三四五六七八九]层|"
+_SCHOOL_ZH = re.compile(f"([{CJK}]{{2,12}}?)学院(?=(?:[（(][^）)]{{1,12}}[）)])?\\s?(?:大楼|楼|"
+                        f"[0-9一二三四五六七八九十]+\\s?号楼|的|[一二三四五六七八九]楼|[一二三四五六七八九]层|"
                         f"大厅|电梯|楼梯|走廊|门厅|大堂|实验室|教室|报告厅|会议室|卫生间|办公室))")
 _SCHOOL_EN = re.compile(r"\bschool of ((?:\w+ ){1,6}?)(?:\(\w+\) )?(?:building|bldg)\b")
 _NUMBERED_BUILDING = re.compile(f"(?:^|[^{CJK}a-z0-9])([{CJK}]{{0,12}}?)"
-                                f"([0-9]+|[一二三四五六七八九十])号楼(?![梯层])")
+                                f"([0-9]+|[一二三四五六七八九十])\\s?号楼(?![梯层])")
+# a building named by a school's short name ('the SEM building', 'SPST 大楼')
+_ACRONYM_BUILDING = re.compile(r"(?<![A-Za-z])([A-Z]{2,5})\s*(?:building|Building|BUILDING|"
+                               r"bldg|大楼|楼(?![层梯]))")
 _ZH_DIGITS = "一二三四五六七八九十"
 
 
@@ -548,6 +557,9 @@ def other_school(text: str, site_names: Tuple[str, ...], numbers: FrozenSet[str]
             [m.group(1) for m in _SCHOOL_EN.finditer(low)]:
         if not any(n in name for n in own):
             return name.strip()
+    for m in _ACRONYM_BUILDING.finditer(text):
+        if m.group(1).lower() not in own:
+            return m.group(1)
     for m in _NUMBERED_BUILDING.finditer(low):
         number = m.group(2) if m.group(2).isdigit() else str(_ZH_DIGITS.index(m.group(2)) + 1)
         if number not in numbers and not any(n in m.group(1) for n in own):

@@ -180,8 +180,9 @@ def _clock_range(text: str, day: datetime) -> Optional[Tuple[datetime, datetime]
         ta, tb = _clock(a, day), _clock(b, day)
         if ta is None or tb is None:
             continue
-        if tb <= ta and a.endswith("pm") and ta.hour >= 12:
-            ta -= timedelta(hours=12)           # '11 to 1 pm': from 11 am
+        if tb <= ta and a.endswith("pm") and ta.hour >= 12 and \
+                not re.search(r"[ap]\.?m\.?$", m.group("a").strip(), re.IGNORECASE):
+            ta -= timedelta(hours=12)           # '11 to 1 pm': from 11 am ('8 pm to 2 am' not)
         if tb <= ta:                            # '22:00-02:00' ends the next day
             tb += timedelta(hours=12) if tb.hour < 12 and ta.hour < 12 else timedelta(days=1)
         return ta, tb
