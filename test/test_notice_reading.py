@@ -1348,3 +1348,68 @@ def test_a_clause_naming_only_a_sector_locates_the_next_clauses_places(paper_map
                                       "Keep off until noon.")
     assert hard and all(a.startswith("E1d-F1-COR") for a in hard), hard
     assert len(hard) < 3
+
+
+def test_a_notice_about_another_building_keeps_its_later_clauses_there(demo_map, paper_map):
+    for text in ("生命学院大楼今天停电，期间该楼电梯停运。",
+                 "Im Nachbargebäude ist der Keller nass, dort ist der Flur heute gesperrt.",
+                 "SEM building - ground floor corridor closed today"):
+        decision, hard, soft, _ = judged(paper_map if text.startswith("SEM") else demo_map,
+                                         text)
+        assert not decision.relevant and not hard | soft, text
+    _, hard, _, _ = judged(demo_map, "SB楼1号电梯今天检修停运。")        # the map's own code
+    assert hard == {"SB-E1-F1", "SB-E1-F2"}
+    _, hard, _, _ = judged(paper_map, "SIST building 1: the ground-floor lobby is closed today.")
+    assert hard == {"E1-F1-COR-01"}                                      # its own number
+
+
+def test_a_kind_locating_the_next_kind_and_outside_a_door(paper_map, demo_map):
+    for text in ("大厅的三部电梯（E1-P1、E1-P2、E1-S1）今晚停用。",
+                 "The lobby elevators are out of service today."):
+        _, hard, _, _ = judged(paper_map, text)
+        assert hard == {"E1-P1", "E1-P2", "E1-S1"}, text            # not the lobby
+    _, hard, _, _ = judged(paper_map, "The lobby and the elevators are closed today.")
+    assert "E1-F1-COR-01" in hard and "E2-P3" in hard
+    _, hard, _, _ = judged(demo_map, "Pallets are stacked in the A sector corridor upstairs "
+                                     "today, right outside his door, so it is blocked.")
+    assert hard == {"SBa-F2-COR"}                                      # not the outdoor area
+
+
+def test_more_ends_and_what_is_no_end():
+    from osmag_copilot.copilot.notices import notice_semantics as ns
+    for text in ("der aufzug faehrt seit 13 30 wieder", "1a 101 到 1a 104 已经 打扫 完 了",
+                 "现在 可以 正常 进出", "通风柜 已经 装 好"):
+        assert ns.end_cue(text), text
+    assert not ns.end_cue("维修 完成 前 请勿 乘坐")
+
+
+def test_turning_away_anyone_is_an_order_and_a_thing_hanging_somewhere_locates():
+    from osmag_copilot.copilot.notices import notice_semantics as ns
+    assert ns.find(ns.PROHIBITION.cues, "期间 会议室 谢绝 任何 人员 和 机器人 进入")
+    assert ns.role("they hang in the staircases e1 st 05 and e1 st 06") == "location"
+    assert ns.find(ns.ALTERNATIVE, "原定 的 课程 已 调整 到 e2 微型教室")
+    assert ns.find(ns.ALTERNATIVE, "可以 走 c 区 主走廊 绕行")
+    assert ns.find(ns.ALTERNATIVE, "on sunday instead of in the morning") is None
+    assert ns.find(ns.OUTAGE.cues, "both elevators will be off on sunday")
+
+
+def test_evening_to_night_hours_and_sector_then_floor_clauses(demo_map):
+    sent = datetime(2025, 3, 3, 9)
+    assert time_window("tonight from 8 pm until 2 am", sent, sent)[:2] == (
+        datetime(2025, 3, 3, 20), datetime(2025, 3, 4, 2))
+    _, _, soft, _ = judged(demo_map, "Wi-Fi works in C sector, 2nd floor (rooms 2C-201 to "
+                                     "2C-203) today: the network will drop.")
+    assert soft == {"SBc-F2-01", "SBc-F2-02", "SBc-F2-03"}
+
+
+def test_lines_opening_with_an_emoji_or_chinese_lines_are_sentences():
+    assert len(segment.sentences("周四两间实验室考试：\n❗ 实验室严禁进入\n🤫 走廊请保持安静")) == 3
+    assert len(segment.sentences("走廊 Wi-Fi 会断，最好别走那条走廊\n其他区域没影响。")) == 2
+    assert len(segment.sentences("二楼阳台继续关闭，\n维修完成后另行通知。")) == 1   # wrapped
+
+
+def test_an_instruction_naming_a_room_code_the_map_lacks_is_refused(demo_map):
+    from osmag_copilot.copilot.passage_cost import GroundingError, ground_goal
+    with pytest.raises(GroundingError, match="2A-299"):
+        ground_goal(demo_map, "送到 2A-299 办公室")
+    assert demo_map.display(ground_goal(demo_map, "送到 2A-203 办公室").goal_area) == "SBa-F2-03"

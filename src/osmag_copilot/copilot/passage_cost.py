@@ -69,6 +69,10 @@ def ground_goal(osm_map: OsmAgMap, instruction: str, current_area: Optional[str]
         raise GroundingError(f"the map has no floor {missing} ({instruction!r}); its floors "
                              f"are {', '.join(osm_map.levels)}")
     mentions = _not_denied(instruction, find_mentions(lexicon, instruction))
+    code = _ROOM_CODE.search(instruction)
+    if code and not any(m.kind in ("name", "room_number") for m in mentions):
+        raise GroundingError(f"no area of the map is {code.group(0)} ({instruction!r}): "
+                             f"a room code names one room, not its kind")
     level = counted or floor_of(mentions) or relative_level(osm_map, instruction,
                                                             current_area)
     if _SAME.search(instruction):
@@ -109,6 +113,10 @@ def ground_goal(osm_map: OsmAgMap, instruction: str, current_area: Optional[str]
         if fuzzy is not None:
             return fuzzy
     return choose_goal(osm_map, best, current_area, level, step)
+
+
+# a room code of the kinds the maps use ('E1d-F1-20', '1D-205', '2A-203')
+_ROOM_CODE = re.compile(r"(?<![\w-])(?:[A-Za-z]\d+[a-z]?-F\d+-\d+|\d[A-Za-z]-\d{3})(?![\w-])")
 
 
 def _beside(osm_map: OsmAgMap, instruction: str, mentions: List[Mention],

@@ -651,7 +651,8 @@ class EventJudge:
                 near = self._touching(q.areas, p.areas)
                 swap[id(p)] = None
                 swap[id(q)] = replace(q, areas=near) if near else q
-        return [swap.get(id(m), m) for m in found if swap.get(id(m), m) is not None]
+        kept = [swap.get(id(m), m) for m in found]
+        return [m for m in kept if m is not None]
 
     def _touching(self, areas: FrozenSet[str], near: FrozenSet[str]) -> FrozenSet[str]:
         """The ``areas`` whose polygons touch one of ``near`` on its floor."""

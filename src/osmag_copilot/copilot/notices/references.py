@@ -140,8 +140,25 @@ def resolve_references(low: str, found: List[Mention], refs: Dict[str, FrozenSet
             if meant:
                 resolved.add((m.phrase, m.start))
                 m = Mention(m.phrase, m.kind, meant, False, m.start, m.end, m.level)
+        elif m.kind in ("usage", "alias") and _repeated(words, m, refs):
+            resolved.add((m.phrase, m.start))      # '1B-109 VIP 会议室 … 期间会议室谢绝进入'
+            m = Mention(m.phrase, m.kind, refs[m.phrase], False, m.start, m.end, m.level)
         out.append(m)
     return out, resolved
+
+
+# words before a kind word that make it other places than those named with it before
+_NOT_THE_SAME = {"other", "others", "another", "all", "every", "each", "any", "remaining",
+                 "其他", "其它", "其余", "所有", "全部", "各", "每个", "别的", "另", "另外",
+                 "andere", "anderen", "alle", "jeder", "jede", "some", "其他的"}
+
+
+def _repeated(words: List[str], m: Mention, refs: Dict[str, FrozenSet[str]]) -> bool:
+    """A kind word said again, bare and singular, after apposition named its place."""
+    meant = refs.get(m.phrase)
+    return bool(meant) and meant is not None and meant < m.areas and \
+        not m.phrase.endswith("s") and \
+        not (m.start > 0 and words[m.start - 1] in _NOT_THE_SAME | _MEASURES)
 
 
 def each_of_part(low: str, found: List[Mention]) -> List[Mention]:
