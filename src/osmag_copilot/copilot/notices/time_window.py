@@ -18,6 +18,7 @@ from __future__ import annotations
 import re
 import unicodedata
 from datetime import datetime, time, timedelta
+from functools import lru_cache
 from typing import List, Optional, Tuple
 
 from dateutil import parser as dateparser
@@ -259,6 +260,7 @@ def _zh_pm_clocks(m: "re.Match[str]") -> str:
     return out
 
 
+@lru_cache(maxsize=4096)            # a pure rewrite, asked for again and again per notice
 def english(text: str) -> str:
     """Chinese and German date and time forms rewritten in the English forms read below:
     '7月8日' -> 'July 8', '周一至周五' -> 'monday to friday', '下午3点半' -> '15:30',
@@ -432,6 +434,7 @@ def first_day(text: str) -> str:
     return m.group(0) if m else ""
 
 
+@lru_cache(maxsize=4096)
 def has_time(text: str) -> bool:
     """Whether a text names a date, weekday or clock time of its own (a relative day,
     'today', does not count: a notice's dated subject says which day it means)."""
