@@ -23,6 +23,7 @@ stairs_ok: false              # a wheeled robot: never stairs
 networked: true               # needs the network: network/Wi-Fi works in named areas are soft
 wheeled: true                 # on wheels: wet or slippery floors are soft
 carries_payload: true         # carries things: crowds in named areas are soft
+site_names: "SIST,信息,information science"   # the building's own names: other schools' buildings are elsewhere
 # --- passage costs pc_i and d_soft (Settings) ---
 d_soft: 10.0                  # m added to edges in areas to try to avoid
 soft_detour: 1.5              # route around areas to try to avoid when at most this x as costly (0: d_soft only)
