@@ -1323,6 +1323,13 @@ def test_a_correction_moving_its_places_to_a_new_day_or_to_a_new_room(demo_map):
                          "Correction: the furniture goes to room 2A-203, not to 2A-201. "
                          "2A-201 stays open.") == [
         (["SBa-F2-03"], datetime(2025, 3, 4).date())]
+    mon = NavigationEventMonitor(demo_map, EventJudge(PlaceLexicon(demo_map)), now=SENT)
+    mon.receive(parse_message("n0", "Room 2A-201 is closed today.", "2025-03-03 08:00"))
+    mon.receive(parse_message("n1", "Correction: the works are in room 2A-203, not in 2A-201.",
+                              "2025-03-03 10:30"))
+    (ev,) = mon.events.values()                 # in the corrected closure's window
+    assert ev.areas == (demo_map.resolve_area("SBa-F2-03"),) and \
+        ev.end == datetime(2025, 3, 3, 23, 59, 59)
 
 
 def test_a_kind_after_a_demonstrative_is_the_range_just_named():

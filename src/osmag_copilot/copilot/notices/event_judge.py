@@ -904,9 +904,12 @@ class EventJudge:
         ev = verdict.event
         if ev is None:
             return replace(verdict, mentions=tuple(roles))
-        body = time_window(_body(msg.subject + "\n" + msg.text), msg.send_time, now)[:2]
+        text = _body(msg.subject + "\n" + msg.text)
+        body = time_window(text, msg.send_time, now)[:2]
+        clocked = has_time(text)         # (no default day: a correction's corrected window)
         roles = [replace(r, start=timed[0], end=timed[1]) if r.role == "restricted" and
-                 r.start and r.end and (timed := _clock_within_day((r.start, r.end), body))
+                 r.start and r.end and clocked and
+                 (timed := _clock_within_day((r.start, r.end), body))
                  else r for r in roles]  # 'closed Tuesday' + 'on Tuesday, 8:00-17:00'
         general = body
         dated = [(r.start, r.end) for r in roles if r.role == "restricted" and r.start and r.end]
