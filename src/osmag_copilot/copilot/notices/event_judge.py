@@ -28,7 +28,8 @@ from .extent import (ALL_FLOORS, BETWEEN, PARITY, PART_NOUNS, WHOLE, by_parity, 
                      qualify_floors, scope_areas, sector_qualifies, sectors_of)
 from .references import (apposed, each_of_part, learn_references, listed, moved_to,
                          resolve_references)
-from .landmarks import in_front, landmarks, name_parts, nearest, part_by, part_of
+from .landmarks import (PREPOSITION_NAMES, in_front, landmarks, name_parts, nearest, part_by,
+                        part_of)
 from .segment import CJK_RE, clauses, compact, sentences, word_tag
 from .time_window import END_OF_DAY, FURTHER_NOTICE, first_day, has_time, time_window
 
@@ -247,7 +248,7 @@ def _before_a_door(low: str, m: Mention) -> bool:
     """Whether the place name ``m`` is 'outside' before a door or a room's owner."""
     words = low.split()
     rest = [w for w in words[m.end:m.end + 3] if w != "the"]
-    return m.phrase in ("outside", "draussen", "外面") and bool(rest) and rest[0] in _DOORS
+    return m.phrase in PREPOSITION_NAMES and bool(rest) and rest[0] in _DOORS
 
 
 # the key that marks, among a notice's references, that it named another building
@@ -714,10 +715,7 @@ class EventJudge:
     def _in_front_of(self, m: Mention) -> Mention:
         """The passages right outside a place ('1D-105 门口', 'in front of 2B-203'): the
         corridors touching it on its floor, or the place itself when none does."""
-        osm_map = self.lexicon.map
-        touching = frozenset(c for c in self.corridors for a in m.areas if
-                             osm_map.areas[c].level == osm_map.areas[a].level and
-                             osm_map.areas[c].polygon.distance(osm_map.areas[a].polygon) < 0.5)
+        touching = self._touching(self.corridors, m.areas)
         return Mention(m.phrase, "name", touching, m.vague, m.start, m.end, m.level) \
             if touching and len(m.areas) <= 3 else m
 

@@ -28,7 +28,7 @@ _FILLERS = {"the", "a", "an", "main", "der", "die", "dem", "den", "das", "des", 
             "号", "suite", "套间", "套房"}
 # place names that are also prepositions ('the corridor outside the 1D-103 suite'): one
 # followed by another place only locates
-_PREPOSITION_NAMES = {"outside", "draussen", "外面"}
+PREPOSITION_NAMES = frozenset({"outside", "draussen", "外面"})
 # words before a place that holds the place named just before ('1D-103.C in the suite')
 _WITHIN = {"in", "inside", "within", "of", "im", "innerhalb"}
 _IN_AFTER = {"里", "内", "中", "里面", "里的", "内的"}     # "套间里的 1D-103.C"
@@ -72,7 +72,7 @@ def landmarks(words_text: str, found: List[Mention], beside: bool = False) -> Li
         return bool(before and before[-1] in before_words or
                     len(before) == 2 and tuple(before) in pairs or
                     after and after[0] in after_words or
-                    not beside and (_container(m) or m.phrase in _PREPOSITION_NAMES and
+                    not beside and (_container(m) or m.phrase in PREPOSITION_NAMES and
                                     any(0 <= q.start - m.end <= 1 for q in found)))
 
     def _container(m: Mention) -> bool:

@@ -6,7 +6,7 @@ from __future__ import annotations
 import re
 from typing import Dict, FrozenSet, List, Optional, Set, Tuple
 
-from .landmarks import framed
+from .landmarks import PREPOSITION_NAMES, framed
 from .mentions import USAGE_WORDS, Mention
 from .segment import CJK_RE, compact
 
@@ -90,7 +90,7 @@ _BY_BEFORE = (("in", "front", "of"), ("outside",), ("next", "to"), ("vor",), ("b
 def _locating(words: List[str], q: Mention) -> bool:
     """Precise places named as where a part of another place is (before a 'by' word)."""
     return framed(words, q, _BY_AFTER, _BY_BEFORE) or \
-        q.phrase in ("outside", "draussen", "外面")   # a place name that is a preposition
+        q.phrase in PREPOSITION_NAMES                 # a place name that is a preposition
 
 
 # words pointing back at a place named before ('该会议室', '这几段走廊', 'these rooms')
