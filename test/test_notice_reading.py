@@ -1420,3 +1420,168 @@ def test_an_instruction_naming_a_room_code_the_map_lacks_is_refused(demo_map):
     with pytest.raises(GroundingError, match="2A-299"):
         ground_goal(demo_map, "送到 2A-299 办公室")
     assert demo_map.display(ground_goal(demo_map, "送到 2A-203 办公室").goal_area) == "SBa-F2-03"
+
+
+# --- added in session 9 (2026-12-17): replies, forwards, 'no restrictions' ----------------
+def test_a_reply_or_forward_holds_only_above_the_message_it_quotes(demo_map):
+    reply = ("The A corridor on the ground floor is open again as of now.\n\n"
+             "> On Tuesday the A sector corridor on the ground floor is closed until the "
+             "works are done.")
+    _, hard, soft, _ = judged(demo_map, reply)
+    assert not hard and not soft                  # the quoted closure is old news
+    fwd = ("Room 2A-203 is closed all day today, please do not enter.\n\n"
+           "---------- Forwarded message ----------\nFrom: Facility Office\n"
+           "Date: 2025-02-27\nSubject: works\nRoom 2A-201 is closed from 3 to 5 March.")
+    msg = parse_message("n", fwd, "2025-03-03 08:00")
+    assert not msg.is_time_update                 # a forwarded header sets no clock
+    _, hard, _, _ = judged(demo_map, fwd)
+    assert hard == {"SBa-F2-03"}
+    # a forward whose own part names no place: the quoted message is what it says
+    _, hard, _, _ = judged(demo_map, "FYI, see below.\n\nVon: Hausmeister\n"
+                                     "Raum 2A-201 ist heute gesperrt.")
+    assert hard == {"SBa-F2-01"}
+    assert parse_message("t", "Date: [Mar 4, 2025]\nTime: [9:00 AM]").is_time_update
+
+
+def test_no_access_restrictions_keeps_the_works_before_it_open(demo_map):
+    for text in ("The lobby doors will be checked by the contractor on Tuesday. There are "
+                 "no access restrictions.",
+                 "Am Dienstag prüft ein Techniker die Feuerlöscher im Flur 1B. Es gibt keine "
+                 "Einschränkungen."):
+        decision, hard, soft, _ = judged(demo_map, text)
+        assert not decision.relevant and not hard and not soft, text
+    _, _, soft, _ = judged(demo_map, "The lobby will be repaired by a contractor on Tuesday. "
+                                     "Room 2A-201 has no access restrictions.")
+    assert "SB-F1-LOBBY" in soft                  # a place of its own: only that one is open
+
+
+def test_a_correction_freeing_one_floor_of_a_closure_keeps_the_other(demo_map):
+    mon = NavigationEventMonitor(demo_map, EventJudge(PlaceLexicon(demo_map)), now=SENT)
+    mon.receive(parse_message("n0", "Am Donnerstag sind die Flure im Bereich A gesperrt "
+                              "(Erdgeschoss und Obergeschoss).", "2025-03-03 08:00"))
+    mon.receive(parse_message("n1", "Kleine Korrektur: Die neuen Türen werden nur im "
+                              "Obergeschoss eingebaut. Der Flur im Erdgeschoss bleibt am "
+                              "Donnerstag frei.", "2025-03-03 09:00",
+                              subject="AW: Sperrung Flure Bereich A"))
+    assert [(sorted(demo_map.display(a) for a in e.areas), e.start.date())
+            for e in mon.events.values()] == [(["SBa-F2-COR"], datetime(2025, 3, 6).date())]
+
+
+def test_a_room_not_in_use_is_unaffected_but_not_to_be_used_and_not_any_are_orders(demo_map):
+    _, hard, _, _ = judged(demo_map, "Room 2A-201 is cordoned off on Tuesday. Upstairs, room "
+                                     "2A-203 is not used and remains bookable.")
+    assert hard == {"SBa-F2-01"}
+    lifts = {"SB-E1-F1", "SB-E1-F2", "SB-E2-F1", "SB-E2-F2"}
+    for text in ("The lifts are not to be used during the drill today.",
+                 "Fire drill today at 10:00. Do NOT use any lift during the drill."):
+        _, hard, _, _ = judged(demo_map, text)
+        assert hard == lifts, text
+    decision, _, _, _ = judged(demo_map, "Any lift may be a little slow today.")
+    assert not decision.relevant
+
+
+def test_a_barrier_blocking_a_corridor_or_no_through_traffic_is_hard(demo_map):
+    for text in ("Painters will block the A sector corridor on the ground floor today.",
+                 "Today the A sector corridor on the ground floor has no through traffic."):
+        _, hard, _, _ = judged(demo_map, text)
+        assert hard == {"SBa-F1-COR"}, text
+    decision, _, _, _ = judged(demo_map, "Reminder: please do not block the A sector "
+                                         "corridor on the ground floor with boxes.")
+    assert not decision.relevant
+
+
+def test_a_sector_named_by_its_entrance_only_locates(demo_map):
+    for text in ("The lift right by the entrance to A sector is out of service today.",
+                 "Die Aufzüge neben dem Eingang zum A-Sektor sind heute außer Betrieb."):
+        _, hard, _, _ = judged(demo_map, text)
+        assert hard and all(a.startswith("SB-E") for a in hard), (text, hard)
+
+
+def test_german_word_order_levels_compounds_and_rooms_that_locate(demo_map):
+    decision, hard, soft, _ = judged(
+        demo_map, "Am Mittwoch führen wir Gäste durch den Hauptflur im Bereich B auf Ebene 2 "
+                  "(vor den Seminarräumen 2B-201 bis 2B-204). Bitte meiden Sie den Flur in "
+                  "dieser Zeit nach Möglichkeit – gesperrt ist er nicht.")
+    assert not hard and soft == {"SBb-F2-COR"}   # not every corridor, not the rooms
+    _, hard, _, _ = judged(demo_map, "Gesperrt ist der Flur im Bereich B auf Ebene 1 nicht "
+                                     "nur heute, sondern auch morgen.")
+    assert hard == {"SBb-F1-COR"}
+
+
+def test_chinese_do_not_go_in_slippery_detour_and_the_door_of_a_named_room(demo_map):
+    for text, want in (("2A-201、2A-203 今天下午保洁，18:00 前还是不要进。", {"SBa-F2-01", "SBa-F2-03"}),
+                       ("2A-205 门上会贴封条，千万别进去❌", {"SBa-F2-05"})):
+        _, hard, _, _ = judged(demo_map, text)
+        assert hard == want, text
+    from osmag_copilot.copilot.notices import notice_semantics as ns
+    assert ns.find(ns.PROHIBITION.cues, "请不要进行测试") is None     # 'do not carry out'
+    for text in ("2A-201 门口（A区二楼走廊）刚洒了咖啡 地很滑 大家先绕一下吧🙏",
+                 "2A-201 办公室门口今天有人排队。"):
+        _, hard, soft, _ = judged(demo_map, text)
+        assert not hard and soft == {"SBa-F2-COR"}, text
+
+
+def test_do_not_deliver_there_keeps_a_delivery_robot_out(demo_map):
+    for text, want in (("Room 2A-201 is full of boxes today, so please do not try to deliver "
+                        "anything there.", "SBa-F2-01"),
+                       ("2A-203 今天搬家，请勿送件。", "SBa-F2-03"),
+                       ("Raum 2A-205: heute bitte keine Lieferungen dorthin schicken.",
+                        "SBa-F2-05")):
+        _, hard, _, _ = judged(demo_map, text)
+        assert hard == {want}, text
+
+
+def test_chinese_partial_end_done_installing_and_the_lift_to_take_instead(demo_map):
+    mon = NavigationEventMonitor(demo_map, EventJudge(PlaceLexicon(demo_map)), now=SENT)
+    mon.receive(parse_message("n0", "2A-201、2A-203 今天下午安装新门，禁止入内。", "2025-03-03 08:00"))
+    d = mon.receive(parse_message("n1", "update：2A-201 已装完，可以进了。2A-203 还要装到下班前"
+                                  "（约 17:00），继续禁止入内，请大家先坐 E1 电梯。", "2025-03-03 13:00"))
+    hard = {demo_map.display(a) for e in mon.events.values() for a in e.areas}
+    assert hard == {"SBa-F2-03"}
+    assert {r.role for r in d.mentions if "SB-E1-F1" in {demo_map.display(a) for a in r.areas}} \
+        == {"alternative"}
+
+
+def test_chinese_durations_and_an_end_of_work_clock():
+    sent = datetime(2025, 3, 3, 13, 40)
+    assert time_window("保洁阿姨在路上了 大概 20 分钟弄完", sent, sent)[1] == datetime(2025, 3, 3, 14)
+    assert time_window("Die Reinigung dauert etwa 30 Minuten.", sent, sent)[1] == \
+        datetime(2025, 3, 3, 14, 10)
+    assert time_window("P1 今天下班前（约 18:00）修好，期间继续停用", sent, sent)[1] == \
+        datetime(2025, 3, 3, 18)
+
+
+def test_the_west_end_of_a_hall_only_locates_its_lifts(paper_map):
+    _, hard, _, _ = judged(paper_map, "大厅西头的电梯今天检修，停用。")
+    assert hard and all(a.startswith(("E1-P", "E1-S", "E2-P")) for a in hard), hard
+
+
+def test_can_be_accessed_again_from_now_on_ends_and_a_progress_title_restricts_nothing(demo_map):
+    mon = NavigationEventMonitor(demo_map, EventJudge(PlaceLexicon(demo_map)), now=SENT)
+    mon.receive(parse_message("n0", "Room 2A-201 is closed today for a move.", "2025-03-03 08:00"))
+    mon.receive(parse_message("n1", "Update: the move finished early. Room 2A-201 can be "
+                              "accessed again from now on.", "2025-03-03 10:00"))
+    assert not mon.events
+    decision, _, _, _ = judged(demo_map, "【电梯检修进度】")
+    assert not decision.relevant                  # the progress of works names their topic
+    _, hard, _, _ = judged(demo_map, "The A sector corridor on the ground floor is being "
+                                     "waxed, keep off until 11:00. The rooms along it can be "
+                                     "reached again after 11.")
+    assert hard == {"SBa-F1-COR"}                 # 'again after 11': the closure's end time
+
+
+def test_a_kind_word_never_stands_for_the_place_said_to_stay_open(demo_map):
+    _, hard, _, _ = judged(demo_map, "Heads-up: the meeting room is locked on Tuesday, really "
+                                     "nobody goes in. Our second meeting room 1B-103 is open "
+                                     "as usual, please go there instead.")
+    assert hard == {"SBa-F1-03", "SBa-F2-03", "SBb-F2-03"}      # every one but 1B-103
+
+
+def test_a_chinese_line_followed_by_a_line_opening_with_a_room_code_is_a_sentence(demo_map):
+    assert len(segment.sentences("2A-201 已经恢复 ✅ 可以进了\n2A-203 还在检修，still closed")) == 2
+    mon = NavigationEventMonitor(demo_map, EventJudge(PlaceLexicon(demo_map)), now=SENT)
+    mon.receive(parse_message("n0", "2A-201 和 2A-203 今天停电检修，禁止进入。", "2025-03-03 08:00"))
+    mon.receive(parse_message("n1", "Update：2A-201 已提前恢复供电 可以进了\n2A-203 还在检修，still "
+                              "closed until 14:00", "2025-03-03 10:00"))
+    hard = {demo_map.display(a) for e in mon.events.values() for a in e.areas}
+    assert hard == {"SBa-F2-03"}

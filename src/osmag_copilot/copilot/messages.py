@@ -2,7 +2,8 @@
 
 A message file holds ``### id``-headed messages. A notification may carry a ``Send time:``
 and a ``Subject:`` line; a time update carries ``Date:``, ``Time:`` and ``Weather:`` lines
-(brackets optional). Dates are read with dateutil.
+(brackets optional) and nothing else: a ``Date:`` line inside a notification (the header of
+a forwarded mail) does not set the clock. Dates are read with dateutil.
 """
 from __future__ import annotations
 
@@ -46,6 +47,15 @@ def _field(text: str, name: str) -> str:
     return m.group(1).strip() if m else ""
 
 
+_CLOCK_FIELD = re.compile(r"^\s*(?:date|time|weather)\s*:", re.IGNORECASE)
+
+
+def _only_clock_fields(text: str) -> bool:
+    """Whether every line of ``text`` is a Date:, Time: or Weather: field."""
+    lines = [line for line in text.splitlines() if line.strip()]
+    return bool(lines) and all(_CLOCK_FIELD.match(line) for line in lines)
+
+
 def _date(text: str) -> Optional[datetime]:
     if not text:
         return None
@@ -71,7 +81,7 @@ def parse_message(msg_id: str, text: str, send_time: Optional[str] = None,
     flags: Tuple[str, ...] = ("bad-send-time",) if given and sent is None else ()
     subject = subject or _field(text, "subject")
     date, clock_time = _field(text, "date"), _field(text, "time")
-    clock = _date(f"{date} {clock_time}") if date else None
+    clock = _date(f"{date} {clock_time}") if date and _only_clock_fields(text) else None
     return Message(msg_id, text, sent, subject, clock, _field(text, "weather"), flags)
 
 

@@ -179,9 +179,8 @@ def _narrowed_in_notice(read: List[Tuple[str, List[Mention]]]
                     frozenset() < q.areas & p.areas < p.areas   # '这几间微型教室' of a range
                 if within and (q.phrase.rstrip("s") == p.phrase.rstrip("s") or
                                q.kind in ("usage", "alias") and
-                               (q.phrase.endswith(" " + p.phrase) or
-                                CJK_RE.match(p.phrase) and q.phrase != p.phrase
-                                and q.phrase.endswith(p.phrase))):
+                               q.phrase != p.phrase and q.phrase.endswith(p.phrase)):
+                    #                          (and a compound: 'den Flur' after 'Hauptflur')
                     best = narrowest.get(p.phrase)
                     if best is None or len(q.areas) < len(best):
                         narrowest[p.phrase] = q.areas
@@ -302,6 +301,30 @@ _REPLY = re.compile(r"^\s*(?:re|aw|fw|fwd|wg|update|nachtrag)\b\s*[:：]?|^\s*(?
                     re.IGNORECASE)
 
 
+# where a reply or forward quotes the older message: a '>' line, a forwarded or original
+# message's banner, a quoting line ('On Mon, … wrote:', 'Am … schrieb …:', '在…写道：'), or
+# the older mail's header ('From:', 'Von:', '发件人：')
+_QUOTE = re.compile(r"^\s*>|^\s*-{2,}\s*(?:forwarded|original|weitergeleitete|urspr\w*)\b|"
+                    r"^\s*-*\s*(?:原始邮件|转发的?(?:消息|邮件))|^\s*(?:on|am)\b.{0,100}"
+                    r"\b(?:wrote|schrieb)\b.{0,40}$|^.{0,100}写道\s*[:：]\s*$|"
+                    r"^\s*(?:from|von|发件人)\s*[:：]", re.IGNORECASE | re.MULTILINE)
+
+
+def newest_part(text: str) -> str:
+    """A reply's or forward's own text, above the older message it quotes (the whole
+    text when it quotes none)."""
+    m = _QUOTE.search(text)
+    return text[:m.start()] if m else text
+
+
+def _lighter(last: List[PlaceRole], roles: List[PlaceRole]) -> Set[str]:
+    """The areas only ``last``'s soft roles restrict (when ``last`` is soft only)."""
+    if any(r.strength == ns.HARD for r in last):
+        return set()
+    others = {a for r in roles if r not in last and r.role == "restricted" for a in r.areas}
+    return {a for r in last for a in r.areas} - others
+
+
 def _kept_open(roles: List[PlaceRole], role: str) -> Set[str]:
     """Particular areas the notice names in ``role`` (unaffected: they stay open, so a
     broader closure leaves them out; alternative: to be used instead, so a broader
@@ -415,7 +438,7 @@ class EventJudge:
         if msg.is_time_update:
             return self._time_update(msg)
         msg = replace(msg, subject=storeys_from_ground(self.lexicon, msg.subject),
-                      text=storeys_from_ground(self.lexicon, msg.text))   # '2. OG', 2 floors
+                      text=storeys_from_ground(self.lexicon, self._newest(msg.text)))
         whole = msg.subject + "\n" + msg.text
         offered = self._alternatives(whole)
         specific = [p for p in find_mentions(self.lexicon, whole)
@@ -439,8 +462,16 @@ class EventJudge:
         item = False
         located_own = frozenset(s for s, _ in located if any(   # "die Teeküche im A-Sektor"
             m.kind == "sector" for m in find_mentions(self.lexicon, s)))
+        last: List[PlaceRole] = []            # the roles the sentence before restricted
+        before: List[Mention] = []            # and its places
         for sentence, places in _anaphora(_narrowed_in_notice(located),
                                           msg.text, located_own):
+            if last and all(p in before for p in places) and \
+                    ns.find(ns.UNRESTRICTED, _norm(sentence)) and \
+                    not find_mentions(self.lexicon, sentence):     # none of its own
+                soft -= _lighter(last, roles)  # '… checked by the contractor. There are no
+                roles = [r for r in roles if r not in last]    # access restrictions.'
+            last, before = [], places
             if _ITEM.search(sentence):
                 dated, item = None, True      # a new newsletter item
             if item and has_time(sentence):
@@ -467,8 +498,10 @@ class EventJudge:
                                                                 reading):
                 (hard if target == ns.HARD else soft).update(areas)
                 restricting.append(sentence)
-                roles += self._restricted(msg, now, sentence, places, areas, target, why,
-                                          dated)
+                added = self._restricted(msg, now, sentence, places, areas, target, why,
+                                         dated)
+                roles += added
+                last += added
                 named += [p.phrase for p in places] if areas is not self.outdoor else \
                     ["the outdoor areas"]
                 cues.append(why)
@@ -516,8 +549,11 @@ class EventJudge:
         moved = self._rescheduled(msg, events, bool(correction and not (hard | soft)),
                                   frozenset().union(*(p.areas for p in specific)))
         if moved is not None:              # 'Correction: the closure is on Thursday'
-            hard, soft = set(moved.areas), set(moved.soft_areas) - set(moved.areas)
-            lifted = hard | soft
+            lifted = set(moved.areas) | set(moved.soft_areas)
+            freed = {a for r in roles if r.role == "unaffected" for a in r.areas} & lifted
+            freed = freed if freed < lifted else set()   # a part it now leaves open
+            hard = set(moved.areas) - freed              # ('Der Flur im EG bleibt frei')
+            soft = set(moved.soft_areas) - set(moved.areas) - freed
             body = _body(msg.subject + "\n" + msg.text)
             restricting.append(" ".join(t for t in _sentences(body) if has_time(t) and
                                         not ns.available(_norm(t))) or body)
@@ -632,6 +668,13 @@ class EventJudge:
             out.append(Mention(every.group(0), "sector", scope) if scope else
                        Mention("the whole building", "universal", self.all_leaves))
         return qualify_floors(out, self.lexicon)
+
+    def _newest(self, text: str) -> str:
+        """Only a reply's or forward's own part holds ('The corridor is open again. > …
+        the corridor is closed'), when it names a place of this map; else the quoted
+        message is its subject ('FYI, see below')."""
+        own = newest_part(text)
+        return own if own != text and find_mentions(self.lexicon, own) else text
 
     def _foreign(self, blanked: str) -> Optional[str]:
         """A facility outside this map the clause names, not one of the map's own
@@ -752,12 +795,13 @@ class EventJudge:
 
     def _alternatives(self, text: str) -> FrozenSet[str]:
         """The places named in a notice's clauses that offer an alternative ('use the side
-        corridor E1c-F1-COR-02 instead'): a kind word of the notice never stands for
-        them ('Robot competition - corridor closed')."""
+        corridor E1c-F1-COR-02 instead') or stay open ('our second Mars Lab room (1D-205)
+        is open as usual'): a kind word of the notice never stands for them ('Robot
+        competition - corridor closed')."""
         out: Set[str] = set()
         for sentence in _sentences(text):
             for clause in _clauses(sentence):
-                if ns.role(_norm(clause)) == "alternative":
+                if ns.role(_norm(clause)) in ("alternative", "unaffected"):
                     out.update(a for m in find_mentions(self.lexicon, clause)
                                if m.kind in ("name", "room_number", "occupant") for a in m.areas)
         return frozenset(out)

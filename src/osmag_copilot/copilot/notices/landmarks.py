@@ -21,11 +21,15 @@ _LANDMARK_BEFORE = {"by", "near", "beside", "towards", "toward", "opposite", "be
 _LANDMARK_AFTER = {"旁", "旁边", "附近", "门口", "对面", "前", "外", "一侧", "方向", "那一段",
                    "厅", "口",                     # '电梯厅', '电梯口': the hall of it
                    "那", "那头", "那边", "那侧", "这边", "这头", "一头", "门前", "门外",
-                   "那段", "之间", "尽头", "边", "隔壁", "边上", "旁的", "外面", "外边", "外侧"}
+                   "那段", "之间", "尽头", "边", "隔壁", "边上", "旁的", "外面", "外边", "外侧",
+                   "西头", "东头", "南头", "北头", "两头"}
 _FILLERS = {"the", "a", "an", "main", "der", "die", "dem", "den", "das", "des", "west",
             "room", "rooms", "raum", "raeume", "raeumen", "房间",
             "east", "north", "south", "small", "side", "big", "old", "new", "front", "back",
-            "号", "suite", "套间", "套房"}
+            "号", "suite", "套间", "套房", "seminar", "lecture", "meeting", "conference",
+            "教室", "办公室", "实验室", "会议室", "报告厅", "机房"}
+# a German room word ('vor den Seminarräumen 1B-201 bis 1B-207') also stands between
+_ROOM_WORD = re.compile(r"\w*(?:raum|raeume|raeumen|zimmer|zimmern)$")
 # place names that are also prepositions ('the corridor outside the 1D-103 suite'): one
 # followed by another place only locates
 PREPOSITION_NAMES = frozenset({"outside", "draussen", "外面"})
@@ -34,7 +38,8 @@ _WITHIN = {"in", "inside", "within", "of", "im", "innerhalb"}
 _IN_AFTER = {"里", "内", "中", "里面", "里的", "内的"}     # "套间里的 1D-103.C"
 _LANDMARK_PAIRS = {("end", "of"), ("next", "to"), ("front", "of"),
                    ("leading", "to"), ("close", "to"), ("in", "front"),
-                   ("exit", "to"), ("the", "exit"), ("with", "the")}
+                   ("exit", "to"), ("the", "exit"), ("with", "the"), ("entrance", "to"),
+                   ("entrances", "to"), ("door", "to"), ("doors", "to")}
 
 
 # the words of a place beside another, not of a way to it ('next to', '隔壁'; not '去',
@@ -61,7 +66,8 @@ def landmarks(words_text: str, found: List[Mention], beside: bool = False) -> Li
             if len(pair) == 2 and (pair[0] in ("sector", "floor") and len(pair[1]) == 1 or
                                    pair[1] == "sector" and len(pair[0]) == 1):
                 i -= 2
-            elif words[i - 1] in _FILLERS or words[i - 1].isdigit():
+            elif words[i - 1] in _FILLERS or words[i - 1].isdigit() or \
+                    _ROOM_WORD.match(words[i - 1]):
                 i -= 1
             else:
                 break
@@ -204,8 +210,8 @@ def framed(words: List[str], m: Mention, after: AbstractSet[str],
     ends right before it (articles and 'room(s)' between them left out)."""
     lead = tuple(w for w in words[max(0, m.start - 4):m.start]
                  if w not in ("the", "room", "rooms"))
-    return m.end < len(words) and words[m.end] in after or \
-        any(lead[-len(b):] == b for b in before)
+    j = m.end + (m.end < len(words) - 1 and words[m.end] in _FILLERS)   # '1B-105 教室门口'
+    return j < len(words) and words[j] in after or any(lead[-len(b):] == b for b in before)
 
 
 def in_front(low: str, m: Mention) -> bool:

@@ -113,6 +113,7 @@ def canonical(text: str) -> str:
     w = re.sub(r" (\d) (?:og|obergeschoss) ", lambda m: f" floor {int(m.group(1)) + 1} ", w)
     w = re.sub(r" (erste|zweite|dritte|vierte)[nrs]? (?:og|obergeschoss|stock) ",
                lambda m: f" floor {_DE_ORD[m.group(1)] + 1} ", w)
+    w = re.sub(r" (?:ebene|etage) (\d) ", lambda m: f" floor {m.group(1)} ", w)
     w = re.sub(r" (?:erdgeschoss|eg) ", " floor 1 ", w)
     w = re.sub(r" (?:obergeschoss|og) ", " floor 2 ", w)       # the one upper floor: 1. OG
     w = re.sub(r" ([a-z])(?: and| und| or| oder)? ([a-z])(?:(?: and| und| or| oder)? ([a-z]))?"
@@ -133,6 +134,14 @@ _FLOOR_RE = re.compile(r"\b(?:(?P<ord>first|ground|second|third|fourth|fifth|six
 _SECTOR_RE = re.compile(r"\b(?:sector\s+(?P<a>[a-z])|(?P<b>[a-z])\s+sector)\b")
 _OF_SECTOR_RE = re.compile(r"\b((?:main\s+)?corridor|lobby|hall)\s+of\s+(?:the\s+)?"
                            r"([a-z])\s+sector\b")
+
+
+_NEGATIONS = {"not", "no", "never", "t", "nicht", "nie"}
+
+
+def _every(words: List[str], i: int) -> bool:
+    """'any' after a negation means every one ('do not use any lift')."""
+    return words[i - 1] == "any" and bool(_NEGATIONS & set(words[max(0, i - 4):i - 1]))
 
 
 @dataclass(frozen=True)
@@ -426,8 +435,8 @@ def _find_mentions(lexicon: PlaceLexicon, text: str) -> List[Mention]:
                 (lexicon.phrases[k] for k in _singulars(key) if k in lexicon.phrases), None)
             if hit:
                 vague = i > 0 and hit[0] in ("usage", "alias") and \
-                    (words[i - 1] in _VAGUE or _counted(words, i) and
-                     _count(words[i - 1]) < _units(lexicon, hit[1]))
+                    (words[i - 1] in _VAGUE and not _every(words, i) or _counted(words, i)
+                     and _count(words[i - 1]) < _units(lexicon, hit[1]))
                 claim(i, i + n, hit[0], hit[1], vague)
     for i in range(len(words)):                       # room numbers in any spelling
         for n in (5, 4, 3, 2, 1):

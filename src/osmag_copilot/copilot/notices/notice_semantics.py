@@ -52,9 +52,12 @@ class Category:
 
 CLOSURE = Category("closure", HARD, (
     r"clos(?:e|ed|es|ure|ures|ing)", r"shut(?:\s+down)?", r"locked", r"no entry",
-    r"no access", r"inaccessible", r"not (?:be )?(?:accessible|entered)", r"off limits",
+    r"no access(?! restrictions?)", r"inaccessible", r"not (?:be )?(?:accessible|entered)",
+    r"off limits",
     r"out of bounds", r"restricted", r"forbidden", r"prohibited", r"sealed(?: off)?",
     r"cordon\w*", r"barricad\w*", r"fenced off", r"blocked",
+    r"(?<!partly )(?<!partially )block(?:s|ing)?(?= (?:the|off|access|all|both|this|that|it)\b)",
+    r"no (?:through[- ]?traffic|passage|thoroughfare|way through)",
     r"only (?:for )?(?:authori[sz]ed|badge holders)",
     r"only (?:\w+ ){1,3}(?:may|can|are allowed to|is allowed to) (?:enter|use|access|pass)",
     r"(?:authori[sz]ed|registered) (?:\w+ )?only",
@@ -69,7 +72,11 @@ SAFETY = Category("safety", HARD, (
 PROHIBITION = Category("prohibition", HARD, (
     r"(?:do|must|should|may) not (?:take|use|enter|go|cross|pass|walk|drive)",
     r"don t (?:take|use|enter|go|cross|pass|walk|drive)", r"never (?:enter|use|take)",
-    r"keep (?:away|out|off)", r"stay (?:away|out|off)", r"not (?:be )?(?:used|allowed)"))
+    r"keep (?:away|out|off)", r"stay (?:away|out|off)", r"not (?:to )?(?:be )?allowed",
+    # a delivery robot told not to deliver there
+    r"(?:do|must|should|may) not (?:try to )?(?:deliver|bring|send)",
+    r"don t (?:try to )?(?:deliver|bring|send)",
+    r"not (?:to )?be used", r"(?<!\bis )(?<!\bare )(?<!\bwas )(?<!\bwere )not used"))
 OUTAGE = Category("outage", HARD, (
     r"out of (?:service|order|operation)", r"outages?",
     r"not (?:be )?(?:in service|in operation|operat\w*|work\w*|running|run|available)",
@@ -110,12 +117,14 @@ _END_EN = (r"re ?open(?:s|ed|ing)?", r"(?:is|are) open again", r"open again",
            r"(?:is|are) (?:now )?back\b(?! to)",
            r"(?:is|are|was|were) (?:now )?(?:repaired|fixed)",
            r"(?<!be )(?<!been )(?:repaired|fixed)$",        # a title: 'Lift E2 repaired'
+           r"can (?:now )?be (?:accessed|used|entered|reached) again",
            r"entwarnung")
 FUTURE = r"\b(?:will|shall|going to)\b"
 _AVAILABLE_EN = (r"can (?:still )?be (?:accessed|used|reached|entered)", r"remains? open",
                  r"will (?:still )?be open(?![^.]{0,50}\bonly\b)",
                  r"(?:is|are) (?:still )?open(?! again)(?![^.]{0,50}\bonly\b)",   # not '… only'
-                 r"(?:is|are|remains?|still) available", r"not (?:be )?affected", r"unaffected",
+                 r"(?:is|are|remains?|still) (?:available|bookable)", r"(?:is|are) not used\b",
+                 r"not (?:be )?affected", r"unaffected",
                  r"(?:is|are|remains?) accessible", r"as usual",
                  r"(?:works?|runs?|operates?|operating|working|running|open|opened) normally",
                  r"as normal", r"keeps? (?:its|their|working|running|open)",
@@ -146,7 +155,7 @@ _FOREIGN_EN = (r"canteens?", r"cafeterias?", r"dining halls?", r"restaurants?",
 # of each category, never a phrase of one notice
 _DE_ZH: Dict[str, Tuple[str, ...]] = {
     "closure": (r"geschlossen", r"schliess(?:t|en|ung\w*)", r"gesperrt", r"sperrung\w*",
-                r"abgesperrt",
+                r"abgesperrt", r"kein (?:durchgang|durchkommen)",
                 r"kein zutritt", r"zutritt verboten", r"nicht zugaenglich", r"verschlossen",
                 "关闭", "封闭", "封锁", "锁闭", "停止开放", "暂停开放", "不开放", "禁止通行",
                 "禁止进入", "禁止入内", "围挡", "隔离", "闭馆", "无法通行", "不能通行", "锁定",
@@ -156,15 +165,19 @@ _DE_ZH: Dict[str, Tuple[str, ...]] = {
     "renovation": (r"renovier\w*", r"umbau\w*", r"bauarbeiten", r"baustelle\w*",
                    r"sanier\w*", "装修", "翻新", "施工", "改造", "拆除", "改建", "扩建"),
     "safety": (r"uebung", r"evakuier\w*",
-               r"brand(?:\b|schutz\w*|alarm\w*|melde\w*|uebung\w*|geruch|gefahr|schaden)",
+               r"brand(?:\b|alarm\w*|melde\w*|uebung\w*|geruch|gefahr|schaden)",
                r"feueralarm", r"wasserschaden",
                r"gefahr\w*", r"notfall", "演练", "疏散", "火灾", "火警", "漏水", "泄漏",
                "渗水", "积水", "危险", "应急", "有毒", "熏蒸", "消杀", "灭虫", "漏电"),
     "prohibition": (r"nicht (?:zu )?betreten", r"betreten verboten", r"nicht (?:benutzen|benutzt)",
+                    r"keine (?:\w+ )?(?:lieferung\w*|zustellung\w*|pakete)",
+                    "(?:不要|别|请勿|不得)(?:往[^，。；]{0,4})?送",
                     r"verboten", r"untersagt", "禁止", "请勿进入", "请勿通行", "不得进入",
                     "不得通行", "严禁", "勿入", "不要进入", "不要通行", "请勿使用", "不得使用",
                     "(?:请勿|不要|不得)[^，。；]{1,4}进入",          # '请勿开门进入'
-                    "闲人免进", "非请勿入", "谢绝入内", "谢绝进入", "谢绝[^，。；]{1,12}(?:进入|入内)",
+                    "闲人免进", "非请勿入",
+                    "(?<!尽量)(?<!最好)(?:不要|别|不准|不许|请勿|不得)再?进(?:去|来|门)?(?![行度展一入步])",
+                    "谢绝入内", "谢绝进入", "谢绝[^，。；]{1,12}(?:进入|入内)",
                     # '千万别从 M1528 走' (not the hedged '尽量别从这条走廊过')
                     "(?<!尽量)(?<!最好)(?:别|不要|不准|不许|请勿)从[^，。；]{1,16}(?:走|过|经过|通过)"),
     "outage": (r"ausser betrieb", r"defekt", r"abgeschaltet", r"ausgeschaltet",
@@ -186,10 +199,11 @@ _DE_ZH: Dict[str, Tuple[str, ...]] = {
               "维护", "保养", "维保", "工人", "梯子", "脚手架", "粉刷", "油漆", "噪音", "作业",
               "安装", "布线", "割接", "调试"),
     "cleaning": (r"reinigung\w*", r"gereinigt", r"gewachst", r"nass", r"rutschig",
-                 "清洁", "保洁", "打蜡", "拖地", "清洗", "湿滑", "地滑", "消毒", "地面湿"),
+                 "清洁", "保洁", "打蜡", "拖地", "清洗", "湿滑", "地滑", "消毒", "地面湿",
+                 "[很太较]滑"),
     "avoidance": (r"meiden", r"vermeiden", r"umgehen", r"(?:moeglichst|nach moeglichkeit|wenn "
                   r"moeglich) nicht (?:zu )?(?:benutzen|nutzen|betreten|durchqueren)",
-                  "绕行", "避开", "尽量不要", "尽量避免",
+                  "绕行", "避开", "尽量不要", "尽量避免", "绕一下", "绕着走", "绕路",
                   "避免", "减少通行", "绕开", "(?:尽量|最好)(?:别|不要)", r"frei ?(?:zu ?)?halten",
                   r"freizuhalten"),
 }
@@ -215,6 +229,7 @@ END: Tuple[str, ...] = _END_EN + (
     r"wieder (?:geoeffnet|offen|in betrieb|freigegeben|frei|verfuegbar|nutzbar|begehbar)",
     r"(?:funktionier\w*|laeuft|laufen|geht|gehen|faehrt|fahren) (?:\w+ ){0,4}wieder",
     "(?:打扫|清扫|清洁|保洁|施工|维修|检修|安装|修)完(?:毕)?了", "已经?(?:装|修|弄|做|处理)好",
+    "已经?(?:装|修|弄|做|检|干|打扫|清扫|施工|维修|检修|安装)完(?!成前)", "(?:可以|能)(?:正常)?进(?:去|入|出)?了",
     "(?:现在|已经?)(?:可以|能)(?:正常)?(?:进出|进入|使用|通行)", "现在(?:开放|恢复)",
     "完工", "竣工", r"aufgehoben", r"abgesagt",
     r"beendet", r"abgeschlossen", "恢复开放", "重新开放", "恢复使用", "恢复正常", "已修复",
@@ -224,11 +239,17 @@ END: Tuple[str, ...] = _END_EN + (
 FUTURE = r"\b(?:will|shall|going to|wird|werden)\b|将|预计"
 AVAILABLE: Tuple[str, ...] = _AVAILABLE_EN + (
     r"nicht betroffen", r"wie gewohnt", r"(?:bleibt|bleiben|weiterhin) (?:offen|geoeffnet|"
-    r"nutzbar|zugaenglich|erreichbar)", r"normal geoeffnet", "不受影响", "照常", "正常开放", "正常使用", "正常运行",
+    r"nutzbar|zugaenglich|erreichbar)", r"(?:bleibt|bleiben) (?:\w+ ){0,3}frei\b",
+    r"normal geoeffnet", "不受影响", "照常", "正常开放", "正常使用", "正常运行",
     "仍可", "仍然开放", "如常", "不影响", "不封闭", "不关闭", "正常通行", "可正常", "可以通行",
     "可通行", "可以正常", "正常通过", r"nicht gesperrt",
     "(?<!恢复)(?<!不)正常$", "(?<!恢复)一切正常",       # '二楼大厅和D区走廊正常': a clause ending so
     r"not (?:be )?closed", r"(?:remains?|stays?) (?:passable|accessible|usable)")
+# a clause denying any restriction ('no access restrictions', 'keine Einschränkungen',
+# '不影响通行'): its places, or with none the soft ones of the sentence before, stay open
+UNRESTRICTED = (r"no (?:\w+ )?restrictions?", r"keine (?:\w+ )?einschraenkung\w*",
+                "无(?:通行)?限制", "没有(?:任何)?(?:通行)?限制", "不影响(?:正常)?通行")
+AVAILABLE += UNRESTRICTED
 SERVICES: Tuple[str, ...] = _SERVICES_EN + (
     r"netzwerk\w*", r"wlan", r"drucker\w*", r"warmwasser", r"kaffeemaschine\w*", r"kopierer\w*",
     r"kuehlschrank\w*", r"mikrowelle\w*", "网络", "无线", "断网", "邮件",
@@ -292,7 +313,7 @@ ALTERNATIVE = (r"instead(?! of (?:the |in the )?(?:morning|afternoon|evening|nig
                r"divert\w*", r"reroute\w*", r"stattdessen", r"ausweich\w*", r"umleitung",
                r"bitte (?:den|die|das) \w+ (?:benutzen|nutzen)", "请走", "改走", "绕行至",
                "绕道", "请使用", "改用", "可使用", "可走", "改道", "请从", "经由", "请改",
-               "改乘", "请乘坐", "可乘坐", "请[^，。；]{0,4}(?:使用|乘坐|改走)",
+               "改乘", "请乘坐", "可乘坐", "请[^，。；]{0,4}(?:使用|乘坐|坐|改走)",
                "请(?!勿|不)[^，。；勿不]{0,5}(?:到|去|前往)", "请(?!勿|不)[^，。；勿不]{0,10}走(?!廊|道)",
                r"(?:please )?take the \w+ instead", r"use the",
                "疏散至", "疏散到", "撤离至", r"evacuated to", r"evakuiert (?:in|nach|zum|zur)")
@@ -317,14 +338,16 @@ KEPT_WITH_SERVICE = (CLOSURE, RENOVATION, SAFETY, PROHIBITION)
 _NEGATED_EN = re.compile(r"\b(?:not|no|nothing|never|nor|without|nicht|nichts|kein\w*|nie|"
                          r"(?:isn|aren|wasn|won|don|doesn|didn) t)\s+(?:\w+\s+)?$|"
                          r"\b(?:nothing|nichts)\s+(?:\w+\s+){2}$")   # 'nothing inside is closed'
-_DENIED_AFTER = re.compile(r"^\s*(?:ist|sind|wird|werden|is|are)\s+(?:nichts|nothing)\b")
+# 'Gesperrt ist nichts.', 'gesperrt ist er nicht' (not '… nicht nur heute')
+_DENIED_AFTER = re.compile(r"^\s*(?:ist|sind|wird|werden|is|are)\s+(?:nichts|nothing)\b|"
+                           r"^\s*(?:ist|sind|wird|werden)\s+(?:\w+\s+){1,2}nicht\b(?!\s+nur)")
 _NEGATED_ZH = re.compile(r"(?:不|未|无需|没有|并未|不会|不再|不在|并不|非|"
                          r"是否会?|是不是|有没有|会不会)$")     # a question: '是否封闭'
 _QUESTION_EN = re.compile(r"\b(?:whether|ob)\s+(?:\w+\s+){0,7}$")   # 'asked whether … is closed'
 _REFERENCE_EN = re.compile(r"\b(?:during|throughout|waehrend|after|before)\s+"
                            r"(?:the\s+|der\s+|den\s+|"
                            r"die\s+|these\s+|this\s+)?(?:\w+\s+)?$")
-_REFERENCE_ZH = re.compile(r"^(?:期间|时期|过程中|已?(?:提前)?(?:结束|完成|完毕|完工))")
+_REFERENCE_ZH = re.compile(r"^(?:期间|时期|过程中|进度|进展|已?(?:提前)?(?:结束|完成|完毕|完工))")
 # a cue whose object is a time, not a place ('请避开该时段', 'avoid these hours')
 _TIME_OBJECT = re.compile(r"^\s*(?:(?:the|this|that|these|those|peak|rush|busy)\s+)*"
                           r"(?:hours?|times?|period|slot)\b|^(?:该|此|这个|这段|上述|高峰)?"
@@ -460,7 +483,7 @@ def end_cue(text: str) -> Optional[str]:
         return None                # '房间禁止进入，下午恢复正常': the restriction's end time
     if end and not end.endswith("ed") and re.search(
             rf"\b{re.escape(end)}\s+(?:again\s+)?(?:at|from|after|on|by|tomorrow|um|ab|am|"
-            rf"morgen)\b", text):
+            rf"morgen)\b(?!\s+(?:now|sofort|jetzt))", text):
         return None                # 'the room is closed …, so it reopens at 12:00'
     return end
 

@@ -151,6 +151,7 @@ _SENTENCE_RE = re.compile(r"(?<=[.!?;])(?<![^\d:]\d\.)(?<![^\d:]\d\d\.)\s+|(?<=[
                           r"(?<=[\u2600-\u27bf\U0001f300-\U0001faff])[\ufe0f\s]*\n|"
                           r"\n(?=\s*(?:[\u2600-\u27bf\U0001f300-\U0001faff]|\d\ufe0f?\u20e3))|"
                           r"(?<=[：:])[ \t]*\n|(?<=[" + CJK + r"])[ \t]*\n(?=\s*[" + CJK + r"])|"
+                          r"(?<=[" + CJK + r"])[ \t]*\n(?=\s*[A-Za-z0-9]{1,4}-[A-Za-z0-9-]*\d)|"
                           r"(?<=[:;]\))\s*\n|(?<=[:;]D)\s*\n|(?<=\^_\^)\s*\n")
 # 'and'/'und' split clauses, but not 'first and second', 'B and C', '1 und 2' (a list)
 _PAIR = r"(?:first|second|third|fourth|ground|1st|2nd|3rd|4th|[a-z]|\d+|erste\w*|zweite\w*)"

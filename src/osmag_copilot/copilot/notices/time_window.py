@@ -297,6 +297,12 @@ def english(text: str) -> str:
     t = re.sub(r"\b(?:ca|approx|circa|etwa)\.?\s+(?=\d)|(?:大约|约)(?=\s*\d)", " ", t,
                flags=re.IGNORECASE)                      # 'bis ca. 16:30', '约 8:30'
     t = re.sub(r"\b(?:noon|midday|mittag)\b|中午(?!\s*\d)", " 12:00 ", t, flags=re.IGNORECASE)
+    # '大概 20 分钟弄完', 'in etwa 30 Minuten': a duration; '下班前（约 18:00）': that clock
+    t = re.sub(r"(?:大概|大约|差不多)?\s*(\d{1,3})\s*(分钟|個?小时|个小时|minuten|stunden)",
+               lambda m: f" about {m.group(1)} "
+               f"{'minutes' if m.group(2).lower() in ('分钟', 'minuten') else 'hours'} ", t,
+               flags=re.IGNORECASE)
+    t = re.sub(r"下班前\s*[（(]\s*(\d{1,2}:\d{2})\s*[)）]", r" \1 前", t)
     t = re.sub(r"\b(?:einschliesslich|einschließlich|inklusive|including|inclusive)\s+", " ", t,
                flags=re.IGNORECASE)                      # 'bis einschließlich Donnerstag'
     t = re.sub(r"(?<![\d/.])\b(\d{1,2})/(\d{1,2})\b(?![/\d])",      # '7/10': July 10
