@@ -1585,3 +1585,68 @@ def test_a_chinese_line_followed_by_a_line_opening_with_a_room_code_is_a_sentenc
                               "closed until 14:00", "2025-03-03 10:00"))
     hard = {demo_map.display(a) for e in mon.events.values() for a in e.areas}
     assert hard == {"SBa-F2-03"}
+
+
+def test_numbered_items_in_brackets_refer_to_nothing_before_them(demo_map):
+    decision, hard, _, _ = judged(demo_map, "Facility Management - items for this week\n"
+                                            "(1) Tuesday 09:00-12:00: the meeting room 1A-103 "
+                                            "is closed.\n(2) Wednesday: new water dispensers "
+                                            "in the kitchen 1C-108 - no interruption.\n"
+                                            "(3) Reminder: cycling inside the building is "
+                                            "not allowed.")
+    assert hard == {"SBa-F1-03"}                  # not the kitchen of item (2)
+
+
+def test_do_not_walk_there_and_until_a_weekday_with_its_date():
+    sent = datetime(2026, 4, 7, 8, 15)
+    for text in ("das Büro ist wegen des Umzugs bis einschließlich Freitag, 10.4., nicht "
+                 "zugänglich", "closed until and including Friday, 10 April"):
+        assert time_window(text, sent, sent)[:2] == (sent, datetime(2026, 4, 10, 23, 59, 59))
+    from osmag_copilot.copilot.notices import notice_semantics as ns
+    assert ns.find(ns.PROHIBITION.cues, segment.words("今天下午 3 点前别走那里哈"))
+    assert ns.find(ns.PROHIBITION.cues, segment.words("尽量别走那边")) is None
+
+
+def test_a_suite_room_by_its_short_number_and_opened_from_today(paper_map):
+    mon = NavigationEventMonitor(paper_map, EventJudge(PlaceLexicon(paper_map)), now=SENT)
+    mon.receive(parse_message("n0", "1D-203 套间今天施工，禁止入内。", "2025-03-03 08:00"))
+    mon.receive(parse_message("n1", "1D-203 套间进展：203.B、203.C 地板已铺好，今天起开放；"
+                              "203.D、203.E 继续施工到明天 18:00。", "2025-03-03 10:00"))
+    hard = {paper_map.display(a) for e in mon.events.values() for a in e.areas}
+    assert hard == {"E1d-F2-11", "E1d-F2-12"}
+
+
+def test_a_kind_after_an_adjective_still_locates(demo_map):
+    _, hard, _, _ = judged(demo_map, "The corridor next to the wet kitchen is closed today.")
+    assert hard == {"SBc-F1-COR"}
+
+
+def test_a_floor_said_unaffected_leaves_broader_restrictions_and_ends_a_sentence(demo_map):
+    _, hard, _, _ = judged(demo_map, "周日二楼全层停电，二楼所有房间和走廊封闭，禁止进入，电梯只运行到一楼。"
+                                     "一楼各区正常开放。")
+    assert hard and not any("-F1" in a for a in hard), hard
+    _, hard, _, _ = judged(demo_map, "The corridors of B sector are closed today. The ground "
+                                     "floor is not affected.")
+    assert hard == {"SBb-F2-COR"}
+    assert segment.sentences("No passage in the corridor on floor 2.\nFloor 1 is not "
+                             "affected.") == ["No passage in the corridor on floor 2.",
+                                              "Floor 1 is not affected."]
+    assert len(segment.sentences("Der Flur im 2. OG ist gesperrt.")) == 1
+
+
+def test_from_a_weekday_to_a_weekday_with_dates_and_daily_hours():
+    sent = datetime(2025, 10, 10, 9)
+    assert time_window("von Montag, 13.10., bis Freitag, 17.10., werden die Räume jeweils von "
+                       "7 bis 17 Uhr umgebaut.", sent, sent)[:2] == (
+        datetime(2025, 10, 13, 7), datetime(2025, 10, 17, 17))
+
+
+def test_a_kind_in_a_notice_about_one_floor_is_that_floors(demo_map):
+    _, hard, soft, _ = judged(demo_map, "今天 12:00–13:30 在 A区一楼 1A-101、1A-102 举行考试，考场禁止"
+                                        "无关人员进入。\n考场外的 A区走廊请保持安静，尽量不要经过。")
+    assert hard == {"SBa-F1-01", "SBa-F1-02"} and soft == {"SBa-F1-COR"}
+    for text, want in (("crowded.", {"SBa-F2-COR"}),
+                       ("busy on both floors.", {"SBa-F1-COR", "SBa-F2-COR"})):
+        _, _, soft, _ = judged(demo_map, "Room 2A-201 on the second floor is closed today. "
+                                         "The corridors of A sector are " + text)
+        assert soft == want, text

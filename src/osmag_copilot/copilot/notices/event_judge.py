@@ -153,7 +153,8 @@ def _anaphora(read: List[Tuple[str, List[Mention]]], text: str,
     for sentence, places in read:
         if places:
             last = places
-        elif last and (_ANAPHORA & set(_norm(sentence).split()) or _follow_up(sentence)) and \
+        elif last and not _ITEM.match(sentence) and \
+                (_ANAPHORA & set(_norm(sentence).split()) or _follow_up(sentence)) and \
                 not _OTHERS & set(_norm(sentence).split()) and sentence not in located and \
                 not re.search(r"\n\s*\n|\n\s*\d+\s*[.)、]", sentence):
             precise = [p for p in last if p.kind in ("name", "room_number", "occupant") or
@@ -294,7 +295,7 @@ def _organisation(clause: str, m: Mention) -> bool:
 
 
 # the start of a newsletter item ('3. Facilities: …', '- Kitchen: …')
-_ITEM = re.compile(r"^\s*(?:\d+\s*[.)、]|[-•*]\s)")
+_ITEM = re.compile(r"^\s*(?:\d+\s*[.)、]|[-•*]\s|[（(]\d+[)）])")
 
 # a reply or forward restates the subject of an earlier notice ('Re: kitchen closed')
 _REPLY = re.compile(r"^\s*(?:re|aw|fw|fwd|wg|update|nachtrag)\b\s*[:：]?|^\s*(?:回复|转发|更新)",
@@ -331,6 +332,22 @@ def _kept_open(roles: List[PlaceRole], role: str) -> Set[str]:
     restriction leaves them out), at any time (no window of their own)."""
     return {a for r in roles if r.role == role and r.start is None
             and _precise(r.kind, r.areas) for a in r.areas}
+
+
+def _open_parts(roles: List[PlaceRole]) -> Set[str]:
+    """The areas of a floor or sector the notice says is not affected ('Floor 1 is not
+    affected', 'A区一楼不受影响'), at any time: broader restrictions leave them out."""
+    return {a for r in roles if r.role == "unaffected" and r.start is None and
+            r.kind in ("floor", "sector") for a in r.areas}
+
+
+def _kept_out_parts(r: PlaceRole, parts: Set[str]) -> PlaceRole:
+    """A broad restricted mention (a kind, a sector, a floor) without the parts said
+    to stay open, unless nothing of it would be left."""
+    if r.role != "restricted" or r.kind in ("name", "room_number", "occupant") or \
+            not set(r.areas) - parts:
+        return r
+    return replace(r, areas=tuple(a for a in r.areas if a not in parts))
 
 
 def _kept_out(r: PlaceRole, open_: Set[str], instead: Set[str]) -> PlaceRole:
@@ -464,7 +481,7 @@ class EventJudge:
             m.kind == "sector" for m in find_mentions(self.lexicon, s)))
         last: List[PlaceRole] = []            # the roles the sentence before restricted
         before: List[Mention] = []            # and its places
-        for sentence, places in _anaphora(_narrowed_in_notice(located),
+        for sentence, places in _anaphora(self._on_the_notice_floor(_narrowed_in_notice(located)),
                                           msg.text, located_own):
             if last and all(p in before for p in places) and \
                     ns.find(ns.UNRESTRICTED, _norm(sentence)) and \
@@ -511,8 +528,11 @@ class EventJudge:
             hard, soft = set(), set()
         open_, instead = _kept_open(roles, "unaffected"), _kept_open(roles, "alternative")
         venues = self._superseded(roles, whole)
-        if open_ or instead or venues:   # 'the 2nd floor is closed; room 201 stays open'
-            roles = [_kept_out(r, open_, instead) for r in roles if r not in venues]
+        parts = {a for a in _open_parts(roles)     # (not a lift serving several floors)
+                 if len(self.lexicon.map.levels_of(a)) == 1}
+        if open_ or instead or venues or parts:   # 'the 2nd floor is closed; room 201 is
+            roles = [_kept_out(_kept_out_parts(r, parts), open_, instead)   # open'
+                     for r in roles if r not in venues]
             roles = [r for r in roles if r.areas]
             hard = {a for r in roles if r.role == "restricted" and r.strength == ns.HARD
                     for a in r.areas}
@@ -610,7 +630,9 @@ class EventJudge:
                 role_log += [PlaceRole(p.phrase, tuple(sorted(p.areas)), why, start=when[0],
                                        end=when[1],
                                        kind=p.kind)
-                             for p in said if p.areas and p.kind != "floor"]
+                             for p in said if p.areas and (
+                                 p.kind != "floor" or why == "unaffected" and
+                                 all(q.kind == "floor" for q in said))]   # 'Floor 1 is …'
             facility = self._foreign(_blank(clause, found))
             if self._other_building(low, clause) or facility and re.search(
                     r"gebaeude|building|楼", facility):
@@ -668,6 +690,34 @@ class EventJudge:
             out.append(Mention(every.group(0), "sector", scope) if scope else
                        Mention("the whole building", "universal", self.all_leaves))
         return qualify_floors(out, self.lexicon)
+
+    def _on_the_notice_floor(self, read: List[Tuple[str, List[Mention]]]
+                             ) -> List[Tuple[str, List[Mention]]]:
+        """A notice whose floors are all one floor ('B区一楼 1B-101 … 考场外的 B区走廊'): a
+        kind of several floors in a sentence naming no floor is that floor's (not lifts
+        and stairs, which serve every floor; a floor said to be unaffected, an alternative
+        or a location does not count)."""
+        floors = [[p.level for p in find_mentions(self.lexicon, s) if p.kind == "floor"]
+                  for s, _ in read]
+        levels = {lv for f, (s, _) in zip(floors, read) for lv in f    # not 'Floor 1 is not
+                  if not any(ns.role(_norm(c)) for c in _clauses(s))}  # affected'
+        if len(levels) != 1:
+            return read
+        level = next(iter(levels))
+        out = []
+        for (sentence, places), own in zip(read, floors):
+            if not own and not ALL_FLOORS.search(_norm(sentence)):
+                places = [self._on_level(p, level) for p in places]
+            out.append((sentence, places))
+        return out
+
+    def _on_level(self, m: Mention, level: str) -> Mention:
+        """A kind mention of several floors narrowed to ``level``, when it has areas there."""
+        osm_map = self.lexicon.map
+        if m.kind not in ("usage", "alias") or m.areas & self.vertical:
+            return m
+        there = frozenset(a for a in m.areas if osm_map.areas[a].level == level)
+        return replace(m, areas=there) if there and there != m.areas else m
 
     def _newest(self, text: str) -> str:
         """Only a reply's or forward's own part holds ('The corridor is open again. > …
@@ -757,8 +807,12 @@ class EventJudge:
 
     def _in_front_of(self, m: Mention) -> Mention:
         """The passages right outside a place ('1D-105 门口', 'in front of 2B-203'): the
-        corridors touching it on its floor, or the place itself when none does."""
-        touching = self._touching(self.corridors, m.areas)
+        corridors its doors open onto or touching it on its floor, or the place itself
+        when none does."""
+        osm_map = self.lexicon.map
+        doors = {a for r in m.areas for pid in osm_map.passages_of(r)
+                 for a in (osm_map.passages[pid].from_area, osm_map.passages[pid].to_area)}
+        touching = frozenset(doors & self.corridors) or self._touching(self.corridors, m.areas)
         return Mention(m.phrase, "name", touching, m.vague, m.start, m.end, m.level) \
             if touching and len(m.areas) <= 3 else m
 

@@ -51,6 +51,13 @@ _BESIDE_AFTER = {"旁", "旁边", "附近", "对面", "一侧", "隔壁", "边�
 _BESIDE_PAIRS = {("next", "to"), ("close", "to"), ("in", "front"), ("front", "of")}
 
 
+def _after_preposition(before: List[str], words: AbstractSet[str],
+                       pairs: AbstractSet[Tuple[str, str]]) -> bool:
+    """Whether ``before`` ends in a word or a pair of words that makes a landmark."""
+    return bool(before and before[-1] in words or
+                len(before) == 2 and (before[0], before[1]) in pairs)
+
+
 def landmarks(words_text: str, found: List[Mention], beside: bool = False) -> List[Mention]:
     """The places of a clause only named to locate another place (dropped when the
     sentence names some other place); with ``beside``, only those named as beside
@@ -59,8 +66,8 @@ def landmarks(words_text: str, found: List[Mention], beside: bool = False) -> Li
     before_words, after_words, pairs = (_BESIDE_BEFORE, _BESIDE_AFTER, _BESIDE_PAIRS) \
         if beside else (_LANDMARK_BEFORE, _LANDMARK_AFTER, _LANDMARK_PAIRS)
 
-    def landmark(m: Mention) -> bool:
-        i, j = m.start, m.end
+    def start_of(i: int) -> int:
+        """Where the words before a place start, past sector and floor words, fillers."""
         while i > 0:
             pair = words[max(0, i - 2):i]          # 'next to the C-sector lobby', '2F'
             if len(pair) == 2 and (pair[0] in ("sector", "floor") and len(pair[1]) == 1 or
@@ -71,12 +78,19 @@ def landmarks(words_text: str, found: List[Mention], beside: bool = False) -> Li
                 i -= 1
             else:
                 break
+        return i
+
+    def landmark(m: Mention) -> bool:
+        i, j = start_of(m.start), m.end
+        if i > 1 and words[i - 1].isascii() and words[i - 1].isalpha() and \
+                words[i - 2] in ("the", "der", "die", "dem", "den") and \
+                not _after_preposition(words[max(0, i - 2):i], before_words, pairs):
+            i = start_of(i - 1)                    # an adjective: 'next to the dry labs'
         while j < len(words) - 1 and words[j] in _FILLERS:
             j += 1
         before = words[max(0, i - 2):i]
         after = words[j:j + 1]
-        return bool(before and before[-1] in before_words or
-                    len(before) == 2 and tuple(before) in pairs or
+        return bool(_after_preposition(before, before_words, pairs) or
                     after and after[0] in after_words or
                     not beside and (_container(m) or m.phrase in PREPOSITION_NAMES and
                                     any(0 <= q.start - m.end <= 1 for q in found)))

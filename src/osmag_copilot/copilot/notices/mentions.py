@@ -217,6 +217,7 @@ class PlaceLexicon:
                         self.people.setdefault(part, set()).update(leaves)
         self._add_vertical_words(osm_map)
         self._add_usage_words()
+        self._add_short_suite_rooms()
         outdoor = {a for a in osm_map.leaf_ids if osm_map.areas[a].area_type is AreaType.OUTSIDE}
         for word in OUTDOOR_WORDS if outdoor else ():
             key = tuple(normalize_text(word).split())
@@ -337,6 +338,18 @@ class PlaceLexicon:
         for words, areas in short.items():
             if words not in self.phrases:
                 self.phrases[words] = ("name", areas)
+
+    def _add_short_suite_rooms(self) -> None:
+        """A lettered room of a suite by its number without the wing code ('203.D' for
+        1D-203.D), when no other room has that short form."""
+        short: Dict[str, List[str]] = {}
+        for k in self.rooms:
+            m = re.fullmatch(r"\d*[a-z]+(\d{3,}[a-z])", k)
+            if m:
+                short.setdefault(m.group(1), []).append(k)
+        for key, full in short.items():
+            if len(full) == 1 and key not in self.rooms:
+                self.rooms[key] = set(self.rooms[full[0]])
 
     def suite(self, key: str) -> Set[str]:
         """The rooms lettered under a room number the map does not hold itself ('1d203':

@@ -145,7 +145,8 @@ def compact(text: str) -> str:
     return re.sub(f"(?<=[{CJK}]) (?=[{CJK}])", "", text)
 
 
-_SENTENCE_RE = re.compile(r"(?<=[.!?;])(?<![^\d:]\d\.)(?<![^\d:]\d\d\.)\s+|(?<=[。！？；!?;])|\n\s*\n|"
+_SENTENCE_RE = re.compile(r"\u2029|(?<=[.!?;])(?<![^\d:]\d\.)(?<![^\d:]\d\d\.)\s+|"
+                          r"(?<=[。！？；!?;])|\n\s*\n|"
                           r"\n(?=\s*(?:\d+\s*[.)、]|[-*•·]\s|[（(]?\d+[)）]))|(?<!\d)\s+-\s+(?!\d)|"
                           r"\n(?=\s*[【\[])|(?<=[】\]])\s*\n|"
                           r"(?<=[\u2600-\u27bf\U0001f300-\U0001faff])[\ufe0f\s]*\n|"
@@ -166,6 +167,11 @@ _CLAUSE_RE = re.compile(r",(?!\s*[A-Za-z]\s*(?:,|\band\b|\bund\b|\bor\b))|[，�
 _ABBREVIATIONS = re.compile(r"\b(?:ca|approx|e\.g|i\.e|z\.b|bzw|inkl|ggf|evtl|usw|etc|nr|no|dr|"
                             r"prof|st|mo|di|mi|do|fr|sa|so|mon|tue|wed|thu|fri|sat|sun|vs|u\.a)"
                             r"\.(?=\s|,)", re.IGNORECASE)
+# a number naming a floor, a room or a lift ends a sentence with its full stop (not the
+# German ordinal of '2. OG')
+_NUMBER_AT_END = re.compile(r"\b((?:floor|level|ebene|etage|room|raum|lift|elevator|aufzug|"
+                            r"sector)\s+\d{1,3})\.\s+(?=[A-Z])"
+                            r"(?!(?:og|stock|etage|obergeschoss)\b)", re.IGNORECASE)
 _STOP = "\u2024"                    # a one-dot leader stands for an abbreviation's dot
 _ELLIPSIS_RANGE = re.compile(r"(?<=\d)\s*(?:\.{2,}|…)\s*(?=[A-Za-z]{0,3}-?\d)")
 
@@ -174,6 +180,8 @@ def sentences(text: str) -> List[str]:
     """The sentences of a text (kept as written)."""
     guarded = _ABBREVIATIONS.sub(lambda m: m.group(0)[:-1] + _STOP, text)
     guarded = _ELLIPSIS_RANGE.sub(" ~ ", guarded)   # '(1D-101 ... 1D-108)': one range
+    guarded = _NUMBER_AT_END.sub(lambda m: m.group(1) + ".\u2029", guarded)  # 'floor 2. Floor'
+
     return [p.strip().replace(_STOP, ".") for p in _SENTENCE_RE.split(guarded)
             if p and p.strip()]
 

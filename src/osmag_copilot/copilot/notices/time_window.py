@@ -52,7 +52,7 @@ _DURATION_RE = re.compile(r"\b(?:about|around|approximately|roughly|for|last(?:s
                           r"lasting|next)?\s*(?P<n>\d+(?:\.\d+)?|one|two|three|four|five|"
                           r"six|seven|eight|nine|ten|half\s+a|a)\s+(?P<u>hour|hours|day|"
                           r"days|week|weeks|minute|minutes)\b", re.IGNORECASE)
-_UNTIL_RE = re.compile(rf"\b(?:until|till|through|up to)\s*(?:(?:{'|'.join(_WEEKDAYS)}),?\s*)?$",
+_UNTIL_RE = re.compile(rf"\b(?:until|till|through|up to)\s*(?:(?:{'|'.join(_WEEKDAYS)})\s*,?\s*)?$",
                        re.IGNORECASE)               # 'until Friday 19 Dec'
 _DEADLINE_RE = re.compile(r"\b(?:before|by)\s*$", re.IGNORECASE)
 _FURTHER_RE = re.compile(r"\buntil (?:further|next) notice\b|\bindefinitely\b|"
@@ -303,7 +303,8 @@ def english(text: str) -> str:
                f"{'minutes' if m.group(2).lower() in ('分钟', 'minuten') else 'hours'} ", t,
                flags=re.IGNORECASE)
     t = re.sub(r"下班前\s*[（(]\s*(\d{1,2}:\d{2})\s*[)）]", r" \1 前", t)
-    t = re.sub(r"\b(?:einschliesslich|einschließlich|inklusive|including|inclusive)\s+", " ", t,
+    t = re.sub(r"\b(?:(?:and|und)\s+)?(?:einschliesslich|einschließlich|inklusive|including|"
+               r"inclusive)\s+", " ", t,
                flags=re.IGNORECASE)                      # 'bis einschließlich Donnerstag'
     t = re.sub(r"(?<![\d/.])\b(\d{1,2})/(\d{1,2})\b(?![/\d])",      # '7/10': July 10
                lambda m: f" {_EN_MONTHS[int(m.group(1)) - 1]} {int(m.group(2))} "
@@ -514,8 +515,8 @@ def _window(text: str, sent: Optional[datetime], now: datetime
         end = ends[-1] if ends and ends[-1] > base else datetime.combine(until.date(), END_OF_DAY)
         return base, end, f"until {end:%Y-%m-%d %H:%M}"     # 'until Dec 19 17:00': its clock
     if dates:
-        first, last = dates[0], dates[-1]
-        if len(dates) == 1:
+        first, last = dates[0], max(dates[-1], until or dates[-1])   # '… until Friday 17.10.'
+        if last.date() == first.date():
             rng = _clock_range(text, first)
             if rng:
                 return rng[0], rng[1], f"{first:%b %d} {rng[0]:%H:%M}-{rng[1]:%H:%M}"
@@ -528,7 +529,7 @@ def _window(text: str, sent: Optional[datetime], now: datetime
                                      text, re.IGNORECASE)
                 start = base if deadline else max(first, base)   # '明早8点前完成': from now
                 return start, stop, f"{start:%Y-%m-%d %H:%M} until {stop:%H:%M}"
-        if len(dates) >= 2 and last.date() > first.date():
+        if last.date() > first.date():
             rng = _clock_range(text, first)     # 'July 8 to July 11, daily 8:00-18:00'
             if rng and rng[1].date() == last.date() == first.date() + timedelta(days=1):
                 return rng[0], rng[1], f"{rng[0]:%Y-%m-%d %H:%M} to {rng[1]:%Y-%m-%d %H:%M}"
