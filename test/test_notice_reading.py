@@ -1650,3 +1650,69 @@ def test_a_kind_in_a_notice_about_one_floor_is_that_floors(demo_map):
         _, _, soft, _ = judged(demo_map, "Room 2A-201 on the second floor is closed today. "
                                          "The corridors of A sector are " + text)
         assert soft == want, text
+
+
+def test_closing_a_fitting_of_a_room_in_chinese_only_locates_the_room(demo_map):
+    for text in ("Reminder: 周五下班前关闭实验室空调。", "离开 2A-201 前请关好门窗。"):
+        decision, hard, _, _ = judged(demo_map, text)
+        assert not decision.relevant and not hard, text
+    _, hard, _, _ = judged(demo_map, "周五 2A-201 关闭，请勿进入。")
+    assert hard == {"SBa-F2-01"}
+
+
+def test_a_hazard_that_may_happen_is_soft_and_one_that_has_happened_hard(demo_map):
+    _, hard, soft, _ = judged(demo_map, "Heavy rain today from 13:00. The A sector corridor on "
+                                        "the ground floor tends to flood near the doors.")
+    assert not hard and soft == {"SBa-F1-COR"}
+    _, hard, _, _ = judged(demo_map, "The A sector corridor on the ground floor is flooded today.")
+    assert hard == {"SBa-F1-COR"}
+
+
+def test_a_chat_tilde_ends_a_clause_no_entry_inside_and_no_lift_available(demo_map):
+    _, hard, _, _ = judged(demo_map, "明天 15:00-17:00 在 2A-201 拍摄，请勿打扰，人和机器人都不要进去～ "
+                                     "走廊可以正常走。")
+    assert hard == {"SBa-F2-01"}
+    _, hard, _, _ = judged(demo_map, "周四 9:00-16:00 对 2A-201 和 2A-203 进行资产盘点，盘点期间不得入内。")
+    assert hard == {"SBa-F2-01", "SBa-F2-03"}
+    _, hard, _, _ = judged(demo_map, "The lifts will be inspected on Monday 08:00-12:00. No lift "
+                                     "will be available during this time.")
+    assert hard == {"SB-E1-F1", "SB-E1-F2", "SB-E2-F1", "SB-E2-F2"}
+
+
+def test_an_unaffected_clause_does_not_spread_past_a_place_it_reached(demo_map):
+    mon = NavigationEventMonitor(demo_map, EventJudge(PlaceLexicon(demo_map)), now=SENT)
+    mon.receive(parse_message("n0", "周四 9:00-16:00 对 2A-201 和 2A-203 进行资产盘点，盘点期间不得入内。",
+                              "2025-03-03 08:00"))
+    mon.receive(parse_message("n1", "更正：周四 9:00-16:00 的资产盘点房间调整为 2A-203 和 2A-205 两间，"
+                              "2A-201 不再盘点，正常开放。", "2025-03-03 09:00"))
+    hard = {demo_map.display(a) for e in mon.events.values() for a in e.areas}
+    assert hard == {"SBa-F2-03", "SBa-F2-05"}
+
+
+def test_the_modal_may_is_no_month_and_an_end_of_event_with_its_clock():
+    sent = datetime(2026, 4, 6, 9)
+    assert not has_time_of("Wi-Fi in the B-sector corridor on floor 2 may drop at times")
+    assert time_window("closed on 2 May", sent, sent)[0] == datetime(2026, 5, 2)
+    window = time_window("一楼 B区阳台 4月9日（周四）14:00 起临时堆放活动物资，直到周五活动结束（约 18:00），"
+                         "期间阳台不能通行。", sent, sent)
+    assert window[:2] == (datetime(2026, 4, 9, 14), datetime(2026, 4, 10, 18))
+    assert time_window("直到维修完成，走廊封闭。", sent, sent)[2].startswith("until a condition")
+
+
+def has_time_of(text):
+    from osmag_copilot.copilot.notices.time_window import has_time
+    return has_time(text)
+
+
+def test_kinds_beside_a_landmark_crowds_passing_through_and_routes_kept_clear(demo_map):
+    _, hard, _, _ = judged(demo_map, "The two lifts next to the lobby are out of service today.")
+    assert hard and all(a.startswith("SB-E") for a in hard)      # not the lobby
+    decision, hard, _, _ = judged(demo_map, "Two offices in B sector are closed today.")
+    assert not hard                               # which two, the notice does not say
+    _, _, soft, _ = judged(demo_map, "On Friday 300 visitors will pass through the lobby "
+                                     "between 10:00 and 11:00.")
+    assert soft == {"SB-F1-LOBBY"}                # a crowd passing, not a way to take
+    _, hard, _, _ = judged(demo_map, "Tomorrow the evacuation route through the A sector "
+                                     "corridor on the ground floor must be kept clear of "
+                                     "carts and robots.")
+    assert hard == {"SBa-F1-COR"}

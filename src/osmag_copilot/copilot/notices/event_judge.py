@@ -269,6 +269,22 @@ _QUANTIFIERS = {"所有", "全部", "各", "整个", "全体", "其他", "其它
                 "男女"}
 
 
+def _bare(low: str, places: Sequence[Mention]) -> bool:
+    """A clause that is only a place of a list ('2A-202'), not a statement about it."""
+    words = len(low.split()) - sum(p.end - p.start for p in places)
+    return words <= 1
+
+
+def _of_vague(low: str, m: Mention, found: Sequence[Mention]) -> bool:
+    """A sector or floor that only says where a vague mention is ('two offices in B
+    sector are closed': which two, the notice does not say)."""
+    words = low.split()
+    return m.kind in ("sector", "floor") and any(
+        v.vague and 0 < m.start - v.end <= 2 and
+        set(words[v.end:m.start]) <= {"in", "of", "on", "im", "the", "der", "dem"}
+        for v in found)
+
+
 def _sub_kind(low: str, m: Mention) -> bool:
     """A Chinese kind word after an adjective or a distinguishing word ('湿实验室', '大型
     会议室'): a narrower kind, which the map's places of that kind need not be."""
@@ -380,7 +396,12 @@ def _about_parts(low: str) -> bool:
     words = [w for w in low.split() if w not in BETWEEN and w != "please"]
     return bool(words) and words[0] in PART_NOUNS and \
         ns.restricting_cue(low) in ("closed", "shut", "close", "schliessen", "geschlossen",
-                                    "schliesst", "关闭")
+                                    "schliesst", "关闭") or \
+        bool(_FITTING_ZH.search(compact(low)))           # '离开前关闭实验室空调、门窗'
+
+
+_FITTING_ZH = re.compile("(?:关闭|关掉|关上|关好)[^，。；]{0,12}?(?:空调|灯|门窗|窗户|窗|电源|电脑|水龙头)"
+                         "(?!机房)")
 
 
 def _without_parts(sentence: str) -> str:
@@ -599,13 +620,17 @@ class EventJudge:
         lows = [_norm(c) for c in parts]
         ends = ns.end_cue(_norm(sentence))     # '已修复，现恢复正常使用': an end, not 'as usual'
         roles = [None if r == "unaffected" and ends else r for r in map(ns.role, lows)]
+        spread: Set[int] = set()
         for i in range(len(parts) - 2, -1, -1):      # 'X and Y are not affected'
             if roles[i] is None and roles[i + 1] == "unaffected" and \
                     not ns.rejected(lows[i + 1]) and \
                     not self._denies_own(parts[i + 1], lows[i + 1]) and \
                     not ns.restricting_cue(lows[i]) and \
-                    not ns.find(ns.SERVICES, lows[i + 1], asserted=False):  # '有线网络不受影响
-                roles[i] = roles[i + 1]
+                    not ns.find(ns.SERVICES, lows[i + 1], asserted=False) and \
+                    not (i + 1 in spread and not _bare(lows[i + 1], find_mentions(
+                        self.lexicon, parts[i + 1]))):
+                roles[i] = roles[i + 1]              # (not past a place it reached that says
+                spread.add(i)                        # more: '调整为 06 和 08，05 不再盘点，正常开放')
         marks: List[bool] = []
         parted: List[bool] = []                      # a sector named by a part of it
         fronts: List[bool] = []                      # a place named by what is before it
@@ -642,7 +667,8 @@ class EventJudge:
                     _ELSEWHERE in refs and not any(   # of this map are about it too
                         p.kind in ("name", "room_number", "occupant", "sector") for p in found):
                 continue
-            other = [p for p in found if _sub_kind(low, p) or _organisation(clause, p)]
+            other = [p for p in found if _sub_kind(low, p) or _organisation(clause, p) or
+                     _of_vague(low, p, found)]
             found = sectors_of(low, [p for p in found if not p.vague and p not in other and
                                      not (p.kind not in ("name", "room_number", "occupant") and
                                           any(o.start - 1 <= p.end <= o.start for o in other))],

@@ -449,7 +449,8 @@ def _find_mentions(lexicon: PlaceLexicon, text: str) -> List[Mention]:
             if hit:
                 vague = i > 0 and hit[0] in ("usage", "alias") and \
                     (words[i - 1] in _VAGUE and not _every(words, i) or _counted(words, i)
-                     and _count(words[i - 1]) < _units(lexicon, hit[1]))
+                     and _count(words[i - 1]) < _units(lexicon, hit[1]) and
+                     not _beside(words, i, i + n))
                 claim(i, i + n, hit[0], hit[1], vague)
     for i in range(len(words)):                       # room numbers in any spelling
         for n in (5, 4, 3, 2, 1):
@@ -665,6 +666,18 @@ def _counted(words: List[str], i: int) -> bool:
     if prev.isdigit():
         return i < 2 or words[i - 2] not in ("floor", "sector", "level")
     return prev in _NUMBER_WORDS or bool(_CN_COUNT.match(prev))
+
+
+_BESIDE_AFTER = {"next", "by", "near", "beside", "opposite", "closest", "nearest", "neben",
+                 "bei", "gegenueber", "nahe"}
+_BESIDE_BEFORE = {"旁边", "附近", "旁", "边上", "旁的", "对面", "隔壁", "门口"}
+
+
+def _beside(words: List[str], i: int, j: int) -> bool:
+    """A counted kind beside a landmark ('the two lifts next to the lobby', '大厅旁边的两部
+    电梯'): the ones nearest it, not a vague count."""
+    return bool(j < len(words) and words[j] in _BESIDE_AFTER or
+                _BESIDE_BEFORE & set(words[max(0, i - 4):i - 1]))
 
 
 def _count(word: str) -> int:

@@ -73,6 +73,8 @@ PROHIBITION = Category("prohibition", HARD, (
     r"(?:do|must|should|may) not (?:take|use|enter|go|cross|pass|walk|drive)",
     r"don t (?:take|use|enter|go|cross|pass|walk|drive)", r"never (?:enter|use|take)",
     r"keep (?:away|out|off)", r"stay (?:away|out|off)", r"not (?:to )?(?:be )?allowed",
+    r"(?:must|has to|have to) be kept (?:completely |fully |entirely )?(?:clear|free)",
+    r"keep (?:it|them|this|the \w+) (?:completely |fully |entirely )?clear(?= of| no\b)",
     # a delivery robot told not to deliver there
     r"(?:do|must|should|may) not (?:try to )?(?:deliver|bring|send)",
     r"don t (?:try to )?(?:deliver|bring|send)",
@@ -80,7 +82,9 @@ PROHIBITION = Category("prohibition", HARD, (
 OUTAGE = Category("outage", HARD, (
     r"out of (?:service|order|operation)", r"outages?",
     r"not (?:be )?(?:in service|in operation|operat\w*|work\w*|running|run|available)",
-    r"unavailable", r"stopped", r"suspended", r"interrupted", r"broken(?: down)?",
+    r"unavailable", r"stopped", r"suspended",
+    r"no (?:\w+ ){1,2}(?:will be|is|are|be) (?:available|in service|in operation|running)",
+    r"interrupted", r"broken(?: down)?",
     r"(?:is|are|be|go|goes) down", r"shut down", r"(?:switched|turned|powered) (?:off|down)",
     r"(?:is|are|be) off (?=on|from|between|during|for|until|today|tonight|tomorrow)"))
 CROWD = Category("crowd", SOFT, (
@@ -179,6 +183,7 @@ _DE_ZH: Dict[str, Tuple[str, ...]] = {
                     "(?<!尽量)(?<!最好)(?:不要|别|不准|不许|请勿|不得)再?进(?:去|来|门)?(?![行度展一入步])",
                     "(?<!尽量)(?<!最好)(?:不要|别|不准|不许|请勿)(?:走|经过|通过)(?:那里|这里|那边|这边|那儿|这儿|那段|这段)",
                     "谢绝入内", "谢绝进入", "谢绝[^，。；]{1,12}(?:进入|入内)",
+                    "(?:不得|不准|不许|不要|请勿|严禁)入内",
                     # '千万别从 M1528 走' (not the hedged '尽量别从这条走廊过')
                     "(?<!尽量)(?<!最好)(?:别|不要|不准|不许|请勿)从[^，。；]{1,16}(?:走|过|经过|通过)"),
     "outage": (r"ausser betrieb", r"defekt", r"abgeschaltet", r"ausgeschaltet",
@@ -301,6 +306,7 @@ _DAY_WORDS = (r"monday|tuesday|wednesday|thursday|friday|saturday|sunday|tomorro
 _DAY_WORDS_ZH = r"\s?(?:周|星期|礼拜|下周|明天|后天|今天|今晚|明晚|下午|上午|晚上|[0-9一二三四五六七八九十]+\s?[月日号点:：])"
 ALTERNATIVE = (r"instead(?! of (?:the |in the )?(?:morning|afternoon|evening|night|weekend|"
                + _DAY_WORDS + r"))", r"please use", r"detour", r"alternative\w*",
+               r"(?<!evacuation )(?<!escape )(?<!emergency )"     # not 'the evacuation route'
                r"(?:go|walk|drive|pass|detour|route\w*|leave|exit|evacuate) (?:via|through|"
                r"by way of)",
                "从[^，。；]{1,16}绕行", "经[^，。；]{1,16}绕行",
@@ -447,6 +453,11 @@ class Reading:
         return None, ""
 
 
+# a hazard that may happen ('the paved area tends to flood', '可能积水'): a risk, not a fact
+_POSSIBLE = re.compile(r"\b(?:may|might|could|tends? to|likely to|kann|koennte)\s+(?:\w+\s+)?"
+                       r"(?:be\s+)?(?:flood|leak|spill|drip)\w*|(?:可能|容易)(?:会)?(?:积水|漏水|渗水)")
+
+
 def read(text: str, blanked: str = "") -> Reading:
     """The categories of one normalised sentence (a service, looked for in ``blanked``:
     the text with the map's place names blanked, drops the works, cleaning, crowd and
@@ -464,6 +475,8 @@ def read(text: str, blanked: str = "") -> Reading:
             cues[cat.name] = cue
     if "prohibition" in cues and find(HEDGES, text):    # 'unless necessary, do not enter'
         cues.setdefault("avoidance", cues.pop("prohibition"))
+    if "safety" in cues and _POSSIBLE.search(compact(text)):   # 'tends to flood': a risk
+        cues.setdefault("avoidance", cues.pop("safety"))
     if visitors:                        # 'the labs stay closed for visitors': not to staff
         cues.pop("closure", None)
         cues.pop("prohibition", None)
@@ -535,6 +548,8 @@ def role(text: str) -> Optional[str]:
     if rejected(text):                        # '…是一楼的 1D-103，不是二楼的 1D-203'
         return "unaffected"
     instead = find(ALTERNATIVE, text)
+    if instead and re.match(r"(?:go|walk|pass|drive) ", instead) and find(CROWD.cues, text):
+        instead = None                        # '300 visitors will pass through the lobby'
     if instead and find(_INSTEAD, text):      # 'use X to reach the rest of … instead'
         return "alternative"
     if find(AVAILABLE, text, asserted=False):

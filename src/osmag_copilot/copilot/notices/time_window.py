@@ -67,7 +67,8 @@ _CONDITION_RE = re.compile(
     r"\bbis zur (?:reparatur|behebung|freigabe|klaerung)\b|"
     r"\bbis\b[^.\n\d]{0,40}\b(?:geprueft|geprüft|repariert|behoben|erledigt|abgeschlossen)\b|"
     r"待.{0,12}(?:修复|处理完毕|完成|合格|解除)|(?:修复|处理完毕)(?:之前|前|为止)|"
-    r"(?:直到|直至)[^，。；\d]{0,12}(?:完成|修复|结束|恢复|处理完毕|解除)|(?:完成|修好)(?:之前|前|为止)|"
+    r"(?:直到|直至)[^，。；\d]{0,12}(?:完成|修复|结束|恢复|处理完毕|解除)"
+    r"(?!\s*[（(]\s*(?:约|大约)?\s*\d)|(?:完成|修好)(?:之前|前|为止)|"
     r"(?:修复|修好|完成)后(?:恢复|再开放|开放|另行通知)|"
     r"\bsobald\b[^.\n]{0,40}\bwieder\b|(?:等待|等候)[^，。；\d]{0,12}(?:处理|排除|确认|检查|排查)|"
     r"\bpending\b[^.\d]{0,30}\b(?:inspection|clearance|investigation|repair|check)\b",
@@ -267,6 +268,7 @@ def english(text: str) -> str:
     '至'/'bis' -> 'to'/'until', '8. Juli' -> 'July 8', 'ab 8 Uhr' -> 'from 08:00',
     '直至另行通知'/'bis auf Weiteres' -> 'until further notice'."""
     t = unicodedata.normalize("NFKC", text)
+    t = re.sub(r"(?<=\d )may(?= [a-z])", "might", t)     # 'on floor 2 may drop': no 2 May
     hours: List[int] = []
     t = re.sub(r"(?:(\d{4})\s*年\s*)?(\d{1,2})\s*月\s*(\d{1,2})\s*[日号]?",
                lambda m: f" {_EN_MONTHS[int(m.group(2)) - 1]} {int(m.group(3))}"
@@ -381,6 +383,11 @@ def english(text: str) -> str:
     t = re.sub(rf"[,，]?\s*(?:\b(?:and|but|und|aber)\s+)?(?:\bnot|\bnicht|而?不是|并非)\s*"
                rf"(?:(?:on|am)\s+)?{day}", " ", t,
                flags=re.IGNORECASE)         # 'on Thursday, not Wednesday': not a range
+    # '直到周五活动结束（约 18:00）', 'until the end of the event (about 18:00)': that clock
+    t = re.sub(rf"\b(?:to|until)\s+((?:{'|'.join(_WEEKDAYS)})\s*)?[^,，。；()]{{0,24}}?"
+               rf"(?:结束|完成|完工|完毕|end\w*|over|finish\w*|done)\s*\(\s*(?:about\s+)?"
+               rf"(\d{{1,2}}:\d{{2}})\s*\)", lambda m: f" until {m.group(1) or ''} {m.group(2)} ",
+               t, flags=re.IGNORECASE)
     return re.sub(r"(?<=[\u3400-\u9fff])(?=\d)|(?<=\d)(?=[\u3400-\u9fff])", " ", t)   # '每天8:00'
 
 
