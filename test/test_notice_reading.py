@@ -1716,3 +1716,24 @@ def test_kinds_beside_a_landmark_crowds_passing_through_and_routes_kept_clear(de
                                      "corridor on the ground floor must be kept clear of "
                                      "carts and robots.")
     assert hard == {"SBa-F1-COR"}
+
+
+def _windows_after(osm_map, first, second):
+    mon = NavigationEventMonitor(osm_map, EventJudge(PlaceLexicon(osm_map)), now=SENT)
+    mon.receive(parse_message("n0", first, "2025-03-03 08:00"))
+    mon.receive(parse_message("n1", second, "2025-03-03 09:00"))
+    return sorted((e.start, e.end) for e in mon.events.values())
+
+
+def test_a_correction_restating_a_closure_replaces_its_time(demo_map):
+    wed = "Room 2A-201 is closed on Wednesday 5 March from 9:00 to 12:00 for floor works."
+    thu = (datetime(2025, 3, 6, 9), datetime(2025, 3, 6, 12))
+    assert _windows_after(demo_map, wed, "Correction: the floor works in 2A-201 take place "
+                                         "on Thursday 6 March, same time.") == [thu]
+    assert _windows_after(demo_map, "2A-201 周三（3月5日）9:00-12:00 施工，禁止进入。",
+                          "更正：2A-201 施工改到周四（3月6日），时间不变。") == [thu]
+    assert _windows_after(demo_map, wed, "Correction: the closure of 2A-201 is from 13:00 to "
+                                         "16:00, not in the morning.") == [
+        (datetime(2025, 3, 5, 13), datetime(2025, 3, 5, 16))]
+    assert len(_windows_after(demo_map, wed, "Correction: room 2A-201 is also closed on "
+                                             "Thursday 6 March.")) == 2   # added, not moved

@@ -31,7 +31,8 @@ from .references import (apposed, each_of_part, learn_references, listed, moved_
 from .landmarks import (PREPOSITION_NAMES, in_front, landmarks, name_parts, nearest, part_by,
                         part_of)
 from .segment import CJK_RE, clauses, compact, sentences, word_tag
-from .time_window import END_OF_DAY, FURTHER_NOTICE, first_day, has_time, time_window
+from .time_window import (END_OF_DAY, FURTHER_NOTICE, first_day, has_time, names_a_day,
+                          time_window)
 
 UNIVERSAL = r"\b(?:the )?(?:whole|entire) building\b|\b(?:all|every) (?:areas?|rooms?|" \
             r"places?|floors?)\b"
@@ -601,6 +602,15 @@ class EventJudge:
             named.append(f"the places of {moved.name}")    # (not 'on Tuesday … open')
             cues.append(f"a new time for {moved.name}")
             roles += _restricted_roles(moved.name, hard, soft, "correction")
+        old = moved
+        if moved is None and correction and hard | soft and \
+                not ns.find(ns.ADDED, _norm(whole), asserted=False):
+            old = self._restated(hard | soft, events)   # '更正：2A-201 施工改到周四'
+            if old is not None:
+                lifted |= (hard | soft) & set(old.areas + old.soft_areas)
+                cues.append(f"a new time for {old.name}")
+        if old is not None:
+            roles = self._at_old_times(roles, old, whole, msg, now)
         if lifted & tracked:         # an end lifts what was restricted, not its landmarks
             lifted &= tracked        # ('the corridor outside the 1D-103 suite is open')
         verdict = self._verdict(msg, now, (hard, soft, lifted), named, cues, seen,
@@ -872,6 +882,37 @@ class EventJudge:
                 ns.find(cat.cues, _norm(text), asserted=False) for cat in ns.RESTRICTING):
             return None                    # ('封闭时间改为周四': of the closure's time)
         return max(events, key=lambda e: e.start)
+
+    @staticmethod
+    def _restated(restricted: Set[str], events: Sequence[Event]) -> Optional[Event]:
+        """The latest tracked event holding every place a correction restricts: the
+        correction gives those places a new time, replacing the old one."""
+        same = [e for e in events if restricted <= set(e.areas + e.soft_areas)]
+        return max(same, key=lambda e: e.start) if same else None
+
+    def _at_old_times(self, roles: List[PlaceRole], old: Event, whole: str, msg: Message,
+                      now: datetime) -> List[PlaceRole]:
+        """A correction's restrictions on the corrected event's day when it names only a
+        clock ('the closure is from 13:00 to 16:00, not in the morning'), and at its clock
+        when it names only a day and says the time is the same ('改到周四，时间不变')."""
+        body = time_window(_body(whole), msg.send_time, now)[:2]
+        same_clock = ns.find(ns.SAME_TIME, _norm(whole), asserted=False)
+        day_named = names_a_day(_body(whole))
+        out = []
+        for r in roles:
+            if r.role == "restricted":
+                start, end = (r.start, r.end) if r.start and r.end else body
+                if same_clock and start.time() == datetime.min.time() and \
+                        end.time() == END_OF_DAY:
+                    start = datetime.combine(start.date(), old.start.time())
+                    end = start + (old.end - old.start)
+                elif not day_named and start.date() != old.start.date():
+                    shift = datetime.combine(old.start.date(), datetime.min.time()) - \
+                        datetime.combine(start.date(), datetime.min.time())
+                    start, end = start + shift, end + shift
+                r = replace(r, start=start, end=end)
+            out.append(r)
+        return out
 
     def _alternatives(self, text: str) -> FrozenSet[str]:
         """The places named in a notice's clauses that offer an alternative ('use the side

@@ -291,6 +291,12 @@ DENIAL = (r"rumou?rs?", r"not true", r"untrue", r"false (?:alarm|report|informat
 # is not affected after all is no longer restricted
 CORRECTION = (r"correct(?:ion|ed|ing)", r"korrektur\w*", r"berichtigung\w*", r"korrigiert\w*",
               "更正", "纠正", "修正")
+# a correction keeping the clock of what it corrects ('same time', 'Zeit unverändert', '时间不变')
+SAME_TIME = (r"same time", r"(?:time|times|hours|zeit|uhrzeit|zeiten)\w* (?:\w+ )?(?:unchanged|"
+             r"unveraendert|the same|gleich)", "时间不变", "时间照旧", "时间没变", "时间同前", "时间保持不变")
+# a correction adding to what it corrects, not replacing it ('also on Thursday', '另外')
+ADDED = (r"also", r"additionally", r"in addition", r"as well", r"auch", r"zusaetzlich",
+         "也", "另外", "增加", "还要")
 REPORTED = DENIAL + (r"(?:it is|it was|was|were|has been) (?:said|claimed|reported)",
                      r"reports? (?:that|say\w*)", r"circulat\w*", r"heisst es",
                      "有消息说", "有消息称", "传言", "据传", "网传", "有人说",

@@ -458,6 +458,13 @@ def has_time(text: str) -> bool:
                 _FURTHER_RE.search(t))
 
 
+def names_a_day(text: str) -> bool:
+    """Whether a text names a day (a date, a weekday, today or tomorrow), not only a clock."""
+    t = english(text)
+    return bool(_DATE_RE.search(t) or _WEEKDAY_RE.search(t) or
+                re.search(r"\b(?:today|tomorrow|tonight)\b", t, re.IGNORECASE))
+
+
 def time_window(text: str, sent: Optional[datetime], now: datetime
                 ) -> Tuple[datetime, datetime, str]:
     """(start, end, how it was read) of what a notification announces; an end weekday
