@@ -270,6 +270,10 @@ _QUANTIFIERS = {"所有", "全部", "各", "整个", "全体", "其他", "其它
                 "男女"}
 
 
+# words a floor mention holds once normalised ('floor 2', '2f', 'upstairs', '楼上')
+_FLOOR_HINT = re.compile(r"floor|level|storey|stairs|\df\b|楼上|楼下")
+
+
 def _bare(low: str, places: Sequence[Mention]) -> bool:
     """A clause that is only a place of a list ('2A-202'), not a statement about it."""
     words = len(low.split()) - sum(p.end - p.start for p in places)
@@ -503,7 +507,8 @@ class EventJudge:
             m.kind == "sector" for m in find_mentions(self.lexicon, s)))
         last: List[PlaceRole] = []            # the roles the sentence before restricted
         before: List[Mention] = []            # and its places
-        for sentence, places in _anaphora(self._on_the_notice_floor(_narrowed_in_notice(located)),
+        for sentence, places in _anaphora(self._on_the_notice_floor(_narrowed_in_notice(located),
+                                                                    whole),
                                           msg.text, located_own):
             if last and all(p in before for p in places) and \
                     ns.find(ns.UNRESTRICTED, _norm(sentence)) and \
@@ -727,14 +732,16 @@ class EventJudge:
                        Mention("the whole building", "universal", self.all_leaves))
         return qualify_floors(out, self.lexicon)
 
-    def _on_the_notice_floor(self, read: List[Tuple[str, List[Mention]]]
+    def _on_the_notice_floor(self, read: List[Tuple[str, List[Mention]]], whole: str
                              ) -> List[Tuple[str, List[Mention]]]:
         """A notice whose floors are all one floor ('B区一楼 1B-101 … 考场外的 B区走廊'): a
         kind of several floors in a sentence naming no floor is that floor's (not lifts
         and stairs, which serve every floor; a floor said to be unaffected, an alternative
         or a location does not count)."""
+        if not any(p.kind == "floor" for p in find_mentions(self.lexicon, whole)):
+            return read                        # (the whole text's mentions: cached)
         floors = [[p.level for p in find_mentions(self.lexicon, s) if p.kind == "floor"]
-                  for s, _ in read]
+                  if _FLOOR_HINT.search(_norm(s)) else [] for s, _ in read]
         levels = {lv for f, (s, _) in zip(floors, read) for lv in f    # not 'Floor 1 is not
                   if not any(ns.role(_norm(c)) for c in _clauses(s))}  # affected'
         if len(levels) != 1:

@@ -14,6 +14,7 @@ from __future__ import annotations
 import re
 import threading
 import unicodedata
+from functools import lru_cache
 from typing import Any, Dict, Iterable, List, Optional
 
 # and the Turkish letters of names written on this campus ('Yılmaz', 'Şahin')
@@ -140,9 +141,13 @@ def words(text: str) -> str:
     return " ".join(low.split())
 
 
+_CJK_SPACE = re.compile(f"(?<=[{CJK}]) (?=[{CJK}])")
+
+
+@lru_cache(maxsize=8192)            # every cue list's search of a sentence asks for it
 def compact(text: str) -> str:
     """Words with the spaces between Chinese characters removed (for cue matching)."""
-    return re.sub(f"(?<=[{CJK}]) (?=[{CJK}])", "", text)
+    return _CJK_SPACE.sub("", text) if " " in text else text
 
 
 _SENTENCE_RE = re.compile(r"\u2029|(?<=[.!?;])(?<![^\d:]\d\.)(?<![^\d:]\d\d\.)\s+|"
