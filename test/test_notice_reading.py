@@ -1305,10 +1305,22 @@ def test_moved_to_a_day_is_a_new_time_not_another_place():
     assert ns.find(ns.ALTERNATIVE, "会议改到2A-203")
 
 
-def _events_after(osm_map, *texts):
+def _after(osm_map, *notices):
+    """A monitor that received each (text, send time[, subject]) in turn, and its last
+    decision."""
     mon = NavigationEventMonitor(osm_map, EventJudge(PlaceLexicon(osm_map)), now=SENT)
-    for i, t in enumerate(texts):
-        mon.receive(parse_message(f"n{i}", t, f"2025-03-03 0{8 + i}:00"))
+    decision = None
+    for i, (text, sent, *subject) in enumerate(notices):
+        decision = mon.receive(parse_message(f"n{i}", text, sent, *subject))
+    return mon, decision
+
+
+def _hard_of(mon, osm_map):
+    return {osm_map.display(a) for e in mon.events.values() for a in e.areas}
+
+
+def _events_after(osm_map, *texts):
+    mon, _ = _after(osm_map, *((t, f"2025-03-03 0{8 + i}:00") for i, t in enumerate(texts)))
     return [(sorted(osm_map.display(a) for a in e.areas), e.start.date())
             for e in mon.events.values()]
 
@@ -1456,13 +1468,11 @@ def test_no_access_restrictions_keeps_the_works_before_it_open(demo_map):
 
 
 def test_a_correction_freeing_one_floor_of_a_closure_keeps_the_other(demo_map):
-    mon = NavigationEventMonitor(demo_map, EventJudge(PlaceLexicon(demo_map)), now=SENT)
-    mon.receive(parse_message("n0", "Am Donnerstag sind die Flure im Bereich A gesperrt "
-                              "(Erdgeschoss und Obergeschoss).", "2025-03-03 08:00"))
-    mon.receive(parse_message("n1", "Kleine Korrektur: Die neuen Türen werden nur im "
-                              "Obergeschoss eingebaut. Der Flur im Erdgeschoss bleibt am "
-                              "Donnerstag frei.", "2025-03-03 09:00",
-                              subject="AW: Sperrung Flure Bereich A"))
+    mon, _ = _after(demo_map, ("Am Donnerstag sind die Flure im Bereich A gesperrt "
+                               "(Erdgeschoss und Obergeschoss).", "2025-03-03 08:00"),
+                    ("Kleine Korrektur: Die neuen Türen werden nur im Obergeschoss eingebaut. "
+                     "Der Flur im Erdgeschoss bleibt am Donnerstag frei.", "2025-03-03 09:00",
+                     "AW: Sperrung Flure Bereich A"))
     assert [(sorted(demo_map.display(a) for a in e.areas), e.start.date())
             for e in mon.events.values()] == [(["SBa-F2-COR"], datetime(2025, 3, 6).date())]
 
@@ -1532,12 +1542,10 @@ def test_do_not_deliver_there_keeps_a_delivery_robot_out(demo_map):
 
 
 def test_chinese_partial_end_done_installing_and_the_lift_to_take_instead(demo_map):
-    mon = NavigationEventMonitor(demo_map, EventJudge(PlaceLexicon(demo_map)), now=SENT)
-    mon.receive(parse_message("n0", "2A-201、2A-203 今天下午安装新门，禁止入内。", "2025-03-03 08:00"))
-    d = mon.receive(parse_message("n1", "update：2A-201 已装完，可以进了。2A-203 还要装到下班前"
-                                  "（约 17:00），继续禁止入内，请大家先坐 E1 电梯。", "2025-03-03 13:00"))
-    hard = {demo_map.display(a) for e in mon.events.values() for a in e.areas}
-    assert hard == {"SBa-F2-03"}
+    mon, d = _after(demo_map, ("2A-201、2A-203 今天下午安装新门，禁止入内。", "2025-03-03 08:00"),
+                    ("update：2A-201 已装完，可以进了。2A-203 还要装到下班前（约 17:00），继续禁止入内，"
+                     "请大家先坐 E1 电梯。", "2025-03-03 13:00"))
+    assert _hard_of(mon, demo_map) == {"SBa-F2-03"}
     assert {r.role for r in d.mentions if "SB-E1-F1" in {demo_map.display(a) for a in r.areas}} \
         == {"alternative"}
 
@@ -1557,10 +1565,9 @@ def test_the_west_end_of_a_hall_only_locates_its_lifts(paper_map):
 
 
 def test_can_be_accessed_again_from_now_on_ends_and_a_progress_title_restricts_nothing(demo_map):
-    mon = NavigationEventMonitor(demo_map, EventJudge(PlaceLexicon(demo_map)), now=SENT)
-    mon.receive(parse_message("n0", "Room 2A-201 is closed today for a move.", "2025-03-03 08:00"))
-    mon.receive(parse_message("n1", "Update: the move finished early. Room 2A-201 can be "
-                              "accessed again from now on.", "2025-03-03 10:00"))
+    mon, _ = _after(demo_map, ("Room 2A-201 is closed today for a move.", "2025-03-03 08:00"),
+                    ("Update: the move finished early. Room 2A-201 can be accessed again from "
+                     "now on.", "2025-03-03 10:00"))
     assert not mon.events
     decision, _, _, _ = judged(demo_map, "【电梯检修进度】")
     assert not decision.relevant                  # the progress of works names their topic
@@ -1579,12 +1586,10 @@ def test_a_kind_word_never_stands_for_the_place_said_to_stay_open(demo_map):
 
 def test_a_chinese_line_followed_by_a_line_opening_with_a_room_code_is_a_sentence(demo_map):
     assert len(segment.sentences("2A-201 已经恢复 ✅ 可以进了\n2A-203 还在检修，still closed")) == 2
-    mon = NavigationEventMonitor(demo_map, EventJudge(PlaceLexicon(demo_map)), now=SENT)
-    mon.receive(parse_message("n0", "2A-201 和 2A-203 今天停电检修，禁止进入。", "2025-03-03 08:00"))
-    mon.receive(parse_message("n1", "Update：2A-201 已提前恢复供电 可以进了\n2A-203 还在检修，still "
-                              "closed until 14:00", "2025-03-03 10:00"))
-    hard = {demo_map.display(a) for e in mon.events.values() for a in e.areas}
-    assert hard == {"SBa-F2-03"}
+    mon, _ = _after(demo_map, ("2A-201 和 2A-203 今天停电检修，禁止进入。", "2025-03-03 08:00"),
+                    ("Update：2A-201 已提前恢复供电 可以进了\n2A-203 还在检修，still closed until 14:00",
+                     "2025-03-03 10:00"))
+    assert _hard_of(mon, demo_map) == {"SBa-F2-03"}
 
 
 def test_numbered_items_in_brackets_refer_to_nothing_before_them(demo_map):
@@ -1608,12 +1613,10 @@ def test_do_not_walk_there_and_until_a_weekday_with_its_date():
 
 
 def test_a_suite_room_by_its_short_number_and_opened_from_today(paper_map):
-    mon = NavigationEventMonitor(paper_map, EventJudge(PlaceLexicon(paper_map)), now=SENT)
-    mon.receive(parse_message("n0", "1D-203 套间今天施工，禁止入内。", "2025-03-03 08:00"))
-    mon.receive(parse_message("n1", "1D-203 套间进展：203.B、203.C 地板已铺好，今天起开放；"
-                              "203.D、203.E 继续施工到明天 18:00。", "2025-03-03 10:00"))
-    hard = {paper_map.display(a) for e in mon.events.values() for a in e.areas}
-    assert hard == {"E1d-F2-11", "E1d-F2-12"}
+    mon, _ = _after(paper_map, ("1D-203 套间今天施工，禁止入内。", "2025-03-03 08:00"),
+                    ("1D-203 套间进展：203.B、203.C 地板已铺好，今天起开放；203.D、203.E 继续施工到明天 18:00。",
+                     "2025-03-03 10:00"))
+    assert _hard_of(mon, paper_map) == {"E1d-F2-11", "E1d-F2-12"}
 
 
 def test_a_kind_after_an_adjective_still_locates(demo_map):
@@ -1680,13 +1683,11 @@ def test_a_chat_tilde_ends_a_clause_no_entry_inside_and_no_lift_available(demo_m
 
 
 def test_an_unaffected_clause_does_not_spread_past_a_place_it_reached(demo_map):
-    mon = NavigationEventMonitor(demo_map, EventJudge(PlaceLexicon(demo_map)), now=SENT)
-    mon.receive(parse_message("n0", "周四 9:00-16:00 对 2A-201 和 2A-203 进行资产盘点，盘点期间不得入内。",
-                              "2025-03-03 08:00"))
-    mon.receive(parse_message("n1", "更正：周四 9:00-16:00 的资产盘点房间调整为 2A-203 和 2A-205 两间，"
-                              "2A-201 不再盘点，正常开放。", "2025-03-03 09:00"))
-    hard = {demo_map.display(a) for e in mon.events.values() for a in e.areas}
-    assert hard == {"SBa-F2-03", "SBa-F2-05"}
+    mon, _ = _after(demo_map, ("周四 9:00-16:00 对 2A-201 和 2A-203 进行资产盘点，盘点期间不得入内。",
+                               "2025-03-03 08:00"),
+                    ("更正：周四 9:00-16:00 的资产盘点房间调整为 2A-203 和 2A-205 两间，2A-201 不再盘点，正常开放。",
+                     "2025-03-03 09:00"))
+    assert _hard_of(mon, demo_map) == {"SBa-F2-03", "SBa-F2-05"}
 
 
 def test_the_modal_may_is_no_month_and_an_end_of_event_with_its_clock():
@@ -1719,9 +1720,7 @@ def test_kinds_beside_a_landmark_crowds_passing_through_and_routes_kept_clear(de
 
 
 def _windows_after(osm_map, first, second):
-    mon = NavigationEventMonitor(osm_map, EventJudge(PlaceLexicon(osm_map)), now=SENT)
-    mon.receive(parse_message("n0", first, "2025-03-03 08:00"))
-    mon.receive(parse_message("n1", second, "2025-03-03 09:00"))
+    mon, _ = _after(osm_map, (first, "2025-03-03 08:00"), (second, "2025-03-03 09:00"))
     return sorted((e.start, e.end) for e in mon.events.values())
 
 

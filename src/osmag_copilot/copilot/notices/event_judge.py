@@ -395,6 +395,11 @@ def _precise(kind: str, areas: Sequence[str]) -> bool:
         kind in ("usage", "alias") and len(areas) <= 2
 
 
+# closing a room's fittings in Chinese ('离开前关闭实验室空调、门窗'): the room only locates them
+_FITTING_ZH = re.compile("(?:关闭|关掉|关上|关好)[^，。；]{0,12}?(?:空调|灯|门窗|窗户|窗|电源|电脑|水龙头)"
+                         "(?!机房)")
+
+
 def _about_parts(low: str) -> bool:
     """A clause asking for a part or fitting of the building to be closed ('windows in
     the labs must be closed'): its places only say where those are."""
@@ -403,10 +408,6 @@ def _about_parts(low: str) -> bool:
         ns.restricting_cue(low) in ("closed", "shut", "close", "schliessen", "geschlossen",
                                     "schliesst", "关闭") or \
         bool(_FITTING_ZH.search(compact(low)))           # '离开前关闭实验室空调、门窗'
-
-
-_FITTING_ZH = re.compile("(?:关闭|关掉|关上|关好)[^，。；]{0,12}?(?:空调|灯|门窗|窗户|窗|电源|电脑|水龙头)"
-                         "(?!机房)")
 
 
 def _without_parts(sentence: str) -> str:
@@ -853,8 +854,7 @@ class EventJudge:
         corridors its doors open onto or touching it on its floor, or the place itself
         when none does."""
         osm_map = self.lexicon.map
-        doors = {a for r in m.areas for pid in osm_map.passages_of(r)
-                 for a in (osm_map.passages[pid].from_area, osm_map.passages[pid].to_area)}
+        doors = {osm_map.passages[pid].other(r) for r in m.areas for pid in osm_map.passages_of(r)}
         touching = frozenset(doors & self.corridors) or self._touching(self.corridors, m.areas)
         return Mention(m.phrase, "name", touching, m.vague, m.start, m.end, m.level) \
             if touching and len(m.areas) <= 3 else m
@@ -914,8 +914,7 @@ class EventJudge:
                     start = datetime.combine(start.date(), old.start.time())
                     end = start + (old.end - old.start)
                 elif not day_named and start.date() != old.start.date():
-                    shift = datetime.combine(old.start.date(), datetime.min.time()) - \
-                        datetime.combine(start.date(), datetime.min.time())
+                    shift = old.start.date() - start.date()
                     start, end = start + shift, end + shift
                 r = replace(r, start=start, end=end)
             out.append(r)

@@ -8,7 +8,7 @@ from typing import AbstractSet, FrozenSet, List, Sequence, Tuple
 
 from ...map.area import Area
 from ...map.osmag_map import OsmAgMap
-from .mentions import Mention, canonical, same_on_other_floors
+from .mentions import BESIDE_AFTER, BESIDE_BEFORE, Mention, canonical, same_on_other_floors
 from .segment import CJK_RE
 
 
@@ -42,12 +42,8 @@ _LANDMARK_PAIRS = {("end", "of"), ("next", "to"), ("front", "of"),
                    ("entrances", "to"), ("door", "to"), ("doors", "to")}
 
 
-# the words of a place beside another, not of a way to it ('next to', '隔壁'; not '去',
-# 'towards'): in an instruction, the place after '去' is the goal
-_BESIDE_BEFORE = {"by", "near", "beside", "opposite", "behind", "neben", "bei", "gegenueber",
-                  "靠近", "对面"}
-_BESIDE_AFTER = {"旁", "旁边", "附近", "对面", "一侧", "隔壁", "边上", "旁的", "边", "那边",
-                 "这边", "那头"}
+# in an instruction, the place after '去' is the goal: only the words of a place beside
+# another (mentions.BESIDE_BEFORE / BESIDE_AFTER) make it a landmark
 _BESIDE_PAIRS = {("next", "to"), ("close", "to"), ("in", "front"), ("front", "of")}
 
 
@@ -63,7 +59,7 @@ def landmarks(words_text: str, found: List[Mention], beside: bool = False) -> Li
     sentence names some other place); with ``beside``, only those named as beside
     another (an instruction's goal may follow 'to')."""
     words = words_text.split()
-    before_words, after_words, pairs = (_BESIDE_BEFORE, _BESIDE_AFTER, _BESIDE_PAIRS) \
+    before_words, after_words, pairs = (BESIDE_BEFORE, BESIDE_AFTER, _BESIDE_PAIRS) \
         if beside else (_LANDMARK_BEFORE, _LANDMARK_AFTER, _LANDMARK_PAIRS)
 
     def start_of(i: int) -> int:

@@ -668,16 +668,20 @@ def _counted(words: List[str], i: int) -> bool:
     return prev in _NUMBER_WORDS or bool(_CN_COUNT.match(prev))
 
 
-_BESIDE_AFTER = {"next", "by", "near", "beside", "opposite", "closest", "nearest", "neben",
-                 "bei", "gegenueber", "nahe"}
-_BESIDE_BEFORE = {"旁边", "附近", "旁", "边上", "旁的", "对面", "隔壁", "门口"}
+# the words of a place beside another, not of a way to it ('next to', '隔壁'; not '去',
+# 'towards'): before the landmark, and (Chinese) after it; the landmarks stage reads them too
+BESIDE_BEFORE = frozenset({"by", "near", "beside", "opposite", "behind", "neben", "bei",
+                           "gegenueber", "靠近", "对面"})
+BESIDE_AFTER = frozenset({"旁", "旁边", "附近", "对面", "一侧", "隔壁", "边上", "旁的", "边", "那边",
+                          "这边", "那头"})
 
 
 def _beside(words: List[str], i: int, j: int) -> bool:
     """A counted kind beside a landmark ('the two lifts next to the lobby', '大厅旁边的两部
     电梯'): the ones nearest it, not a vague count."""
-    return bool(j < len(words) and words[j] in _BESIDE_AFTER or
-                _BESIDE_BEFORE & set(words[max(0, i - 4):i - 1]))
+    return bool(j < len(words) and (words[j] in BESIDE_BEFORE or
+                                    words[j] in ("next", "closest", "nearest")) or
+                BESIDE_AFTER & set(words[max(0, i - 4):i - 1]))
 
 
 def _count(word: str) -> int:
