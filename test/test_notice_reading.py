@@ -1736,3 +1736,105 @@ def test_a_correction_restating_a_closure_replaces_its_time(demo_map):
         (datetime(2025, 3, 5, 13), datetime(2025, 3, 5, 16))]
     assert len(_windows_after(demo_map, wed, "Correction: room 2A-201 is also closed on "
                                              "Thursday 6 March.")) == 2   # added, not moved
+
+
+# --- added in session 10 (2026-12-17): rules from test13's kinds, tuned on dev ----------
+def test_a_lift_that_is_a_machine_is_no_elevator(demo_map):
+    _, hard, soft, _ = judged(demo_map, "Today a scissor lift stands in the A sector corridor "
+                                        "on the ground floor: the corridor is closed.")
+    assert hard == {"SBa-F1-COR"} and not soft
+    _, hard, soft, _ = judged(demo_map, "The lobby ceiling is painted from a lift platform "
+                                        "today; the lobby is closed.")
+    assert hard == {"SB-F1-LOBBY"} and not any(a.startswith("SB-E") for a in hard | soft)
+    _, hard, _, _ = judged(demo_map, "The lifts are out of service today.")
+    assert hard and all(a.startswith("SB-E") for a in hard)          # the word still names them
+
+
+def test_one_place_said_twice_or_with_a_title_is_one_landmark(paper_map):
+    mon, _ = _after(paper_map, ("二楼 Tom Kneip 老师 1B-212 办公室旁边的卫生间周四全天关闭。",
+                                "2026-05-04 08:00"))
+    hard = _hard_of(mon, paper_map)
+    assert hard and not {"E1b-F2-07", "E1b-F1-07"} & hard      # his office only locates it
+
+
+def test_a_place_said_not_to_be_used_in_german_is_unaffected(demo_map):
+    _, hard, soft, _ = judged(demo_map, "Der Flur im A-Bereich im Erdgeschoss ist heute "
+                                        "gesperrt. Die Eingangshalle wird nicht benutzt.")
+    assert hard == {"SBa-F1-COR"} and "SB-F1-LOBBY" not in soft
+    _, hard, _, _ = judged(demo_map, "Die Eingangshalle darf heute nicht benutzt werden.")
+    assert hard == {"SB-F1-LOBBY"}                              # an order, not a fact
+
+
+def test_a_place_kept_open_but_to_avoid_is_soft(demo_map):
+    for text in ("大厅不封闭，但人会很多，请尽量绕行。",
+                 "The lobby stays open, but it will be packed: please avoid it if you can.",
+                 "Die Eingangshalle ist nicht gesperrt, aber bitte meidet sie heute.",
+                 "Fire drill today at 10:00: everyone leaves through the lobby. The lobby is "
+                 "not closed, but please avoid it."):
+        _, hard, soft, _ = judged(demo_map, text)
+        assert not hard and soft == {"SB-F1-LOBBY"}, text
+    _, hard, soft, _ = judged(demo_map, "The A sector corridor on the ground floor is closed "
+                                        "today. The lobby stays open, but please keep it quiet.")
+    assert hard == {"SBa-F1-COR"} and not soft                 # no request to avoid it
+
+
+def test_the_people_of_a_place_do_not_restrict_it(demo_map):
+    _, hard, _, _ = judged(demo_map, "今天10:00 2A-201 的学生参加消防演练，A区二楼走廊禁止通行。")
+    assert hard == {"SBa-F2-COR"}                               # where they come from
+
+
+def test_a_place_that_cannot_be_used_or_bans_robots_is_hard(demo_map):
+    for text in ("Room 2A-201 is serviced today and cannot be used.",
+                 "Room 2A-201 today: floor wet. No walking, no trolleys, no delivery robots.",
+                 "Raum 2A-201 kann heute nicht benutzt werden.",
+                 "Raum 2A-201 wird heute gereinigt: keine Wagen, keine Roboter."):
+        _, hard, _, _ = judged(demo_map, text)
+        assert hard == {"SBa-F2-01"}, text
+
+
+def test_an_aside_between_dashes_stays_in_its_sentence():
+    assert segment.sentences("Tonight nobody - person or robot - may enter room 2A-201.") == [
+        "Tonight nobody (person or robot) may enter room 2A-201."]
+    assert len(segment.sentences("Floor waxing - A sector corridor - Fri night")) == 3   # a title
+
+
+def test_kinds_after_including_are_examples_of_a_whole_floor(demo_map):
+    _, hard, _, _ = judged(demo_map, "Tomorrow the whole 2nd floor - including offices, labs and "
+                                     "corridors - is closed.")
+    floor2 = {demo_map.display(a) for a in demo_map.leaf_ids
+              if demo_map.areas[a].level == demo_map.areas[demo_map.resolve_area(
+                  "SBa-F2-COR")].level}
+    assert hard == floor2                          # its lifts and stairs too, not only the kinds
+    _, hard, _, _ = judged(demo_map, "B区一楼（包括大厅）今天封闭。")
+    assert "SB-F1-LOBBY" in hard                   # with a sector, the including word adds
+
+
+def test_a_way_to_take_instead_in_chinese_is_an_alternative(demo_map):
+    _, hard, soft, _ = judged(demo_map, "今天下午大厅人很多，请尽量避开大厅，可以走 A区一楼的走廊绕一下。")
+    assert soft == {"SB-F1-LOBBY"} and not hard
+    _, hard, soft, _ = judged(demo_map, "2A-201 修好了，现在可以走了。")
+    assert not hard | soft
+
+
+def test_a_counted_kind_by_a_landmark_is_that_many_nearest(paper_map):
+    mon, _ = _after(paper_map, ("Tomorrow the two lifts opening onto the D sector main corridor "
+                                "are out of service.", "2026-05-04 08:00"))
+    assert _hard_of(mon, paper_map) == {"E2-P3", "E2-P4"}
+
+
+def test_a_hazard_with_a_hedged_request_is_soft(demo_map):
+    for text in ("演练时疏散人流会经过A区一楼走廊，请尽量不要在该走廊推车。",
+                 "Evacuation drill at 10:00: the A sector corridor on the ground floor fills "
+                 "with evacuees, please avoid it if possible."):
+        _, hard, soft, _ = judged(demo_map, text)
+        assert not hard and soft == {"SBa-F1-COR"}, text
+    _, hard, _, _ = judged(demo_map, "演练时A区一楼走廊封闭，请尽量绕行。")
+    assert hard == {"SBa-F1-COR"}                   # a closure stays hard
+
+
+def test_bookings_moved_to_a_room_name_an_alternative(demo_map):
+    _, hard, _, _ = judged(demo_map, "Room 2A-203 is sealed until Friday. Meetings booked there "
+                                     "have been moved to 2B-203.")
+    assert hard == {"SBa-F2-03"}
+    _, hard, _, _ = judged(demo_map, "The closure of room 2A-203 has been moved to 12 March.")
+    assert hard == {"SBa-F2-03"}                    # a new date, not another room

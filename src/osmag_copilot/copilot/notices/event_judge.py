@@ -21,7 +21,8 @@ from ...map.area import AreaType, VerticalKind
 from . import notice_semantics as ns
 from ..memory.events import Event
 from ..judges import Judgement, PlaceRole
-from .mentions import Mention, PlaceLexicon, canonical, find_mentions, storeys_from_ground
+from .mentions import (Mention, PlaceLexicon, canonical, count_before, find_mentions,
+                       storeys_from_ground)
 from ..messages import Message
 from .profile import RobotProfile
 from .extent import (ALL_FLOORS, BETWEEN, PARITY, PART_NOUNS, WHOLE, by_parity, floor_qualifiers,
@@ -254,6 +255,7 @@ def _before_a_door(low: str, m: Mention) -> bool:
 
 # the key that marks, among a notice's references, that it named another building
 _ELSEWHERE = "@elsewhere"
+_SOFT_ONLY = "@soft-only"        # places said to be open but better avoided: never hard
 
 
 def _blank(text: str, places: Sequence[Mention]) -> str:
@@ -315,6 +317,18 @@ def _organisation(clause: str, m: Mention) -> bool:
     return at >= 0 and bool(_ORGANISATION.match(text[at + len(m.phrase.replace(" ", "")):]))
 
 
+# the people of a place, or going to it ('E2 微型教室的学生', '去 D区的同学'): the place
+# says where they are from or go, not a place restricted
+_PEOPLE_ZH = re.compile(r"^的(?:老师|同学|学生|师生|员工|人员|工作人员|同事|用户|住户|访客)")
+
+
+def _people_of(clause: str, m: Mention) -> bool:
+    """A place named only for the people who belong to it or go to it."""
+    text = _norm(clause)
+    at = re.search(r"\s*".join(map(re.escape, m.phrase.split())), text)
+    return at is not None and bool(_PEOPLE_ZH.match(re.sub(r"\s+", "", text[at.end():])))
+
+
 # the start of a newsletter item ('3. Facilities: …', '- Kitchen: …')
 _ITEM = re.compile(r"^\s*(?:\d+\s*[.)、]|[-•*]\s|[（(]\d+[)）])")
 
@@ -330,6 +344,22 @@ _QUOTE = re.compile(r"^\s*>|^\s*-{2,}\s*(?:forwarded|original|weitergeleitete|ur
                     r"^\s*-*\s*(?:原始邮件|转发的?(?:消息|邮件))|^\s*(?:on|am)\b.{0,100}"
                     r"\b(?:wrote|schrieb)\b.{0,40}$|^.{0,100}写道\s*[:：]\s*$|"
                     r"^\s*(?:from|von|发件人)\s*[:：]", re.IGNORECASE | re.MULTILINE)
+
+
+_BUT = re.compile(r"^[\s,，;；—–-]*(?:but|aber|jedoch|however|但是?|不过|只是)", re.IGNORECASE)
+
+
+def _open_but_avoid(sentence: str, clause: str) -> bool:
+    """An open place that the rest of its sentence, after a 'but', asks to avoid ('走廊不封闭，
+    但请尽量绕行', 'it stays open, but it will be packed - please avoid it'): soft, not
+    unaffected."""
+    at = sentence.find(clause)
+    rest = sentence[at + len(clause):] if at >= 0 else ""
+    if not _BUT.match(rest):
+        return False
+    reading = ns.read(_norm(_BUT.sub("", rest)))
+    asked = {"crowd", "avoidance"} & set(reading.cues)
+    return reading.effect_of(False)[0] == ns.SOFT and bool(asked)
 
 
 def newest_part(text: str) -> str:
@@ -386,6 +416,15 @@ def _kept_out(r: PlaceRole, open_: Set[str], instead: Set[str]) -> PlaceRole:
         return replace(r, areas=tuple(a for a in r.areas if a not in instead and
                                       not (a in open_ and r.strength == ns.HARD)))
     return r
+
+
+def _soft_in(r: PlaceRole, capped: AbstractSet[str]) -> List[PlaceRole]:
+    """A hard restriction with the places a notice keeps open but asks to avoid made soft."""
+    if r.role != "restricted" or r.strength != ns.HARD or not capped & set(r.areas):
+        return [r]
+    rest = tuple(a for a in r.areas if a not in capped)
+    return ([replace(r, areas=rest)] if rest else []) + \
+        [replace(r, areas=tuple(a for a in r.areas if a in capped), strength=ns.SOFT)]
 
 
 def _precise(kind: str, areas: Sequence[str]) -> bool:
@@ -566,6 +605,10 @@ class EventJudge:
                     for a in r.areas}
             soft = {a for r in roles if r.role == "restricted" and r.strength == ns.SOFT
                     for a in r.areas} - hard
+        capped = refs.get(_SOFT_ONLY, frozenset()) & hard   # '不封闭，但请尽量绕行'
+        if capped:
+            roles = [r for role in roles for r in _soft_in(role, capped)]
+            hard, soft = hard - capped, soft | capped
         soft -= hard
         tracked = {a for ev in events for a in (*ev.areas, *ev.soft_areas)}
         correction = ns.find(ns.CORRECTION, _norm(whole), asserted=False)
@@ -635,7 +678,10 @@ class EventJudge:
         parts = self._qualifiers_joined(_clauses(sentence))
         lows = [_norm(c) for c in parts]
         ends = ns.end_cue(_norm(sentence))     # '已修复，现恢复正常使用': an end, not 'as usual'
-        roles = [None if r == "unaffected" and ends else r for r in map(ns.role, lows)]
+        avoided = [r == "unaffected" and _open_but_avoid(sentence, c)
+                   for r, c in zip(map(ns.role, lows), parts)]
+        roles = [None if r == "unaffected" and (ends or avoid) else r
+                 for r, avoid in zip(map(ns.role, lows), avoided)]
         spread: Set[int] = set()
         for i in range(len(parts) - 2, -1, -1):      # 'X and Y are not affected'
             if roles[i] is None and roles[i + 1] == "unaffected" and \
@@ -648,11 +694,12 @@ class EventJudge:
                 roles[i] = roles[i + 1]              # (not past a place it reached that says
                 spread.add(i)                        # more: '调整为 06 和 08，05 不再盘点，正常开放')
         marks: List[bool] = []
+        counts: List[int] = []                       # 'the two lifts': how many are meant
         parted: List[bool] = []                      # a sector named by a part of it
         fronts: List[bool] = []                      # a place named by what is before it
         refs = {} if refs is None else refs          # what the notice's kind words named
         local: Optional[List[Mention]] = None        # the sentence's own precise places
-        for clause, low, why in zip(parts, lows, roles):
+        for clause, low, why, avoid in zip(parts, lows, roles, avoided):
             found, resolved = resolve_references(
                 low, each_of_part(low, find_mentions(self.lexicon, clause)), refs)
             found = [m for m in self._kind_located_by_kind(clause, found)
@@ -684,7 +731,7 @@ class EventJudge:
                         p.kind in ("name", "room_number", "occupant", "sector") for p in found):
                 continue
             other = [p for p in found if _sub_kind(low, p) or _organisation(clause, p) or
-                     _of_vague(low, p, found)]
+                     _of_vague(low, p, found) or _people_of(clause, p)]
             found = sectors_of(low, [p for p in found if not p.vague and p not in other and
                                      not (p.kind not in ("name", "room_number", "occupant") and
                                           any(o.start - 1 <= p.end <= o.start for o in other))],
@@ -692,6 +739,9 @@ class EventJudge:
             found = by_parity(low, found, self.lexicon)
             found = self._coded(low, apposed(low, floor_qualifiers(low, found), refs))
             learn_references(found, refs, resolved)
+            if avoid:
+                refs[_SOFT_ONLY] = refs.get(_SOFT_ONLY, frozenset()).union(
+                    *(p.areas for p in found))
             found = found + name_parts(self.lexicon.map, low, found)
             located = listed(low.split(), found, landmarks(low, found), adjacent=False)
             if local is None:
@@ -703,12 +753,14 @@ class EventJudge:
                     marks.append(False)
                     parted.append(False)
                     fronts.append(False)
+                    counts.append(0)
                     continue
                 part = p.kind == "sector" and part_of(low, p)
                 narrowed = p if part else _narrow(p, local)   # the sentence's own places
                 wide = p.kind not in ("sector", "floor")  # a sector: by its own sentence
                 out.append(narrowed if narrowed is not p or not wide else _narrow(p, specific))
                 marks.append(p in located)
+                counts.append(count_before(low.split(), p.start))
                 parted.append(part)
                 fronts.append(p in located and in_front(low, p))
         if any(marks) and not all(m for m, p in zip(marks, out) if p.kind != "floor"):
@@ -716,8 +768,8 @@ class EventJudge:
             role_log += [PlaceRole(p.phrase, tuple(sorted(p.areas)), "location")
                          for p, m in zip(out, marks) if m]
             out = [part_by(self.lexicon.map, p, near, self.corridors) if part else
-                   nearest(self.lexicon.map, p, near)
-                   for p, m, part in zip(out, marks, parted) if not m]
+                   nearest(self.lexicon.map, p, near, count)
+                   for p, m, part, count in zip(out, marks, parted, counts) if not m]
         elif any(fronts) and all(m for m, p in zip(marks, out) if p.kind != "floor"):
             out = [self._in_front_of(p) if front else p   # '1D-105 门口可能会有人围观'
                    for p, front in zip(out, fronts)]

@@ -104,9 +104,23 @@ def includes_a_place(low: str, found: List[Mention]) -> bool:
     return any(at <= p.start <= at + 3 and p.kind not in ("sector", "floor") for p in found)
 
 
+def floor_with_examples(low: str, found: List[Mention]) -> List[Mention]:
+    """'the whole 2nd floor (including offices, labs and corridors)': the floor is meant
+    whole, the kinds after the including word are examples of its parts, not a narrowing
+    (with a sector, 'B区一楼（包括大厅）', the including word adds a place)."""
+    m = INCLUDING.search(low)
+    if m is None or any(p.kind == "sector" for p in found):
+        return found
+    at = len(low[:m.start()].split())
+    if not any(p.kind == "floor" and p.end <= at for p in found):
+        return found
+    return [p for p in found if not (p.start >= at and p.kind in ("usage", "alias"))]
+
+
 def sectors_of(low: str, found: List[Mention], lexicon: PlaceLexicon) -> List[Mention]:
     """A clause's places with its sectors read: on all floors when it says so, narrowing
     its other places unless it includes them ('B sector, including the hall')."""
+    found = floor_with_examples(low, found)
     words = low.split()
     found = [m for m in found if not counted_at(words, m)]     # '包括大厅三部和D区两部'
     if ALL_FLOORS.search(low):
@@ -258,7 +272,8 @@ def shaft(osm_map: OsmAgMap, area: str) -> bool:
 
 __all__ = ["WHOLE", "sector_qualifies", "counted_at", "by_sector", "INCLUDING", "ALL_FLOORS",
            "on_all_floors",
-           "includes_a_place", "sectors_of", "PLACE_NOUNS", "SOME_PLACE", "PART_NOUNS",
+           "includes_a_place", "floor_with_examples", "sectors_of", "PLACE_NOUNS",
+           "SOME_PLACE", "PART_NOUNS",
            "BETWEEN", "floor_qualifiers", "unknown_noun", "qualify_floors", "shaft", "PARITY",
            "scope_areas", "by_parity"]
 

@@ -15,7 +15,7 @@ from .segment import CJK_RE
 # words that make the next place a landmark locating another ('the corridor by the
 # stairs', '通往楼梯的走廊', 'neben dem Aufzug'), and Chinese words after a landmark
 _LANDMARK_BEFORE = {"by", "near", "beside", "towards", "toward", "opposite", "behind",
-                    "past", "outside", "ausserhalb", "neben", "bei", "gegenueber", "zum",
+                    "past", "outside", "ausserhalb", "facing", "neben", "bei", "gegenueber", "zum",
                     "zur", "vor", "通往", "靠近",
                     "对面", "前往", "通向", "连接", "去", "到达"}
 _LANDMARK_AFTER = {"旁", "旁边", "附近", "门口", "对面", "前", "外", "一侧", "方向", "那一段",
@@ -39,7 +39,8 @@ _IN_AFTER = {"里", "内", "中", "里面", "里的", "内的"}     # "套间里
 _LANDMARK_PAIRS = {("end", "of"), ("next", "to"), ("front", "of"),
                    ("leading", "to"), ("close", "to"), ("in", "front"),
                    ("exit", "to"), ("the", "exit"), ("with", "the"), ("entrance", "to"),
-                   ("entrances", "to"), ("door", "to"), ("doors", "to")}
+                   ("entrances", "to"), ("door", "to"), ("doors", "to"),
+                   ("opening", "onto"), ("opens", "onto"), ("open", "onto")}
 
 
 # in an instruction, the place after '去' is the goal: only the words of a place beside
@@ -103,8 +104,21 @@ def landmarks(words_text: str, found: List[Mention], beside: bool = False) -> Li
 
     marks = [m for m in found if m.kind != "floor" and landmark(m)]
     return marks + [q for q in found if q not in marks and any(   # 'Priya Raman 办公室 旁边'
-        q.end == m.start and q.kind in ("occupant", "name", "room_number") and
-        m.kind in ("usage", "alias") for m in marks)]
+        _just_before(words, q, m) and (q.kind in ("occupant", "name", "room_number") and
+                                       m.kind in ("usage", "alias") or
+                                       bool(q.areas & m.areas))   # 'E2 客梯门厅': one place
+        for m in marks)]
+
+
+# words between a person's name and the room that names the same place ('Tom Kneip 老师
+# 1B-212 办公室')
+_TITLES = frozenset({"老师", "教授", "博士", "先生", "女士", "的", "prof", "professor", "dr",
+                     "herr", "frau", "s"})
+
+
+def _just_before(words: List[str], q: Mention, m: Mention) -> bool:
+    """Whether ``q`` ends where ``m`` starts, but for titles in between."""
+    return q.end <= m.start and all(w in _TITLES for w in words[q.end:m.start])
 
 
 def name_parts(osm_map: OsmAgMap, low: str, found: List[Mention]) -> List[Mention]:
@@ -138,9 +152,10 @@ def _gap(osm_map: OsmAgMap, a: str, marks: Sequence[Area]) -> float:
                default=float("inf"))
 
 
-def nearest(osm_map: OsmAgMap, m: Mention, near: FrozenSet[str]) -> Mention:
+def nearest(osm_map: OsmAgMap, m: Mention, near: FrozenSet[str], count: int = 0) -> Mention:
     """A name shared by several areas ('开水间') beside a landmark ('理论与计算研究室
-    旁边那间'): the one of them nearest the landmark."""
+    旁边那间'): the one of them nearest the landmark (the ``count`` nearest, 'the two lifts
+    by the corridor')."""
     if m.kind not in ("name", "usage") or len(m.areas) < 2 or not near:
         return m
     marks = [osm_map.areas[a] for a in near if a in osm_map.areas]
@@ -167,10 +182,11 @@ def nearest(osm_map: OsmAgMap, m: Mention, near: FrozenSet[str]) -> Mention:
         return sum(area.polygon.distance(p.polygon) < 1.0 for p in marks if p.level == area.level)
 
     along = len(marks) >= 3                  # a row of rooms, not one place's areas
-    best = min(sorted(areas), key=lambda a: (-touching(a) if along else 0, gap(a)))
-    if gap(best) > 5.0:                      # metres: nothing of it is beside the landmark
+    ranked = sorted(sorted(areas), key=lambda a: (-touching(a) if along else 0, gap(a)))
+    if gap(ranked[0]) > 5.0:                 # metres: nothing of it is beside the landmark
         return m
-    return Mention(m.phrase, m.kind, frozenset({best}), m.vague, m.start, m.end, m.level)
+    chosen = [a for a in ranked[:max(1, count)] if gap(a) <= 5.0]
+    return Mention(m.phrase, m.kind, frozenset(chosen), m.vague, m.start, m.end, m.level)
 
 
 # parts of a sector ('the side entrance of C sector next to E1-ST-02', 'C区入口'): with a

@@ -446,6 +446,8 @@ def _find_mentions(lexicon: PlaceLexicon, text: str) -> List[Mention]:
             key = tuple(words[i:i + n])
             hit = lexicon.phrases.get(key) or next(
                 (lexicon.phrases[k] for k in _singulars(key) if k in lexicon.phrases), None)
+            if hit and _equipment(words, i, i + n):
+                continue
             if hit:
                 vague = i > 0 and hit[0] in ("usage", "alias") and \
                     (words[i - 1] in _VAGUE and not _every(words, i) or _counted(words, i)
@@ -658,6 +660,22 @@ _NUMBER_WORDS = {"two": 2, "three": 3, "four": 4, "five": 5, "six": 6, "seven": 
 _CN_COUNT = re.compile(r"^[一二两三四五六七八九十\d]+[间个座部台处套]$")
 
 
+# a lift that is a machine, not a lift shaft ('a scissor lift stands in the corridor',
+# 'cleaned from a lift platform')
+_MACHINE_BEFORE = frozenset({"scissor", "aerial", "boom", "hydraulic", "mobile", "cherry",
+                             "platform", "work"})
+_MACHINE_AFTER = frozenset({"platform", "platforms", "truck", "trucks", "table", "tables",
+                            "cage"})
+
+
+def _equipment(words: List[str], i: int, j: int) -> bool:
+    """Whether the words ``i:j`` are a lift named as a machine ('scissor lift', 'lift
+    platform')."""
+    return words[j - 1] in ("lift", "lifts") and (
+        i > 0 and words[i - 1] in _MACHINE_BEFORE or
+        j < len(words) and words[j] in _MACHINE_AFTER)
+
+
 def _counted(words: List[str], i: int) -> bool:
     """'4 classrooms', 'two offices', '两间办公室': a counted category stands for the
     places the notice names one by one, not for every place of its kind ('floor 2
@@ -679,9 +697,8 @@ BESIDE_AFTER = frozenset({"旁", "旁边", "附近", "对面", "一侧", "隔壁
 def _beside(words: List[str], i: int, j: int) -> bool:
     """A counted kind beside a landmark ('the two lifts next to the lobby', '大厅旁边的两部
     电梯'): the ones nearest it, not a vague count."""
-    return bool(j < len(words) and (words[j] in BESIDE_BEFORE or
-                                    words[j] in ("next", "closest", "nearest")) or
-                BESIDE_AFTER & set(words[max(0, i - 4):i - 1]))
+    return bool(set(words[j:j + 4]) & (BESIDE_BEFORE | {"next", "closest", "nearest", "onto"}) or
+                BESIDE_AFTER & set(words[max(0, i - 4):i - 1]))   # ('side by side at …')
 
 
 def _count(word: str) -> int:
@@ -690,6 +707,12 @@ def _count(word: str) -> int:
     if head is None:
         return _NUMBER_WORDS.get(word, 0)
     return int(head.group(0)) if head.group(0).isdigit() else _CN_NUM[head.group(0)]
+
+
+def count_before(words: List[str], i: int) -> int:
+    """How many places a count before the place at word ``i`` says ('the two passenger
+    lifts', '两部电梯'), 0 if none."""
+    return next((n for n in (_count(w) for w in reversed(words[max(0, i - 2):i])) if n), 0)
 
 
 def _units(lexicon: PlaceLexicon, areas: Set[str]) -> int:

@@ -78,7 +78,10 @@ PROHIBITION = Category("prohibition", HARD, (
     # a delivery robot told not to deliver there
     r"(?:do|must|should|may) not (?:try to )?(?:deliver|bring|send)",
     r"don t (?:try to )?(?:deliver|bring|send)",
-    r"not (?:to )?be used", r"(?<!\bis )(?<!\bare )(?<!\bwas )(?<!\bwere )not used"))
+    r"not (?:to )?be used", r"(?<!\bis )(?<!\bare )(?<!\bwas )(?<!\bwere )not used",
+    r"(?:cannot|can not|can t|could not) be (?:used|entered|accessed|passed)",
+    # a ban on who or what may pass ('no walking, no trolleys, no robots')
+    r"\bno (?:walking|pedestrians|(?:\w+ )?(?:robots?|trolleys|carts))\b"))
 OUTAGE = Category("outage", HARD, (
     r"out of (?:service|order|operation)", r"outages?",
     r"not (?:be )?(?:in service|in operation|operat\w*|work\w*|running|run|available)",
@@ -174,6 +177,8 @@ _DE_ZH: Dict[str, Tuple[str, ...]] = {
                r"gefahr\w*", r"notfall", "演练", "疏散", "火灾", "火警", "漏水", "泄漏",
                "渗水", "积水", "危险", "应急", "有毒", "熏蒸", "消杀", "灭虫", "漏电"),
     "prohibition": (r"nicht (?:zu )?betreten", r"betreten verboten", r"nicht (?:benutzen|benutzt)",
+                    r"(?:kann|koennen) nicht (?:benutzt|genutzt|betreten|befahren) werden",
+                    r"keine (?:\w+ )?roboter",
                     r"keine (?:\w+ )?(?:lieferung\w*|zustellung\w*|pakete)",
                     "(?:不要|别|请勿|不得)(?:往[^，。；]{0,4})?送",
                     r"verboten", r"untersagt", "禁止", "请勿进入", "请勿通行", "不得进入",
@@ -182,6 +187,7 @@ _DE_ZH: Dict[str, Tuple[str, ...]] = {
                     "闲人免进", "非请勿入",
                     "(?<!尽量)(?<!最好)(?:不要|别|不准|不许|请勿|不得)再?进(?:去|来|门)?(?![行度展一入步])",
                     "(?<!尽量)(?<!最好)(?:不要|别|不准|不许|请勿)(?:走|经过|通过)(?:那里|这里|那边|这边|那儿|这儿|那段|这段)",
+                    "(?<!尽量)(?<!最好)(?:不要|别|不准|不许|请勿)去(?![掉除])",   # '别去阳台'
                     "谢绝入内", "谢绝进入", "谢绝[^，。；]{1,12}(?:进入|入内)",
                     "(?:不得|不准|不许|不要|请勿|严禁)入内",
                     # '千万别从 M1528 走' (not the hedged '尽量别从这条走廊过')
@@ -207,7 +213,7 @@ _DE_ZH: Dict[str, Tuple[str, ...]] = {
     "cleaning": (r"reinigung\w*", r"gereinigt", r"gewachst", r"nass", r"rutschig",
                  "清洁", "保洁", "打蜡", "拖地", "清洗", "湿滑", "地滑", "消毒", "地面湿",
                  "[很太较]滑"),
-    "avoidance": (r"meiden", r"vermeiden", r"umgehen", r"(?:moeglichst|nach moeglichkeit|wenn "
+    "avoidance": (r"(?:ver)?meide[nt]?", r"umgehen", r"(?:moeglichst|nach moeglichkeit|wenn "
                   r"moeglich) nicht (?:zu )?(?:benutzen|nutzen|betreten|durchqueren)",
                   "绕行", "避开", "尽量不要", "尽量避免", "绕一下", "绕着走", "绕路",
                   "避免", "减少通行", "绕开", "(?:尽量|最好)(?:别|不要)", r"frei ?(?:zu ?)?halten",
@@ -247,7 +253,8 @@ FUTURE = r"\b(?:will|shall|going to|wird|werden)\b|将|预计"
 AVAILABLE: Tuple[str, ...] = _AVAILABLE_EN + (
     r"nicht betroffen", r"wie gewohnt", r"(?:bleibt|bleiben|weiterhin) (?:offen|geoeffnet|"
     r"nutzbar|zugaenglich|erreichbar)", r"(?:bleibt|bleiben) (?:\w+ ){0,3}frei\b",
-    r"normal geoeffnet", "不受影响", "照常", "正常开放", "正常使用", "正常运行",
+    r"normal geoeffnet", r"(?:wird|werden) nicht (?:benutzt|genutzt)\b(?! werden)",
+    "不受影响", "照常", "正常开放", "正常使用", "正常运行",
     "仍可", "仍然开放", "如常", "不影响", "不封闭", "不关闭", "正常通行", "可正常", "可以通行",
     "可通行", "可以正常", "正常通过", r"nicht gesperrt",
     "(?<!恢复)(?<!不)正常$", "(?<!恢复)一切正常",       # '二楼大厅和D区走廊正常': a clause ending so
@@ -306,7 +313,7 @@ REPORTED = DENIAL + (r"(?:it is|it was|was|were|has been) (?:said|claimed|report
 # roles of a clause's places besides "restricted"
 # words of a day or time: a thing 'moved to Wednesday' is rescheduled, not relocated
 _DAY_WORDS = (r"monday|tuesday|wednesday|thursday|friday|saturday|sunday|tomorrow|today|"
-              r"tonight|next|later|\d|montag|dienstag|mittwoch|donnerstag|freitag|samstag|"
+              r"tonight|next|later|\d+\b|montag|dienstag|mittwoch|donnerstag|freitag|samstag|"
               r"sonntag|morgen|naechste\w*|januar|februar|maerz|january|february|march|april|"
               r"may|june|july|august|september|october|november|december")
 _DAY_WORDS_ZH = r"\s?(?:周|星期|礼拜|下周|明天|后天|今天|今晚|明晚|下午|上午|晚上|[0-9一二三四五六七八九十]+\s?[月日号点:：])"
@@ -318,7 +325,8 @@ ALTERNATIVE = (r"instead(?! of (?:the |in the )?(?:morning|afternoon|evening|nig
                "从[^，。；]{1,16}绕行", "经[^，。；]{1,16}绕行",
                "经[^，。；]{1,12}(?:疏散|撤离)", "沿[^，。；]{1,12}(?:疏散|撤离)",
                "从[^，。；]{1,12}(?:疏散|撤离)",
-               "走[^，。；]{1,16}(?:过去|通过|绕过去)", "绕行(?=\\s?[^，。；！？\\s])",
+               "走[^，。；]{1,16}(?:过去|通过|绕过去)", "走(?![廊道])[^，。；]{1,16}绕一下", "绕行(?=\\s?[^，。；！？\\s])",
+               "可以走(?![了廊道])",                 # '可以走 C区的走道' (not '可以走了')
                r"(?:moved|move|moves|relocated|postponed) to(?! (?:the )?(?:" + _DAY_WORDS + r"))",
                r"verlegt(?! (?:auf|zum|zur|am|an) (?:den )?(?:" + _DAY_WORDS + r"))",
                r"ausweichen (?:auf|in)",
@@ -376,10 +384,12 @@ def _asserted(text: str, m: "re.Match[str]", cjk: bool) -> bool:
     if cjk:
         return not (_NEGATED_ZH.search(before.rstrip()) or
                     _REFERENCE_ZH.search(after.lstrip()))
-    order = re.match(r"(?:not|nicht|do|don|must|may|keep|stay|never|no|kein)\b", m.group(0))
+    order = re.match(r"(?:not|nicht|do|don|must|may|keep|stay|never|no|kein|keine)\b", m.group(0))
     if _DENIED_AFTER.match(after):                  # 'Gesperrt ist nichts.'
         return False
-    return not (_NEGATED_EN.search(before) or _QUESTION_EN.search(before) or
+    listed = order and re.search(r"\b(?:no|keine?)\s+\w+\s+$", before)  # 'keine Wagen, keine
+    return not (not listed and _NEGATED_EN.search(before) or            # Roboter': one more ban
+                _QUESTION_EN.search(before) or
                 not order and _REFERENCE_EN.search(before))   # 'during the exam, do not
     #                                                         enter': an order holds
 
@@ -483,6 +493,10 @@ def read(text: str, blanked: str = "") -> Reading:
         cues.setdefault("avoidance", cues.pop("prohibition"))
     if "safety" in cues and _POSSIBLE.search(compact(text)):   # 'tends to flood': a risk
         cues.setdefault("avoidance", cues.pop("safety"))
+    if "safety" in cues and "avoidance" in cues and find(HEDGES, text) and \
+            not cues.keys() & {"closure", "prohibition", "outage"}:
+        cues.pop("safety")                # '疏散人流经过走廊，请尽量不要在该走廊推车': what the
+        #                                   notice asks is hedged, the hazard closes nothing
     if visitors:                        # 'the labs stay closed for visitors': not to staff
         cues.pop("closure", None)
         cues.pop("prohibition", None)

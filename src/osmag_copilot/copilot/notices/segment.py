@@ -188,12 +188,18 @@ def sentences(text: str) -> List[str]:
     guarded = _ABBREVIATIONS.sub(lambda m: m.group(0)[:-1] + _STOP, text)
     guarded = _ELLIPSIS_RANGE.sub(" ~ ", guarded)   # '(1D-101 ... 1D-108)': one range
     guarded = _NUMBER_AT_END.sub(lambda m: m.group(1) + ".\u2029", guarded)  # 'floor 2. Floor'
+    guarded = _DASHED.sub(r" (\1) ", guarded)    # 'the 2nd floor - all sectors - is closed'
 
     return [p.strip().replace(_STOP, ".") for p in _SENTENCE_RE.split(guarded)
             if p and p.strip()]
 
 
 _BRACKETED = re.compile(r"[(（][^()（）]{0,120}[)）]")
+# a pair of dashes around an aside within one line, the sentence going on after it in
+# lower case ('nobody - person or robot - may enter'): a bracket, not two sentence breaks
+_DASHED = re.compile(r"(?<=\w)[ \t]+[-–—][ \t]+(?!but\b|aber\b|however\b|jedoch\b)"
+                     r"([^\n.!?;:()\-–—]{1,120}?)[ \t]+[-–—][ \t]+"
+                     r"(?=[a-zäöü])")
 
 
 def clauses(sentence: str) -> List[str]:
