@@ -1838,3 +1838,17 @@ def test_bookings_moved_to_a_room_name_an_alternative(demo_map):
     assert hard == {"SBa-F2-03"}
     _, hard, _, _ = judged(demo_map, "The closure of room 2A-203 has been moved to 12 March.")
     assert hard == {"SBa-F2-03"}                    # a new date, not another room
+
+
+def test_chinese_do_not_go_there_is_a_ban(demo_map):
+    _, hard, _, _ = judged(demo_map, "今天下午 2A-201 在刷油漆，大家别去 2A-201 哈。")
+    assert hard == {"SBa-F2-01"}
+    _, hard, soft, _ = judged(demo_map, "2A-201 的旧海报今天别去掉，谢谢。")
+    assert not hard | soft                         # '去掉' is to take down, no place to avoid
+
+
+def test_a_double_dash_ends_a_clause(demo_map):
+    assert len(segment.clauses("走廊今天封闭——请走大厅")) == 2
+    _, hard, _, _ = judged(demo_map, "The A sector corridor on the ground floor is closed today "
+                                     "—— 请走大厅 use the lobby.")
+    assert hard == {"SBa-F1-COR"}                  # the lobby after it is the alternative

@@ -161,7 +161,7 @@ _SENTENCE_RE = re.compile(r"\u2029|(?<=[.!?;])(?<![^\d:]\d\.)(?<![^\d:]\d\d\.)\s
                           r"(?<=[:;]\))\s*\n|(?<=[:;]D)\s*\n|(?<=\^_\^)\s*\n")
 # 'and'/'und' split clauses, but not 'first and second', 'B and C', '1 und 2' (a list)
 _PAIR = r"(?:first|second|third|fourth|ground|1st|2nd|3rd|4th|[a-z]|\d+|erste\w*|zweite\w*)"
-_CLAUSE_RE = re.compile(r",(?!\s*[A-Za-z]\s*(?:,|\band\b|\bund\b|\bor\b))|[，：]|:(?=\s)|"
+_CLAUSE_RE = re.compile(r",(?!\s*[A-Za-z]\s*(?:,|\band\b|\bund\b|\bor\b))|[，：]|:(?=\s)|——|"
                         r"(?<=[" + CJK + r"])[～~]+(?=\s)|"              # '都不要进去～ 走廊…'
 
                         r"\b(?:but|while|whereas|aber|sondern|während|jedoch)\b|"
