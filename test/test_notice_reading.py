@@ -1852,3 +1852,89 @@ def test_a_double_dash_ends_a_clause(demo_map):
     _, hard, _, _ = judged(demo_map, "The A sector corridor on the ground floor is closed today "
                                      "—— 请走大厅 use the lobby.")
     assert hard == {"SBa-F1-COR"}                  # the lobby after it is the alternative
+
+
+# --- session 10, second round (tuned on test14 after it joined dev) -------------------
+def test_an_alarm_test_restricts_nothing_but_what_it_stops(demo_map):
+    decision, hard, soft, _ = judged(demo_map, "Fire alarm test on Tuesday 10:00-10:30: the "
+                                               "sirens in sector A will sound several times. "
+                                               "This is a test only, there is no evacuation.")
+    assert not decision.relevant and not hard | soft
+    _, hard, _, _ = judged(demo_map, "消防报警测试：周二 10:00-10:30 所有电梯停止使用。")
+    assert hard and all(a.startswith("SB-E") for a in hard)
+    _, hard, _, _ = judged(demo_map, "Fire in sector A: the A sector corridor on the ground floor "
+                                     "is closed.")
+    assert "SBa-F1-COR" in hard                     # no test: a fire
+
+
+def test_rooms_that_stay_in_normal_use_are_unaffected(demo_map):
+    _, hard, _, _ = judged(demo_map, "The A sector on the ground floor is closed today; room "
+                                     "1A-101 stays in normal use.")
+    assert "SBa-F1-COR" in hard and "SBa-F1-01" not in hard
+
+
+def test_a_landmark_after_one_word_of_its_own(demo_map):
+    _, hard, _, _ = judged(demo_map, "The toilet near Mars Lab 1A-101 is closed today.")
+    assert hard == {"SBa-F1-05"}                 # the toilet nearest the lab, not the lab
+    _, hard, _, _ = judged(demo_map, "Tonight the small corridor in front of offices 1A-101 to "
+                                     "1A-104 is waxed: do not walk on it.")
+    assert hard == {"SBa-F1-COR"}
+
+
+def test_a_restriction_from_now_starts_at_the_send_time(demo_map):
+    _, hard, _, events = judged(demo_map, "Elevator E2 broke down. It is stopped from now on, "
+                                          "until the repair is done. A technician comes maybe "
+                                          "on Wednesday.")
+    assert hard and events[0].start == SENT and events[0].end - events[0].start >= \
+        timedelta(days=30)
+
+
+def test_a_kindly_asked_or_give_way_request_is_soft(demo_map):
+    for text in ("Open house in 1C-102 on Friday. Nothing is closed, but robots are kindly asked "
+                 "to stay away from the C sector corridor on the ground floor.",
+                 "今天10:00 消防演练，疏散路线经过A区一楼走廊，届时人员较多，请机器人避让。"):
+        _, hard, soft, _ = judged(demo_map, text)
+        assert not hard and soft and soft <= {"SBc-F1-COR", "SBa-F1-COR"}, text
+
+
+def test_a_letter_before_area_is_a_sector(demo_map):
+    _, hard, _, _ = judged(demo_map, "Tonight the C area main corridor on the 2nd floor is "
+                                     "waxed: do not walk on it.")
+    assert hard == {"SBc-F2-COR"}
+
+
+def test_a_floor_said_whole_is_not_a_qualifier(demo_map):
+    _, hard, _, _ = judged(demo_map, "周六 7:00-13:00 二楼全层停电检修，整层封闭，电梯只停一楼。一楼正常使用。")
+    floor = {demo_map.display(a) for a in demo_map.leaf_ids if demo_map.areas[a].level == "2"}
+    assert hard == floor                            # the whole floor, its lifts' F2 part too
+
+
+def test_another_school_by_its_short_name_and_a_lettered_building(demo_map):
+    decision, _, _, _ = judged(demo_map, "生命学院 SLST B栋的两部电梯周四全天维修，停止使用。")
+    assert not decision.relevant
+    _, hard, _, _ = judged(demo_map, "信息学院 SIST 的电梯周四停止使用。")
+    assert hard                                     # the map's own school
+
+
+def test_a_sentence_after_a_header_with_a_colon_refers_to_its_place(demo_map):
+    _, hard, _, _ = judged(demo_map, "2A-201 布置考场：\n3/4（Tue）和 3/6（Thu）8:00-10:00 封闭，no entry。")
+    assert hard == {"SBa-F2-01"}
+    _, hard, _, _ = judged(demo_map, "Room 2A-201 is used for the exam on Wednesday.\nDuring the "
+                                     "exam 8:30-11:30 and 13:30-16:30 no entry for robots, at noon "
+                                     "it can be entered as usual.")
+    assert hard == {"SBa-F2-01"}                    # an order of its own, its times not counted
+
+
+def test_a_dashed_aside_may_hold_room_codes(demo_map):
+    _, hard, _, _ = judged(demo_map, "On Saturday the whole B sector upstairs - corridor, offices, "
+                                     "meeting room 2B-203 and the lift landings - is closed.")
+    assert {"SBb-F2-COR", "SBb-F2-01", "SBb-F2-03"} <= hard
+
+
+def test_places_a_passage_leads_to_only_locate_it(paper_map):
+    mon, _ = _after(paper_map, ("On Wednesday the rear corridor of the B wing on the ground floor "
+                                "(the passageway behind the washrooms that leads to stairwell "
+                                "ST-05 and to rooms 1B-102 / 1B-104) is fenced off.",
+                                "2026-06-01 08:30"))
+    hard = _hard_of(mon, paper_map)
+    assert hard and not {"E1-ST-05", "E1b-F1-02", "E1b-F1-03"} & hard

@@ -139,9 +139,15 @@ def _restricted_roles(place: str, hard: Set[str], soft: Set[str], category: str
 def _follow_up(sentence: str) -> bool:
     """An order with no place of its own right after a sentence naming places ('Please
     do not enter.', 'Bitte nicht betreten.', '请勿进入。'): it is about those places."""
-    low = _norm(sentence)
-    return len(low.split()) <= 12 and bool(ns.find(ns.PROHIBITION.cues, low) or
-                                           ns.find(ns.CLOSURE.cues, low))
+    whole = _norm(sentence)
+    first = _norm(_clauses(sentence)[0]) if sentence.strip() else ""
+    for low, words in ((whole, whole.split()),            # the sentence, or its first clause
+                       (first, [w for w in first.split()     # with its times not counted
+                                if not re.fullmatch(r"[\d:.~–-]+", w)])):
+        if len(words) <= 12 and (ns.find(ns.PROHIBITION.cues, low) or
+                                 ns.find(ns.CLOSURE.cues, low)):
+            return True
+    return False
 
 
 def _anaphora(read: List[Tuple[str, List[Mention]]], text: str,
@@ -152,17 +158,20 @@ def _anaphora(read: List[Tuple[str, List[Mention]]], text: str,
     there) does not refer back."""
     out: List[Tuple[str, List[Mention]]] = []
     last: List[Mention] = []
-    for sentence, places in read:
+    opened = False                        # the sentence before ends with a colon: a header
+    for sentence, places in read:         # ('1C-101 报告厅布置考场：' then its times)
         if places:
             last = places
         elif last and not _ITEM.match(sentence) and \
-                (_ANAPHORA & set(_norm(sentence).split()) or _follow_up(sentence)) and \
+                (_ANAPHORA & set(_norm(sentence).split()) or _follow_up(sentence) or
+                 opened and ns.restricting_cue(_norm(sentence))) and \
                 not _OTHERS & set(_norm(sentence).split()) and sentence not in located and \
                 not re.search(r"\n\s*\n|\n\s*\d+\s*[.)、]", sentence):
             precise = [p for p in last if p.kind in ("name", "room_number", "occupant") or
                        p.kind in ("usage", "alias") and len(p.areas) <= 2]
             places = precise or list(last)
         out.append((sentence, places))
+        opened = bool(re.search(r"[:：]\s*$", sentence))
         if re.search(r"\n\s*$", sentence):
             last = []
     return out
@@ -254,6 +263,12 @@ def _before_a_door(low: str, m: Mention) -> bool:
 
 
 # the key that marks, among a notice's references, that it named another building
+# a floor said to be meant whole ('二楼全层', '整层封闭', 'the whole 2nd floor is closed')
+_WHOLE_FLOOR = re.compile(r"全层|整层|整个楼层|全楼层|\b(?:whole|entire) (?:\w+ )?(?:floor|level)\b"
+                          r"(?=\s*(?:[-–—(,.:;]|is\b|are\b|will\b|$))|\bganze[nrs]? (?:etage|"
+                          r"stockwerk|geschoss)\b")
+_FROM_NOW = re.compile(r"\bfrom now\b|\b(?:immediately|with immediate effect)\b|\bab sofort\b|"
+                       r"即日起|从现在起|现在起", re.IGNORECASE)
 _ELSEWHERE = "@elsewhere"
 _SOFT_ONLY = "@soft-only"        # places said to be open but better avoided: never hard
 
@@ -540,6 +555,7 @@ class EventJudge:
                 for s in _sentences(("" if _REPLY.match(msg.subject) else msg.subject) +
                                     "\n\n" + msg.text)]
         denial = ns.find(ns.DENIAL, _norm(whole), asserted=False)
+        alarm_test = ns.find(ns.ALARM_TEST, _norm(whole), asserted=False)
         located = _floors_in_context(read, bool(msg.subject))
         dated: Optional[str] = None           # a newsletter item's last sentence with a date
         item = False
@@ -565,6 +581,9 @@ class EventJudge:
                 continue
             said = _without_parts(_unquoted(sentence))    # 'Fenster schließen': no place
             reading = ns.read(_norm(said), _blank(said, places))
+            if alarm_test and ns.ALARM_WORDS.match(reading.cues.get("safety", "")):
+                reading = replace(reading, cues={k: v for k, v in reading.cues.items()
+                                                 if k != "safety"})   # 'the sirens sound
             if places and reading.service:
                 seen.append(f"{reading.service} is a service")
             if reading.end:
@@ -778,12 +797,32 @@ class EventJudge:
                            p.end, p.level) if part and p.areas & self.corridors else p
                    for p, part in zip(out, parted)]     # landmark: the sector's corridors
         out = sector_qualifies(out, sentence)
+        whole = self._whole_floors(parts, lows)      # '二楼全层停电，整层封闭，电梯只停一楼': the
+        kept = [Mention(p.phrase, "name", p.areas, p.vague, p.start, p.end, p.level)   # floor
+                for p in out if p.kind == "floor" and p.level in whole]    # whole, qualifying
+        out = [p for p in out if not (p.kind == "floor" and p.level in whole)]      # nothing
         every = re.search(UNIVERSAL, _norm(sentence))
         if every:
             scope = None if "building" in every.group(0) else self._scope(sentence)
             out.append(Mention(every.group(0), "sector", scope) if scope else
                        Mention("the whole building", "universal", self.all_leaves))
-        return qualify_floors(out, self.lexicon)
+        return qualify_floors(out, self.lexicon) + kept
+
+    def _whole_floors(self, parts: List[str], lows: List[str]) -> Set[Optional[str]]:
+        """The levels of the floors a sentence says are meant whole ('二楼全层', '整层封闭'
+        after '二楼…', 'the whole 2nd floor is closed')."""
+        whole: Set[Optional[str]] = set()
+        last: Set[Optional[str]] = set()
+        for clause, low in zip(parts, lows):
+            found = find_mentions(self.lexicon, clause)
+            if any(m.kind == "sector" for m in found):   # 'D区二楼整层': the sector's floor
+                last = set()
+                continue
+            floors: Set[Optional[str]] = {m.level for m in found if m.kind == "floor"}
+            if _WHOLE_FLOOR.search(low):
+                whole |= floors or last
+            last = floors or last
+        return whole
 
     def _on_the_notice_floor(self, read: List[Tuple[str, List[Mention]]], whole: str
                              ) -> List[Tuple[str, List[Mention]]]:
@@ -1236,7 +1275,15 @@ class EventJudge:
                 return start, start + FURTHER_NOTICE, f"from {start:%Y-%m-%d %H:%M}: " \
                                                       f"{whole[2]}"
             return start, end, how
-        return time_window(body, msg.send_time, now)
+        started = next((t for t in _sentences(body) if _FROM_NOW.search(t) and
+                        ns.restricting_cue(_norm(t))), None)
+        whole = time_window(body, msg.send_time, now)
+        if started is not None:                 # 'So it is stopped from now, until the repair
+            start, end, how = time_window(started, msg.send_time, now)   # is done. Technician
+            if whole[1] - whole[0] >= FURTHER_NOTICE > end - start:      # maybe Wednesday.'
+                return start, start + FURTHER_NOTICE, f"from {start:%Y-%m-%d %H:%M}: {whole[2]}"
+            return start, end, how
+        return whole
 
     def _time_update(self, msg: Message) -> Judgement:
         """A time update's weather limits the outdoor areas (soft: it tells no one to

@@ -204,7 +204,11 @@ _TO = {"to", "down", "zum", "zur", "ins", "in", "至", "到", "于", "在"}
 def _destination(words: List[str], m: Mention) -> bool:
     """Whether the floor ``m`` is where something is sent."""
     lead = [w for w in words[max(0, m.start - 4):m.start] if w not in ("the", "das", "den")]
-    return len(lead) >= 2 and lead[-1] in _TO and lead[-2] in _SENT
+    return len(lead) >= 2 and lead[-1] in _TO and lead[-2] in _SENT or \
+        bool(lead) and lead[-1] in _STOP_AT      # '电梯只停一楼'
+
+
+_STOP_AT = {"停", "停靠", "迫降", "只停"}           # Chinese verbs taking the floor as object
 
 
 _LOCATING = {"on", "in", "im", "auf", "at", "am"}

@@ -27,7 +27,11 @@ _FILLERS = {"the", "a", "an", "main", "der", "die", "dem", "den", "das", "des", 
             "room", "rooms", "raum", "raeume", "raeumen", "房间",
             "east", "north", "south", "small", "side", "big", "old", "new", "front", "back",
             "号", "suite", "套间", "套房", "seminar", "lecture", "meeting", "conference",
-            "教室", "办公室", "实验室", "会议室", "报告厅", "机房"}
+            "教室", "办公室", "实验室", "会议室", "报告厅", "机房", "老师", "教授",
+            "office", "offices", "lab", "labs", "classroom", "classrooms"}
+# the kind word before a lift's or staircase's own name ('leads to stairwell ST-05')
+_SHAFT_WORDS = {"stairwell", "staircase", "stairs", "lift", "elevator", "aufzug",
+                "treppenhaus", "电梯", "楼梯间", "楼梯"}
 # a German room word ('vor den Seminarräumen 1B-201 bis 1B-207') also stands between
 _ROOM_WORD = re.compile(r"\w*(?:raum|raeume|raeumen|zimmer|zimmern)$")
 # place names that are also prepositions ('the corridor outside the 1D-103 suite'): one
@@ -40,7 +44,8 @@ _LANDMARK_PAIRS = {("end", "of"), ("next", "to"), ("front", "of"),
                    ("leading", "to"), ("close", "to"), ("in", "front"),
                    ("exit", "to"), ("the", "exit"), ("with", "the"), ("entrance", "to"),
                    ("entrances", "to"), ("door", "to"), ("doors", "to"),
-                   ("opening", "onto"), ("opens", "onto"), ("open", "onto")}
+                   ("opening", "onto"), ("opens", "onto"), ("open", "onto"),
+                   ("leads", "to"), ("lead", "to")}
 
 
 # in an instruction, the place after '去' is the goal: only the words of a place beside
@@ -71,7 +76,7 @@ def landmarks(words_text: str, found: List[Mention], beside: bool = False) -> Li
                                    pair[1] == "sector" and len(pair[0]) == 1):
                 i -= 2
             elif words[i - 1] in _FILLERS or words[i - 1].isdigit() or \
-                    _ROOM_WORD.match(words[i - 1]):
+                    _ROOM_WORD.match(words[i - 1]) or words[i - 1] in _SHAFT_WORDS:
                 i -= 1
             else:
                 break
@@ -83,11 +88,17 @@ def landmarks(words_text: str, found: List[Mention], beside: bool = False) -> Li
                 words[i - 2] in ("the", "der", "die", "dem", "den") and \
                 not _after_preposition(words[max(0, i - 2):i], before_words, pairs):
             i = start_of(i - 1)                    # an adjective: 'next to the dry labs'
+        elif i > 1 and words[i - 1].isascii() and words[i - 1].isalpha() and \
+                words[i - 2] in before_words:
+            i -= 1                                 # 'beside B corridor', 'near VIP room 1B-109'
         while j < len(words) - 1 and words[j] in _FILLERS:
             j += 1
         before = words[max(0, i - 2):i]
         after = words[j:j + 1]
-        return bool(_after_preposition(before, before_words, pairs) or
+        again = before in (["and", "to"], ["or", "to"], ["und", "zu"]) and any(   # 'leads to
+            _after_preposition(words[max(0, k - 2):k], before_words, pairs)    # X and to Y'
+            for k in range(1, i - 1))
+        return bool(_after_preposition(before, before_words, pairs) or again or
                     after and after[0] in after_words or
                     not beside and (_container(m) or m.phrase in PREPOSITION_NAMES and
                                     any(0 <= q.start - m.end <= 1 for q in found)))
@@ -106,7 +117,8 @@ def landmarks(words_text: str, found: List[Mention], beside: bool = False) -> Li
     return marks + [q for q in found if q not in marks and any(   # 'Priya Raman 办公室 旁边'
         _just_before(words, q, m) and (q.kind in ("occupant", "name", "room_number") and
                                        m.kind in ("usage", "alias") or
-                                       bool(q.areas & m.areas))   # 'E2 客梯门厅': one place
+                                       bool(q.areas & m.areas)) or   # 'E2 客梯门厅': one place
+        _just_before(words, m, q) and bool(q.areas & m.areas)      # 'the stairwell ST-05'
         for m in marks)]
 
 

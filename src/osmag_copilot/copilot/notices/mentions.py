@@ -33,7 +33,8 @@ USAGE_WORDS: Tuple[Tuple[str, ...], ...] = (
     ("accessible toilet", "disabled toilet", "accessible restroom", "残卫", "无障碍卫生间",
      "无障碍厕所", "behindertentoilette", "barrierefreie toilette"),
     ("main corridor", "main corridors", "主走廊", "主通道", "hauptflur", "hauptkorridor"),
-    ("corridor", "corridors", "hallway", "hallways", "走廊", "通道", "过道", "flur", "flure",
+    ("corridor", "corridors", "hallway", "hallways", "passageway", "passageways", "走廊", "通道",
+     "过道", "flur", "flure",
      "fluren", "korridor", "korridore"),
     ("kitchen", "kitchens", "pantry", "tea room", "开水间", "茶水间", "厨房", "茶水室", "kueche",
      "teekueche", "kaffeekueche"),
@@ -101,7 +102,8 @@ def canonical(text: str) -> str:
     w = re.sub(r" ([a-z]) ?区 ", r" sector \1 ", w)
     w = re.sub(r" (\d{1,2}) ?号 ?(?:电梯|梯|客梯) ", r" 电梯 \1 ", w)     # '1号电梯': elevator 1
     w = re.sub(r" (?:sektor|sektors|bereich|bereichs|trakt|trakts) ([a-z]) ", r" sector \1 ", w)
-    w = re.sub(r" ([a-z]) (?:sektor|sektors|bereich|bereichs|trakt|trakts|wing|fluegel|fluegels) ",
+    w = re.sub(r" ([a-z]) (?:sektor|sektors|bereich|bereichs|trakt|trakts|wing|fluegel|fluegels|"
+               r"area) ",
                r" sector \1 ", w)
     w = re.sub(r"(?<!sector) ([a-z]) (flur|flurs|korridor|走廊) ", r" sector \1 \2 ", w)
     w = re.sub(r" (corridor|flur|korridor) ([a-z]) (?!sector)", r" sector \2 \1 ", w)

@@ -81,7 +81,7 @@ PROHIBITION = Category("prohibition", HARD, (
     r"not (?:to )?be used", r"(?<!\bis )(?<!\bare )(?<!\bwas )(?<!\bwere )not used",
     r"(?:cannot|can not|can t|could not) be (?:used|entered|accessed|passed)",
     # a ban on who or what may pass ('no walking, no trolleys, no robots')
-    r"\bno (?:walking|pedestrians|(?:\w+ )?(?:robots?|trolleys|carts))\b"))
+    r"\bno (?:walking|pedestrians|(?:\w+ )?(?:robots?|trolleys?|carts?))\b"))
 OUTAGE = Category("outage", HARD, (
     r"out of (?:service|order|operation)", r"outages?",
     r"not (?:be )?(?:in service|in operation|operat\w*|work\w*|running|run|available)",
@@ -215,7 +215,7 @@ _DE_ZH: Dict[str, Tuple[str, ...]] = {
                  "[很太较]滑"),
     "avoidance": (r"(?:ver)?meide[nt]?", r"umgehen", r"(?:moeglichst|nach moeglichkeit|wenn "
                   r"moeglich) nicht (?:zu )?(?:benutzen|nutzen|betreten|durchqueren)",
-                  "绕行", "避开", "尽量不要", "尽量避免", "绕一下", "绕着走", "绕路",
+                  "绕行", "避开", "避让", "尽量不要", "尽量避免", "绕一下", "绕着走", "绕路",
                   "避免", "减少通行", "绕开", "(?:尽量|最好)(?:别|不要)", r"frei ?(?:zu ?)?halten",
                   r"freizuhalten"),
 }
@@ -258,7 +258,8 @@ AVAILABLE: Tuple[str, ...] = _AVAILABLE_EN + (
     "仍可", "仍然开放", "如常", "不影响", "不封闭", "不关闭", "正常通行", "可正常", "可以通行",
     "可通行", "可以正常", "正常通过", r"nicht gesperrt",
     "(?<!恢复)(?<!不)正常$", "(?<!恢复)一切正常",       # '二楼大厅和D区走廊正常': a clause ending so
-    r"not (?:be )?closed", r"(?:remains?|stays?) (?:passable|accessible|usable)")
+    r"not (?:be )?closed", r"(?:remains?|stays?) (?:passable|accessible|usable)",
+    r"(?:remains?|stays?|are|is) in (?:normal |regular )?use")
 # a clause denying any restriction ('no access restrictions', 'keine Einschränkungen',
 # '不影响通行'): its places, or with none the soft ones of the sentence before, stay open
 UNRESTRICTED = (r"no (?:\w+ )?restrictions?", r"keine (?:\w+ )?einschraenkung\w*",
@@ -282,7 +283,8 @@ NETWORK = (r"wi ?fi", r"wireless", r"network\w*", r"internet", r"wlan", r"netzwe
 HEDGES = (r"if (?:at all )?possible", r"where possible", r"whenever possible",
           r"unless (?:necessary|urgent|needed|essential)", r"if you can", r"wenn moeglich",
           r"moeglichst", r"nach moeglichkeit", r"wenn nicht (?:noetig|notwendig)", "非必要",
-          "如非必要", "若非必要", "尽量", "尽可能", "如无必要")
+          "如非必要", "若非必要", "尽量", "尽可能", "如无必要",
+          r"kindly", "避让")                  # a polite request ('robots are kindly asked to')
 # a closure for a group of people only ('closed to visitors', 'für Besucher geschlossen',
 # '不对外开放'): the building's own robot may still pass
 FOR_VISITORS = (r"(?:for|to) (?:the )?(?:visitors|guests|the public|public|outsiders|tourists)",
@@ -294,6 +296,13 @@ DENIAL = (r"rumou?rs?", r"not true", r"untrue", r"false (?:alarm|report|informat
           r"fake news", r"misinformation", r"geruecht\w*", r"falschmeldung\w*",
           r"stimmt nicht", "辟谣", "不实", "谣言", "假消息", "不属实", "误传", "澄清",
           r"clarif(?:y|ies|ication)", r"klarstellung")
+# a test of the alarm ('fire alarm test', 'the sirens will be tested', 'Probealarm',
+# '消防报警测试'): its alarm words are no hazard (a drill or a stopped lift it names still is)
+ALARM_TEST = (r"(?:alarm|sirens?)(?: \w+){0,4} (?:tests?|tested|testing)\b",
+              r"tests? (?:only|of the (?:fire )?alarm\w*)", r"only an? (?:\w+ )?test",
+              r"probealarm\w*", r"alarmtest\w*", r"nur (?:ein )?(?:\w+ )?test",
+              "(?:警报|警铃|报警|消防联动)[^。；\n]{0,6}测试", "仅为测试", "只是测试", "正常测试")
+ALARM_WORDS = re.compile(r"^(?:fire|alarms?|sirens?|brandalarm\w*|feueralarm|火警|警报|报警)$")
 # a notice correcting an earlier one ('Correction: …', '更正', 'Korrektur'): what it says
 # is not affected after all is no longer restricted
 CORRECTION = (r"correct(?:ion|ed|ing)", r"korrektur\w*", r"berichtigung\w*", r"korrigiert\w*",
@@ -594,7 +603,8 @@ _ORGANISATION = re.compile(r"^\W*(?:(?:and|&|und)\s+)?(?:\w+\s+){0,2}(?:cent(?:e
 # a school of the campus named with its building or a part of it ('生命科学与技术学院（SLST）
 # 大楼', '物质学院一楼大厅', 'School of Life Science and Technology building'), and a
 # numbered building ('2号楼'): the school's name is kept to tell it from the map's own
-_SCHOOL_ZH = re.compile(f"([{CJK}]{{2,12}}?)学院(?=(?:[（(][^）)]{{1,12}}[）)])?\\s?(?:大楼|楼|"
+_SCHOOL_ZH = re.compile(f"([{CJK}]{{2,12}}?)学院(?=(?:[（(][^）)]{{1,12}}[）)]|\\s?[a-z]{{2,6}})?"
+                        f"\\s?(?:[a-z0-9]\\s?)?(?:大楼|楼|栋|"
                         f"[0-9一二三四五六七八九十]+\\s?号楼|的|[一二三四五六七八九]楼|[一二三四五六七八九]层|"
                         f"大厅|电梯|楼梯|走廊|门厅|大堂|实验室|教室|报告厅|会议室|卫生间|办公室))")
 _SCHOOL_EN = re.compile(r"\bschool of ((?:\w+ ){1,6}?)(?:\(\w+\) )?(?:building|bldg)\b")
