@@ -1938,3 +1938,11 @@ def test_places_a_passage_leads_to_only_locate_it(paper_map):
                                 "2026-06-01 08:30"))
     hard = _hard_of(mon, paper_map)
     assert hard and not {"E1-ST-05", "E1b-F1-02", "E1b-F1-03"} & hard
+
+
+def test_two_lettered_wings_and_a_floor_of_those_wings(demo_map):
+    _, _, soft, _ = judged(demo_map, "Wi-Fi outage tonight on the 2nd floor, A and C wings.")
+    assert soft and all("F2" in a and not a.startswith("SBb") for a in soft)
+    _, _, soft, _ = judged(demo_map, "A notice to the A wing and the C wing. Tonight Wi-Fi will be "
+                                     "unavailable on the 2nd floor of those two wings.")
+    assert soft and all("F2" in a and not a.startswith("SBb") for a in soft)

@@ -15,7 +15,8 @@ from __future__ import annotations
 import re
 from dataclasses import replace
 from datetime import datetime, timedelta
-from typing import AbstractSet, Dict, FrozenSet, List, Optional, Sequence, Set, Tuple
+from typing import (AbstractSet, Callable, Dict, FrozenSet, List, Optional, Sequence, Set,
+                    Tuple)
 
 from ...map.area import AreaType, VerticalKind
 from . import notice_semantics as ns
@@ -103,6 +104,10 @@ def _floors_in_context(read: List[Tuple[str, List[Mention]]], subject: bool = Fa
 _ANAPHORA = {"both", "these", "those", "they", "them", "it", "rooms", "room", "area",
              "areas", "beide", "beiden", "diese", "dieser", "diesen", "sie", "raeume", "raum",
              "bereich", "该", "上述", "这些", "此", "两间", "该区域", "房间", "期间", "dort", "there"}
+# a demonstrative: a sentence referring back with a floor means that floor of the places
+# named before ('on the 2nd floor of those two wings', 'im Obergeschoss dieser Bereiche')
+_DEMONSTRATIVE = {"these", "those", "both", "beide", "beiden", "diese", "dieser", "diesen",
+                  "上述", "这些", "这两个", "那两个"}
 # words of a sentence about the places other than those named before ('the other two stay
 # closed', '其余房间照常'): it does not refer back to them
 _OTHERS = {"other", "others", "remaining", "rest", "übrigen", "uebrigen", "anderen", "其余",
@@ -151,7 +156,9 @@ def _follow_up(sentence: str) -> bool:
 
 
 def _anaphora(read: List[Tuple[str, List[Mention]]], text: str,
-              located: FrozenSet[str] = frozenset()) -> List[Tuple[str, List[Mention]]]:
+              located: FrozenSet[str] = frozenset(),
+              qualify: Optional[Callable[[str, List[Mention]], List[Mention]]] = None
+              ) -> List[Tuple[str, List[Mention]]]:
     """A sentence naming no place that refers back ('Both rooms are closed that day.')
     stands for the places of the sentence before it in the same paragraph or item; one
     that names its own sector (``located``: 'die Teeküche im A-Sektor', none
@@ -160,6 +167,10 @@ def _anaphora(read: List[Tuple[str, List[Mention]]], text: str,
     last: List[Mention] = []
     opened = False                        # the sentence before ends with a colon: a header
     for sentence, places in read:         # ('1C-101 报告厅布置考场：' then its times)
+        if places and last and qualify is not None and \
+                all(p.kind == "floor" for p in places) and \
+                _DEMONSTRATIVE & set(_norm(sentence).split()):
+            places = qualify(sentence, list(last))   # 'on the 2nd floor of those two wings'
         if places:
             last = places
         elif last and not _ITEM.match(sentence) and \
@@ -170,6 +181,8 @@ def _anaphora(read: List[Tuple[str, List[Mention]]], text: str,
             precise = [p for p in last if p.kind in ("name", "room_number", "occupant") or
                        p.kind in ("usage", "alias") and len(p.areas) <= 2]
             places = precise or list(last)
+            if qualify is not None and _DEMONSTRATIVE & set(_norm(sentence).split()):
+                places = qualify(sentence, places)   # 'on the 2nd floor of those two wings
         out.append((sentence, places))
         opened = bool(re.search(r"[:：]\s*$", sentence))
         if re.search(r"\n\s*$", sentence):
@@ -565,7 +578,8 @@ class EventJudge:
         before: List[Mention] = []            # and its places
         for sentence, places in _anaphora(self._on_the_notice_floor(_narrowed_in_notice(located),
                                                                     whole),
-                                          msg.text, located_own):
+                                          msg.text, located_own,
+                                          self._on_its_floor):
             if last and all(p in before for p in places) and \
                     ns.find(ns.UNRESTRICTED, _norm(sentence)) and \
                     not find_mentions(self.lexicon, sentence):     # none of its own
@@ -807,6 +821,11 @@ class EventJudge:
             out.append(Mention(every.group(0), "sector", scope) if scope else
                        Mention("the whole building", "universal", self.all_leaves))
         return qualify_floors(out, self.lexicon) + kept
+
+    def _on_its_floor(self, sentence: str, places: List[Mention]) -> List[Mention]:
+        """Places a sentence refers back to, on the floor it names (if one)."""
+        floors = [m for m in find_mentions(self.lexicon, sentence) if m.kind == "floor"]
+        return qualify_floors(places + floors, self.lexicon) if floors else places
 
     def _whole_floors(self, parts: List[str], lows: List[str]) -> Set[Optional[str]]:
         """The levels of the floors a sentence says are meant whole ('二楼全层', '整层封闭'

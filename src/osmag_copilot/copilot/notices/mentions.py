@@ -101,6 +101,8 @@ def canonical(text: str) -> str:
                r" \1 floor \2 \3 floor ", w)        # 'the 1st and 2nd floor': both
     w = re.sub(r" ([a-z]) ?区 ", r" sector \1 ", w)
     w = re.sub(r" (\d{1,2}) ?号 ?(?:电梯|梯|客梯) ", r" 电梯 \1 ", w)     # '1号电梯': elevator 1
+    w = re.sub(r" ([a-z]) (and|or|und|oder|&|/) ([a-z]) (?:sectors|wings|bereiche|sektoren|"
+               r"areas|trakte|fluegel) ", r" sector \1 \2 sector \3 ", w)   # 'B and D wings'
     w = re.sub(r" (?:sektor|sektors|bereich|bereichs|trakt|trakts) ([a-z]) ", r" sector \1 ", w)
     w = re.sub(r" ([a-z]) (?:sektor|sektors|bereich|bereichs|trakt|trakts|wing|fluegel|fluegels|"
                r"area) ",

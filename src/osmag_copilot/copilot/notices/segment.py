@@ -195,10 +195,11 @@ def sentences(text: str) -> List[str]:
 
 
 _BRACKETED = re.compile(r"[(（][^()（）]{0,120}[)）]")
-# a pair of dashes around an aside within one line, the sentence going on after it in
+# a pair of dashes around an aside (within a paragraph), the sentence going on after it in
 # lower case ('nobody - person or robot - may enter'): a bracket, not two sentence breaks
 _DASHED = re.compile(r"(?<=\w)[ \t]+[-–—][ \t]+(?!but\b|aber\b|however\b|jedoch\b)"
-                     r"((?:[^\n.!?;:()\-–—]|(?<=\w)-(?=\w)){1,120}?)[ \t]+[-–—][ \t]+"
+                     r"((?:[^\n.!?;:()\-–—]|(?<=\w)-(?=\w)|\n(?![ \t]*[\n\-–—•*]))"
+                     r"{1,120}?)[ \t]+[-–—][ \t]+"
                      r"(?=[a-zäöü])")
 
 
