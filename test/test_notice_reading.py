@@ -1946,3 +1946,17 @@ def test_two_lettered_wings_and_a_floor_of_those_wings(demo_map):
     _, _, soft, _ = judged(demo_map, "A notice to the A wing and the C wing. Tonight Wi-Fi will be "
                                      "unavailable on the 2nd floor of those two wings.")
     assert soft and all("F2" in a and not a.startswith("SBb") for a in soft)
+
+
+def test_the_corridor_in_front_of_it_is_by_the_room_named_before(demo_map):
+    for text in ("Room 2B-208 is cleared out today: do not enter it. Boxes stand along the "
+                 "corridor in front of it, please avoid it if you can.",
+                 "Heute ist Raum 2B-208 gesperrt. Auf dem Flur davor bitte nach Möglichkeit "
+                 "nicht durchfahren."):
+        _, hard, soft, _ = judged(demo_map, text)
+        assert hard == {"SBb-F2-08"} and soft == {"SBb-F2-COR"}, text
+
+
+def test_chinese_may_pass_via_names_an_alternative(demo_map):
+    _, _, soft, _ = judged(demo_map, "今天下午大厅人员较多，请尽量避开大厅，可经A区走廊或C区走廊通行。")
+    assert soft == {"SB-F1-LOBBY"}

@@ -280,6 +280,9 @@ def _before_a_door(low: str, m: Mention) -> bool:
 _WHOLE_FLOOR = re.compile(r"全层|整层|整个楼层|全楼层|\b(?:whole|entire) (?:\w+ )?(?:floor|level)\b"
                           r"(?=\s*(?:[-–—(,.:;]|is\b|are\b|will\b|$))|\bganze[nrs]? (?:etage|"
                           r"stockwerk|geschoss)\b")
+# after a corridor: it is the one in front of the room named before
+_BEFORE_IT = re.compile(r"^(?:\w+ ){0,2}?(?:in front of (?:it|them)|outside (?:it|them)|davor|"
+                        r"vor (?:ihm|ihr|ihnen|dem raum))\b")
 _FROM_NOW = re.compile(r"\bfrom now\b|\b(?:immediately|with immediate effect)\b|\bab sofort\b|"
                        r"即日起|从现在起|现在起", re.IGNORECASE)
 _ELSEWHERE = "@elsewhere"
@@ -775,7 +778,8 @@ class EventJudge:
             if avoid:
                 refs[_SOFT_ONLY] = refs.get(_SOFT_ONLY, frozenset()).union(
                     *(p.areas for p in found))
-            found = found + name_parts(self.lexicon.map, low, found)
+            found = [self._before_it(p, low, refs) for p in found]   # 'the corridor in front
+            found = found + name_parts(self.lexicon.map, low, found)   # of it
             located = listed(low.split(), found, landmarks(low, found), adjacent=False)
             if local is None:
                 local = [q for q in find_mentions(self.lexicon, sentence)
@@ -958,6 +962,19 @@ class EventJudge:
             out += [r for r in restricted if r.category == "weather" and
                     frozenset(r.areas) == self.outdoor]
         return out
+
+    def _before_it(self, m: Mention, low: str, refs: Dict[str, FrozenSet[str]]) -> Mention:
+        """A corridor said to be in front of the room named before ('the corridor wall in
+        front of it', 'auf dem Flur davor'): the corridors by that room."""
+        if m.kind not in ("usage", "alias") or not m.areas <= self.corridors:
+            return m
+        after = " ".join(low.split()[m.end:m.end + 5])
+        last = [areas for key, areas in refs.items() if key.startswith("#")]
+        if not last or not _BEFORE_IT.match(after):
+            return m
+        by = self._in_front_of(Mention(m.phrase, "name", last[-1], False, m.start, m.end))
+        return Mention(m.phrase, m.kind, by.areas & m.areas, m.vague, m.start, m.end,
+                       m.level) if by.areas & m.areas else m
 
     def _in_front_of(self, m: Mention) -> Mention:
         """The passages right outside a place ('1D-105 门口', 'in front of 2B-203'): the

@@ -214,7 +214,8 @@ _DE_ZH: Dict[str, Tuple[str, ...]] = {
                  "清洁", "保洁", "打蜡", "拖地", "清洗", "湿滑", "地滑", "消毒", "地面湿",
                  "[很太较]滑"),
     "avoidance": (r"(?:ver)?meide[nt]?", r"umgehen", r"(?:moeglichst|nach moeglichkeit|wenn "
-                  r"moeglich) nicht (?:zu )?(?:benutzen|nutzen|betreten|durchqueren)",
+                  r"moeglich) nicht (?:zu )?(?:benutzen|nutzen|betreten|durchqueren|durchfahren|"
+                  r"befahren|begehen)",
                   "绕行", "避开", "避让", "尽量不要", "尽量避免", "绕一下", "绕着走", "绕路",
                   "避免", "减少通行", "绕开", "(?:尽量|最好)(?:别|不要)", r"frei ?(?:zu ?)?halten",
                   r"freizuhalten"),
@@ -336,6 +337,7 @@ ALTERNATIVE = (r"instead(?! of (?:the |in the )?(?:morning|afternoon|evening|nig
                "从[^，。；]{1,12}(?:疏散|撤离)",
                "走[^，。；]{1,16}(?:过去|通过|绕过去)", "走(?![廊道])[^，。；]{1,16}绕一下", "绕行(?=\\s?[^，。；！？\\s])",
                "可以走(?![了廊道])",                 # '可以走 C区的走道' (not '可以走了')
+               "可经[^，。；]{1,30}(?:通行|通过|前往|过去|进出)",      # '可经B区走廊通行'
                r"(?:moved|move|moves|relocated|postponed) to(?! (?:the )?(?:" + _DAY_WORDS + r"))",
                r"verlegt(?! (?:auf|zum|zur|am|an) (?:den )?(?:" + _DAY_WORDS + r"))",
                r"ausweichen (?:auf|in)",
