@@ -1833,8 +1833,9 @@ def test_a_hazard_with_a_hedged_request_is_soft(demo_map):
 
 
 def test_bookings_moved_to_a_room_name_an_alternative(demo_map):
-    _, hard, _, _ = judged(demo_map, "Room 2A-203 is sealed until Friday. Meetings booked there "
-                                     "have been moved to 2B-203.")
+    _, hard, _, _ = judged(demo_map, "The meeting room 2A-203 is sealed from now until Friday "
+                                     "12:00. No entry for anyone except the exam office. "
+                                     "Meetings booked there have been moved to 2B-203.")
     assert hard == {"SBa-F2-03"}
     _, hard, _, _ = judged(demo_map, "The closure of room 2A-203 has been moved to 12 March.")
     assert hard == {"SBa-F2-03"}                    # a new date, not another room
@@ -1960,3 +1961,8 @@ def test_the_corridor_in_front_of_it_is_by_the_room_named_before(demo_map):
 def test_chinese_may_pass_via_names_an_alternative(demo_map):
     _, _, soft, _ = judged(demo_map, "今天下午大厅人员较多，请尽量避开大厅，可经A区走廊或C区走廊通行。")
     assert soft == {"SB-F1-LOBBY"}
+
+
+def test_another_school_in_a_bracketed_title(demo_map):
+    decision, _, _, _ = judged(demo_map, "【SLST 生命学院】B栋电梯 maintenance\n周四全天停止使用。")
+    assert not decision.relevant

@@ -606,7 +606,7 @@ _ORGANISATION = re.compile(r"^\W*(?:(?:and|&|und)\s+)?(?:\w+\s+){0,2}(?:cent(?:e
 # 大楼', '物质学院一楼大厅', 'School of Life Science and Technology building'), and a
 # numbered building ('2号楼'): the school's name is kept to tell it from the map's own
 _SCHOOL_ZH = re.compile(f"([{CJK}]{{2,12}}?)学院(?=(?:[（(][^）)]{{1,12}}[）)]|\\s?[a-z]{{2,6}})?"
-                        f"\\s?(?:[a-z0-9]\\s?)?(?:大楼|楼|栋|"
+                        f"\\s?[】\\]]?\\s?(?:[a-z0-9]\\s?)?(?:大楼|楼|栋|"
                         f"[0-9一二三四五六七八九十]+\\s?号楼|的|[一二三四五六七八九]楼|[一二三四五六七八九]层|"
                         f"大厅|电梯|楼梯|走廊|门厅|大堂|实验室|教室|报告厅|会议室|卫生间|办公室))")
 _SCHOOL_EN = re.compile(r"\bschool of ((?:\w+ ){1,6}?)(?:\(\w+\) )?(?:building|bldg)\b")
