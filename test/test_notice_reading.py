@@ -1966,3 +1966,9 @@ def test_chinese_may_pass_via_names_an_alternative(demo_map):
 def test_another_school_in_a_bracketed_title(demo_map):
     decision, _, _, _ = judged(demo_map, "【SLST 生命学院】B栋电梯 maintenance\n周四全天停止使用。")
     assert not decision.relevant
+
+
+def test_german_abbreviations_with_a_space_end_no_sentence():
+    assert len(segment.sentences("In der Suite (Räume 1D-103.A bis E, u. a. das Büro von "
+                                 "Prof. Schwertfeger) wird am Freitag gearbeitet.")) == 1
+    assert len(segment.sentences("Bitte z. B. den Aufzug 2 nehmen. Danke.")) == 2

@@ -170,6 +170,9 @@ _CLAUSE_RE = re.compile(r",(?!\s*[A-Za-z]\s*(?:,|\band\b|\bund\b|\bor\b))|[，�
                         r"另外|此外)", re.IGNORECASE)
 
 
+# German abbreviations written with a space ('u. a.', 'z. B.', 'd. h.'): one word
+_SPACED_ABBREVIATIONS = re.compile(r"\b(?:u\. ?a|z\. ?b|d\. ?h|u\. ?u|o\. ?ä)\.(?=\s|,)",
+                                   re.IGNORECASE)
 # abbreviations whose full stop ends no sentence ('ca. 16:30', 'z.B.', 'Do., 10.7.')
 _ABBREVIATIONS = re.compile(r"\b(?:ca|approx|e\.g|i\.e|z\.b|bzw|inkl|ggf|evtl|usw|etc|nr|no|dr|"
                             r"prof|st|mo|di|mi|do|fr|sa|so|mon|tue|wed|thu|fri|sat|sun|vs|u\.a)"
@@ -185,7 +188,8 @@ _ELLIPSIS_RANGE = re.compile(r"(?<=\d)\s*(?:\.{2,}|…)\s*(?=[A-Za-z]{0,3}-?\d)"
 
 def sentences(text: str) -> List[str]:
     """The sentences of a text (kept as written)."""
-    guarded = _ABBREVIATIONS.sub(lambda m: m.group(0)[:-1] + _STOP, text)
+    guarded = _SPACED_ABBREVIATIONS.sub(lambda m: m.group(0).replace(" ", ""), text)
+    guarded = _ABBREVIATIONS.sub(lambda m: m.group(0)[:-1] + _STOP, guarded)
     guarded = _ELLIPSIS_RANGE.sub(" ~ ", guarded)   # '(1D-101 ... 1D-108)': one range
     guarded = _NUMBER_AT_END.sub(lambda m: m.group(1) + ".\u2029", guarded)  # 'floor 2. Floor'
     guarded = _DASHED.sub(r" (\1) ", guarded)    # 'the 2nd floor - all sectors - is closed'
