@@ -8,6 +8,7 @@ from osmag_copilot.copilot.judges import Judgement
 from osmag_copilot.copilot.messages import parse_message
 from osmag_copilot.copilot.navigation_event_monitor import NavigationEventMonitor
 from osmag_copilot.copilot.notices.notice_semantics import read
+from osmag_copilot.errors import UnknownNameError
 from osmag_copilot.harness import judgment_bench as jb
 
 from conftest import PAPER_MAP, shared
@@ -176,3 +177,11 @@ def test_a_window_is_compared_from_the_send_time(demo_map):
     right = jb.judge_notices({"demo": demo_map}, [case("2025-03-03 23:59:59")])
     wrong = jb.judge_notices({"demo": demo_map}, [case("2025-03-03 18:00")])
     assert right["window_accuracy"] == 1.0 and wrong["window_accuracy"] == 0.0
+
+
+def test_a_label_name_several_areas_carry_stands_for_all_of_them(paper_map):
+    """'E1-ST-01' is one staircase drawn on each floor: a label naming it means both."""
+    both = jb.expand(paper_map, ["E1-ST-01"])
+    assert both == jb.expand(paper_map, ["E1-ST-01@1", "E1-ST-01@2"]) and len(both) == 2
+    with pytest.raises(UnknownNameError):
+        jb.expand(paper_map, ["no such room"])

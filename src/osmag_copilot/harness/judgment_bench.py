@@ -36,7 +36,7 @@ from ..copilot.clock import ScriptedClock
 from ..copilot.llm.llm_copilot import LLMCopilot
 from ..copilot.messages import Message, parse_message
 from ..copilot.settings import Settings
-from ..errors import OsmAgError
+from ..errors import OsmAgError, UnknownNameError
 from ..map.area import AreaType, VerticalKind
 from ..map.loader import load
 from ..map.osmag_map import OsmAgMap
@@ -203,7 +203,8 @@ def load_instructions(path: str) -> List[InstructionCase]:
 
 
 def expand(m: OsmAgMap, names: Sequence[str]) -> FrozenSet[str]:
-    """Leaf ids of label names ('elevators', 'stairs', 'outdoor' stand for kinds)."""
+    """Leaf ids of label names ('elevators', 'stairs', 'outdoor' stand for kinds; a name
+    several areas carry, such as a staircase drawn on each floor, stands for all of them)."""
     kinds = {"elevators": lambda a: a.vertical is VerticalKind.ELEVATOR,
              "stairs": lambda a: a.vertical is VerticalKind.STAIRS,
              "outdoor": lambda a: a.area_type is AreaType.OUTSIDE}
@@ -212,7 +213,12 @@ def expand(m: OsmAgMap, names: Sequence[str]) -> FrozenSet[str]:
         if name in kinds:
             out |= {a for a in m.leaf_ids if kinds[name](m.areas[a])}
         else:
-            out |= set(m.leaves_named([name]))
+            try:
+                out |= set(m.leaves_named([name]))
+            except UnknownNameError as err:
+                if not err.candidates:
+                    raise
+                out |= set(m.leaves_named(list(err.candidates)))
     return frozenset(out)
 
 
