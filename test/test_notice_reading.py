@@ -1972,3 +1972,68 @@ def test_german_abbreviations_with_a_space_end_no_sentence():
     assert len(segment.sentences("In der Suite (Räume 1D-103.A bis E, u. a. das Büro von "
                                  "Prof. Schwertfeger) wird am Freitag gearbeitet.")) == 1
     assert len(segment.sentences("Bitte z. B. den Aufzug 2 nehmen. Danke.")) == 2
+
+
+# --- session 10, third round (tuned on test15 after it joined dev) --------------------
+def test_another_school_building_in_german_and_its_sectors(demo_map):
+    for text in ("Zur Information: Im Gebäude der School of Life Science and Technology (SLST) "
+                 "ist der Hörsaal im Erdgeschoss gesperrt, ebenso der Lastenaufzug.",
+                 "Im SLST-Gebäude ist das Erdgeschoss heute gesperrt.",
+                 "转发：生命学院大楼B区二楼配电改造，整层停电。B区二楼各实验室期间请勿进入。"):
+        decision, hard, soft, _ = judged(demo_map, text)
+        assert not decision.relevant and not hard | soft, text
+
+
+def test_a_notice_saying_this_building_is_not_affected_restricts_nothing(demo_map):
+    for text in ("Elevator E1 in the library building is out of order until Friday. Our own "
+                 "building is not affected.",
+                 "Im Nachbargebäude ist der Aufzug E1 defekt. Unser Gebäude ist nicht betroffen.",
+                 "E3 楼 1 号电梯停运，请走楼梯。信息学院大楼不受影响。"):
+        decision, hard, soft, _ = judged(demo_map, text)
+        assert not decision.relevant and not hard | soft, text
+    _, hard, _, _ = judged(demo_map, "Elevator E1 is out of order until Friday.")
+    assert hard                                      # without it, the lift is this building's
+
+
+def test_german_access_for_one_group_only_is_hard(demo_map):
+    for text in ("Am Freitag ist der Zutritt zu Raum 2A-201 nur für Prüfungsteilnehmer erlaubt.",
+                 "Am Freitag Prüfung in Raum 2A-201: Zutritt nur für Prüflinge."):
+        _, hard, _, _ = judged(demo_map, text)
+        assert hard == {"SBa-F2-01"}, text
+    _, _, soft, _ = judged(demo_map, "Im Flur des A-Sektors im Erdgeschoss heute möglichst keine "
+                                     "Transporte durchführen.")
+    assert soft == {"SBa-F1-COR"}
+
+
+def test_a_wrapped_line_starting_with_a_number_is_the_same_sentence(demo_map):
+    assert len(segment.sentences("Die Räume 2A-201 und 2A-202 im\n2. Stock werden renoviert.")) == 1
+    assert len(segment.sentences("Facility news\n1. Lobby closed\n2. Lift fine")) == 3
+
+
+def test_german_blocked_only_by_a_team_and_the_genitive_floor(demo_map):
+    _, hard, _, _ = judged(demo_map, "Der Flur im A-Sektor (Erdgeschoss) ist heute durch Paletten "
+                                     "blockiert. Bitte über die Eingangshalle ausweichen.")
+    assert hard == {"SBa-F1-COR"}
+    _, hard, _, _ = judged(demo_map, "Raum 2A-201 darf heute nur vom IT-Team betreten werden.")
+    assert hard == {"SBa-F2-01"}
+    _, _, soft, _ = judged(demo_map, "Im gesamten A-Sektor des Erdgeschosses ist das WLAN heute "
+                                     "instabil.")
+    assert soft and all("F1" in a for a in soft)
+
+
+def test_a_room_of_another_school_by_its_acronym_is_elsewhere(demo_map):
+    for text in ("SPST building: meeting room 2A-203 closed this week.",
+                 "Due to water damage the SPST meeting room 2A-203 and the corridor in the SPST "
+                 "building are closed until Friday."):
+        decision, hard, soft, _ = judged(demo_map, text)
+        assert not decision.relevant and not hard | soft, text
+    _, hard, _, _ = judged(demo_map, "Meeting room 2A-203 is closed this week.")
+    assert hard == {"SBa-F2-03"}
+
+
+def test_the_reception_desk_and_handing_in_are_no_event(demo_map):
+    decision, _, soft, _ = judged(demo_map, "Bestellungen bitte bis 10 Uhr am Empfang in der "
+                                            "Eingangshalle abgeben.")
+    assert not decision.relevant and not soft
+    _, _, soft, _ = judged(demo_map, "Heute Nachmittag Empfang für die Gäste in der Eingangshalle.")
+    assert soft == {"SB-F1-LOBBY"}                   # a reception event is a crowd

@@ -625,6 +625,11 @@ class EventJudge:
                 named += [p.phrase for p in places] if areas is not self.outdoor else \
                     ["the outdoor areas"]
                 cues.append(why)
+        ours = ns.own_building_unaffected(_norm(whole), self.profile.site_names)
+        if ours and hard | soft:              # 'Our own building is not affected': the
+            seen.append(f"this building is not affected ({ours})")   # places are elsewhere
+            roles = [r for r in roles if r.role != "restricted"]
+            hard, soft = set(), set()
         if not self.profile.stairs and hard | soft and hard | soft <= self.stairs:
             seen.append("stairs only: this robot takes no stairs")     # it never uses them
             roles = [r for r in roles if r.role != "restricted"]
@@ -735,7 +740,13 @@ class EventJudge:
         fronts: List[bool] = []                      # a place named by what is before it
         refs = {} if refs is None else refs          # what the notice's kind words named
         local: Optional[List[Mention]] = None        # the sentence's own precise places
+        headed = False                               # 'SPST building: room 1D-101 closed'
+        away = ns.other_school(sentence, self.profile.site_names + tuple(self.codes),
+                               self.numbers)         # 'the SPST meeting room 1D-101'
+        away_rx = re.compile(rf"(?<!\w){re.escape(away.lower())}(?!\w)") if away else None
         for clause, low, why, avoid in zip(parts, lows, roles, avoided):
+            if headed:
+                continue
             found, resolved = resolve_references(
                 low, each_of_part(low, find_mentions(self.lexicon, clause)), refs)
             found = [m for m in self._kind_located_by_kind(clause, found)
@@ -758,14 +769,18 @@ class EventJudge:
                                  p.kind != "floor" or why == "unaffected" and
                                  all(q.kind == "floor" for q in said))]   # 'Floor 1 is …'
             facility = self._foreign(_blank(clause, found))
-            if self._other_building(low, clause) or facility and re.search(
+            if self._other_building(low, clause) or \
+                    away_rx is not None and away_rx.search(clause.lower()) or \
+                    facility and re.search(
                     r"gebaeude|building|楼", facility):
                 refs[_ELSEWHERE] = frozenset()    # the notice is about another building:
+                headed = bool(re.match(r"\s*[:：]", sentence[sentence.find(clause) +
+                                                              len(clause):]))
                 continue                          # its later clauses with no precise place
             if why or facility or self._other_floor(low) or \
-                    _ELSEWHERE in refs and not any(   # of this map are about it too
-                        p.kind in ("name", "room_number", "occupant", "sector") for p in found):
-                continue
+                    _ELSEWHERE in refs and not any(   # of this map are about it too (a
+                        p.kind in ("name", "room_number", "occupant") for p in found):   # sector
+                continue                                  # or floor is the other building's)
             other = [p for p in found if _sub_kind(low, p) or _organisation(clause, p) or
                      _of_vague(low, p, found) or _people_of(clause, p)]
             found = sectors_of(low, [p for p in found if not p.vague and p not in other and

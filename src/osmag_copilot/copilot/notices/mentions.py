@@ -114,6 +114,7 @@ def canonical(text: str) -> str:
     w = re.sub(rf"(?<![a-z0-9同这那每下上本]) ?([一二两三四五六首]|\d) ?(?:楼|层)(?= |[{CJK}])",
                lambda m: f" floor {_CN_NUM.get(m.group(1)) or m.group(1)} ", w)
     w = re.sub(r"(?<!\d[a-z] )(?<!\d )(?<= )f(\d)(?= )(?! \d)", _f_floor, w)
+    w = re.sub(r" (erdgeschoss|obergeschoss)es ", r" \1 ", w)     # genitive: 'des Erdgeschosses'
     w = re.sub(r" (\d) (?:og|obergeschoss) ", lambda m: f" floor {int(m.group(1)) + 1} ", w)
     w = re.sub(r" (erste|zweite|dritte|vierte)[nrs]? (?:og|obergeschoss|stock) ",
                lambda m: f" floor {_DE_ORD[m.group(1)] + 1} ", w)

@@ -162,7 +162,7 @@ _FOREIGN_EN = (r"canteens?", r"cafeterias?", r"dining halls?", r"restaurants?",
 # of each category, never a phrase of one notice
 _DE_ZH: Dict[str, Tuple[str, ...]] = {
     "closure": (r"geschlossen", r"schliess(?:t|en|ung\w*)", r"gesperrt", r"sperrung\w*",
-                r"abgesperrt", r"kein (?:durchgang|durchkommen)",
+                r"abgesperrt", r"kein (?:durchgang|durchkommen)", r"blockiert", r"versperrt",
                 r"kein zutritt", r"zutritt verboten", r"nicht zugaenglich", r"verschlossen",
                 "关闭", "封闭", "封锁", "锁闭", "停止开放", "暂停开放", "不开放", "禁止通行",
                 "禁止进入", "禁止入内", "围挡", "隔离", "闭馆", "无法通行", "不能通行", "锁定",
@@ -178,6 +178,10 @@ _DE_ZH: Dict[str, Tuple[str, ...]] = {
                "渗水", "积水", "危险", "应急", "有毒", "熏蒸", "消杀", "灭虫", "漏电"),
     "prohibition": (r"nicht (?:zu )?betreten", r"betreten verboten", r"nicht (?:benutzen|benutzt)",
                     r"(?:kann|koennen) nicht (?:benutzt|genutzt|betreten|befahren) werden",
+                    # access for one group only ('Zutritt nur für Prüflinge')
+                    r"zutritt (?:\w+ ){0,5}nur (?:fuer|für)",
+                    r"darf (?:\w+ ){0,4}nur (?:vom|von) (?:\w+ ){0,3}betreten werden",
+                    r"nur (?:fuer|für) (?:\w+ ){1,3}(?:zugaenglich|erlaubt|gestattet)",
                     r"keine (?:\w+ )?roboter",
                     r"keine (?:\w+ )?(?:lieferung\w*|zustellung\w*|pakete)",
                     "(?:不要|别|请勿|不得)(?:往[^，。；]{0,4})?送",
@@ -197,7 +201,8 @@ _DE_ZH: Dict[str, Tuple[str, ...]] = {
                r"kein\w* (?:\w+ )?zur verfuegung", r"gestoert", r"nicht in betrieb", r"ausfall\w*",
                "停用", "停运", "暂停使用", "故障", "停止运行", "无法使用", "不能使用",
                "停止使用", "暂停运行", "中断"),
-    "crowd": (r"feier\w*", r"veranstaltung\w*", r"tag der offenen tuer", r"empfang",
+    "crowd": (r"feier\w*", r"veranstaltung\w*", r"tag der offenen tuer",
+              r"(?<!\bam )(?<!\bbeim )empfang",          # not the desk: 'am Empfang'
               r"besucher\w*", r"gaeste\w*",
               r"ausstellung\w*", r"fuehrung\w*", r"andrang", r"(?:sehr |ueber)voll",
               r"packed", r"full of people", r"viele (?:leute|menschen|personen|besucher)",
@@ -215,7 +220,8 @@ _DE_ZH: Dict[str, Tuple[str, ...]] = {
                  "[很太较]滑"),
     "avoidance": (r"(?:ver)?meide[nt]?", r"umgehen", r"(?:moeglichst|nach moeglichkeit|wenn "
                   r"moeglich) nicht (?:zu )?(?:benutzen|nutzen|betreten|durchqueren|durchfahren|"
-                  r"befahren|begehen)",
+                  r"befahren|begehen)", r"(?:moeglichst|nach moeglichkeit|wenn moeglich) keine "
+                  r"(?:\w+ )?(?:transporte|fahrten|durchfahrten|wagen|roboter|lieferungen)",
                   "绕行", "避开", "避让", "尽量不要", "尽量避免", "绕一下", "绕着走", "绕路",
                   "避免", "减少通行", "绕开", "(?:尽量|最好)(?:别|不要)", r"frei ?(?:zu ?)?halten",
                   r"freizuhalten"),
@@ -253,7 +259,8 @@ END: Tuple[str, ...] = _END_EN + (
 FUTURE = r"\b(?:will|shall|going to|wird|werden)\b|将|预计"
 AVAILABLE: Tuple[str, ...] = _AVAILABLE_EN + (
     r"nicht betroffen", r"wie gewohnt", r"(?:bleibt|bleiben|weiterhin) (?:offen|geoeffnet|"
-    r"nutzbar|zugaenglich|erreichbar)", r"(?:bleibt|bleiben) (?:\w+ ){0,3}frei\b",
+    r"nutzbar|zugaenglich|erreichbar|begehbar|passierbar|befahrbar)",
+    r"(?:bleibt|bleiben) (?:\w+ ){0,3}frei\b",
     r"normal geoeffnet", r"(?:wird|werden) nicht (?:benutzt|genutzt)\b(?! werden)",
     "不受影响", "照常", "正常开放", "正常使用", "正常运行",
     "仍可", "仍然开放", "如常", "不影响", "不封闭", "不关闭", "正常通行", "可正常", "可以通行",
@@ -609,13 +616,31 @@ _SCHOOL_ZH = re.compile(f"([{CJK}]{{2,12}}?)学院(?=(?:[（(][^）)]{{1,12}}[�
                         f"\\s?[】\\]]?\\s?(?:[a-z0-9]\\s?)?(?:大楼|楼|栋|"
                         f"[0-9一二三四五六七八九十]+\\s?号楼|的|[一二三四五六七八九]楼|[一二三四五六七八九]层|"
                         f"大厅|电梯|楼梯|走廊|门厅|大堂|实验室|教室|报告厅|会议室|卫生间|办公室))")
-_SCHOOL_EN = re.compile(r"\bschool of ((?:\w+ ){1,6}?)(?:\(\w+\) )?(?:building|bldg)\b")
+_SCHOOL_EN = re.compile(r"\bschool of ((?:\w+ ){1,6}?)(?:\(\w+\) )?(?:building|bldg)\b|"
+                        r"\bgeb(?:ä|ae)ude (?:der|des) school of ((?:\w+ ){0,6}\w+)")   # German
 _NUMBERED_BUILDING = re.compile(f"(?:^|[^{CJK}a-z0-9])([{CJK}]{{0,12}}?)"
                                 f"([0-9]+|[一二三四五六七八九十])\\s?号楼(?![梯层])")
 # a building named by a school's short name ('the SEM building', 'SPST 大楼')
 _ACRONYM_BUILDING = re.compile(r"(?<![A-Za-z])([A-Z]{2,5})\s*(?:building|Building|BUILDING|"
-                               r"bldg|大楼|楼(?![层梯]))")
+                               r"bldg|大楼|楼(?![层梯])|-?[Gg]eb(?:ä|ae)ude)")
 _ZH_DIGITS = "一二三四五六七八九十"
+
+
+def own_building_unaffected(text: str, site_names: Tuple[str, ...]) -> Optional[str]:
+    """The phrase saying the map's own building is not affected ('Our own building is not
+    affected', 'Das SIST-Gebäude ist davon nicht betroffen', '本通知与信息学院大楼无关',
+    '信息学院大楼不受影响'), in normalised ``text``, or None."""
+    own = "|".join(re.escape(n.lower()) for n in site_names if n.strip())
+    own = own or "(?!)"
+    joined = compact(text)
+    m = re.search(r"\b(?:our|this) (?:own )?building (?:is|will be|remains|stays) (?:not|un)\w*|"
+                  r"\bunser\w* gebaeude (?:ist|bleibt|wird) (?:davon )?(?:nicht|un)\w*|"
+                  rf"\b(?:{own})[ -]?(?:gebaeude|building) (?:ist|bleibt|is|remains|stays) "
+                  r"(?:davon )?(?:nicht|not|un)\w*", text)
+    if m is None:
+        m = re.search(rf"与(?:本楼|我院|我们|{own})[^，。；]{{0,8}}无关|"
+                      rf"(?:本楼|(?:{own})[^，。；]{{0,4}}楼)(?:均|都)?不受影响", joined)
+    return m.group(0) if m else None
 
 
 def other_school(text: str, site_names: Tuple[str, ...], numbers: FrozenSet[str] = frozenset()
@@ -626,7 +651,7 @@ def other_school(text: str, site_names: Tuple[str, ...], numbers: FrozenSet[str]
     low = text.lower()
     own = [n.lower() for n in site_names]
     for name in [m.group(1) for m in _SCHOOL_ZH.finditer(low)] + \
-            [m.group(1) for m in _SCHOOL_EN.finditer(low)]:
+            [m.group(1) or m.group(2) for m in _SCHOOL_EN.finditer(low)]:
         if not any(n in name for n in own):
             return name.strip()
     for m in _ACRONYM_BUILDING.finditer(text):

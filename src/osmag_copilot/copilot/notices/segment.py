@@ -170,6 +170,24 @@ _CLAUSE_RE = re.compile(r",(?!\s*[A-Za-z]\s*(?:,|\band\b|\bund\b|\bor\b))|[，�
                         r"另外|此外)", re.IGNORECASE)
 
 
+_WRAPS_A_NUMBER = re.compile(r"(?:,|\b(?:im|am|vom|bis|zum|zur|ab|seit|den|dem|der|die|das|"
+                             r"und|oder|to|the|on|from|until))\s*$", re.IGNORECASE)
+_ITEM_LINE = re.compile(r"^\s*(?:\d+\s*[.)、]|[-*•·]\s|[（(]?\d+[)）])")
+
+
+def _unwrapped(text: str) -> str:
+    """A line that starts with a number and a dot ('2. Stock', '8. Mai') after a line that
+    ends in a comma or a word the number belongs to ('im', 'am', 'vom', 'bis') is the same
+    sentence wrapped, not a list item."""
+    lines = text.split("\n")
+    out = lines[:1]
+    for before, line in zip(lines, lines[1:]):
+        wrapped = re.match(r"\s*\d+\.\s", line) and _WRAPS_A_NUMBER.search(before) and \
+            not _ITEM_LINE.match(before)
+        out.append(" " + line.lstrip() if wrapped else "\n" + line)
+    return "".join(out)
+
+
 # German abbreviations written with a space ('u. a.', 'z. B.', 'd. h.'): one word
 _SPACED_ABBREVIATIONS = re.compile(r"\b(?:u\. ?a|z\. ?b|d\. ?h|u\. ?u|o\. ?ä)\.(?=\s|,)",
                                    re.IGNORECASE)
@@ -188,7 +206,8 @@ _ELLIPSIS_RANGE = re.compile(r"(?<=\d)\s*(?:\.{2,}|…)\s*(?=[A-Za-z]{0,3}-?\d)"
 
 def sentences(text: str) -> List[str]:
     """The sentences of a text (kept as written)."""
-    guarded = _SPACED_ABBREVIATIONS.sub(lambda m: m.group(0).replace(" ", ""), text)
+    guarded = _SPACED_ABBREVIATIONS.sub(lambda m: m.group(0).replace(" ", ""),
+                                        _unwrapped(text))
     guarded = _ABBREVIATIONS.sub(lambda m: m.group(0)[:-1] + _STOP, guarded)
     guarded = _ELLIPSIS_RANGE.sub(" ~ ", guarded)   # '(1D-101 ... 1D-108)': one range
     guarded = _NUMBER_AT_END.sub(lambda m: m.group(1) + ".\u2029", guarded)  # 'floor 2. Floor'
