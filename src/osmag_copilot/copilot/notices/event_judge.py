@@ -771,11 +771,10 @@ class EventJudge:
             facility = self._foreign(_blank(clause, found))
             if self._other_building(low, clause) or \
                     away_rx is not None and away_rx.search(clause.lower()) or \
-                    facility and re.search(
-                    r"gebaeude|building|楼", facility):
+                    facility and re.search(r"gebaeude|building|楼", facility):
                 refs[_ELSEWHERE] = frozenset()    # the notice is about another building:
-                headed = bool(re.match(r"\s*[:：]", sentence[sentence.find(clause) +
-                                                              len(clause):]))
+                rest = sentence[sentence.find(clause) + len(clause):]
+                headed = bool(re.match(r"\s*[:：]", rest))
                 continue                          # its later clauses with no precise place
             if why or facility or self._other_floor(low) or \
                     _ELSEWHERE in refs and not any(   # of this map are about it too (a
