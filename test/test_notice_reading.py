@@ -2037,3 +2037,15 @@ def test_the_reception_desk_and_handing_in_are_no_event(demo_map):
     assert not decision.relevant and not soft
     _, _, soft, _ = judged(demo_map, "Heute Nachmittag Empfang für die Gäste in der Eingangshalle.")
     assert soft == {"SB-F1-LOBBY"}                   # a reception event is a crowd
+
+
+def test_the_writers_stock_floor_the_b_corridor_and_german_an_der(demo_map):
+    _, _, soft, _ = judged(demo_map, "WLAN-Ausfall im 2. Stock, Sektor A, heute Nachmittag.")
+    assert soft and all(a.startswith(("SBa-F2", "SB-STA-F2")) for a in soft)
+    _, _, soft, _ = judged(demo_map, "Catering carts go back and forth today, so the B corridor on "
+                                     "1F may be busy.")
+    assert soft == {"SBb-F1-COR"}
+    _, hard, _, _ = judged(demo_map, "There is an office party today; take a corridor to the left.")
+    assert not hard                                  # 'a corridor' is no sector
+    _, hard, _, _ = judged(demo_map, "Der Aufzug E2 an der Eingangshalle ist heute außer Betrieb.")
+    assert hard and all(a.startswith("SB-E2") for a in hard)    # not the hall

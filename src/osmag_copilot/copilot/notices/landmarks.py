@@ -15,7 +15,8 @@ from .segment import CJK_RE
 # words that make the next place a landmark locating another ('the corridor by the
 # stairs', '通往楼梯的走廊', 'neben dem Aufzug'), and Chinese words after a landmark
 _LANDMARK_BEFORE = {"by", "near", "beside", "towards", "toward", "opposite", "behind",
-                    "past", "outside", "ausserhalb", "facing", "neben", "bei", "gegenueber", "zum",
+                    "past", "outside", "ausserhalb", "facing", "an", "am", "neben", "bei",
+                    "gegenueber", "zum",
                     "zur", "vor", "通往", "靠近",
                     "对面", "前往", "通向", "连接", "去", "到达"}
 _LANDMARK_AFTER = {"旁", "旁边", "附近", "门口", "对面", "前", "外", "一侧", "方向", "那一段",
@@ -75,12 +76,17 @@ def landmarks(words_text: str, found: List[Mention], beside: bool = False) -> Li
             if len(pair) == 2 and (pair[0] in ("sector", "floor") and len(pair[1]) == 1 or
                                    pair[1] == "sector" and len(pair[0]) == 1):
                 i -= 2
-            elif words[i - 1] in _FILLERS or words[i - 1].isdigit() or \
-                    _ROOM_WORD.match(words[i - 1]) or words[i - 1] in _SHAFT_WORDS:
+            elif words[i - 1] in _FILLERS and not _german_an(i - 1) or \
+                    words[i - 1].isdigit() or _ROOM_WORD.match(words[i - 1]) or \
+                    words[i - 1] in _SHAFT_WORDS:
                 i -= 1
             else:
                 break
         return i
+
+    def _german_an(k: int) -> bool:
+        """'an der Lobby': the German preposition, not the English article."""
+        return words[k] == "an" and k + 1 < len(words) and words[k + 1] in ("der", "dem", "den")
 
     def landmark(m: Mention) -> bool:
         i, j = start_of(m.start), m.end

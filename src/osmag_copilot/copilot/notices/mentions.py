@@ -108,6 +108,8 @@ def canonical(text: str) -> str:
                r"area) ",
                r" sector \1 ", w)
     w = re.sub(r"(?<!sector) ([a-z]) (flur|flurs|korridor|走廊) ", r" sector \1 \2 ", w)
+    w = re.sub(r"(?<!sector) (?:(?<=the )a|([b-z])) (corridors?|hallways?) ",   # 'the B corridor'
+               lambda m: f" sector {m.group(1) or 'a'} {m.group(2)} ", w)      # (not 'a corridor')
     w = re.sub(r" (corridor|flur|korridor) ([a-z]) (?!sector)", r" sector \2 \1 ", w)
     w = re.sub(r"(同|这|那|每|下|上|本) ?(一 ?层|一 ?楼)", lambda m: m.group(1) +
                m.group(2).replace(" ", ""), w)      # '同一层', '下一层': no floor number
@@ -119,6 +121,8 @@ def canonical(text: str) -> str:
     w = re.sub(r" (erste|zweite|dritte|vierte)[nrs]? (?:og|obergeschoss|stock) ",
                lambda m: f" floor {_DE_ORD[m.group(1)] + 1} ", w)
     w = re.sub(r" (?:ebene|etage) (\d) ", lambda m: f" floor {m.group(1)} ", w)
+    w = re.sub(r" (\d) (?:stock|stockwerk|etage) ", lambda m: f" floor {m.group(1)} ", w)  # the
+    #                                       writers' '2. Stock' is the floor of rooms 1B-2xx
     w = re.sub(r" (?:erdgeschoss|eg) ", " floor 1 ", w)
     w = re.sub(r" (?:obergeschoss|og) ", " floor 2 ", w)       # the one upper floor: 1. OG
     w = re.sub(r" ([a-z])(?: and| und| or| oder)? ([a-z])(?:(?: and| und| or| oder)? ([a-z]))?"
