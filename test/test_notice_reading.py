@@ -2049,3 +2049,18 @@ def test_the_writers_stock_floor_the_b_corridor_and_german_an_der(demo_map):
     assert not hard                                  # 'a corridor' is no sector
     _, hard, _, _ = judged(demo_map, "Der Aufzug E2 an der Eingangshalle ist heute außer Betrieb.")
     assert hard and all(a.startswith("SB-E2") for a in hard)    # not the hall
+
+
+def test_a_staircase_drawn_on_each_floor_stays_whole_by_its_landmark(paper_map):
+    mon, _ = _after(paper_map, ("Security alert: an unattended bag was found in staircase "
+                                "E1-ST-01 (next to the lecture hall 1C-101). Please do not use "
+                                "it. The lecture hall itself is not affected.",
+                                "2026-07-04 10:15"))
+    hard = _hard_of(mon, paper_map)
+    assert hard == {"E1-ST-01@1", "E1-ST-01@2"}      # not the hall, both floors of the stairs
+
+
+def test_another_campus_is_elsewhere(demo_map):
+    decision, hard, _, _ = judged(demo_map, "转自岳阳路校区后勤：7月1日-7月3日 岳阳路校区1号楼货梯、"
+                                            "客梯检修停运，报告厅暂停使用。")
+    assert not decision.relevant and not hard

@@ -27,7 +27,7 @@ _LANDMARK_AFTER = {"旁", "旁边", "附近", "门口", "对面", "前", "外", 
 _FILLERS = {"the", "a", "an", "main", "der", "die", "dem", "den", "das", "des", "west",
             "room", "rooms", "raum", "raeume", "raeumen", "房间",
             "east", "north", "south", "small", "side", "big", "old", "new", "front", "back",
-            "号", "suite", "套间", "套房", "seminar", "lecture", "meeting", "conference",
+            "号", "suite", "套间", "套房", "seminar", "lecture", "meeting", "conference", "hall",
             "教室", "办公室", "实验室", "会议室", "报告厅", "机房", "老师", "教授",
             "office", "offices", "lab", "labs", "classroom", "classrooms"}
 # the kind word before a lift's or staircase's own name ('leads to stairwell ST-05')
@@ -174,8 +174,10 @@ def nearest(osm_map: OsmAgMap, m: Mention, near: FrozenSet[str], count: int = 0)
     """A name shared by several areas ('开水间') beside a landmark ('理论与计算研究室
     旁边那间'): the one of them nearest the landmark (the ``count`` nearest, 'the two lifts
     by the corridor')."""
-    if m.kind not in ("name", "usage") or len(m.areas) < 2 or not near:
-        return m
+    if m.kind not in ("name", "usage") or len(m.areas) < 2 or not near or \
+            m.kind == "name" and len({osm_map.areas[a].name for a in m.areas}) == 1 and \
+            len({osm_map.areas[a].level for a in m.areas}) == len(m.areas):
+        return m              # one place drawn on each floor ('staircase E1-ST-01')
     marks = [osm_map.areas[a] for a in near if a in osm_map.areas]
     if not marks:
         return m

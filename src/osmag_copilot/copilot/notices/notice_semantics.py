@@ -620,6 +620,8 @@ _SCHOOL_EN = re.compile(r"\bschool of ((?:\w+ ){1,6}?)(?:\(\w+\) )?(?:building|b
                         r"\bgeb(?:ä|ae)ude (?:der|des) school of ((?:\w+ ){0,6}\w+)")   # German
 _NUMBERED_BUILDING = re.compile(f"(?:^|[^{CJK}a-z0-9])([{CJK}]{{0,12}}?)"
                                 f"([0-9]+|[一二三四五六七八九十])\\s?号楼(?![梯层])")
+# another campus of the university ('岳阳路校区'; not '本校区', '该校区')
+_CAMPUS = re.compile(f"(?<![本该我此])([{CJK}]{{2,6}}?)校区")
 # a building named by a school's short name ('the SEM building', 'SPST 大楼')
 _ACRONYM_BUILDING = re.compile(r"(?<![A-Za-z])([A-Z]{2,5})\s*(?:building|Building|BUILDING|"
                                r"bldg|大楼|楼(?![层梯])|-?[Gg]eb(?:ä|ae)ude)")
@@ -657,6 +659,9 @@ def other_school(text: str, site_names: Tuple[str, ...], numbers: FrozenSet[str]
     for m in _ACRONYM_BUILDING.finditer(text):
         if m.group(1).lower() not in own:
             return m.group(1)
+    for m in _CAMPUS.finditer(low):                 # '岳阳路校区1号楼': another campus
+        if not any(n in m.group(1) for n in own):
+            return m.group(0)
     for m in _NUMBERED_BUILDING.finditer(low):
         number = m.group(2) if m.group(2).isdigit() else str(_ZH_DIGITS.index(m.group(2)) + 1)
         if number not in numbers and not any(n in m.group(1) for n in own):
