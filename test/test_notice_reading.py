@@ -2064,3 +2064,16 @@ def test_another_campus_is_elsewhere(demo_map):
     decision, hard, _, _ = judged(demo_map, "转自岳阳路校区后勤：7月1日-7月3日 岳阳路校区1号楼货梯、"
                                             "客梯检修停运，报告厅暂停使用。")
     assert not decision.relevant and not hard
+
+
+def test_a_ban_in_a_clause_of_its_own_holds_for_the_sentence(demo_map):
+    _, hard, soft, _ = judged(demo_map, "明天 9:00-12:00 对A区二楼走廊的吊顶空调进行检修，走廊内会架设梯子，"
+                                        "检修期间禁止通行。")
+    assert hard == {"SBa-F2-COR"} and not soft
+
+
+def test_a_room_closed_to_any_other_use_refers_back_not_to_its_speaker(demo_map):
+    _, hard, _, _ = judged(demo_map, "Aisha Bello will defend her thesis on Wednesday "
+                                     "14:00-17:00 in the meeting room 2B-203. The room is closed "
+                                     "to any other use during the defense.")
+    assert hard == {"SBb-F2-03"}

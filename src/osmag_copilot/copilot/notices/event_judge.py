@@ -26,8 +26,9 @@ from .mentions import (Mention, PlaceLexicon, canonical, count_before, find_ment
                        storeys_from_ground)
 from ..messages import Message
 from .profile import RobotProfile
-from .extent import (ALL_FLOORS, BETWEEN, PARITY, PART_NOUNS, WHOLE, by_parity, floor_qualifiers,
-                     qualify_floors, scope_areas, sector_qualifies, sectors_of)
+from .extent import (ALL_FLOORS, BETWEEN, PARITY, PART_NOUNS, PLACE_NOUNS, WHOLE, by_parity,
+                     floor_qualifiers, qualify_floors, scope_areas, sector_qualifies,
+                     sectors_of)
 from .references import (apposed, each_of_part, learn_references, listed, moved_to,
                          resolve_references)
 from .landmarks import (PREPOSITION_NAMES, in_front, landmarks, name_parts, nearest, part_by,
@@ -108,6 +109,9 @@ _ANAPHORA = {"both", "these", "those", "they", "them", "it", "rooms", "room", "a
 # named before ('on the 2nd floor of those two wings', 'im Obergeschoss dieser Bereiche')
 _DEMONSTRATIVE = {"these", "those", "both", "beide", "beiden", "diese", "dieser", "diesen",
                   "上述", "这些", "这两个", "那两个"}
+# 'other' of a use, not of places ('closed to any other use')
+_OTHER_USE = re.compile(r"\b(?:any|all|every) other (?:use|uses|purpose|purposes|events?|"
+                        r"bookings?|activities)\b|\bandere\w* (?:nutzung\w*|zwecke\w*)\b")
 # words of a sentence about the places other than those named before ('the other two stay
 # closed', '其余房间照常'): it does not refer back to them
 _OTHERS = {"other", "others", "remaining", "rest", "übrigen", "uebrigen", "anderen", "其余",
@@ -176,10 +180,15 @@ def _anaphora(read: List[Tuple[str, List[Mention]]], text: str,
         elif last and not _ITEM.match(sentence) and \
                 (_ANAPHORA & set(_norm(sentence).split()) or _follow_up(sentence) or
                  opened and ns.restricting_cue(_norm(sentence))) and \
-                not _OTHERS & set(_norm(sentence).split()) and sentence not in located and \
+                not _OTHERS & set(_OTHER_USE.sub(" ", _norm(sentence)).split()) and \
+                sentence not in located and \
                 not re.search(r"\n\s*\n|\n\s*\d+\s*[.)、]", sentence):
             precise = [p for p in last if p.kind in ("name", "room_number", "occupant") or
                        p.kind in ("usage", "alias") and len(p.areas) <= 2]
+            rooms = [p for p in precise if p.kind in ("name", "room_number")]
+            precise = [p for p in precise if p.kind != "occupant" or not rooms or any(
+                p.areas & q.areas for q in rooms) or set(p.phrase.split()) & PLACE_NOUNS]
+            #             'Aisha Bello will defend … in 2B-203. The room is closed': a person
             places = precise or list(last)
             if qualify is not None and _DEMONSTRATIVE & set(_norm(sentence).split()):
                 places = qualify(sentence, places)   # 'on the 2nd floor of those two wings
@@ -1147,7 +1156,9 @@ class EventJudge:
         2B-290 …, im gesamten B-Sektor … kein WLAN': works in the one, no Wi-Fi in the
         other); else the sentence's reading for all its places."""
         parts = [(c, _named_in(_norm(c), places)) for c in _clauses(said)]
-        parts = [(c, ps) for c, ps in parts if ps]
+        if any(not ps and ns.read(_norm(c)).effect_of(False)[0] == ns.HARD for c, ps in parts):
+            return self._restrictions(sentence, places, reading)   # '…检修，走廊内会架设梯子，
+        parts = [(c, ps) for c, ps in parts if ps]                 # 检修期间禁止通行': for all
         owned = {id(p) for _, ps in parts for p in ps}
         if len(parts) < 2 or len(owned) < len(places) or sum(len(ps) for _, ps in parts) \
                 != len(owned):
