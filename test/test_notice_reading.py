@@ -2077,3 +2077,16 @@ def test_a_room_closed_to_any_other_use_refers_back_not_to_its_speaker(demo_map)
                                      "14:00-17:00 in the meeting room 2B-203. The room is closed "
                                      "to any other use during the defense.")
     assert hard == {"SBb-F2-03"}
+
+
+def test_a_building_named_by_its_use_is_elsewhere(demo_map):
+    for text in ("In the chemistry building the lobby is closed today.",
+                 "Im Mathematikgebäude ist die Eingangshalle heute gesperrt.",
+                 "The lift of the administration building is out of service today."):
+        decision, hard, _, _ = judged(demo_map, text)
+        assert not decision.relevant and not hard, text
+    for text in ("The lobby of the SB building is closed today.",
+                 "After the storm the paths around the building are flooded: stay off the "
+                 "outdoor areas. Inside the building everything is normal."):
+        decision, _, _, _ = judged(demo_map, text)
+        assert decision.relevant, text

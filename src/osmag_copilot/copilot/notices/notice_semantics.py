@@ -620,6 +620,15 @@ _SCHOOL_EN = re.compile(r"\bschool of ((?:\w+ ){1,6}?)(?:\(\w+\) )?(?:building|b
                         r"\bgeb(?:ä|ae)ude (?:der|des) school of ((?:\w+ ){0,6}\w+)")   # German
 _NUMBERED_BUILDING = re.compile(f"(?:^|[^{CJK}a-z0-9])([{CJK}]{{0,12}}?)"
                                 f"([0-9]+|[一二三四五六七八九十])\\s?号楼(?![梯层])")
+# a building named by its use or subject ('the library building', 'the administration
+# building', 'Mathematikgebäude', 'Nachbargebäude'); not 'this', 'our', 'the whole' building
+_NAMED_BUILDING = re.compile(r"\bthe ((?:[a-z]+ ){0,2}?[a-z]+) (?:building|bldg)\b|"
+                             r"\b([a-zäöü]{3,})geb(?:ä|ae)ude\b")
+_OWN_BUILDING_WORDS = frozenset({"this", "our", "whole", "entire", "same", "main", "haupt",
+                                 "gesamt", "a", "the", "its", "their", "sist"})
+_LINKS = frozenset({"around", "near", "of", "in", "at", "to", "from", "behind", "next", "by",
+                    "beside", "outside", "inside", "into", "onto", "opposite", "across", "for",
+                    "and", "or", "with", "entire", "whole", "this", "our"})
 # another campus of the university ('岳阳路校区'; not '本校区', '该校区')
 _CAMPUS = re.compile(f"(?<![本该我此])([{CJK}]{{2,6}}?)校区")
 # a building named by a school's short name ('the SEM building', 'SPST 大楼')
@@ -659,6 +668,11 @@ def other_school(text: str, site_names: Tuple[str, ...], numbers: FrozenSet[str]
     for m in _ACRONYM_BUILDING.finditer(text):
         if m.group(1).lower() not in own:
             return m.group(1)
+    for m in _NAMED_BUILDING.finditer(low):         # 'the library building', 'im
+        name = (m.group(1) or m.group(2) or "").strip()   # Mathematikgebäude'
+        if name and name.split()[-1] not in _OWN_BUILDING_WORDS and \
+                not set(name.split()) & _LINKS and not any(n in name for n in own):
+            return m.group(0).strip()
     for m in _CAMPUS.finditer(low):                 # '岳阳路校区1号楼': another campus
         if not any(n in m.group(1) for n in own):
             return m.group(0)
