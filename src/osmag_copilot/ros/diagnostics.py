@@ -18,6 +18,16 @@ from . import checks
 DEGRADED_WINDOW_S = 60.0     # an LLM fallback within this long (wall) makes it degraded
 
 
+def fell_back_within(seen: Deque[Tuple[float, float]], now: float, count: float,
+                     window: float = DEGRADED_WINDOW_S) -> bool:
+    """Whether the fallback ``count`` grew within ``window`` seconds before ``now``, given
+    the earlier (time, count) samples ``seen`` (the first one taken at start, count 0);
+    records this sample."""
+    seen.append((now, count))
+    old = [c for t, c in seen if now - t >= window]
+    return count > (old[-1] if old else seen[0][1])
+
+
 class CopilotDiagnostics:
     """One status task, ``copilot: health``; WARN while degraded or move_base is away."""
 
@@ -28,7 +38,9 @@ class CopilotDiagnostics:
         self.updater = diagnostic_updater.Updater()
         self.updater.setHardwareID(f"osmag_copilot {rospy.get_name()}")
         self.updater.add("health", self.run)
-        self._seen: Deque[Tuple[float, float]] = deque(maxlen=600)
+        # the fallback count at start is none: a fallback before the first sample stays
+        # degraded for the whole window, not only for that first sample
+        self._seen: Deque[Tuple[float, float]] = deque([(time.monotonic(), 0.0)], maxlen=600)
         self.period = period
         threading.Thread(target=self._loop, name="diagnostics", daemon=True).start()
 
@@ -46,11 +58,7 @@ class CopilotDiagnostics:
         """Did the LLM fall back to the offline rules within :data:`DEGRADED_WINDOW_S`?"""
         if self.fallbacks is None:
             return False
-        now, count = time.monotonic(), float(self.fallbacks())
-        self._seen.append((now, count))
-        old = [c for t, c in self._seen if now - t >= DEGRADED_WINDOW_S]
-        base = old[-1] if old else self._seen[0][1]
-        return count > base or (count > 0 and not old and len(self._seen) == 1)
+        return fell_back_within(self._seen, time.monotonic(), float(self.fallbacks()))
 
     def run(self, stat: Any) -> Any:
         n = self.node
