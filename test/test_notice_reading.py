@@ -2090,3 +2090,11 @@ def test_a_building_named_by_its_use_is_elsewhere(demo_map):
                  "outdoor areas. Inside the building everything is normal."):
         decision, _, _, _ = judged(demo_map, text)
         assert decision.relevant, text
+
+
+# --- session 10, fourth round (tuned on test16 after it joined dev) -------------------
+def test_works_on_an_areas_network_kit_take_its_network_down(demo_map):
+    _, _, soft, _ = judged(demo_map, "明天 10:00-18:00 对A区二楼的核心交换机进行升级，期间该区域有线及无线网络将中断。")
+    assert soft and all("F2" in a for a in soft) and "SBa-F2-COR" in soft
+    _, _, soft, _ = judged(demo_map, "明天 9:00-11:00 更换A区二楼的饮水机，A区二楼走廊会有推车，大家尽量避开。")
+    assert soft == {"SBa-F2-COR"}                   # a machine the floor only locates

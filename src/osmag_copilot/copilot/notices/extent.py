@@ -177,7 +177,9 @@ def floor_qualifiers(words_text: str, found: List[Mention]) -> List[Mention]:
             noun = words[i] if i < len(words) else ""
             unnamed = not any(o.start == i for o in found)
             later = any(o.start >= i and o.kind not in ("floor", "sector") for o in found)
-            unknown = noun in ZH_GLOSS or unknown_noun(noun)     # a room word of no map
+            unknown = (noun in ZH_GLOSS or unknown_noun(noun)) and \
+                not _EQUIPMENT & set(words[i:i + 3])   # a room word of no map, not the
+            #                                          area's network kit ('核心交换机')
             placeish = (noun in PLACE_NOUNS or unknown) and \
                 noun not in SOME_PLACE          # '一楼报告厅'; '二楼全部区域': the floor
             foreign = unknown and noun not in PLACE_NOUNS
@@ -231,6 +233,12 @@ def _locates_unknown(words: List[str], floor: Mention, found: List[Mention]) -> 
     modifier = i >= 2 and words[i - 2] not in BETWEEN | {"a", "an", "every", "each", "jeder",
                                                          "die", "der", "das", "den"}
     return placeish and (compound or head not in _GENERIC or modifier)
+
+
+# the network kit of an area: works on it take the area's network down, so the floor or
+# sector before it stands for the area ('二层B区的核心交换机'; not '二楼的饮水机', a machine
+# the floor only locates)
+_EQUIPMENT = frozenset({"交换机", "服务器", "路由器", "机柜", "网络", "无线", "有线", "基站"})
 
 
 def unknown_noun(word: str) -> bool:
