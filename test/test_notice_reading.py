@@ -2098,3 +2098,15 @@ def test_works_on_an_areas_network_kit_take_its_network_down(demo_map):
     assert soft and all("F2" in a for a in soft) and "SBa-F2-COR" in soft
     _, _, soft, _ = judged(demo_map, "明天 9:00-11:00 更换A区二楼的饮水机，A区二楼走廊会有推车，大家尽量避开。")
     assert soft == {"SBa-F2-COR"}                   # a machine the floor only locates
+
+
+def test_german_ends_cancelled_fixed_and_usable_again(demo_map):
+    closed = ("Der Besprechungsraum 2A-203 ist am Mittwoch, 5. März, ganztägig gesperrt.",
+              "2025-03-03 08:00")
+    for end in ("Die Arbeiten in Raum 2A-203 am Mittwoch entfallen.",
+                "Der Wasserschaden ist behoben. 2A-203 kann ab sofort wieder genutzt werden."):
+        mon, decision = _after(demo_map, closed, (end, "2025-03-03 10:00"))
+        assert decision.relevant and not _hard_of(mon, demo_map), end
+    mon, _ = _after(demo_map, closed, ("Die Arbeiten in Raum 2A-203 werden am Freitag beendet.",
+                                       "2025-03-03 10:00"))
+    assert _hard_of(mon, demo_map) == {"SBa-F2-03"}       # a future end is no end

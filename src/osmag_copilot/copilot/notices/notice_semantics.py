@@ -245,7 +245,9 @@ STAY_IN: Tuple[str, ...] = _STAY_IN_EN + (
     r"drinnen bleiben", r"nicht ins freie", "留在室内", "不要外出", "避免外出", "减少外出",
     "请勿外出", "(?:暂停|停止)(?:在|于)?(?:户外|室外)", "不得外出", "禁止外出", "不得驶出")
 END: Tuple[str, ...] = _END_EN + (
-    r"wieder (?:geoeffnet|offen|in betrieb|freigegeben|frei|verfuegbar|nutzbar|begehbar)",
+    r"wieder (?:geoeffnet|offen|in betrieb|freigegeben|frei|verfuegbar|nutzbar|begehbar|"
+    r"zugaenglich)", r"wieder (?:genutzt|benutzt|betreten) werden", r"(?:ist|sind) behoben",
+    r"entfallen", r"entfaellt",
     r"(?:funktionier\w*|laeuft|laufen|geht|gehen|faehrt|fahren) (?:\w+ ){0,4}wieder",
     "(?:打扫|清扫|清洁|保洁|施工|维修|检修|安装|修)完(?:毕)?了", "已经?(?:装|修|弄|做|处理|铺)好",
     "(?:今天|今日|即日|现在)起(?:正常|恢复|重新)?开放",
@@ -522,10 +524,15 @@ def read(text: str, blanked: str = "") -> Reading:
                    find(WEATHER.cues, text))
 
 
+# a German modal with a passive ('kann … genutzt werden'): no future tense
+_MODAL_PASSIVE = re.compile(r"\b(?:kann|koennen|darf|duerfen)\b(?: \w+){0,6}? werden\b")
+
+
 def end_cue(text: str) -> Optional[str]:
     """The end cue of a normalised sentence: not in the future tense, not the condition
     of an 'until' ('closed until the works are completed' is no end)."""
-    end = find(END, text) if not re.search(FUTURE, compact(text)) else None
+    tense = _MODAL_PASSIVE.sub(" ", text)   # 'kann ab sofort wieder genutzt werden': now
+    end = find(END, text) if not re.search(FUTURE, compact(tense)) else None
     joined = compact(text)
     if end and re.search(rf"(?:\b(?:until|till|bis|before|unless|once)\b|直到|直至|待)"
                          rf"[^,;，；]{{0,60}}{re.escape(end)}", joined):
