@@ -33,7 +33,7 @@ from .references import (apposed, each_of_part, learn_references, listed, moved_
                          resolve_references)
 from .landmarks import (PREPOSITION_NAMES, in_front, landmarks, name_parts, nearest, part_by,
                         part_of)
-from .segment import CJK_RE, clauses, compact, sentences, word_tag
+from .segment import CJK_RE, ITEM, clauses, compact, sentences, word_tag
 from .time_window import (END_OF_DAY, FURTHER_NOTICE, first_day, has_time, names_a_day,
                           time_window)
 
@@ -171,16 +171,18 @@ def _anaphora(read: List[Tuple[str, List[Mention]]], text: str,
     last: List[Mention] = []
     opened = False                        # the sentence before ends with a colon: a header
     for sentence, places in read:         # ('1C-101 报告厅布置考场：' then its times)
-        if places and last and qualify is not None and \
-                all(p.kind == "floor" for p in places) and \
-                _DEMONSTRATIVE & set(_norm(sentence).split()):
+        low = _norm(sentence)
+        words = set(low.split())
+        pointing = bool(_DEMONSTRATIVE & words)
+        if places and last and pointing and qualify is not None and \
+                all(p.kind == "floor" for p in places):
             places = qualify(sentence, list(last))   # 'on the 2nd floor of those two wings'
         if places:
             last = places
-        elif last and not _ITEM.match(sentence) and \
-                (_ANAPHORA & set(_norm(sentence).split()) or _follow_up(sentence) or
-                 opened and ns.restricting_cue(_norm(sentence))) and \
-                not _OTHERS & set(_OTHER_USE.sub(" ", _norm(sentence)).split()) and \
+        elif last and not ITEM.match(sentence) and \
+                (_ANAPHORA & words or _follow_up(sentence) or
+                 opened and ns.restricting_cue(low)) and \
+                not _OTHERS & set(_OTHER_USE.sub(" ", low).split()) and \
                 sentence not in located and \
                 not re.search(r"\n\s*\n|\n\s*\d+\s*[.)、]", sentence):
             precise = [p for p in last if p.kind in ("name", "room_number", "occupant") or
@@ -190,7 +192,7 @@ def _anaphora(read: List[Tuple[str, List[Mention]]], text: str,
                 p.areas & q.areas for q in rooms) or set(p.phrase.split()) & PLACE_NOUNS]
             #             'Aisha Bello will defend … in 2B-203. The room is closed': a person
             places = precise or list(last)
-            if qualify is not None and _DEMONSTRATIVE & set(_norm(sentence).split()):
+            if pointing and qualify is not None:
                 places = qualify(sentence, places)   # 'on the 2nd floor of those two wings
         out.append((sentence, places))
         opened = bool(re.search(r"[:：]\s*$", sentence))
@@ -284,7 +286,6 @@ def _before_a_door(low: str, m: Mention) -> bool:
     return m.phrase in PREPOSITION_NAMES and bool(rest) and rest[0] in _DOORS
 
 
-# the key that marks, among a notice's references, that it named another building
 # a floor said to be meant whole ('二楼全层', '整层封闭', 'the whole 2nd floor is closed')
 _WHOLE_FLOOR = re.compile(r"全层|整层|整个楼层|全楼层|\b(?:whole|entire) (?:\w+ )?(?:floor|level)\b"
                           r"(?=\s*(?:[-–—(,.:;]|is\b|are\b|will\b|$))|\bganze[nrs]? (?:etage|"
@@ -294,6 +295,8 @@ _BEFORE_IT = re.compile(r"^(?:\w+ ){0,2}?(?:in front of (?:it|them)|outside (?:i
                         r"vor (?:ihm|ihr|ihnen|dem raum))\b")
 _FROM_NOW = re.compile(r"\bfrom now\b|\b(?:immediately|with immediate effect)\b|\bab sofort\b|"
                        r"即日起|从现在起|现在起", re.IGNORECASE)
+# the keys that mark, among a notice's references, that it named another building, and
+# the places it keeps open but asks to avoid
 _ELSEWHERE = "@elsewhere"
 _SOFT_ONLY = "@soft-only"        # places said to be open but better avoided: never hard
 
@@ -369,9 +372,6 @@ def _people_of(clause: str, m: Mention) -> bool:
     return at is not None and bool(_PEOPLE_ZH.match(re.sub(r"\s+", "", text[at.end():])))
 
 
-# the start of a newsletter item ('3. Facilities: …', '- Kitchen: …')
-_ITEM = re.compile(r"^\s*(?:\d+\s*[.)、]|[-•*]\s|[（(]\d+[)）])")
-
 # a reply or forward restates the subject of an earlier notice ('Re: kitchen closed')
 _REPLY = re.compile(r"^\s*(?:re|aw|fw|fwd|wg|update|nachtrag)\b\s*[:：]?|^\s*(?:回复|转发|更新)",
                     re.IGNORECASE)
@@ -389,12 +389,17 @@ _QUOTE = re.compile(r"^\s*>|^\s*-{2,}\s*(?:forwarded|original|weitergeleitete|ur
 _BUT = re.compile(r"^[\s,，;；—–-]*(?:but|aber|jedoch|however|但是?|不过|只是)", re.IGNORECASE)
 
 
+def _after(sentence: str, clause: str) -> str:
+    """The rest of ``sentence`` after its ``clause`` ('' if the clause is not in it)."""
+    at = sentence.find(clause)
+    return sentence[at + len(clause):] if at >= 0 else ""
+
+
 def _open_but_avoid(sentence: str, clause: str) -> bool:
     """An open place that the rest of its sentence, after a 'but', asks to avoid ('走廊不封闭，
     但请尽量绕行', 'it stays open, but it will be packed - please avoid it'): soft, not
     unaffected."""
-    at = sentence.find(clause)
-    rest = sentence[at + len(clause):] if at >= 0 else ""
+    rest = _after(sentence, clause)
     if not _BUT.match(rest):
         return False
     reading = ns.read(_norm(_BUT.sub("", rest)))
@@ -598,7 +603,7 @@ class EventJudge:
                 soft -= _lighter(last, roles)  # '… checked by the contractor. There are no
                 roles = [r for r in roles if r not in last]    # access restrictions.'
             last, before = [], places
-            if _ITEM.search(sentence):
+            if ITEM.search(sentence):
                 dated, item = None, True      # a new newsletter item
             if item and has_time(sentence):
                 dated = sentence
@@ -728,10 +733,11 @@ class EventJudge:
         parts = self._qualifiers_joined(_clauses(sentence))
         lows = [_norm(c) for c in parts]
         ends = ns.end_cue(_norm(sentence))     # '已修复，现恢复正常使用': an end, not 'as usual'
+        given = [ns.role(low) for low in lows]
         avoided = [r == "unaffected" and _open_but_avoid(sentence, c)
-                   for r, c in zip(map(ns.role, lows), parts)]
+                   for r, c in zip(given, parts)]
         roles = [None if r == "unaffected" and (ends or avoid) else r
-                 for r, avoid in zip(map(ns.role, lows), avoided)]
+                 for r, avoid in zip(given, avoided)]
         spread: Set[int] = set()
         for i in range(len(parts) - 2, -1, -1):      # 'X and Y are not affected'
             if roles[i] is None and roles[i + 1] == "unaffected" and \
@@ -782,8 +788,7 @@ class EventJudge:
                     away_rx is not None and away_rx.search(clause.lower()) or \
                     facility and re.search(r"gebaeude|building|楼", facility):
                 refs[_ELSEWHERE] = frozenset()    # the notice is about another building:
-                rest = sentence[sentence.find(clause) + len(clause):]
-                headed = bool(re.match(r"\s*[:：]", rest))
+                headed = bool(re.match(r"\s*[:：]", _after(sentence, clause)))
                 continue                          # its later clauses with no precise place
             if why or facility or self._other_floor(low) or \
                     _ELSEWHERE in refs and not any(   # of this map are about it too (a

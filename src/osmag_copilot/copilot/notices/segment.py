@@ -172,7 +172,8 @@ _CLAUSE_RE = re.compile(r",(?!\s*[A-Za-z]\s*(?:,|\band\b|\bund\b|\bor\b))|[，�
 
 _WRAPS_A_NUMBER = re.compile(r"(?:,|\b(?:im|am|vom|bis|zum|zur|ab|seit|den|dem|der|die|das|"
                              r"und|oder|to|the|on|from|until))\s*$", re.IGNORECASE)
-_ITEM_LINE = re.compile(r"^\s*(?:\d+\s*[.)、]|[-*•·]\s|[（(]?\d+[)）])")
+# the start of a list or newsletter item ('3. Facilities: …', '- Kitchen: …', '(2)')
+ITEM = re.compile(r"^\s*(?:\d+\s*[.)、]|[-•*]\s|[（(]\d+[)）])")
 
 
 def _unwrapped(text: str) -> str:
@@ -183,7 +184,7 @@ def _unwrapped(text: str) -> str:
     out = lines[:1]
     for before, line in zip(lines, lines[1:]):
         wrapped = re.match(r"\s*\d+\.\s", line) and _WRAPS_A_NUMBER.search(before) and \
-            not _ITEM_LINE.match(before)
+            not ITEM.match(before)
         out.append(" " + line.lstrip() if wrapped else "\n" + line)
     return "".join(out)
 
@@ -248,4 +249,4 @@ _UNGUARD_RE = re.compile("[\ue000-\ue006]")
 
 
 __all__ = ["CJK_RE", "fold", "fold_plain", "has_cjk", "pinyin", "add_words", "cut_cjk", "words",
-           "compact",            "sentences", "clauses", "CJK"]
+           "compact",            "sentences", "clauses", "CJK", "ITEM"]
