@@ -473,9 +473,10 @@ def test_another_building_is_foreign_and_landmark_lists_locate(demo_map):
     decision, hard, soft, _ = judged(demo_map, "行政楼 2 号电梯周二维修停运，请前往行政楼办事的"
                                                "老师走楼梯。")
     assert not decision.relevant and not hard | soft
-    decision, _, _, _ = judged(demo_map, "A区两个楼梯间（靠近1A-101和1A-104两侧）周二全天粉刷，"
-                                         "楼梯暂停使用。")
-    assert not decision.relevant          # stairs only, its rooms only locate them
+    decision, hard, soft, _ = judged(demo_map, "A区两个楼梯间（靠近1A-101和1A-104两侧）周二全天"
+                                               "粉刷，楼梯暂停使用。")
+    assert decision.relevant and "no route of it changes" in decision.reason
+    assert hard and hard | soft <= {"SB-STA-F1", "SB-STA-F2"}   # its rooms only locate
 
 
 def test_where_people_go_or_things_are_stored_and_windows_to_close_are_not_restricted(
@@ -2110,3 +2111,76 @@ def test_german_ends_cancelled_fixed_and_usable_again(demo_map):
     mon, _ = _after(demo_map, closed, ("Die Arbeiten in Raum 2A-203 werden am Freitag beendet.",
                                        "2025-03-03 10:00"))
     assert _hard_of(mon, demo_map) == {"SBa-F2-03"}       # a future end is no end
+
+
+# --- session 11, first round (tuned on test17 after it joined dev) --------------------
+def test_nobody_but_a_group_may_enter_bans_everyone_else(demo_map):
+    for text in ("On Thursday nobody except candidates and invigilators may enter rooms "
+                 "2A-201 and 2A-203.",
+                 "Am Donnerstag darf niemand außer den Prüflingen die Räume 2A-201 und 2A-203 "
+                 "betreten."):
+        _, hard, _, _ = judged(demo_map, text)
+        assert hard == {"SBa-F2-01", "SBa-F2-03"}, text
+    decision, _, _, _ = judged(demo_map, "On Thursday the fire alarm in 2A-201 is tested; "
+                                         "nobody needs to leave the room.")
+    assert not decision.relevant                         # no ban: nobody needs to leave
+
+
+def test_a_notice_saying_it_does_not_concern_this_building_restricts_nothing(demo_map):
+    for text in ("FW: the 2nd floor corridor will be closed on Tuesday. FYI only, this does "
+                 "not concern our building.",
+                 "WG: Der Aufzug ist vom 4. bis 6. August gesperrt. Nur zur Info, betrifft "
+                 "unser Gebäude nicht."):
+        decision, hard, soft, _ = judged(demo_map, text)
+        assert not decision.relevant and not hard | soft, text
+
+
+def test_a_closure_of_stairs_restricts_them_by_letter_and_by_landmark(demo_map, paper_map):
+    _, hard, _, _ = judged(demo_map, "The lighting in stairwell C is replaced on Wednesday; "
+                                     "the stairwell is closed on both floors. Stairwell A and "
+                                     "both elevators are available as usual.")
+    assert hard == {"SB-STC-F1", "SB-STC-F2"}
+    for text in ("The stairwell next to room 1B-110 is closed on Wednesday.",
+                 "1B-212 旁边的楼梯间周三封闭。"):            # a room upstairs of a stairwell
+        mon, _ = _after(paper_map, (text, "2026-06-01 09:00"))     # drawn on the ground floor
+        assert _hard_of(mon, paper_map) == {"E1-ST-06"}, text
+
+
+def test_a_new_time_for_a_tracked_event_moves_it(demo_map):
+    closed = ("The lobby 1B-100 is closed on Friday 7 March from 13:00 to 17:00 for a "
+              "poster session.", "2025-03-03 08:00")
+    for change in ("Achtung, Terminänderung: Die Postersession in der Eingangshalle (1B-100) "
+                   "beginnt am Freitag erst um 15:00 Uhr und dauert bis 19:00 Uhr.",
+                   "Update: the poster session in the lobby starts on Friday at 15:00 instead "
+                   "and lasts until 19:00."):
+        mon, decision = _after(demo_map, closed, (change, "2025-03-04 09:00"))
+        events = list(mon.events.values())
+        assert decision.relevant and len(events) == 1, change
+        assert (events[0].start, events[0].end) == (datetime(2025, 3, 7, 15),
+                                                    datetime(2025, 3, 7, 19)), change
+    mon, _ = _after(demo_map, ("A区一楼走廊 3月4日（周二）22:00 到第二天凌晨 2:00 地面打磨，走廊封闭。",
+                               "2025-03-03 08:00"),
+                    ("更正：今晚 A区一楼走廊的地面打磨取消了 —— postponed to Thursday night，时间一样，"
+                     "届时走廊全程封闭。今晚可以正常通行。", "2025-03-04 09:00"))
+    assert [(e.start, e.end) for e in mon.events.values()] == [
+        (datetime(2025, 3, 6, 22), datetime(2025, 3, 7, 2))]   # cancelled tonight: moved
+
+
+def test_a_time_given_up_for_another_is_not_the_window():
+    sent = datetime(2026, 7, 1, 8, 30)
+    for text, window in (
+            ("Die Klausur am Freitag, 3. Juli, beginnt nicht um 9:00, sondern erst um 13:00 "
+             "Uhr und endet um 15:00 Uhr.", (datetime(2026, 7, 3, 13), datetime(2026, 7, 3, 15))),
+            ("原定7月2日（周四）的评审改为 7月3日（周五），时间不变（8:30-17:30）",
+             (datetime(2026, 7, 3, 8, 30), datetime(2026, 7, 3, 17, 30))),
+            ("The works on Thursday are postponed to Friday.",
+             (datetime(2026, 7, 3), datetime(2026, 7, 3, 23, 59, 59)))):
+        assert time_window(text, sent, sent)[:2] == window, text
+
+
+def test_partly_blocked_or_pass_only_if_you_must_is_soft(demo_map):
+    for text in ("Boxes will partly block the B-sector corridor on the 2nd floor tomorrow, so "
+                 "pass through there only if you have to.",
+                 "Morgen ist der Flur im B-Sektor im Obergeschoss teilweise blockiert."):
+        _, hard, soft, _ = judged(demo_map, text)
+        assert soft == {"SBb-F2-COR"} and not hard, text

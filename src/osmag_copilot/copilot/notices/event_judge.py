@@ -645,9 +645,8 @@ class EventJudge:
             roles = [r for r in roles if r.role != "restricted"]
             hard, soft = set(), set()
         if not self.profile.stairs and hard | soft and hard | soft <= self.stairs:
-            seen.append("stairs only: this robot takes no stairs")     # it never uses them
-            roles = [r for r in roles if r.role != "restricted"]
-            hard, soft = set(), set()
+            # kept: the notice restricts the map, though no route of this robot changes
+            cues.append("stairs only (this robot takes no stairs, so no route of it changes)")
         open_, instead = _kept_open(roles, "unaffected"), _kept_open(roles, "alternative")
         venues = self._superseded(roles, whole)
         parts = {a for a in _open_parts(roles)     # (not a lift serving several floors)
@@ -667,6 +666,7 @@ class EventJudge:
         soft -= hard
         tracked = {a for ev in events for a in (*ev.areas, *ev.soft_areas)}
         correction = ns.find(ns.CORRECTION, _norm(whole), asserted=False)
+        correction = correction or ns.rescheduled(_norm(whole))
         if open_ & tracked and correction:
             lifted |= open_ & tracked      # 'Correction: … 2C-207 is not affected'
             if not hard | soft:            # '… in room 1D-106, not in 1D-104': the new room
@@ -692,8 +692,10 @@ class EventJudge:
             restricting.append(kept)
             cues.append("the rest stays restricted")
             roles += _restricted_roles("the others", hard, soft, "closure")
-        moved = self._rescheduled(msg, events, bool(correction and not (hard | soft)),
-                                  frozenset().union(*(p.areas for p in specific)))
+        moved = self._rescheduled(msg, events, bool(correction and not (hard | soft) and
+                                                    not (lifted - open_)),
+                                  frozenset().union(*(p.areas for p in specific)) |
+                                  (frozenset().union(*(r.areas for r in roles)) & tracked))
         if moved is not None:              # 'Correction: the closure is on Thursday'
             lifted = set(moved.areas) | set(moved.soft_areas)
             freed = {a for r in roles if r.role == "unaffected" for a in r.areas} & lifted

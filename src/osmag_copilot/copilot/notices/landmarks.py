@@ -6,7 +6,7 @@ from __future__ import annotations
 import re
 from typing import AbstractSet, FrozenSet, List, Sequence, Tuple
 
-from ...map.area import Area
+from ...map.area import Area, VerticalKind
 from ...map.osmag_map import OsmAgMap
 from .mentions import BESIDE_AFTER, BESIDE_BEFORE, Mention, canonical, same_on_other_floors
 from .segment import CJK_RE
@@ -163,11 +163,17 @@ def name_parts(osm_map: OsmAgMap, low: str, found: List[Mention]) -> List[Mentio
     return out
 
 
+_BESIDE = 5.0          # metres: an area this close to a landmark is beside it
+_NEAR_CLEAR = 15.0     # metres: or the nearest, when the next is at least twice as far
+
+
 def _gap(osm_map: OsmAgMap, a: str, marks: Sequence[Area]) -> float:
-    """Metres from area ``a`` to the nearest of ``marks`` on its floor."""
+    """Metres from area ``a`` to the nearest of ``marks`` on its floor (any floor for a
+    stairwell or lift drawn on one floor: it passes the floors above and below)."""
     area = osm_map.areas[a]
-    return min((area.polygon.distance(p.polygon) for p in marks if p.level == area.level),
-               default=float("inf"))
+    spans = area.vertical != VerticalKind.NONE
+    return min((area.polygon.distance(p.polygon) for p in marks
+                if p.level == area.level or spans), default=float("inf"))
 
 
 def nearest(osm_map: OsmAgMap, m: Mention, near: FrozenSet[str], count: int = 0) -> Mention:
@@ -185,7 +191,8 @@ def nearest(osm_map: OsmAgMap, m: Mention, near: FrozenSet[str], count: int = 0)
     levels = {p.level for p in marks}
     # a kind read on another floor than its landmarks ('二楼主走廊（1A-201~1A-211门口）',
     # the kind found on floor 1 before the floor narrows it): its namesakes on theirs
-    areas = m.areas if any(osm_map.areas[a].level in levels for a in m.areas) else \
+    areas = m.areas if any(osm_map.areas[a].level in levels or
+                           osm_map.areas[a].vertical != VerticalKind.NONE for a in m.areas) else \
         frozenset(a for a in same_on_other_floors(osm_map, set(m.areas))
                   if osm_map.areas[a].level in levels)
 
@@ -203,9 +210,11 @@ def nearest(osm_map: OsmAgMap, m: Mention, near: FrozenSet[str], count: int = 0)
 
     along = len(marks) >= 3                  # a row of rooms, not one place's areas
     ranked = sorted(sorted(areas), key=lambda a: (-touching(a) if along else 0, gap(a)))
-    if gap(ranked[0]) > 5.0:                 # metres: nothing of it is beside the landmark
-        return m
-    chosen = [a for a in ranked[:max(1, count)] if gap(a) <= 5.0]
+    first = gap(ranked[0])
+    clear = len(ranked) > 1 and first <= _NEAR_CLEAR and gap(ranked[1]) >= 2 * first
+    if first > _BESIDE and not clear:        # nothing of it is beside the landmark, nor
+        return m                             # clearly the nearest (7 m against 25 m)
+    chosen = [a for a in ranked[:max(1, count)] if gap(a) <= max(_BESIDE, first)]
     return Mention(m.phrase, m.kind, frozenset(chosen), m.vague, m.start, m.end, m.level)
 
 

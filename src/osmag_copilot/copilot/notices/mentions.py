@@ -110,7 +110,8 @@ def canonical(text: str) -> str:
     w = re.sub(r"(?<!sector) ([a-z]) (flur|flurs|korridor|走廊) ", r" sector \1 \2 ", w)
     w = re.sub(r"(?<!sector) (?:(?<=the )a|([b-z])) (corridors?|hallways?) ",   # 'the B corridor'
                lambda m: f" sector {m.group(1) or 'a'} {m.group(2)} ", w)      # (not 'a corridor')
-    w = re.sub(r" (corridor|flur|korridor) ([a-z]) (?!sector)", r" sector \2 \1 ", w)
+    w = re.sub(r" (corridor|flur|korridor|stairwell|staircase|stairway|treppenhaus) ([a-z]) "
+               r"(?!sector)", r" sector \2 \1 ", w)              # 'stairwell C': C sector's
     w = re.sub(r"(同|这|那|每|下|上|本) ?(一 ?层|一 ?楼)", lambda m: m.group(1) +
                m.group(2).replace(" ", ""), w)      # '同一层', '下一层': no floor number
     w = re.sub(rf"(?<![a-z0-9同这那每下上本]) ?([一二两三四五六首]|\d) ?(?:楼|层)(?= |[{CJK}])",

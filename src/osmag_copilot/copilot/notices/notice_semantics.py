@@ -55,7 +55,7 @@ CLOSURE = Category("closure", HARD, (
     r"no access(?! restrictions?)", r"inaccessible", r"not (?:be )?(?:accessible|entered)",
     r"off limits",
     r"out of bounds", r"restricted", r"forbidden", r"prohibited", r"sealed(?: off)?",
-    r"cordon\w*", r"barricad\w*", r"fenced off", r"blocked",
+    r"cordon\w*", r"barricad\w*", r"fenced off", r"(?<!partly )(?<!partially )blocked",
     r"(?<!partly )(?<!partially )block(?:s|ing)?(?= (?:the|off|access|all|both|this|that|it)\b)",
     r"no (?:through[- ]?traffic|passage|thoroughfare|way through)",
     r"only (?:for )?(?:authori[sz]ed|badge holders)",
@@ -81,7 +81,10 @@ PROHIBITION = Category("prohibition", HARD, (
     r"not (?:to )?be used", r"(?<!\bis )(?<!\bare )(?<!\bwas )(?<!\bwere )not used",
     r"(?:cannot|can not|can t|could not) be (?:used|entered|accessed|passed)",
     # a ban on who or what may pass ('no walking, no trolleys, no robots')
-    r"\bno (?:walking|pedestrians|(?:\w+ )?(?:robots?|trolleys?|carts?))\b"))
+    r"\bno (?:walking|pedestrians|(?:\w+ )?(?:robots?|trolleys?|carts?))\b",
+    # nobody may pass, or only a group ('nobody except candidates may enter these rooms')
+    r"\b(?:nobody|no one)(?: \w+){0,8}? (?:may|can|should|must|is allowed to|is permitted "
+    r"to) (?:\w+ )?(?:enter|use|access|pass|walk|drive|go)\b", r"\bnobody goes in\b"))
 OUTAGE = Category("outage", HARD, (
     r"out of (?:service|order|operation)", r"outages?",
     r"not (?:be )?(?:in service|in operation|operat\w*|work\w*|running|run|available)",
@@ -104,6 +107,8 @@ CLEANING = Category("cleaning", SOFT, (
     r"clean\w*", r"wax\w*", r"polish\w*", r"mop\w*", r"wet floors?", r"wet", r"slippery"))
 AVOIDANCE = Category("avoidance", SOFT, (
     r"avoid\w*", r"refrain\w*", r"stay clear", r"keep clear", r"minimi[sz]e",
+    r"(?:partly|partially) (?:block|obstruct)\w*",          # 'boxes will partly block it'
+    r"only (?:if|when) (?:you )?(?:have to|must|really need to|(?:it is )?necessary)",
     r"(?:route|steer|drive|go|walk|detour)\w* (?:\w+ ){0,5}around"))
 WEATHER = Category("weather", SOFT, (
     r"rain\w*", r"storm\w*", r"thunder\w*", r"lightning", r"typhoons?", r"hurricanes?",
@@ -162,7 +167,8 @@ _FOREIGN_EN = (r"canteens?", r"cafeterias?", r"dining halls?", r"restaurants?",
 # of each category, never a phrase of one notice
 _DE_ZH: Dict[str, Tuple[str, ...]] = {
     "closure": (r"geschlossen", r"schliess(?:t|en|ung\w*)", r"gesperrt", r"sperrung\w*",
-                r"abgesperrt", r"kein (?:durchgang|durchkommen)", r"blockiert", r"versperrt",
+                r"abgesperrt", r"kein (?:durchgang|durchkommen)", r"(?<!teilweise )blockiert",
+                r"(?<!teilweise )versperrt",
                 r"kein zutritt", r"zutritt verboten", r"nicht zugaenglich", r"verschlossen",
                 "关闭", "封闭", "封锁", "锁闭", "停止开放", "暂停开放", "不开放", "禁止通行",
                 "禁止进入", "禁止入内", "围挡", "隔离", "闭馆", "无法通行", "不能通行", "锁定",
@@ -183,6 +189,10 @@ _DE_ZH: Dict[str, Tuple[str, ...]] = {
                     r"darf (?:\w+ ){0,4}nur (?:vom|von) (?:\w+ ){0,3}betreten werden",
                     r"nur (?:fuer|für) (?:\w+ ){1,3}(?:zugaenglich|erlaubt|gestattet)",
                     r"keine (?:\w+ )?roboter",
+                    r"niemand (?:\w+ ){0,6}(?:darf|kann|soll) (?:\w+ ){0,8}?(?:betreten|benutzen|"
+                    r"nutzen|hinein|rein)\b",
+                    r"(?<=darf |kann |soll )niemand (?:\w+ ){0,12}?(?:betreten|benutzen|nutzen|"
+                    r"hinein|rein)\b",
                     r"keine (?:\w+ )?(?:lieferung\w*|zustellung\w*|pakete)",
                     "(?:不要|别|请勿|不得)(?:往[^，。；]{0,4})?送",
                     r"verboten", r"untersagt", "禁止", "请勿进入", "请勿通行", "不得进入",
@@ -222,7 +232,9 @@ _DE_ZH: Dict[str, Tuple[str, ...]] = {
                   r"moeglich) nicht (?:zu )?(?:benutzen|nutzen|betreten|durchqueren|durchfahren|"
                   r"befahren|begehen)", r"(?:moeglichst|nach moeglichkeit|wenn moeglich) keine "
                   r"(?:\w+ )?(?:transporte|fahrten|durchfahrten|wagen|roboter|lieferungen)",
-                  "绕行", "避开", "避让", "尽量不要", "尽量避免", "绕一下", "绕着走", "绕路",
+                  r"teilweise (?:blockier|versperr)\w*",
+                  r"nur wenn (?:es )?(?:unbedingt )?(?:noetig|notwendig|erforderlich)",
+                  "非必要(?:不要|请勿|勿|不)", "绕行", "避开", "避让", "尽量不要", "尽量避免", "绕一下", "绕着走", "绕路",
                   "避免", "减少通行", "绕开", "(?:尽量|最好)(?:别|不要)", r"frei ?(?:zu ?)?halten",
                   r"freizuhalten"),
 }
@@ -317,9 +329,21 @@ ALARM_WORDS = re.compile(r"^(?:fire|alarms?|sirens?|brandalarm\w*|feueralarm|火
 # is not affected after all is no longer restricted
 CORRECTION = (r"correct(?:ion|ed|ing)", r"korrektur\w*", r"berichtigung\w*", r"korrigiert\w*",
               "更正", "纠正", "修正")
+# a new time for something announced before ('postponed', 'Terminänderung', '改期'): read
+# like a correction; 'starts on Thursday instead' gives a time, not an alternative place
+RESCHEDULED = (r"postponed", r"rescheduled", r"brought forward", r"pushed back",
+               r"(?:schedule|time|date) change", r"change of (?:schedule|time|date)",
+               r"(?:termin|zeit)aenderung\w*", r"verschoben", r"vorverlegt",
+               "改期", "延期", "推迟", "延后", "顺延", "提前到", "提前至", "时间调整", "时间变更",
+               "时间更改", "时间有变")
+_TIME_INSTEAD = re.compile(r"\b(?:start|begin|end|finish|take place|taking place|held|last|"
+                           r"open|clos)\w*(?: \w+){0,5}? (?:\d+|monday|tuesday|wednesday|"
+                           r"thursday|friday|saturday|sunday|today|tomorrow|tonight|morning|"
+                           r"afternoon|evening|night)(?: \w+){0,3}? instead\b")
 # a correction keeping the clock of what it corrects ('same time', 'Zeit unverändert', '时间不变')
 SAME_TIME = (r"same time", r"(?:time|times|hours|zeit|uhrzeit|zeiten)\w* (?:\w+ )?(?:unchanged|"
-             r"unveraendert|the same|gleich)", "时间不变", "时间照旧", "时间没变", "时间同前", "时间保持不变")
+             r"unveraendert|the same|gleich)", "时间不变", "时间照旧", "时间没变", "时间同前", "时间保持不变",
+             "时间一样", "时间相同", "同一时间", "同样的时间")
 # a correction adding to what it corrects, not replacing it ('also on Thursday', '另外')
 ADDED = (r"also", r"additionally", r"in addition", r"as well", r"auch", r"zusaetzlich",
          "也", "另外", "增加", "还要")
@@ -404,7 +428,8 @@ def _asserted(text: str, m: "re.Match[str]", cjk: bool) -> bool:
     if cjk:
         return not (_NEGATED_ZH.search(before.rstrip()) or
                     _REFERENCE_ZH.search(after.lstrip()))
-    order = re.match(r"(?:not|nicht|do|don|must|may|keep|stay|never|no|kein|keine)\b", m.group(0))
+    order = re.match(r"(?:not|nicht|do|don|must|may|keep|stay|never|no|kein|keine|nobody|"
+                     r"niemand)\b", m.group(0))
     if _DENIED_AFTER.match(after):                  # 'Gesperrt ist nichts.'
         return False
     listed = order and re.search(r"\b(?:no|keine?)\s+\w+\s+$", before)  # 'keine Wagen, keine
@@ -545,6 +570,8 @@ def end_cue(text: str) -> Optional[str]:
             rf"\b{re.escape(end)}\s+(?:again\s+)?(?:at|from|after|on|by|tomorrow|um|ab|am|"
             rf"morgen)\b(?!\s+(?:now|sofort|jetzt))", text):
         return None                # 'the room is closed …, so it reopens at 12:00'
+    if end and rescheduled(text):  # '今晚的打磨取消了 —— postponed to Thursday': a new time
+        return None
     return end
 
 
@@ -581,6 +608,14 @@ _REJECTED = re.compile(r"^\W*(?:(?:and|but|und|aber) )?(?:not|nicht|而不是|�
                        r"|^\W*(?:而不是|不是|并非|并不是)")
 
 
+def rescheduled(text: str) -> Optional[str]:
+    """The words of normalised ``text`` giving something announced before a new time
+    ('postponed', 'Terminänderung', 'starts on Thursday instead'), or None."""
+    found = find(RESCHEDULED, text, asserted=False)
+    instead = _TIME_INSTEAD.search(text)
+    return found or (instead.group(0) if instead else None)
+
+
 def rejected(text: str) -> bool:
     """A clause opening by rejecting its places ('…, not the 2nd floor')."""
     return bool(_REJECTED.match(text))
@@ -593,6 +628,8 @@ def role(text: str) -> Optional[str]:
     if rejected(text):                        # '…是一楼的 1D-103，不是二楼的 1D-203'
         return "unaffected"
     instead = find(ALTERNATIVE, text)
+    if instead == "instead" and _TIME_INSTEAD.search(text):
+        instead = None                        # 'the renovation starts on Thursday instead'
     if instead and re.match(r"(?:go|walk|pass|drive) ", instead) and find(CROWD.cues, text):
         instead = None                        # '300 visitors will pass through the lobby'
     if instead and find(_INSTEAD, text):      # 'use X to reach the rest of … instead'
@@ -653,10 +690,14 @@ def own_building_unaffected(text: str, site_names: Tuple[str, ...]) -> Optional[
     joined = compact(text)
     m = re.search(r"\b(?:our|this) (?:own )?building (?:is|will be|remains|stays) (?:not|un)\w*|"
                   r"\bunser\w* gebaeude (?:ist|bleibt|wird) (?:davon )?(?:nicht|un)\w*|"
+                  # 'FYI only, this does not concern our building', 'betrifft unser Gebäude
+                  r"\b(?:does|do|will) not (?:concern|affect|involve|apply to) (?:our|this) "
+                  r"(?:own )?building\b|\bbetrifft (?:unser\w* gebaeude|uns) nicht\b|"   # nicht'
+                  r"\bunser\w* gebaeude (?:ist )?(?:nicht|kein\w*) (?:betroffen|beteiligt)|"
                   rf"\b(?:{own})[ -]?(?:gebaeude|building) (?:ist|bleibt|is|remains|stays) "
                   r"(?:davon )?(?:nicht|not|un)\w*", text)
     if m is None:
-        m = re.search(rf"与(?:本楼|我院|我们|{own})[^，。；]{{0,8}}无关|"
+        m = re.search(rf"与(?:本楼|我院|我们|{own})[^，。；]{{0,8}}无关|(?:不涉及|不影响)(?:本楼|我们楼|我院)|"
                       rf"(?:本楼|(?:{own})[^，。；]{{0,4}}楼)(?:均|都)?不受影响", joined)
     return m.group(0) if m else None
 

@@ -6,8 +6,9 @@
   they do not restrict it);
 - ``carries_payload``: the robot carries things; crowds are soft (off: they do not
   restrict it).
-- ``stairs``: the robot takes stairs (``Settings.stairs_ok``, false by default); a robot
-  that takes none is not restricted by a closure of stairs, which it never uses.
+- ``stairs``: the robot takes stairs (``Settings.stairs_ok``, false by default); a closure
+  of stairs still restricts them (the map's people say so), and the judgement says that
+  no route of a robot that takes none changes, since its planner never uses stairs.
 
 All default to true (``Settings.networked``, ``wheeled``, ``carries_payload``).
 

@@ -291,10 +291,22 @@ def english(text: str) -> str:
     t = re.sub(r"直至另行通知|另行通知|另行通知为止|恢复时间另行通知|暂定无限期|bis auf weiteres|"
                r"(?:修好|修复|处理好|恢复)后?再(?:行)?通知",
                " until further notice ", t, flags=re.IGNORECASE)
-    t = re.sub(r"\b(?:starts?|starting|begins?|beginning|beginnt)\s+(?:at|um|ab)\s+(?=\d)",
-               " from ", t, flags=re.IGNORECASE)           # 'starts at 17:00 and ends at 21:00'
-    # '(Ende ca. 20:00 Uhr)', 'ends at about 21:00': the end
-    t = re.sub(r"\b(?:ende|ends?|ending)\s+(?:(?:ca|gegen|um|at|about|around|approx)\.?\s+)*"
+    # a time given up for another: 'beginnt nicht um 9:00, sondern erst um 13:00', 'finish at
+    # 15:00 instead of end of day', '原定5月6日的评审改为5月7日': the new one
+    t = re.sub(r"\b(?:not|nicht)\s+(?:at|um)\s+\d{1,2}(?::\d{2})?(?:\s*uhr)?\s*,?\s*"
+               r"(?:but|sondern)\s+(?:only\s+|erst\s+)?", " ", t, flags=re.IGNORECASE)
+    t = re.sub(rf"\b(?:instead of|rather than|statt|anstatt)\s+(?:the\s+|on\s+|at\s+|am\s+|"
+               rf"um\s+)?(?:end of (?:the )?day|\d{{1,2}}:\d{{2}}|(?:{'|'.join(_WEEKDAYS)})\b|"
+               rf"(?:morning|afternoon|evening)\b)", " ", t, flags=re.IGNORECASE)
+    t = re.sub(r"原(?:定|计划|本|先)[^，。；]*?(?=改为|改到|改在|调整为|调整到|推迟到|推迟至|延期到|"
+               r"延期至|顺延到|顺延至)", " ", t)
+    # 'starts at 17:00 and ends at 21:00', 'beginnt am Freitag erst um 15:00': from then
+    t = re.sub(r"\b(?:starts?|starting|begins?|beginning|beginnt|startet)\b([^.;:\d]{0,30}?)\s*"
+               r"(?:\berst\s+|\bonly\s+)?\b(?:at|um|ab)\s+(?=\d)",
+               lambda m: f" {m.group(1)} from ", t, flags=re.IGNORECASE)
+    # '(Ende ca. 20:00 Uhr)', 'ends at about 21:00', 'will finish at 15:00': the end
+    t = re.sub(r"\b(?:ende|endet|ends?|ending|finish(?:es)?)\s+"
+               r"(?:(?:ca|gegen|um|at|about|around|approx|by)\.?\s+)*"
                r"(?=\d{1,2}(?::\d{2}|\s*uhr))", " until ", t, flags=re.IGNORECASE)
     t = re.sub(r"\b(?:ca|approx|circa|etwa)\.?\s+(?=\d)|(?:大约|约)(?=\s*\d)", " ", t,
                flags=re.IGNORECASE)                      # 'bis ca. 16:30', '约 8:30'
@@ -319,7 +331,7 @@ def english(text: str) -> str:
 
     t = re.sub(r"(\d{1,2}:\d{2})\s*(?:开始|起)", r" from \1 ", t)     # '14:00开始 … 16:30结束'
     t = re.sub(r"(\d{1,2}:\d{2})\s*(?:结束|为止|止)", r" until \1 ", t)
-    t = re.sub(r"次日", " the next day ", t)
+    t = re.sub(r"次日|第二天|翌日|隔天", " the next day ", t)
     t = re.sub(r"明天|明日|明早|明晨", " tomorrow ", t)
     t = re.sub(r"(?:自|从)?即日(?=\s*(?:from\s+)?\d{1,2}:\d{2})", " today ", t)   # "即日13:00起"
     t = re.sub(r"即日起|即日|自即日起", " from now ", t)
@@ -376,6 +388,7 @@ def english(text: str) -> str:
                rf"(?=\d{{1,2}}(?:st|nd|rd|th)?\s+(?:of\s+)?({_MONTHS})\b)",
                lambda m: f"{m.group(1)} {m.group(3)}{m.group(2)}", t,
                flags=re.IGNORECASE)                      # 'Monday 16 and Tuesday 17 February'
+    t = _old_time_dropped(t)
     t = re.sub(r"\b(moved|postponed|rescheduled|put off|pushed back|verschoben|verlegt)\s+"
                r"(?:to|until|auf)\b", r"\1 on", t, flags=re.IGNORECASE)   # not 'until'
     day = rf"(?:(?:{'|'.join(_WEEKDAYS)})\b(?:[ ,]+(?:{_MONTHS})\s+\d{{1,2}}\b)?|" \
@@ -389,6 +402,24 @@ def english(text: str) -> str:
                rf"(\d{{1,2}}:\d{{2}})\s*\)", lambda m: f" until {m.group(1) or ''} {m.group(2)} ",
                t, flags=re.IGNORECASE)
     return re.sub(r"(?<=[\u3400-\u9fff])(?=\d)|(?<=\d)(?=[\u3400-\u9fff])", " ", t)   # '每天8:00'
+
+
+_MOVED_TO = re.compile(r"\b(?:moved|postponed|rescheduled|put off|pushed back|verschoben|"
+                       r"verlegt)\s+(?:to|until|auf)\b|(?:改到|改在|推迟到|推迟至|延期到|延期至|顺延到|"
+                       r"顺延至)", re.IGNORECASE)
+_OLD_DAY = re.compile(rf"{_DATE_RE.pattern}|\b(?:{'|'.join(_WEEKDAYS)})\b|\b(?:today|tonight)\b|"
+                      r"今天|今晚|今日", re.IGNORECASE)
+
+
+def _old_time_dropped(text: str) -> str:
+    """In a sentence that moves something to a new time ('今晚的打磨取消了 —— postponed to
+    Thursday', 'the Tuesday works are moved to Thursday'), the days before the move are
+    its old time: dropped."""
+    out = []
+    for part in re.split(r"(?<=[.。;；!?！？\n])", text):
+        m = _MOVED_TO.search(part)
+        out.append(_OLD_DAY.sub(" ", part[:m.start()]) + part[m.start():] if m else part)
+    return "".join(out)
 
 
 _ANCHOR_RE = re.compile(rf"{_DATE_RE.pattern}|\b(?P<wd>{'|'.join(_WEEKDAYS)})\b|"
