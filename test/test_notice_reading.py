@@ -267,7 +267,7 @@ def test_every_place_named_gets_its_role_strength_and_window(demo_map):
 def test_each_restriction_holds_in_the_window_of_its_own_sentence(demo_map):
     d, hard, soft, events = judged(
         demo_map, "Newsletter. 1) The B sector corridor is closed on Tuesday. "
-                  "2) On Friday 7 March there is a party in 1C-101.")
+                  "2) On Friday 7 March there is a reception in 1C-101.")
     by_area = {demo_map.display(a): (e.start.date(), e.end.date())
                for e in events for a in e.areas + e.soft_areas}
     assert by_area["SBb-F1-COR"] == (datetime(2025, 3, 4).date(),) * 2
@@ -2184,3 +2184,40 @@ def test_partly_blocked_or_pass_only_if_you_must_is_soft(demo_map):
                  "Morgen ist der Flur im B-Sektor im Obergeschoss teilweise blockiert."):
         _, hard, soft, _ = judged(demo_map, text)
         assert soft == {"SBb-F2-COR"} and not hard, text
+
+
+def test_a_party_inside_a_meeting_room_keeps_to_it_one_in_the_hall_does_not(demo_map):
+    for text in ("Farewell party for Lena on Friday at 16:00 in the meeting room 2A-203, "
+                 "everyone is welcome!", "Weihnachtsfeier am Freitag ab 17 Uhr im Raum 2A-203."):
+        decision, _, soft, _ = judged(demo_map, text)
+        assert not decision.relevant and not soft, text
+    _, _, soft, _ = judged(demo_map, "Summer party in the main hall 1B-100 on Friday from "
+                                     "16:00 to 18:00.")
+    assert soft == {"SB-F1-LOBBY"}
+
+
+def test_works_said_to_hinder_no_one_restrict_nothing_a_closure_still_does(demo_map):
+    decision, _, _, _ = judged(demo_map, "A区一楼走廊灯具更换（不影响通行）：周四 19:00-21:00 施工只在"
+                                         "吊顶上方进行，不设围挡。")
+    assert not decision.relevant
+    _, hard, _, _ = judged(demo_map, "周四 19:00-21:00 A区一楼走廊封闭，不影响通行的其他走廊照常使用。")
+    assert hard == {"SBa-F1-COR"}
+
+
+def test_gadgets_wet_labs_and_circulating_cards_are_no_restriction(demo_map):
+    for text in ("在二楼嵌入式系统实验室（2B-207）桌上捡到一副白色无线耳机，已放在 2B-201，失主请去认领。",
+                 "A farewell card for Akiko is going around - it is in 2A-101 today, please "
+                 "sign it."):
+        decision, _, _, _ = judged(demo_map, text)
+        assert not decision.relevant, text
+    _, _, soft, _ = judged(demo_map, "The wireless network of room 2B-207 is upgraded on "
+                                     "Friday from 9:00 to 11:00.")
+    assert soft == {"SBb-F2-07"}                         # the network, for a networked robot
+
+
+def test_a_question_someone_asked_is_not_what_is_restricted(paper_map):
+    mon, decision = _after(paper_map, ("有同学问D区会不会断网：本周的网络改造只涉及 E1c 二楼，E1d 的网络"
+                                       "和Wi-Fi完全不受影响。", "2026-08-04 13:00"))
+    soft = {paper_map.display(a) for e in mon.events.values() for a in e.soft_areas}
+    assert soft and not any(a.startswith("E1d") for a in soft)
+    assert "E1c-F2-COR-01" in soft and not any("F1" in a for a in soft)   # C sector upstairs

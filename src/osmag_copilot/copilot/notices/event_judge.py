@@ -34,8 +34,8 @@ from .references import (apposed, each_of_part, learn_references, listed, moved_
 from .landmarks import (PREPOSITION_NAMES, in_front, landmarks, name_parts, nearest, part_by,
                         part_of)
 from .segment import CJK_RE, ITEM, clauses, compact, sentences, word_tag
-from .time_window import (END_OF_DAY, FURTHER_NOTICE, first_day, has_time, names_a_day,
-                          time_window)
+from .time_window import (END_OF_DAY, FURTHER_NOTICE, first_day, has_end_clock, has_time,
+                          names_a_day, time_window)
 
 UNIVERSAL = r"\b(?:the )?(?:whole|entire) building\b|\b(?:all|every) (?:areas?|rooms?|" \
             r"places?|floors?)\b"
@@ -52,6 +52,14 @@ def _sentences(text: str) -> List[str]:
 
 
 _clauses = clauses
+
+
+# a social gathering ('farewell party', 'Weihnachtsfeier', '聚会'): in a room, not in the way
+_PARTY = re.compile(r"part(?:y|ies)|farewell|get together|feier|聚会|欢送|聚餐|茶话会")
+
+
+# categories of works a notice can say hinder no one; a closure or a ban it cannot
+_WORKS_ONLY = frozenset({"works", "renovation", "cleaning"})
 
 
 def _norm(text: str) -> str:
@@ -644,6 +652,12 @@ class EventJudge:
             seen.append(f"this building is not affected ({ours})")   # places are elsewhere
             roles = [r for r in roles if r.role != "restricted"]
             hard, soft = set(), set()
+        unhindered = ns.find(ns.PASSAGE_UNAFFECTED, _norm(whole), asserted=False)
+        if unhindered and hard | soft and all(r.category in _WORKS_ONLY for r in roles
+                                              if r.role == "restricted"):
+            seen.append(f"the works hinder no one ({unhindered})")    # '不影响通行'
+            roles = [r for r in roles if r.role != "restricted"]
+            hard, soft = set(), set()
         if not self.profile.stairs and hard | soft and hard | soft <= self.stairs:
             # kept: the notice restricts the map, though no route of this robot changes
             cues.append("stairs only (this robot takes no stairs, so no route of it changes)")
@@ -1042,7 +1056,8 @@ class EventJudge:
         text = msg.subject + " " + msg.text
         if named:                          # all of them places of one tracked event
             events = [e for e in events if named <= set(e.areas + e.soft_areas)]
-        if not correcting or not events or not has_time(text) or not named and not any(
+        if not correcting or not events or not (has_time(text) or has_end_clock(text)) or \
+                not named and not any(
                 ns.find(cat.cues, _norm(text), asserted=False) for cat in ns.RESTRICTING):
             return None                    # ('封闭时间改为周四': of the closure's time)
         return max(events, key=lambda e: e.start)
@@ -1199,6 +1214,9 @@ class EventJudge:
                 effect, why = ns.SOFT, f"weather: {reading.weather}"
             if effect == ns.SOFT and not self._needs(why):
                 effect = None
+            if effect == ns.SOFT and why.startswith("crowd") and _PARTY.search(why) and \
+                    not frozenset().union(*(p.areas for p in group)) & self.passages:
+                effect = None            # a party inside a meeting room keeps to the room
             if effect is None and not only_vertical and self.profile.networked and \
                     reading.service and ns.find(ns.NETWORK, reading.service):
                 effect, why = ns.SOFT, f"network: {reading.service} (a networked robot)"

@@ -126,6 +126,7 @@ def canonical(text: str) -> str:
     #                                       writers' '2. Stock' is the floor of rooms 1B-2xx
     w = re.sub(r" (?:erdgeschoss|eg) ", " floor 1 ", w)
     w = re.sub(r" (?:obergeschoss|og) ", " floor 2 ", w)       # the one upper floor: 1. OG
+    w = re.sub(r" e1 ?([a-d]) +(?=floor )", r" sector \1 ", w)     # 'E1c 二楼': C sector's floor
     w = re.sub(r" ([a-z])(?: and| und| or| oder)? ([a-z])(?:(?: and| und| or| oder)? ([a-z]))?"
                r" (?:sectors?|sektoren|sektor|区) ",
                lambda m: " " + " ".join(f"sector {x}" for x in m.groups() if x) + " ", w)

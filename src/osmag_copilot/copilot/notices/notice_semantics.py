@@ -104,12 +104,15 @@ WORKS = Category("works", SOFT, (
     r"plumbers?", r"contractors?", r"workers?", r"painters?", r"(?:re)?painting",
     r"ladders?", r"scaffold\w*", r"works? in progress", r"working", r"nois[ey]\w*"))
 CLEANING = Category("cleaning", SOFT, (
-    r"clean\w*", r"wax\w*", r"polish\w*", r"mop\w*", r"wet floors?", r"wet", r"slippery"))
+    r"clean\w*", r"wax\w*", r"polish\w*", r"mop\w*", r"wet floors?",
+    r"wet(?! labs?\b| laborator\w*)", r"slippery"))          # not the wet labs
 AVOIDANCE = Category("avoidance", SOFT, (
     r"avoid\w*", r"refrain\w*", r"stay clear", r"keep clear", r"minimi[sz]e",
     r"(?:partly|partially) (?:block|obstruct)\w*",          # 'boxes will partly block it'
     r"only (?:if|when) (?:you )?(?:have to|must|really need to|(?:it is )?necessary)",
-    r"(?:route|steer|drive|go|walk|detour)\w* (?:\w+ ){0,5}around"))
+    # not 'a card going around'
+    r"(?:route[sd]?|steer(?:s|ed)?|drive[sn]?|go(?:es)?|walk(?:s|ed)?|detour(?:s|ed)?) "
+    r"(?:\w+ ){0,5}around"))
 WEATHER = Category("weather", SOFT, (
     r"rain\w*", r"storm\w*", r"thunder\w*", r"lightning", r"typhoons?", r"hurricanes?",
     r"snow\w*", r"ic[ey]", r"hail\w*", r"blizzards?", r"gales?", r"strong winds?",
@@ -147,7 +150,11 @@ _AVAILABLE_EN = (r"can (?:still )?be (?:accessed|used|reached|entered)", r"remai
                  "不涉及", "不在此次", "不在本次",
                  r"the rest of", r"remaining (?:areas|rooms|floors)", r"der rest", "其余",
                  "其他区域")
-_SERVICES_EN = (r"wi ?fi", r"wireless", r"network\w*", r"internet", r"e ?mails?", r"printers?",
+# 'wireless' of the network, not of a gadget ('无线耳机', 'wireless mouse')
+_GADGETS = r"earphones?|headphones?|headsets?|mouse|mice|keyboards?|chargers?|charging|mic\w*"
+_WIRELESS_EN = rf"wireless(?! (?:{_GADGETS}))"
+_WIRELESS_ZH = "无线(?!耳机|鼠标|键盘|充电|话筒|麦克风|耳麦)"
+_SERVICES_EN = (r"wi ?fi", _WIRELESS_EN, r"network\w*", r"internet", r"e ?mails?", r"printers?",
                 r"printing", r"copiers?", r"payroll", r"telephones?", r"phones?", r"hot water",
                 r"water supply", r"boilers?", r"software", r"systems?", r"servers?",
                 r"websites?", r"portal", r"vpn", r"accounts?", r"projectors?", r"databases?",
@@ -219,7 +226,8 @@ _DE_ZH: Dict[str, Tuple[str, ...]] = {
               r"menschenmenge\w*", r"gedraenge", "人很多", "人员密集", "聚会", "典礼", "仪式", "展览",
               "参观", "访客", "来宾", "嘉宾", "人多", "拥挤", "招聘会", "开放日",
               "晚会", "庆祝", "人流", "排队", "大型活动", "很挤", "挤满", "比较挤", "会挤", "人[会将]?(?:非常|很|较|特别|比较)?多",
-              "摊位"),
+              "摊位", "(?:人员|学生|家长|访客|游客|观众|同学|师生)们?(?:会|将)?(?:非常|很|较|特别|比较)多",
+              "(?:很多|大量|许多|众多)的?(?:人|学生|家长|访客|游客|观众|同学|师生|参观者|人员)"),
     "works": (r"wartung\w*", r"reparatur\w*", r"handwerker\w*", r"techniker\w*",
               r"geruest\w*", r"malerarbeiten", r"laerm\w*", r"arbeiten", r"(?:ge)?strichen",
               r"streicharbeiten", r"anstrich\w*", "维修", "检修",
@@ -289,7 +297,7 @@ UNRESTRICTED = (r"no (?:\w+ )?restrictions?", r"keine (?:\w+ )?einschraenkung\w*
 AVAILABLE += UNRESTRICTED
 SERVICES: Tuple[str, ...] = _SERVICES_EN + (
     r"netzwerk\w*", r"wlan", r"drucker\w*", r"warmwasser", r"kaffeemaschine\w*", r"kopierer\w*",
-    r"kuehlschrank\w*", r"mikrowelle\w*", "网络", "无线", "断网", "邮件",
+    r"kuehlschrank\w*", r"mikrowelle\w*", "网络", _WIRELESS_ZH, "断网", "邮件",
     "打印", "电话", "系统", "服务器", "网速", "热水", "冷水", "供水")
 FOREIGN: Tuple[str, ...] = _FOREIGN_EN + (
     r"mensa", r"wohnheim\w*", r"bibliothek", r"turnhalle", r"parkplatz", "食堂", "宿舍",
@@ -299,8 +307,8 @@ FOREIGN: Tuple[str, ...] = _FOREIGN_EN + (
     "[0-9一二三四五六七八九十]+号楼", "隔壁楼", "对面楼", "其他楼", "另一栋")
 WARNING = (r"warn\w*", r"alert\w*", r"expected", r"forecast\w*", r"advisory", r"warnung\w*",
            r"erwartet", "预警", "警报", "预报", "警告")
-NETWORK = (r"wi ?fi", r"wireless", r"network\w*", r"internet", r"wlan", r"netzwerk\w*",
-           "网络", "无线", "断网", "网速")
+NETWORK = (r"wi ?fi", _WIRELESS_EN, r"network\w*", r"internet", r"wlan", r"netzwerk\w*",
+           "网络", _WIRELESS_ZH, "断网", "网速")
 # words that make an order a request: a prohibition with one is avoidance (soft)
 HEDGES = (r"if (?:at all )?possible", r"where possible", r"whenever possible",
           r"unless (?:necessary|urgent|needed|essential)", r"if you can", r"wenn moeglich",
@@ -340,6 +348,11 @@ _TIME_INSTEAD = re.compile(r"\b(?:start|begin|end|finish|take place|taking place
                            r"open|clos)\w*(?: \w+){0,5}? (?:\d+|monday|tuesday|wednesday|"
                            r"thursday|friday|saturday|sunday|today|tomorrow|tonight|morning|"
                            r"afternoon|evening|night)(?: \w+){0,3}? instead\b")
+# works said not to hinder anyone ('灯具更换（不影响通行）', 'the works do not affect access')
+PASSAGE_UNAFFECTED = ("不影响(?:正常)?(?:通行|使用)", r"(?:do|does|will) not (?:affect|hinder|block) "
+                      r"(?:access|passage|movement|anyone)", r"no (?:impact|effect) on (?:access|"
+                      r"passage|movement)", r"(?:beeintraechtigt|behindert) (?:den )?(?:durchgang|"
+                      r"zugang|verkehr) nicht")
 # a correction keeping the clock of what it corrects ('same time', 'Zeit unverändert', '时间不变')
 SAME_TIME = (r"same time", r"(?:time|times|hours|zeit|uhrzeit|zeiten)\w* (?:\w+ )?(?:unchanged|"
              r"unveraendert|the same|gleich)", "时间不变", "时间照旧", "时间没变", "时间同前", "时间保持不变",
@@ -407,7 +420,7 @@ _NEGATED_EN = re.compile(r"\b(?:not|no|nothing|never|nor|without|nicht|nichts|ke
 # 'Gesperrt ist nichts.', 'gesperrt ist er nicht' (not '… nicht nur heute')
 _DENIED_AFTER = re.compile(r"^\s*(?:ist|sind|wird|werden|is|are)\s+(?:nichts|nothing)\b|"
                            r"^\s*(?:ist|sind|wird|werden)\s+(?:\w+\s+){1,2}nicht\b(?!\s+nur)")
-_NEGATED_ZH = re.compile(r"(?:不|未|无需|没有|并未|不会|不再|不在|并不|非|"
+_NEGATED_ZH = re.compile(r"(?:不|未|无需|没有|并未|不会|不再|不在|并不|非|不设|未设|不会设|无需设|不用|"
                          r"是否会?|是不是|有没有|会不会)$")     # a question: '是否封闭'
 _QUESTION_EN = re.compile(r"\b(?:whether|ob)\s+(?:\w+\s+){0,7}$")   # 'asked whether … is closed'
 _REFERENCE_EN = re.compile(r"\b(?:during|throughout|waehrend|after|before)\s+"
@@ -608,6 +621,12 @@ _REJECTED = re.compile(r"^\W*(?:(?:and|but|und|aber) )?(?:not|nicht|而不是|�
                        r"|^\W*(?:而不是|不是|并非|并不是)")
 
 
+# a question someone asked ('有老师询问周五E1大厅是否封闭', 'people asked whether …')
+_ASKED = re.compile(r"(?:问|询问)[^，。；]{0,20}(?:会不会|是否|是不是|有没有|吗)|"
+                    r"\b(?:asked|asking|wondering|wondered) (?:whether|if)\b|"
+                    r"\bfragt\w* (?:ob|nach)\b")
+
+
 def rescheduled(text: str) -> Optional[str]:
     """The words of normalised ``text`` giving something announced before a new time
     ('postponed', 'Terminänderung', 'starts on Thursday instead'), or None."""
@@ -627,6 +646,8 @@ def role(text: str) -> Optional[str]:
     (use X instead) or 'location' (where something is collected), else None."""
     if rejected(text):                        # '…是一楼的 1D-103，不是二楼的 1D-203'
         return "unaffected"
+    if _ASKED.search(compact(text)):          # '有同学问D区会不会断网': what was asked only
+        return "location"                     # names the place the answer speaks of
     instead = find(ALTERNATIVE, text)
     if instead == "instead" and _TIME_INSTEAD.search(text):
         instead = None                        # 'the renovation starts on Thursday instead'

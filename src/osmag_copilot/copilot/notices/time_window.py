@@ -489,6 +489,11 @@ def has_time(text: str) -> bool:
                 _FURTHER_RE.search(t))
 
 
+def has_end_clock(text: str) -> bool:
+    """Whether a text names a clock time something lasts until ('will finish at 15:00')."""
+    return bool(_CLOCK_UNTIL_RE.search(english(text)))
+
+
 def names_a_day(text: str) -> bool:
     """Whether a text names a day (a date, a weekday, today or tomorrow), not only a clock."""
     t = english(text)
