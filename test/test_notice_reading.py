@@ -2221,3 +2221,50 @@ def test_a_question_someone_asked_is_not_what_is_restricted(paper_map):
     soft = {paper_map.display(a) for e in mon.events.values() for a in e.soft_areas}
     assert soft and not any(a.startswith("E1d") for a in soft)
     assert "E1c-F2-COR-01" in soft and not any("F1" in a for a in soft)   # C sector upstairs
+
+
+def test_a_clock_before_a_kind_is_no_count_of_it(demo_map):
+    _, hard, _, _ = judged(demo_map, "明天 9:00-11:00 A区二楼走廊检修，停止使用。")
+    assert hard == {"SBa-F2-COR"}                  # '11 00 走廊': not 'zero corridors'
+
+
+def test_a_lab_by_its_initials(demo_map):
+    lexicon = PlaceLexicon(demo_map)
+    for text, room in (("送到 HRI lab 那边", "SBc-F2-06"), ("bring it to the CV lab", "SBc-F1-06")):
+        found = [m for m in find_mentions(lexicon, text) if m.kind == "occupant"]
+        assert found and {demo_map.display(a) for a in found[0].areas} == {room}, text
+
+
+def test_chinese_use_instead_and_do_not_go_outside(demo_map):
+    _, hard, _, _ = judged(demo_map, "明天 9:00-11:00 1号电梯检修停用，请用 2号电梯。")
+    assert hard and all(a.startswith("SB-E1") for a in hard)      # not the one to use
+    _, hard, _, _ = judged(demo_map, "今天 14:00-20:00 有强降雨，该时段请勿前往室外。")
+    assert hard and all(demo_map.areas[a].area_type.value == "outside"
+                        for a in demo_map.leaf_ids if demo_map.display(a) in hard)
+
+
+def test_postponed_so_not_closed_lifts_and_only_affects_narrows(demo_map):
+    closed = ("The kitchen 1C-108 will be closed all day on Tuesday 4 March.", "2025-03-03 08:00")
+    mon, decision = _after(demo_map, closed, (
+        "Correction: the delivery was postponed, so the kitchen 1C-108 will NOT be closed "
+        "on Tuesday. Business as usual.", "2025-03-03 10:00", "Kitchen closure CANCELLED"))
+    assert decision.relevant and not _hard_of(mon, demo_map)
+    mon, _ = _after(demo_map, ("周二 08:00-12:00 停水检修，C区一楼卫生间 1C-104 和 A区一楼卫生间 1A-105 "
+                               "暂停使用。", "2025-03-03 08:00"),
+                    ("更正昨天的通知：周二的停水只影响 C区一楼卫生间 1C-104，A区一楼卫生间 1A-105 不受影响，"
+                     "照常开放。时间不变。", "2025-03-03 10:00"))
+    assert _hard_of(mon, demo_map) == {"SBc-F1-04"}
+
+
+def test_a_server_room_only_its_team_may_enter(demo_map):
+    _, hard, soft, _ = judged(demo_map, "Am Mittwoch von 18 bis 22 Uhr tauschen wir die Switches "
+                                        "im Serverraum 2B-290. Das Netzwerk im B-Bereich im "
+                                        "Obergeschoss ist gestört. Den Serverraum selbst darf "
+                                        "während der Arbeiten nur das IT-Team betreten.")
+    assert hard == {"SBb-F2-UT"} and "SBb-F2-COR" in soft
+
+
+def test_an_event_kept_inside_a_hall_that_hinders_no_one(demo_map):
+    decision, _, _, _ = judged(demo_map, "本周四晚上 19:00 1B-100 有毕业典礼彩排，只在内部进行，"
+                                         "不影响大厅和走道通行。")
+    assert not decision.relevant

@@ -58,8 +58,9 @@ _clauses = clauses
 _PARTY = re.compile(r"part(?:y|ies)|farewell|get together|feier|聚会|欢送|聚餐|茶话会")
 
 
-# categories of works a notice can say hinder no one; a closure or a ban it cannot
-_WORKS_ONLY = frozenset({"works", "renovation", "cleaning"})
+# categories of works or events a notice can say hinder no one ('只在报告厅内部进行，不影响
+# 大厅和走道通行'); a closure or a ban it cannot
+_WORKS_ONLY = frozenset({"works", "renovation", "cleaning", "crowd"})
 
 
 def _norm(text: str) -> str:
@@ -760,6 +761,7 @@ class EventJudge:
                     not ns.rejected(lows[i + 1]) and \
                     not self._denies_own(parts[i + 1], lows[i + 1]) and \
                     not ns.restricting_cue(lows[i]) and \
+                    not ns.find(ns.ONLY_AFFECTS, lows[i], asserted=False) and \
                     not ns.find(ns.SERVICES, lows[i + 1], asserted=False) and \
                     not (i + 1 in spread and not _bare(lows[i + 1], find_mentions(
                         self.lexicon, parts[i + 1]))):
@@ -1060,6 +1062,10 @@ class EventJudge:
                 not named and not any(
                 ns.find(cat.cues, _norm(text), asserted=False) for cat in ns.RESTRICTING):
             return None                    # ('封闭时间改为周四': of the closure's time)
+        said = _norm(msg.text)
+        if any(ns.find(cat.cues, said, asserted=False) for cat in ns.RESTRICTING) and \
+                not any(ns.find(cat.cues, said) for cat in ns.RESTRICTING):
+            return None                    # 'postponed, so it will NOT be closed': no new time
         return max(events, key=lambda e: e.start)
 
     @staticmethod
@@ -1328,6 +1334,7 @@ class EventJudge:
         what = "; ".join(dict.fromkeys(cues))
         if not hard and not soft:
             if lifted:
+                what, where = what or "a correction", where or "the places it corrects"
                 return Judgement(True, f"{what} at {where}: lifted", lifts=tuple(sorted(
                     lifted)), named=tuple(dict.fromkeys(named)))
             why = "names no place of this map together with a disruption that blocks " \

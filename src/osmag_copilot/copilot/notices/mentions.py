@@ -43,6 +43,7 @@ USAGE_WORDS: Tuple[Tuple[str, ...], ...] = (
     ("balcony", "balconies", "阳台", "balkon", "balkone"),
     ("meeting room", "conference room", "会议室", "besprechungsraum", "konferenzraum"),
     ("classroom", "classrooms", "教室", "seminarraum"),
+    ("server room", "server rooms", "serverraum", "serverraeume", "服务器机房"),
 )
 # codes at the end of area names ('E1b-F2-BAL', 'E1c-F2-WR', 'E1d-F1-COR-02') that name
 # a kind, read for areas with no usage tag (the naming convention of osmAG maps drawn
@@ -181,6 +182,21 @@ def _name_code(name: str) -> Optional[str]:
     return None
 
 
+_ACRONYM_SKIP = frozenset({"of", "and", "for", "the", "und", "der", "die", "das", "fuer"})
+_ACRONYM_HEADS = frozenset({"lab", "labs", "laboratory", "room", "office", "center", "centre",
+                            "studio", "workshop", "hall", "labor", "raum"})
+
+
+def _acronym(words: Tuple[str, ...]) -> Optional[Tuple[str, ...]]:
+    """The short form of a place named by several words and a head noun ('human robot
+    interaction lab' -> 'hri lab'), or None."""
+    lead = [w for w in words[:-1] if w not in _ACRONYM_SKIP]
+    if len(lead) < 2 or len(lead) > 5 or words[-1] not in _ACRONYM_HEADS or \
+            not all(w.isascii() and w.isalpha() for w in lead):
+        return None
+    return ("".join(w[0] for w in lead), words[-1])
+
+
 class PlaceLexicon:
     """Every phrase that names a place in one map, to its leaf areas."""
 
@@ -210,6 +226,9 @@ class PlaceLexicon:
                 if words:
                     self.phrases.setdefault(words, (kind, set()))[1].update(leaves)
                     self._add_in_chinese(words, kind, leaves)
+                    short = _acronym(words) if kind != "name" else None
+                    if short:                  # 'HRI lab': human-robot interaction lab
+                        self.phrases.setdefault(short, (kind, set()))[1].update(leaves)
                 if kind == "name":
                     self._add_name_parts(text, leaves)
                     code = _name_code(text) if not area.usage else None
@@ -692,8 +711,9 @@ def _counted(words: List[str], i: int) -> bool:
     places the notice names one by one, not for every place of its kind ('floor 2
     offices' is a floor, not a count)."""
     prev = words[i - 1]
-    if prev.isdigit():
-        return i < 2 or words[i - 2] not in ("floor", "sector", "level")
+    if prev.isdigit():                 # (not the minutes of a clock: '9:00-11:00 货梯')
+        return i < 2 or words[i - 2] not in ("floor", "sector", "level") and \
+            not (len(prev) == 2 and words[i - 2].isdigit())
     return prev in _NUMBER_WORDS or bool(_CN_COUNT.match(prev))
 
 

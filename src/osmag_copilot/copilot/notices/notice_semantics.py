@@ -194,6 +194,7 @@ _DE_ZH: Dict[str, Tuple[str, ...]] = {
                     # access for one group only ('Zutritt nur für Prüflinge')
                     r"zutritt (?:\w+ ){0,5}nur (?:fuer|für)",
                     r"darf (?:\w+ ){0,4}nur (?:vom|von) (?:\w+ ){0,3}betreten werden",
+                    r"darf (?:\w+ ){0,6}nur (?:der |die |das |den )?(?:\w+ ){0,2}betreten\b",
                     r"nur (?:fuer|für) (?:\w+ ){1,3}(?:zugaenglich|erlaubt|gestattet)",
                     r"keine (?:\w+ )?roboter",
                     r"niemand (?:\w+ ){0,6}(?:darf|kann|soll) (?:\w+ ){0,8}?(?:betreten|benutzen|"
@@ -263,7 +264,8 @@ WEATHER = Category("weather", SOFT, WEATHER.cues + (
     "高温", "寒潮", "大风", "雾霾", "大雾", "下雨", "降雨", "冰雹"))
 STAY_IN: Tuple[str, ...] = _STAY_IN_EN + (
     r"drinnen bleiben", r"nicht ins freie", "留在室内", "不要外出", "避免外出", "减少外出",
-    "请勿外出", "(?:暂停|停止)(?:在|于)?(?:户外|室外)", "不得外出", "禁止外出", "不得驶出")
+    "请勿外出", "(?:暂停|停止)(?:在|于)?(?:户外|室外)", "不得外出", "禁止外出", "不得驶出",
+    "(?:请勿|不要|别|不得|禁止)(?:前往|去|到)(?:室外|户外)")
 END: Tuple[str, ...] = _END_EN + (
     r"wieder (?:geoeffnet|offen|in betrieb|freigegeben|frei|verfuegbar|nutzbar|begehbar|"
     r"zugaenglich)", r"wieder (?:genutzt|benutzt|betreten) werden", r"(?:ist|sind) behoben",
@@ -349,7 +351,7 @@ _TIME_INSTEAD = re.compile(r"\b(?:start|begin|end|finish|take place|taking place
                            r"thursday|friday|saturday|sunday|today|tomorrow|tonight|morning|"
                            r"afternoon|evening|night)(?: \w+){0,3}? instead\b")
 # works said not to hinder anyone ('灯具更换（不影响通行）', 'the works do not affect access')
-PASSAGE_UNAFFECTED = ("不影响(?:正常)?(?:通行|使用)", r"(?:do|does|will) not (?:affect|hinder|block) "
+PASSAGE_UNAFFECTED = ("不影响[^，。；]{0,12}?(?:通行|使用)", r"(?:do|does|will) not (?:affect|hinder|block) "
                       r"(?:access|passage|movement|anyone)", r"no (?:impact|effect) on (?:access|"
                       r"passage|movement)", r"(?:beeintraechtigt|behindert) (?:den )?(?:durchgang|"
                       r"zugang|verkehr) nicht")
@@ -391,7 +393,7 @@ ALTERNATIVE = (r"instead(?! of (?:the |in the )?(?:morning|afternoon|evening|nig
                "走[^，。；]{1,16}绕行",
                r"divert\w*", r"reroute\w*", r"stattdessen", r"ausweich\w*", r"umleitung",
                r"bitte (?:den|die|das) \w+ (?:benutzen|nutzen)", "请走", "改走", "绕行至",
-               "绕道", "请使用", "改用", "可使用", "可走", "改道", "请从", "经由", "请改",
+               "绕道", "请使用", "请用", "改用", "可使用", "可走", "改道", "请从", "经由", "请改",
                "改乘", "请乘坐", "可乘坐", "请[^，。；]{0,4}(?:使用|乘坐|坐|改走)",
                "请(?!勿|不)[^，。；勿不]{0,5}(?:到|去|前往)", "请(?!勿|不)[^，。；勿不]{0,10}走(?!廊|道)",
                r"(?:please )?take the \w+ instead", r"use the",
@@ -621,6 +623,10 @@ _REJECTED = re.compile(r"^\W*(?:(?:and|but|und|aber) )?(?:not|nicht|而不是|�
                        r"|^\W*(?:而不是|不是|并非|并不是)")
 
 
+# a clause naming the only places affected ('停水只影响 1C-104', 'betrifft nur 2A-203'):
+# never one of those 'not affected' after it
+ONLY_AFFECTS = ("(?:只|仅)(?:会)?(?:影响|涉及|针对)", r"only (?:affects?|concerns?|involves?|applies to)",
+                r"betrifft nur", r"nur (?:\w+ ){1,4}betroffen")
 # a question someone asked ('有老师询问周五E1大厅是否封闭', 'people asked whether …')
 _ASKED = re.compile(r"(?:问|询问)[^，。；]{0,20}(?:会不会|是否|是不是|有没有|吗)|"
                     r"\b(?:asked|asking|wondering|wondered) (?:whether|if)\b|"
