@@ -902,7 +902,7 @@ def test_a_kind_the_named_sector_does_not_hold_names_nothing(demo_map):
 
 def test_a_floor_that_locates_a_place_the_map_lacks_is_not_the_floor(demo_map):
     for text in ("The print room on floor 2 is closed today.",
-                 "Heute ist der Serverraum im 1. OG gesperrt.",
+                 "Heute ist der Kopierraum im 1. OG gesperrt.",
                  "Floor 2: the copy machine in 2B-203 is broken."):
         decision, hard, soft, _ = judged(demo_map, text)
         assert not hard and not soft, text

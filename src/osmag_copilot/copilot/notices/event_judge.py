@@ -58,6 +58,10 @@ _clauses = clauses
 _PARTY = re.compile(r"part(?:y|ies)|farewell|get together|feier|聚会|欢送|聚餐|茶话会")
 
 
+# a closure said not to happen ('the kitchen will NOT be closed', '不会封闭', 'wird nicht gesperrt')
+_NOT_CLOSED = re.compile(r"\b(?:will|shall|wird|werden)\s+(?:\w+\s+)?(?:not|no longer|nicht|nicht "
+                         r"mehr)\s+(?:be\s+)?(?:closed|blocked|locked|shut|gesperrt|geschlossen)|"
+                         r"(?:不会|不再)(?:封闭|关闭)")
 # categories of works or events a notice can say hinder no one ('只在报告厅内部进行，不影响
 # 大厅和走道通行'); a closure or a ban it cannot
 _WORKS_ONLY = frozenset({"works", "renovation", "cleaning", "crowd"})
@@ -1062,9 +1066,7 @@ class EventJudge:
                 not named and not any(
                 ns.find(cat.cues, _norm(text), asserted=False) for cat in ns.RESTRICTING):
             return None                    # ('封闭时间改为周四': of the closure's time)
-        said = _norm(msg.text)
-        if any(ns.find(cat.cues, said, asserted=False) for cat in ns.RESTRICTING) and \
-                not any(ns.find(cat.cues, said) for cat in ns.RESTRICTING):
+        if _NOT_CLOSED.search(compact(_norm(msg.text))):
             return None                    # 'postponed, so it will NOT be closed': no new time
         return max(events, key=lambda e: e.start)
 
