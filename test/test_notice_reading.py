@@ -14,7 +14,7 @@ from osmag_copilot.copilot.notices.mentions import (Mention, PlaceLexicon, canon
                                                     find_mentions)
 from osmag_copilot.copilot.notices.notice_semantics import role
 from osmag_copilot.copilot.notices.profile import RobotProfile
-from osmag_copilot.copilot.notices.time_window import english, time_window
+from osmag_copilot.copilot.notices.time_window import FURTHER_NOTICE, english, time_window
 from osmag_copilot.copilot.settings import Settings
 
 SENT = datetime(2025, 3, 3, 8)          # a Monday
@@ -2268,3 +2268,19 @@ def test_an_event_kept_inside_a_hall_that_hinders_no_one(demo_map):
     decision, _, _, _ = judged(demo_map, "本周四晚上 19:00 1B-100 有毕业典礼彩排，只在内部进行，"
                                          "不影响大厅和走道通行。")
     assert not decision.relevant
+
+
+def test_windows_of_greetings_requests_wrapped_ends_and_german_day_ranges(demo_map):
+    sent = datetime(2026, 7, 13, 7, 40)
+    for text, window in (
+            ("Guten Morgen,\nder Raum 1A-103 ist heute, Montag 13.07., ganztägig gesperrt.",
+             (datetime(2026, 7, 13), datetime(2026, 7, 13, 23, 59, 59))),
+            ("In der Woche vom 20. bis 24. Juli werden die Büros renoviert, jeweils montags "
+             "bis freitags von 8 bis 18 Uhr.",
+             (datetime(2026, 7, 20, 8), datetime(2026, 7, 24, 18))),
+            ("From Wednesday 15 July, rooms 1A-109 and 1A-111 are closed until further\n"
+             "   notice.", (datetime(2026, 7, 15), datetime(2026, 7, 15) + FURTHER_NOTICE))):
+        assert time_window(text, sent, sent)[:2] == window, text
+    _, _, _, events = judged(demo_map, "明天（3月4日）A区二楼全部封闭一整天，东西今晚带走哦。")
+    assert [(e.start, e.end) for e in events] == [(datetime(2025, 3, 4),
+                                                  datetime(2025, 3, 4, 23, 59, 59))]

@@ -67,6 +67,22 @@ _NOT_CLOSED = re.compile(r"\b(?:will|shall|wird|werden)\s+(?:\w+\s+)?(?:not|no l
 _WORKS_ONLY = frozenset({"works", "renovation", "cleaning", "crowd"})
 
 
+# a request for another time than the restriction's ('东西今晚带走哦', 'please clear your
+# desks tonight'): no part of its window
+_REQUEST_THEN = re.compile(r"(?:请|please|bitte)[^，,。；;]*?(?:今晚|今天|tonight|today|heute)|"
+                           r"(?:今晚|今天|tonight|today|heute)[^，,。；;]*?(?:带走|收回|拿走|搬走|取走)",
+                           re.IGNORECASE)
+
+
+def _without_requests(text: str) -> str:
+    """``text`` without its clauses that ask the reader to do something at another time
+    and restrict nothing themselves."""
+    parts = re.split(r"(?<=[，,；;])", text)
+    kept = [p for p in parts if not (_REQUEST_THEN.search(p) and
+                                     not ns.restricting_cue(_norm(p)))]
+    return "".join(kept) if kept else text
+
+
 def _norm(text: str) -> str:
     return canonical(text)
 
@@ -1356,7 +1372,7 @@ class EventJudge:
                 ) -> Tuple[datetime, datetime, str]:
         """The window of the restricting sentences when they carry a date or time of
         their own, else of the subject and the first dated sentence, else the send day."""
-        own = " ".join(dict.fromkeys(restricting))
+        own = _without_requests(" ".join(dict.fromkeys(restricting)))
         body = _body(msg.subject + "\n" + msg.text)
         if own and has_time(own):
             if not first_day(own):              # a clock time; the day is the notice's

@@ -55,7 +55,7 @@ _DURATION_RE = re.compile(r"\b(?:about|around|approximately|roughly|for|last(?:s
 _UNTIL_RE = re.compile(rf"\b(?:until|till|through|up to)\s*(?:(?:{'|'.join(_WEEKDAYS)})\s*,?\s*)?$",
                        re.IGNORECASE)               # 'until Friday 19 Dec'
 _DEADLINE_RE = re.compile(r"\b(?:before|by)\s*$", re.IGNORECASE)
-_FURTHER_RE = re.compile(r"\buntil (?:further|next) notice\b|\bindefinitely\b|"
+_FURTHER_RE = re.compile(r"\buntil\s+(?:further|next)\s+notice\b|\bindefinitely\b|"
                          r"\bwe will (?:inform|notify|let) you\b|\bwir informieren\b",
                          re.IGNORECASE)
 # an open end tied to a condition: 'until the repair is done', '待修复后', 'bis zur Reparatur'
@@ -353,6 +353,9 @@ def english(text: str) -> str:
                lambda m: f"{m.group(1)} {m.group(2)} {'to' if m.group(3) == '-' else m.group(3)} "
                f"{m.group(1)} {m.group(4)}" if int(m.group(2)) < int(m.group(4)) <= 31
                else m.group(0), t, flags=re.IGNORECASE)
+    t = re.sub(r"\b(\d{1,2})\.\s*(bis|und|-|–)\s*(\d{1,2})\.\s*(" + "|".join(_DE_MONTHS) +
+               r")\b", r"\1. \4 \2 \3. \4", t.replace("ä", "ae"),
+               flags=re.IGNORECASE)                       # 'vom 20. bis 24. Juli': both
     t = re.sub(r"(\d{1,2})\.\s*(" + "|".join(_DE_MONTHS) + r")\b(?!\s+\d{1,2}\b)",
                lambda m: f" {_EN_MONTHS[_DE_MONTHS[m.group(2).lower()] - 1]} {m.group(1)} ",
                t.replace("ä", "ae"), flags=re.IGNORECASE)
@@ -379,7 +382,8 @@ def english(text: str) -> str:
     t = re.sub(r"\bbis\b", " until ", t, flags=re.IGNORECASE)
     t = re.sub(r"\bvon\b", " from ", t, flags=re.IGNORECASE)
     t = re.sub(r"\bheute\b", " today ", t, flags=re.IGNORECASE)
-    t = re.sub(r"\bmorgen\b", " tomorrow ", t, flags=re.IGNORECASE)
+    t = re.sub(r"(?<!guten )(?<!am )(?<!jeden )(?<!heute )\bmorgen\b", " tomorrow ", t,
+               flags=re.IGNORECASE)           # not the greeting, not 'am Morgen': the morning
     t = re.sub(r"(\d{1,2}:\d{2})\s+(tomorrow|the next day)(?:\s+morning)?", r" \2 \1 ", t,
                flags=re.IGNORECASE)                       # '04:00 tomorrow morning'
     t = re.sub(r"(^|[^\d\s:])(\s*)\bto\s+(?=\d{1,2}:\d{2})", r"\1\2 until ", t)   # '封闭至下午5点'
