@@ -2284,3 +2284,43 @@ def test_windows_of_greetings_requests_wrapped_ends_and_german_day_ranges(demo_m
     _, _, _, events = judged(demo_map, "明天（3月4日）A区二楼全部封闭一整天，东西今晚带走哦。")
     assert [(e.start, e.end) for e in events] == [(datetime(2025, 3, 4),
                                                   datetime(2025, 3, 4, 23, 59, 59))]
+
+
+# --- session 11, second round (tuned on test18 after it joined dev) -------------------
+def test_an_order_after_the_sentence_naming_the_room_holds_for_it_however_long_its_times(
+        demo_map):
+    _, hard, _, _ = judged(demo_map, "Im Serverraum 1B-190 wird die USV ausgetauscht. Von "
+                                     "Dienstag, 4.3., 20:00 Uhr bis Mittwoch, 5.3., 06:00 Uhr "
+                                     "ist der Zutritt verboten.")
+    assert hard == {"SBb-F1-UT"}
+    _, hard, soft, _ = judged(demo_map, "Am Donnerstag holt der Hausdienst alte Möbel aus den "
+                                        "Büros 2B-201 und 2B-202 ab. Dort stehen dann Rollwagen "
+                                        "herum - bitte nur wenn nötig hinein.")
+    assert soft == {"SBb-F2-01", "SBb-F2-02"} and not hard
+
+
+def test_a_wing_code_area_is_its_sector_and_a_kept_service_is_unaffected(paper_map):
+    mon, _ = _after(paper_map, ("Wegen eines Updates fällt das WLAN im gesamten Bereich E1b am "
+                                "Mittwoch von 06:00 bis 07:30 aus.", "2026-08-25 14:00"))
+    soft = {paper_map.display(a) for e in mon.events.values() for a in e.soft_areas}
+    assert "E1b-F1-COR-01" in soft and not any(a.startswith(("E1c", "E1d")) for a in soft)
+    mon, decision = _after(paper_map, (
+        "> Does the Wi-Fi outage on Wednesday also hit the D sector?\n\nNo - only the E1b "
+        "area is affected. The D sector and the lobby keep full Wi-Fi coverage all day.",
+        "2026-08-25 15:30", "RE: Wi-Fi outage Wednesday - D sector?"))
+    soft = {paper_map.display(a) for e in mon.events.values() for a in e.soft_areas}
+    assert not any(a.startswith("E1d") for a in soft)
+
+
+def test_a_subject_naming_the_floor_of_the_corridor_the_body_closes_summarises_it(paper_map):
+    mon, _ = _after(paper_map, ("因配电柜检修，D区一楼主走廊将于周五 22:00 至次日 02:00 停电施工，期间走廊"
+                                "禁止通行。", "2026-08-27 10:30", "D区一楼配电检修，走廊夜间封闭"))
+    events = list(mon.events.values())
+    assert _hard_of(mon, paper_map) == {"E1d-F1-COR-01"} and not any(e.soft_areas
+                                                                     for e in events)
+
+
+def test_the_cleaner_who_found_a_watch_is_no_cleaning(demo_map):
+    decision, _, _, _ = judged(demo_map, "失物招领：保洁阿姨在 1A-105 捡到一块黑色运动手表，已交到一楼"
+                                         "大厅值班室，失主速领。")
+    assert not decision.relevant

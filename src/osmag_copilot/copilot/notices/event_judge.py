@@ -174,6 +174,12 @@ def _restricted_roles(place: str, hard: Set[str], soft: Set[str], category: str
             for areas, strength in ((hard, ns.HARD), (soft, ns.SOFT)) if areas]
 
 
+_TIME_WORDS = frozenset({"von", "bis", "ab", "am", "um", "uhr", "from", "to", "until", "till",
+                         "on", "at", "montag", "dienstag", "mittwoch", "donnerstag", "freitag",
+                         "samstag", "sonntag", "monday", "tuesday", "wednesday", "thursday",
+                         "friday", "saturday", "sunday", "today", "tomorrow", "heute", "morgen"})
+
+
 def _follow_up(sentence: str) -> bool:
     """An order with no place of its own right after a sentence naming places ('Please
     do not enter.', 'Bitte nicht betreten.', '请勿进入。'): it is about those places."""
@@ -181,9 +187,14 @@ def _follow_up(sentence: str) -> bool:
     first = _norm(_clauses(sentence)[0]) if sentence.strip() else ""
     for low, words in ((whole, whole.split()),            # the sentence, or its first clause
                        (first, [w for w in first.split()     # with its times not counted
-                                if not re.fullmatch(r"[\d:.~–-]+", w)])):
+                                if not re.fullmatch(r"[\d:.~–-]+", w)]),
+                       (whole, [w for w in whole.split()     # or the sentence without its
+                                if not re.fullmatch(r"[\d:.~–-]+", w) and   # times ('Von
+                                w not in _TIME_WORDS] if not CJK_RE.search(whole)  # Dienstag
+                        else whole.split())):                # 20 Uhr bis …'; not '13 号')
         if len(words) <= 12 and (ns.find(ns.PROHIBITION.cues, low) or
-                                 ns.find(ns.CLOSURE.cues, low)):
+                                 ns.find(ns.CLOSURE.cues, low) or
+                                 len(words) <= 8 and ns.find(ns.AVOIDANCE.cues, low)):
             return True
     return False
 
@@ -620,6 +631,8 @@ class EventJudge:
         item = False
         located_own = frozenset(s for s, _ in located if any(   # "die Teeküche im A-Sektor"
             m.kind == "sector" for m in find_mentions(self.lexicon, s)))
+        headline = set(_sentences(msg.subject)) if not _REPLY.match(msg.subject) else set()
+        summary: List[PlaceRole] = []         # the roles the subject restricted
         last: List[PlaceRole] = []            # the roles the sentence before restricted
         before: List[Mention] = []            # and its places
         for sentence, places in _anaphora(self._on_the_notice_floor(_narrowed_in_notice(located),
@@ -665,9 +678,13 @@ class EventJudge:
                                          dated)
                 roles += added
                 last += added
+                if sentence in headline:
+                    summary += added
                 named += [p.phrase for p in places] if areas is not self.outdoor else \
                     ["the outdoor areas"]
                 cues.append(why)
+        if summary:                          # 'D区一楼配电检修，走廊夜间封闭' over a body that
+            roles, hard, soft = self._summarised(roles, summary, hard, soft)   # closes one
         ours = ns.own_building_unaffected(_norm(whole), self.profile.site_names)
         if ours and hard | soft:              # 'Our own building is not affected': the
             seen.append(f"this building is not affected ({ours})")   # places are elsewhere
@@ -758,6 +775,22 @@ class EventJudge:
                                 restricting)
         return self._by_window(msg, now, verdict, roles)
 
+    @staticmethod
+    def _summarised(roles: List[PlaceRole], summary: List[PlaceRole], hard: Set[str],
+                    soft: Set[str]) -> Tuple[List[PlaceRole], Set[str], Set[str]]:
+        """A subject that names a sector or floor over a body restricting a part of it
+        (its corridor) summarises the body: the rest of that sector or floor stays open."""
+        broad = [r for r in summary if r.kind in ("sector", "floor")]
+        body = {a for r in roles if r.role == "restricted" and r not in broad
+                for a in r.areas}
+        wide = {a for r in broad for a in r.areas}
+        if not body or not body < wide:
+            return roles, hard, soft
+        extra = wide - body
+        roles = [replace(r, areas=tuple(a for a in r.areas if a not in extra))
+                 if r in broad else r for r in roles]
+        return [r for r in roles if r.areas], hard - extra, soft - extra
+
     # --- the parts of a reading --------------------------------------------------------
     def _places(self, sentence: str, specific: List[Mention], role_log: List[PlaceRole],
                 sent: Optional[datetime] = None,
@@ -770,7 +803,8 @@ class EventJudge:
         parts = self._qualifiers_joined(_clauses(sentence))
         lows = [_norm(c) for c in parts]
         ends = ns.end_cue(_norm(sentence))     # '已修复，现恢复正常使用': an end, not 'as usual'
-        given = [ns.role(low) for low in lows]
+        given = ["location" if re.search(r"[?？]\s*$", c) else ns.role(low)   # a question
+                 for c, low in zip(parts, lows)]              # ('D sector?'): it only asks
         avoided = [r == "unaffected" and _open_but_avoid(sentence, c)
                    for r, c in zip(given, parts)]
         roles = [None if r == "unaffected" and (ends or avoid) else r
@@ -782,7 +816,8 @@ class EventJudge:
                     not self._denies_own(parts[i + 1], lows[i + 1]) and \
                     not ns.restricting_cue(lows[i]) and \
                     not ns.find(ns.ONLY_AFFECTS, lows[i], asserted=False) and \
-                    not ns.find(ns.SERVICES, lows[i + 1], asserted=False) and \
+                    (not ns.find(ns.SERVICES, lows[i + 1], asserted=False) or
+                     ns.KEPT_SERVICE.search(lows[i + 1])) and \
                     not (i + 1 in spread and not _bare(lows[i + 1], find_mentions(
                         self.lexicon, parts[i + 1]))):
                 roles[i] = roles[i + 1]              # (not past a place it reached that says

@@ -128,6 +128,9 @@ def canonical(text: str) -> str:
     w = re.sub(r" (?:erdgeschoss|eg) ", " floor 1 ", w)
     w = re.sub(r" (?:obergeschoss|og) ", " floor 2 ", w)       # the one upper floor: 1. OG
     w = re.sub(r" e1 ?([a-d]) +(?=floor )", r" sector \1 ", w)     # 'E1c 二楼': C sector's floor
+    w = re.sub(r" (?:(?:bereich|bereichs|sektor|sector|area|zone|wing|trakt) e1 ?([a-d])|"
+               r"e1 ?([a-d]) (?:area|sector|wing|bereich|sektor|区域)) ",
+               lambda m: f" sector {m.group(1) or m.group(2)} ", w)   # 'Bereich E1b', 'E1b area'
     w = re.sub(r" ([a-z])(?: and| und| or| oder)? ([a-z])(?:(?: and| und| or| oder)? ([a-z]))?"
                r" (?:sectors?|sektoren|sektor|区) ",
                lambda m: " " + " ".join(f"sector {x}" for x in m.groups() if x) + " ", w)

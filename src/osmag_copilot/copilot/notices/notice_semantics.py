@@ -135,6 +135,10 @@ _END_EN = (r"re ?open(?:s|ed|ing)?", r"(?:is|are) open again", r"open again",
            r"can (?:now )?be (?:accessed|used|entered|reached) again",
            r"entwarnung")
 FUTURE = r"\b(?:will|shall|going to)\b"
+# a service a place keeps ('the lobby keeps full Wi-Fi coverage')
+_KEPT_SERVICE = (r"keeps? (?:its |their )?(?:full |normal )?(?:wi fi |network |power )?"
+                 r"(?:coverage|service|access|supply)")
+KEPT_SERVICE = re.compile(rf"\b{_KEPT_SERVICE}\b")
 _AVAILABLE_EN = (r"can (?:still )?be (?:accessed|used|reached|entered)", r"remains? open",
                  r"will (?:still )?be open(?![^.]{0,50}\bonly\b)",
                  r"(?:is|are) (?:still )?open(?! again)(?![^.]{0,50}\bonly\b)",   # not '… only'
@@ -143,6 +147,7 @@ _AVAILABLE_EN = (r"can (?:still )?be (?:accessed|used|reached|entered)", r"remai
                  r"(?:is|are|remains?) accessible", r"as usual",
                  r"(?:works?|runs?|operates?|operating|working|running|open|opened) normally",
                  r"as normal", r"keeps? (?:its|their|working|running|open)",
+                 _KEPT_SERVICE,
                  r"(?:is|are) (?:fine|ok|okay|in order)", r"(?:ist|sind) in ordnung",
                  r"not (?:part of|included in|involved in|concerned)", r"(?:is|are) excluded",
                  r"(?:is|are|will be) not (?:used|needed|touched|occupied|blocked) by",
@@ -235,7 +240,8 @@ _DE_ZH: Dict[str, Tuple[str, ...]] = {
               "维护", "保养", "维保", "工人", "梯子", "脚手架", "粉刷", "油漆", "噪音", "作业",
               "安装", "布线", "割接", "调试"),
     "cleaning": (r"reinigung\w*", r"gereinigt", r"gewachst", r"nass", r"rutschig",
-                 "清洁", "保洁", "打蜡", "拖地", "清洗", "湿滑", "地滑", "消毒", "地面湿",
+                 "清洁", "保洁(?!阿姨|员|人员|工|大姐|师傅|公司)",     # (not the cleaner herself)
+                 "打蜡", "拖地", "清洗", "湿滑", "地滑", "消毒", "地面湿",
                  "[很太较]滑"),
     "avoidance": (r"(?:ver)?meide[nt]?", r"umgehen", r"(?:moeglichst|nach moeglichkeit|wenn "
                   r"moeglich) nicht (?:zu )?(?:benutzen|nutzen|betreten|durchqueren|durchfahren|"
