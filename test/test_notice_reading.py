@@ -2324,3 +2324,44 @@ def test_the_cleaner_who_found_a_watch_is_no_cleaning(demo_map):
     decision, _, _, _ = judged(demo_map, "失物招领：保洁阿姨在 1A-105 捡到一块黑色运动手表，已交到一楼"
                                          "大厅值班室，失主速领。")
     assert not decision.relevant
+
+
+def test_outdoor_deliveries_suspended_or_robots_kept_in_close_the_outdoors(demo_map):
+    for text in ("Rainstorm warning this afternoon: all outdoor robot deliveries are "
+                 "suspended from 12:00 to 18:00; indoor deliveries continue.",
+                 "台风橙色预警：周五全天机器人不要出楼。"):
+        _, hard, _, _ = judged(demo_map, text)
+        assert hard and all(demo_map.areas[a].area_type.value == "outside"
+                            for a in demo_map.leaf_ids if demo_map.display(a) in hard), text
+
+
+def test_an_end_of_a_sectors_balconies_lifts_them(paper_map):
+    mon, decision = _after(paper_map, ("暴雨预警：B区阳台周三起禁止进入，另行通知。", "2026-08-26 18:00"),
+                           ("台风已过境，预警解除。B区阳台恢复开放。", "2026-08-28 17:30"))
+    assert decision.relevant and not _hard_of(mon, paper_map)
+
+
+def test_nicht_hineingehen_and_afternoon_hour_ranges(demo_map):
+    _, hard, _, events = judged(demo_map, "Am Donnerstag 14 Uhr Verteidigung im Raum 2A-203. Bitte "
+                                          "während der Verteidigung nicht hineingehen.")
+    assert hard == {"SBa-F2-03"}
+    sent = datetime(2026, 8, 24, 13, 30)
+    assert time_window("C区的两部电梯今天下午 2-5点 停用维修", sent, sent)[:2] == (
+        datetime(2026, 8, 24, 14), datetime(2026, 8, 24, 17))
+
+
+def test_a_kind_asked_on_a_floor_that_has_none_is_refused_a_bracket_mark_chooses(
+        demo_map):
+    from conftest import build_xml, rect
+    from osmag_copilot import parse
+    from osmag_copilot.copilot.passage_cost import GroundingError, ground_goal
+    with pytest.raises(GroundingError, match="floor"):
+        ground_goal(demo_map, "deliver to the storage room on floor 1")
+    names = ["测试实验研究室（湿） E1d-F1-13", "E1d-F1-05 测试实验研究室（干）"]
+    areas = [(n, rect(6 * i, 0, 6 * i + 6, 6), {}) for i, n in enumerate(names)]
+    areas.append(("走道", rect(0, 6, 12, 9), {"osmAG:areaType": "corridor"}))
+    labs = parse(build_xml(areas, [(f"d{i}", (6 * i + 2, 6), (6 * i + 4, 6), n, "走道", {})
+                                   for i, n in enumerate(names)]))
+    for mark, name in (("干", names[1]), ("湿", names[0])):
+        goal = ground_goal(labs, f"随便送到一间测试实验研究室（{mark}）就行").goal_area
+        assert labs.areas[goal].name == name, mark

@@ -103,7 +103,13 @@ def ground_goal(osm_map: OsmAgMap, instruction: str, current_area: Optional[str]
         except GroundingError:
             raise GroundingError(f"no occupant of the map is the person named in "
                                  f"{instruction!r}") from None
-    best = _within(osm_map, best, places, level)
+    best = _within(osm_map, _marked(osm_map, best, instruction), places, level)
+    explicit = counted or floor_of(mentions)
+    if explicit and best.kind in ("usage", "alias") and not beside and \
+            not any(explicit in osm_map.levels_of(a) for a in best.areas):
+        raise GroundingError(f"no {best.phrase} of the map is on floor {explicit} "
+                             f"({instruction!r}): there is one on "
+                             f"{', '.join(sorted({osm_map.areas[a].level for a in best.areas}))}")
     if _SPECIFIC.get(best.kind, 5) >= 1 and len(best.areas) > 1 and not beside:
         # "the computer vison lab": a generic word matched, a misspelt name may be meant
         try:
@@ -188,6 +194,19 @@ def relative_level(osm_map: OsmAgMap, text: str, current: Optional[str]) -> Opti
         return None
     i = levels.index(here) + step
     return levels[i] if 0 <= i < len(levels) else None
+
+
+def _marked(osm_map: OsmAgMap, best: Mention, instruction: str) -> Mention:
+    """'一间测试实验研究室（干）': of a kind several areas share, those whose names carry
+    the instruction's bracketed mark ('（干）', not '（湿）')."""
+    marks = re.findall(r"[（(]([^）)]{1,8})[）)]", instruction)
+    if not marks or len(best.areas) < 2:
+        return best
+    keep = frozenset(a for a in best.areas
+                     if any(re.search(rf"[（(]{re.escape(x)}[）)]", osm_map.areas[a].name or "")
+                            for x in marks))
+    return Mention(best.phrase, best.kind, keep, best.vague, best.start, best.end) \
+        if keep and keep != best.areas else best
 
 
 def _within(osm_map: OsmAgMap, best: Mention, places: List[Mention],

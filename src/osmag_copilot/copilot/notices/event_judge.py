@@ -780,15 +780,15 @@ class EventJudge:
                     soft: Set[str]) -> Tuple[List[PlaceRole], Set[str], Set[str]]:
         """A subject that names a sector or floor over a body restricting a part of it
         (its corridor) summarises the body: the rest of that sector or floor stays open."""
-        broad = [r for r in summary if r.kind in ("sector", "floor")]
-        body = {a for r in roles if r.role == "restricted" and r not in broad
-                for a in r.areas}
-        wide = {a for r in broad for a in r.areas}
+        broad = {id(r) for r in summary if r.kind in ("sector", "floor")}   # (by identity:
+        body = {a for r in roles if r.role == "restricted" and id(r) not in broad   # the body
+                for a in r.areas}                                   # may name it alike)
+        wide = {a for r in summary if id(r) in broad for a in r.areas}
         if not body or not body < wide:
             return roles, hard, soft
         extra = wide - body
         roles = [replace(r, areas=tuple(a for a in r.areas if a not in extra))
-                 if r in broad else r for r in roles]
+                 if id(r) in broad else r for r in roles]
         return [r for r in roles if r.areas], hard - extra, soft - extra
 
     # --- the parts of a reading --------------------------------------------------------
@@ -1367,7 +1367,10 @@ class EventJudge:
                 continue
             if p.kind not in ("usage", "alias") or len(p.areas) == 1 or \
                     p.phrase.endswith("s") or self._narrowed(p) or \
-                    re.search(rf"(?:所有|全部|各|\ball|\balle|\bevery)\s*{re.escape(p.phrase)}", low):
+                    re.search(rf"(?:所有|全部|各|\ball|\balle|\bevery)\s*{re.escape(p.phrase)}",
+                              low) or \
+                    re.search(rf"\b(?:sector [a-z]|[a-z] sector|floor \d+)\s+{re.escape(p.phrase)}",
+                              low):            # 'B区阳台恢复开放': the sector's, named as such
                 out |= p.areas
                 continue
         return out

@@ -33,7 +33,7 @@ ZH_GLOSS: Dict[str, Tuple[str, ...]] = {
     "网络": ("network", "networking"), "人机": ("human", "robot"), "交互": ("interaction",),
     "人机交互": ("human", "robot", "interaction"), "嵌入式": ("embedded",),
     "系统": ("system", "systems"), "贵宾": ("vip",), "存储": ("storage",),
-    "储藏": ("storage",), "储物间": ("storage",), "机器": ("robot",),
+    "储藏": ("storage",), "储物间": ("storage",), "机器": ("robot",), "火星": ("mars",),
 }
 # parts of German compounds, in English ('Serverraum' -> server room)
 DE_PARTS: Dict[str, Tuple[str, ...]] = {
@@ -47,7 +47,7 @@ DE_PARTS: Dict[str, Tuple[str, ...]] = {
     "tee": ("tea",), "mensch": ("human",), "roboter": ("robot",), "robotik": ("robotics",),
     "interaktion": ("interaction",), "netzwerk": ("network", "networking"),
     "netz": ("network",), "eingebettete": ("embedded",), "systeme": ("systems",),
-    "bildverarbeitung": ("vision",), "sehen": ("vision",),
+    "bildverarbeitung": ("vision",), "sehen": ("vision",), "hoer": ("lecture",),
 }
 
 

@@ -119,6 +119,9 @@ WEATHER = Category("weather", SOFT, (
     r"fog\w*", r"heat(?:wave)?", r"heat wave", r"cold", r"freez\w*", r"frost\w*", r"smog",
     r"haze", r"air quality", r"pollution", r"(?:high|low|extreme) temperatures?"))
 _STAY_IN_EN = (r"stay (?:indoors|inside)", r"remain (?:indoors|inside)",
+               # 'all outdoor robot deliveries are suspended'
+               r"outdoor (?:\w+ ){0,2}(?:activities|deliveries|delivery|work|trips) (?:\w+ ){0,2}"
+               r"(?:suspended|cancelled|canceled|stopped|not allowed)",
                r"not (?:to )?go (?:out|outside|outdoors)", r"don t go (?:out|outside|outdoors)",
                r"no outdoor")
 _END_EN = (r"re ?open(?:s|ed|ing)?", r"(?:is|are) open again", r"open again",
@@ -195,6 +198,7 @@ _DE_ZH: Dict[str, Tuple[str, ...]] = {
                r"gefahr\w*", r"notfall", "演练", "疏散", "火灾", "火警", "漏水", "泄漏",
                "渗水", "积水", "危险", "应急", "有毒", "熏蒸", "消杀", "灭虫", "漏电"),
     "prohibition": (r"nicht (?:zu )?betreten", r"betreten verboten", r"nicht (?:benutzen|benutzt)",
+                    r"nicht (?:hinein|herein|rein)(?:gehen|kommen|fahren)", r"nicht eintreten",
                     r"(?:kann|koennen) nicht (?:benutzt|genutzt|betreten|befahren) werden",
                     # access for one group only ('Zutritt nur für Prüflinge')
                     r"zutritt (?:\w+ ){0,5}nur (?:fuer|für)",
@@ -271,7 +275,8 @@ WEATHER = Category("weather", SOFT, WEATHER.cues + (
 STAY_IN: Tuple[str, ...] = _STAY_IN_EN + (
     r"drinnen bleiben", r"nicht ins freie", "留在室内", "不要外出", "避免外出", "减少外出",
     "请勿外出", "(?:暂停|停止)(?:在|于)?(?:户外|室外)", "不得外出", "禁止外出", "不得驶出",
-    "(?:请勿|不要|别|不得|禁止)(?:前往|去|到)(?:室外|户外)")
+    "(?:请勿|不要|别|不得|禁止)(?:前往|去|到)(?:室外|户外)", "(?:户外|室外)[^，。；]{0,8}(?:暂停|停止|取消)",
+    "(?:不要|不得|请勿|禁止|别)(?:出楼|出门|离开大楼)", r"aussen\w* (?:\w+ ){0,2}(?:eingestellt|ausgesetzt)")
 END: Tuple[str, ...] = _END_EN + (
     r"wieder (?:geoeffnet|offen|in betrieb|freigegeben|frei|verfuegbar|nutzbar|begehbar|"
     r"zugaenglich)", r"wieder (?:genutzt|benutzt|betreten) werden", r"(?:ist|sind) behoben",
@@ -402,7 +407,7 @@ ALTERNATIVE = (r"instead(?! of (?:the |in the )?(?:morning|afternoon|evening|nig
                "绕道", "请使用", "请用", "改用", "可使用", "可走", "改道", "请从", "经由", "请改",
                "改乘", "请乘坐", "可乘坐", "请[^，。；]{0,4}(?:使用|乘坐|坐|改走)",
                "请(?!勿|不)[^，。；勿不]{0,5}(?:到|去|前往)", "请(?!勿|不)[^，。；勿不]{0,10}走(?!廊|道)",
-               r"(?:please )?take the \w+ instead", r"use the",
+               r"(?:please )?take the \w+ instead", r"please take (?:the )?", r"use the",
                "疏散至", "疏散到", "撤离至", r"evacuated to", r"evakuiert (?:in|nach|zum|zur)")
 _INSTEAD = (r"instead", r"stattdessen", "改为", "改走", "改用", "改乘")
 LOCATION = (r"collect\w*", r"pick(?:ed)? up", r"hand(?:ed)? out", r"sign in",

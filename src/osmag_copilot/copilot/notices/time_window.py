@@ -283,6 +283,9 @@ def english(text: str) -> str:
                r" until \1 ", t)                 # '明早视天气情况再开放', '预计明天恢复': its end
     t = re.sub(r"\b(?:expected|should be|will be)\s+(?:back|fixed|repaired|reopened|open again)"
                r"\s+(tomorrow|on \w+day)\b", r" until \1 ", t, flags=re.IGNORECASE)
+    t = re.sub(r"(上午|下午|晚上|傍晚|中午|早上|早晨|凌晨)?\s*(\d{1,2})\s*[-–~～至到]\s*(\d{1,2})\s*[点點时]",
+               lambda m: f"{m.group(1) or ''}{m.group(2)}点到{m.group(1) or ''}{m.group(3)}点",
+               t)                                      # '下午 2-5点': both in the afternoon
     t = re.sub(r"(?P<part>上午|下午|晚上|傍晚|中午|早上|早晨|凌晨|早|晚)?\s*(?P<h>\d{1,2}|[一二两三四五六七八九十]+)"
                r"\s*[点點时](?P<mm>半|\d{1,2}分?)?", lambda m: _zh_clock(m, hours), t)
     t = re.sub(r"(上午|早上|凌晨)\s*(\d{1,2}:\d{2})", r" \2 ", t)
