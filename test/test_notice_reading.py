@@ -2365,3 +2365,25 @@ def test_a_kind_asked_on_a_floor_that_has_none_is_refused_a_bracket_mark_chooses
     for mark, name in (("干", names[1]), ("湿", names[0])):
         goal = ground_goal(labs, f"随便送到一间测试实验研究室（{mark}）就行").goal_area
         assert labs.areas[goal].name == name, mark
+
+
+def test_windows_to_midnight_a_restriction_that_stays_and_a_start_said_in_chinese():
+    sent = datetime(2026, 8, 24, 16, 40)
+    for text, window in (
+            ("Tonight from 20:00 the floor is waxed, done ~23:00 but it stays wet and "
+             "slippery until about midnight.",
+             (datetime(2026, 8, 24, 20), datetime(2026, 8, 24, 23, 59))),
+            ("Pest control this Sat 29 Aug 9:00 开始, in 1B-110 和 1B-108。喷药后两小时内请勿进入, "
+             "so both rooms closed until 13:00.",
+             (datetime(2026, 8, 29, 9), datetime(2026, 8, 29, 13)))):
+        assert time_window(text, sent, sent)[:2] == window, text
+
+
+def test_a_tutorial_is_no_drill_and_works_needing_no_detour_restrict_nothing(demo_map):
+    _, hard, _, _ = judged(demo_map, "Am Mittwoch werden die Teppiche in 2A-201 shampooniert; von "
+                                     "10 bis 14 Uhr bitte den Raum nicht betreten. Die Übung von "
+                                     "10 Uhr findet in 2A-203 statt.")
+    assert hard == {"SBa-F2-01"}
+    decision, _, _, _ = judged(demo_map, "本周五对A区二楼各办公室的烟感探头进行例行检测，检测人员只在天花板上"
+                                         "作业，上课和通行均不受影响，无需绕行。")
+    assert not decision.relevant

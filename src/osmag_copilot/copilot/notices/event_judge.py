@@ -196,7 +196,8 @@ def _follow_up(sentence: str) -> bool:
                                  ns.find(ns.CLOSURE.cues, low) or
                                  len(words) <= 8 and ns.find(ns.AVOIDANCE.cues, low)):
             return True
-    return False
+    return any(len(_norm(c).split()) <= 6 and ns.find(ns.PROHIBITION.cues, _norm(c))
+               for c in _clauses(sentence)[1:])     # '工人要搬梯子进出，这段时间请勿进入，…'
 
 
 def _anaphora(read: List[Tuple[str, List[Mention]]], text: str,
@@ -230,6 +231,9 @@ def _anaphora(read: List[Tuple[str, List[Mention]]], text: str,
             rooms = [p for p in precise if p.kind in ("name", "room_number")]
             precise = [p for p in precise if p.kind != "occupant" or not rooms or any(
                 p.areas & q.areas for q in rooms) or set(p.phrase.split()) & PLACE_NOUNS]
+            roomed = frozenset().union(*(q.areas for q in rooms))
+            precise = [replace(p, areas=p.areas & roomed) if p.kind == "occupant" and
+                       p.areas & roomed else p for p in precise]   # his rooms named there
             #             'Aisha Bello will defend … in 2B-203. The room is closed': a person
             places = precise or list(last)
             if pointing and qualify is not None:

@@ -192,7 +192,7 @@ _DE_ZH: Dict[str, Tuple[str, ...]] = {
                 r"nur (?:fuer )?(?:befugte|berechtigte)"),
     "renovation": (r"renovier\w*", r"umbau\w*", r"bauarbeiten", r"baustelle\w*",
                    r"sanier\w*", "装修", "翻新", "施工", "改造", "拆除", "改建", "扩建"),
-    "safety": (r"uebung", r"evakuier\w*",
+    "safety": (r"[a-z]+uebung\w*", r"evakuier\w*",       # a drill, not the tutorial (Übung)
                r"brand(?:\b|alarm\w*|melde\w*|uebung\w*|geruch|gefahr|schaden)",
                r"feueralarm", r"wasserschaden",
                r"gefahr\w*", r"notfall", "演练", "疏散", "火灾", "火警", "漏水", "泄漏",
@@ -362,8 +362,11 @@ _TIME_INSTEAD = re.compile(r"\b(?:start|begin|end|finish|take place|taking place
                            r"thursday|friday|saturday|sunday|today|tomorrow|tonight|morning|"
                            r"afternoon|evening|night)(?: \w+){0,3}? instead\b")
 # works said not to hinder anyone ('灯具更换（不影响通行）', 'the works do not affect access')
-PASSAGE_UNAFFECTED = ("不影响[^，。；]{0,12}?(?:通行|使用)", r"(?:do|does|will) not (?:affect|hinder|block) "
-                      r"(?:access|passage|movement|anyone)", r"no (?:impact|effect) on (?:access|"
+PASSAGE_UNAFFECTED = ("不影响[^，。；]{0,12}?(?:通行|使用)", "(?:无需|不需要|不用|不必)绕行",
+                      "通行(?:均|都)?不受(?:任何)?影响", r"no need to (?:avoid|detour|go around|reroute)",
+                      r"kein\w* (?:umweg|umleitung) (?:noetig|notwendig|erforderlich)",
+                      r"(?:do|does|will) not (?:affect|hinder|block) (?:access|passage|movement|"
+                      r"anyone)", r"no (?:impact|effect) on (?:access|"
                       r"passage|movement)", r"(?:beeintraechtigt|behindert) (?:den )?(?:durchgang|"
                       r"zugang|verkehr) nicht")
 # a correction keeping the clock of what it corrects ('same time', 'Zeit unverändert', '时间不变')

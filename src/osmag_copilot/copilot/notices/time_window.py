@@ -192,7 +192,7 @@ def _clock_range(text: str, day: datetime) -> Optional[Tuple[datetime, datetime]
         ta = _clock(m.group("a"), day)
         if ta is None:
             continue
-        later = _CLOCK_UNTIL_RE.search(text, m.end(), m.end() + 80)   # 'from 14:00 … until 16:30'
+        later = _CLOCK_UNTIL_RE.search(text, m.end(), m.end() + 160)  # 'from 14:00 … until 16:30'
         tb = _clock(later.group("b"), day) if later else None
         if tb is not None and tb > ta:
             return ta, tb
@@ -379,6 +379,9 @@ def english(text: str) -> str:
                flags=re.IGNORECASE)
     t = re.sub(r"\b(\d{1,2})(?::(\d{2}))?\s*uhr\b",
                lambda m: f" {int(m.group(1)):02d}:{m.group(2) or '00'} ", t, flags=re.IGNORECASE)
+    t = re.sub(r"\b(?:until|till|to|bis)\s+(?:about\s+|around\s+|ca\.?\s+|etwa\s+)?"
+               r"(?:midnight|mitternacht)\b|(?:到|至)(?:午夜|半夜|零点|凌晨0点)", " until 23:59 ", t,
+               flags=re.IGNORECASE)                   # 'until about midnight': the day's end
     t = re.sub(r"\bzwischen\b", " between ", t, flags=re.IGNORECASE)
     t = re.sub(r"\bund\b", " and ", t, flags=re.IGNORECASE)
     t = re.sub(r"\bab\b", " from ", t, flags=re.IGNORECASE)
@@ -408,6 +411,9 @@ def english(text: str) -> str:
                rf"(?:结束|完成|完工|完毕|end\w*|over|finish\w*|done)\s*\(\s*(?:about\s+)?"
                rf"(\d{{1,2}}:\d{{2}})\s*\)", lambda m: f" until {m.group(1) or ''} {m.group(2)} ",
                t, flags=re.IGNORECASE)
+    stays = _STAYS_UNTIL.search(t)          # 'done ~23:00 but it stays wet until midnight':
+    if stays:                               # the restriction lasts to the later end
+        t = re.sub(r"\buntil\s+\d{1,2}:\d{2}", " ", t[:stays.start()]) + t[stays.start():]
     return re.sub(r"(?<=[\u3400-\u9fff])(?=\d)|(?<=\d)(?=[\u3400-\u9fff])", " ", t)   # '每天8:00'
 
 
@@ -429,6 +435,8 @@ def _old_time_dropped(text: str) -> str:
     return "".join(out)
 
 
+_STAYS_UNTIL = re.compile(r"\b(?:stays?|remains?|bleibt|bleiben|still)\b[^.;]{0,40}?\s+until\s+"
+                          r"\d{1,2}:\d{2}", re.IGNORECASE)
 _ANCHOR_RE = re.compile(rf"{_DATE_RE.pattern}|\b(?P<wd>{'|'.join(_WEEKDAYS)})\b|"
                         r"\b(?P<rel>today|tonight|tomorrow|the next day)\b", re.IGNORECASE)
 
