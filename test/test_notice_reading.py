@@ -2387,3 +2387,18 @@ def test_a_tutorial_is_no_drill_and_works_needing_no_detour_restrict_nothing(dem
     decision, _, _, _ = judged(demo_map, "本周五对A区二楼各办公室的烟感探头进行例行检测，检测人员只在天花板上"
                                          "作业，上课和通行均不受影响，无需绕行。")
     assert not decision.relevant
+
+
+def test_the_person_served_and_the_desk_things_are_kept_at_are_no_places(demo_map):
+    _, _, soft, _ = judged(demo_map, "明天 13:00-15:00 搬家公司为 Mei Chen 老师搬运设备，A区一楼走廊会临时"
+                                     "堆放箱子，请尽量绕行。")
+    assert soft == {"SBa-F1-COR"}
+    decision, _, _, _ = judged(demo_map, "Lost & found is now kept at the reception in the main "
+                                         "hall 1B-100.")
+    assert not decision.relevant
+
+
+def test_a_room_suspended_in_its_own_clause_beside_its_broken_service(demo_map):
+    _, hard, _, _ = judged(demo_map, "1A-105 的热水器故障，维修师傅正在处理，预计下午3点前修好，在此之前 1A-105 "
+                                     "暂停使用。")
+    assert hard == {"SBa-F1-05"}

@@ -307,6 +307,23 @@ def _named_in(low: str, places: Sequence[Mention]) -> List[Mention]:
     return [p for p in places if p.phrase and f" {p.phrase} " in padded]
 
 
+def _shared_out(parts: List[Tuple[str, List[Mention]]]) -> List[Tuple[str, List[Mention]]]:
+    """Clauses with their places, a place named twice in the sentence ('淋浴间热水器故障，…，
+    在此之前淋浴间暂停使用') given to its clauses one mention each, in order."""
+    used: Set[int] = set()
+    out = []
+    for clause, ps in parts:
+        low, mine = f" {_norm(clause)} ", []
+        for p in ps:
+            if id(p) in used:
+                continue
+            if sum(1 for q in mine if q.phrase == p.phrase) < low.count(f" {p.phrase} "):
+                mine.append(p)
+                used.add(id(p))
+        out.append((clause, mine))
+    return out
+
+
 # a kind word right before another ('大厅的三部电梯', 'the lobby elevators'): it says where
 # those are; between them only '的' or a count with its measure word
 _BETWEEN_KINDS = r"\s*(?:的)?\s*(?:(?:[一二两三四五六七八九十]|\d+)\s*(?:部|个|台|间|座)\s*)?"
@@ -413,6 +430,9 @@ def _people_of(clause: str, m: Mention) -> bool:
     """A place named only for the people who belong to it or go to it."""
     text = _norm(clause)
     at = re.search(r"\s*".join(map(re.escape, m.phrase.split())), text)
+    if at is not None and m.kind == "occupant" and \
+            re.search(r"(?:\b(?:for|fuer)|[为给替帮])\s*$", text[:at.start()]):
+        return True                   # '为 Fujing Xie 老师搬运': the person served, not a place
     return at is not None and bool(_PEOPLE_ZH.match(re.sub(r"\s+", "", text[at.end():])))
 
 
@@ -1241,6 +1261,8 @@ class EventJudge:
         2B-290 …, im gesamten B-Sektor … kein WLAN': works in the one, no Wi-Fi in the
         other); else the sentence's reading for all its places."""
         parts = [(c, _named_in(_norm(c), places)) for c in _clauses(said)]
+        if reading.service:                # a service in one clause, the room in another
+            parts = _shared_out(parts)
         if any(not ps and ns.read(_norm(c)).effect_of(False)[0] == ns.HARD for c, ps in parts):
             return self._restrictions(sentence, places, reading)   # '…检修，走廊内会架设梯子，
         parts = [(c, ps) for c, ps in parts if ps]                 # 检修期间禁止通行': for all
@@ -1249,9 +1271,16 @@ class EventJudge:
                 != len(owned):
             return self._restrictions(sentence, places, reading)
         readings = [ns.read(_norm(c), _blank(c, ps)) for c, ps in parts]
-        if not all(r.effect_of(False)[0] or r.service and ns.find(ns.NETWORK, r.service)
-                   for r in readings):
-            return self._restrictions(sentence, places, reading)
+        segments = [seg for seg in re.split(r"[，,；;]", said) if seg.strip()]
+        apart = [r.service or next((ns.read(_norm(seg)).service for seg in segments
+                                    if c.strip() and c.strip() in seg), None) is None
+                 for (c, _), r in zip(parts, readings)]
+        if not all(r.effect_of(False)[0] and ok or r.service and (
+                ns.find(ns.NETWORK, r.service) or not r.effect_of(False)[0])
+                   for r, ok in zip(readings, apart)) or \
+                not any(r.effect_of(False)[0] or r.service and ns.find(ns.NETWORK, r.service)
+                        for r in readings):   # ('淋浴间热水器故障，…淋浴间暂停使用': the room;
+            return self._restrictions(sentence, places, reading)   # not 'hot water in X and Y')
         out: List[Tuple[str, FrozenSet[str], str]] = []
         for (clause, ps), r in zip(parts, readings):
             out += self._restrictions(clause, ps, r)

@@ -94,7 +94,8 @@ OUTAGE = Category("outage", HARD, (
     r"(?:is|are|be|go|goes) down", r"shut down", r"(?:switched|turned|powered) (?:off|down)",
     r"(?:is|are|be) off (?=on|from|between|during|for|until|today|tonight|tomorrow)"))
 CROWD = Category("crowd", SOFT, (
-    r"part(?:y|ies)", r"celebrat\w*", r"ceremon\w*", r"reception(?!\s+desk)",
+    r"part(?:y|ies)", r"celebrat\w*", r"ceremon\w*",
+    r"(?<!\bat the )reception(?!\s+desk)",               # not 'kept at the reception'
     r"gathering\w*", r"crowd\w*", r"exhibition\w*", r"fairs?", r"festival\w*",
     r"concerts?", r"tours?", r"touring", r"visitors", r"open day", r"guests",
     r"poster sessions?",
