@@ -313,11 +313,11 @@ def _shared_out(parts: List[Tuple[str, List[Mention]]]) -> List[Tuple[str, List[
     used: Set[int] = set()
     out = []
     for clause, ps in parts:
-        low, mine = f" {_norm(clause)} ", []
+        low, mine = f" {_norm(clause)} ", []    # type: Tuple[str, List[Mention]]
         for p in ps:
             if id(p) in used:
                 continue
-            if sum(1 for q in mine if q.phrase == p.phrase) < low.count(f" {p.phrase} "):
+            if len([q for q in mine if q.phrase == p.phrase]) < low.count(f" {p.phrase} "):
                 mine.append(p)
                 used.add(id(p))
         out.append((clause, mine))

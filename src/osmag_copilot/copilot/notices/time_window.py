@@ -247,6 +247,12 @@ def _zh_clock(m: "re.Match[str]", last: List[int]) -> str:
     return f" {hour:02d}:{minute:02d} "
 
 
+def _both_hours(m: "re.Match[str]") -> str:
+    """'下午 2-5点' -> '下午2点到下午5点': the part of the day holds for both hours."""
+    part = m.group(1) or ""
+    return f"{part}{m.group(2)}点到{part}{m.group(3)}点"
+
+
 def _zh_pm_clocks(m: "re.Match[str]") -> str:
     """'下午 1:30' -> 13:30, and an end right after it earlier than 12 ('下午 1:30–3:00')
     in the afternoon too."""
@@ -267,7 +273,7 @@ def english(text: str) -> str:
     '7月8日' -> 'July 8', '周一至周五' -> 'monday to friday', '下午3点半' -> '15:30',
     '至'/'bis' -> 'to'/'until', '8. Juli' -> 'July 8', 'ab 8 Uhr' -> 'from 08:00',
     '直至另行通知'/'bis auf Weiteres' -> 'until further notice'."""
-    t = unicodedata.normalize("NFKC", text)
+    t: str = unicodedata.normalize("NFKC", text)
     t = re.sub(r"(?<=\d )may(?= [a-z])", "might", t)     # 'on floor 2 may drop': no 2 May
     hours: List[int] = []
     t = re.sub(r"(?:(\d{4})\s*年\s*)?(\d{1,2})\s*月\s*(\d{1,2})\s*[日号]?",
@@ -284,8 +290,7 @@ def english(text: str) -> str:
     t = re.sub(r"\b(?:expected|should be|will be)\s+(?:back|fixed|repaired|reopened|open again)"
                r"\s+(tomorrow|on \w+day)\b", r" until \1 ", t, flags=re.IGNORECASE)
     t = re.sub(r"(上午|下午|晚上|傍晚|中午|早上|早晨|凌晨)?\s*(\d{1,2})\s*[-–~～至到]\s*(\d{1,2})\s*[点點时]",
-               lambda m: f"{m.group(1) or ''}{m.group(2)}点到{m.group(1) or ''}{m.group(3)}点",
-               t)                                      # '下午 2-5点': both in the afternoon
+               _both_hours, t)                          # '下午 2-5点': both in the afternoon
     t = re.sub(r"(?P<part>上午|下午|晚上|傍晚|中午|早上|早晨|凌晨|早|晚)?\s*(?P<h>\d{1,2}|[一二两三四五六七八九十]+)"
                r"\s*[点點时](?P<mm>半|\d{1,2}分?)?", lambda m: _zh_clock(m, hours), t)
     t = re.sub(r"(上午|早上|凌晨)\s*(\d{1,2}:\d{2})", r" \2 ", t)
@@ -411,9 +416,7 @@ def english(text: str) -> str:
                rf"(?:结束|完成|完工|完毕|end\w*|over|finish\w*|done)\s*\(\s*(?:about\s+)?"
                rf"(\d{{1,2}}:\d{{2}})\s*\)", lambda m: f" until {m.group(1) or ''} {m.group(2)} ",
                t, flags=re.IGNORECASE)
-    stays = _STAYS_UNTIL.search(t)          # 'done ~23:00 but it stays wet until midnight':
-    if stays:                               # the restriction lasts to the later end
-        t = re.sub(r"\buntil\s+\d{1,2}:\d{2}", " ", t[:stays.start()]) + t[stays.start():]
+    t = _later_end(t)
     return re.sub(r"(?<=[\u3400-\u9fff])(?=\d)|(?<=\d)(?=[\u3400-\u9fff])", " ", t)   # '每天8:00'
 
 
@@ -433,6 +436,15 @@ def _old_time_dropped(text: str) -> str:
         m = _MOVED_TO.search(part)
         out.append(_OLD_DAY.sub(" ", part[:m.start()]) + part[m.start():] if m else part)
     return "".join(out)
+
+
+def _later_end(t: str) -> str:
+    """'done ~23:00 but it stays wet until midnight': the restriction lasts to the later
+    end, the earlier 'until' dropped."""
+    stays = _STAYS_UNTIL.search(t)
+    if stays is None:
+        return t
+    return re.sub(r"\buntil\s+\d{1,2}:\d{2}", " ", t[:stays.start()]) + t[stays.start():]
 
 
 _STAYS_UNTIL = re.compile(r"\b(?:stays?|remains?|bleibt|bleiben|still)\b[^.;]{0,40}?\s+until\s+"
