@@ -2402,3 +2402,57 @@ def test_a_room_suspended_in_its_own_clause_beside_its_broken_service(demo_map):
     _, hard, _, _ = judged(demo_map, "1A-105 的热水器故障，维修师傅正在处理，预计下午3点前修好，在此之前 1A-105 "
                                      "暂停使用。")
     assert hard == {"SBa-F1-05"}
+
+
+# --- session 11, third round (tuned on test19 after it joined dev) --------------------
+def test_a_facility_or_building_heading_the_notice_is_elsewhere(demo_map):
+    for text in ("Dormitory 5: lift out of service on Sunday. Residents, please use the "
+                 "stairs.",
+                 "Mathematics building: lifts out of service Monday from 08:00 to 12:00.",
+                 "Der Lesesaal im Obergeschoss des Bibliotheksgebäudes ist am Samstag "
+                 "geschlossen."):
+        decision, hard, _, _ = judged(demo_map, text)
+        assert not decision.relevant and not hard, text
+
+
+def test_the_answer_below_a_quoted_question_is_what_counts(demo_map):
+    mon, decision = _after(demo_map, (
+        "> Someone said the kitchen 1C-108 is closed tomorrow, is that true?\n\nNo, the "
+        "kitchen 1C-108 is open as normal tomorrow.", "2025-03-03 10:00",
+        "Re: Is the kitchen closed tomorrow?"))
+    assert not decision.relevant and not mon.events
+
+
+def test_a_repaired_projector_a_cold_room_and_paused_passage(demo_map):
+    for text in ("Weekly digest: 1. The projector in 2A-203 已修好. 2. New coffee in the "
+                 "kitchen.",
+                 "The cold room 1C-108 is defrosted on Monday; please move your samples."):
+        decision, _, _, _ = judged(demo_map, text)
+        assert not decision.relevant, text
+    _, hard, _, _ = judged(demo_map, "今天 11:00-13:00 对A区一楼走廊进行安全检查，检查期间机器人、推车暂停通行。")
+    assert hard == {"SBa-F1-COR"}
+
+
+def test_a_new_date_or_an_extension_moves_the_tracked_event(demo_map):
+    closed = ("Meeting room 2A-203 is closed on Tuesday 4 March from 9:00 to 12:00 for an "
+              "installation.", "2025-03-03 08:00")
+    mon, decision = _after(demo_map, closed, (
+        "The installation in 2A-203 could not be done. It is now scheduled for Friday, "
+        "7 March, 13:00-18:00. Until then the room can be used normally.", "2025-03-04 10:00",
+        "Update: 2A-203 installation moved to Friday"))
+    assert [(e.start, e.end) for e in mon.events.values()] == [
+        (datetime(2025, 3, 7, 13), datetime(2025, 3, 7, 18))]
+    mon, _ = _after(demo_map, ("Aufzug 1 ist am Montag, 3.3., bis 18:00 Uhr außer Betrieb.",
+                               "2025-03-03 08:00"),
+                    ("Update: Aufzug 1 bleibt nicht nur bis heute Abend, sondern bis Donnerstag,\n"
+                     "6.3., 12:00 Uhr außer Betrieb. Aufzug 2 fährt normal.", "2025-03-03 09:00",
+                     "Aufzug 1: Prüfung verlängert"))
+    ends = [e.end for e in mon.events.values()]
+    assert ends == [datetime(2025, 3, 6, 12)] and _hard_of(mon, demo_map) == {
+        "SB-E1-F1", "SB-E1-F2"}
+
+
+def test_a_sector_and_floor_before_a_kind_the_map_does_not_name_restrict_neither(paper_map):
+    mon, _ = _after(paper_map, ("周六 8:00 至 20:00，1D-203.B、1D-203.C 两间办公室进行隔断改造，施工期间禁止"
+                                "进入。", "2026-09-11 09:00", "【施工通知】D区二楼办公室隔断改造"))
+    assert _hard_of(mon, paper_map) == {"E1d-F2-09", "E1d-F2-10"}

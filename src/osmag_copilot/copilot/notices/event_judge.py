@@ -475,6 +475,9 @@ def newest_part(text: str) -> str:
     """A reply's or forward's own text, above the older message it quotes (the whole
     text when it quotes none)."""
     m = _QUOTE.search(text)
+    if m and not text[:m.start()].strip() and text[m.start():].lstrip().startswith(">"):
+        return "\n".join(line for line in text.splitlines()    # '> the question' above the
+                         if not line.lstrip().startswith(">"))    # answer: the answer
     return text[:m.start()] if m else text
 
 
@@ -684,7 +687,9 @@ class EventJudge:
             if places and reading.service:
                 seen.append(f"{reading.service} is a service")
             if reading.end:
-                ended = self._ended(places, sentence)
+                ended = self._ended(places, sentence) if not reading.service or \
+                    ns.find(ns.NETWORK, reading.service) else set()   # '投影仪已修好': the
+                #                                        projector's end, not the room's
                 if ended:
                     lifted |= ended
                     named += [p.phrase for p in places]
@@ -883,7 +888,8 @@ class EventJudge:
             facility = self._foreign(_blank(clause, found))
             if self._other_building(low, clause) or \
                     away_rx is not None and away_rx.search(clause.lower()) or \
-                    facility and re.search(r"gebaeude|building|楼", facility):
+                    facility and (re.search(r"gebaeude|building|楼", facility) or re.match(
+                        r"\s*[:：]", _after(sentence, clause))):   # 'Dormitory 5: lift …'
                 refs[_ELSEWHERE] = frozenset()    # the notice is about another building:
                 headed = bool(re.match(r"\s*[:：]", _after(sentence, clause)))
                 continue                          # its later clauses with no precise place

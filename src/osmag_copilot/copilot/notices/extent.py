@@ -185,9 +185,11 @@ def floor_qualifiers(words_text: str, found: List[Mention]) -> List[Mention]:
             foreign = unknown and noun not in PLACE_NOUNS
             owner = any(o.kind == "occupant" and m.start - 2 <= o.end <= m.start
                         for o in found)        # "Prof. Kneip's ground-floor office"
+            floored = m.kind == "sector" and any(o.kind == "floor" and m.end <= o.start < i
+                                                 for o in found)   # 'D区二楼办公室': both
             if noun in PART_NOUNS or placeish and unnamed and not later and not owner and (
-                    m.kind == "floor" or foreign):   # '二楼全部房间及走廊': the corridors too
-                continue
+                    m.kind == "floor" or foreign or floored):   # '二楼全部房间及走廊': the
+                continue                                         # corridors too
             if m.kind == "floor" and (_locates_unknown(words, m, found) or
                                       _destination(words, m)):
                 continue

@@ -117,7 +117,8 @@ AVOIDANCE = Category("avoidance", SOFT, (
 WEATHER = Category("weather", SOFT, (
     r"rain\w*", r"storm\w*", r"thunder\w*", r"lightning", r"typhoons?", r"hurricanes?",
     r"snow\w*", r"ic[ey]", r"hail\w*", r"blizzards?", r"gales?", r"strong winds?",
-    r"fog\w*", r"heat(?:wave)?", r"heat wave", r"cold", r"freez\w*", r"frost\w*", r"smog",
+    r"fog\w*", r"heat(?:wave)?", r"heat wave", r"cold(?! rooms?\b| storage| water| drinks?)",
+    r"freez\w*", r"frost\w*", r"smog",
     r"haze", r"air quality", r"pollution", r"(?:high|low|extreme) temperatures?"))
 _STAY_IN_EN = (r"stay (?:indoors|inside)", r"remain (?:indoors|inside)",
                # 'all outdoor robot deliveries are suspended'
@@ -187,6 +188,7 @@ _DE_ZH: Dict[str, Tuple[str, ...]] = {
                 r"(?<!teilweise )versperrt",
                 r"kein zutritt", r"zutritt verboten", r"nicht zugaenglich", r"verschlossen",
                 "关闭", "封闭", "封锁", "锁闭", "停止开放", "暂停开放", "不开放", "禁止通行",
+                "暂停通行", "停止通行",
                 "禁止进入", "禁止入内", "围挡", "隔离", "闭馆", "无法通行", "不能通行", "锁定",
                 "上锁", "无法进出", "无法进入", "不能进入", "不能进出",
                 "只允许[^，。；]{0,12}进入", "仅限[^，。；]{0,12}进入", "仅允许[^，。；]{0,12}进入",
@@ -354,8 +356,12 @@ CORRECTION = (r"correct(?:ion|ed|ing)", r"korrektur\w*", r"berichtigung\w*", r"k
 # a new time for something announced before ('postponed', 'Terminänderung', '改期'): read
 # like a correction; 'starts on Thursday instead' gives a time, not an alternative place
 RESCHEDULED = (r"postponed", r"rescheduled", r"brought forward", r"pushed back",
+               r"(?:moved|shifted|changed) to (?:the )?(?:next )?(?:monday|tuesday|wednesday|"
+               r"thursday|friday|saturday|sunday|tomorrow|next week)\b",
+               r"(?:is|are) now (?:scheduled|planned|set) for", r"new (?:date|time)\b",
                r"(?:schedule|time|date) change", r"change of (?:schedule|time|date)",
-               r"(?:termin|zeit)aenderung\w*", r"verschoben", r"vorverlegt",
+               r"(?:termin|zeit)aenderung\w*", r"verschoben", r"vorverlegt", r"verlaengert",
+               r"(?:has been|is|was|been) extended", "延长",
                "改期", "延期", "推迟", "延后", "顺延", "提前到", "提前至", "时间调整", "时间变更",
                "时间更改", "时间有变")
 _TIME_INSTEAD = re.compile(r"\b(?:start|begin|end|finish|take place|taking place|held|last|"
@@ -709,7 +715,8 @@ _NUMBERED_BUILDING = re.compile(f"(?:^|[^{CJK}a-z0-9])([{CJK}]{{0,12}}?)"
 # a building named by its use or subject ('the library building', 'the administration
 # building', 'Mathematikgebäude', 'Nachbargebäude'); not 'this', 'our', 'the whole' building
 _NAMED_BUILDING = re.compile(r"\bthe ((?:[a-z]+ ){0,2}?[a-z]+) (?:building|bldg)\b|"
-                             r"\b([a-zäöü]{3,})geb(?:ä|ae)ude\b")
+                             r"\b([a-zäöü]{3,}?)s?geb(?:ä|ae)ude[sn]?\b|"   # genitive too
+                             r"^\s*((?:[a-z]+ )?[a-z]+) (?:building|bldg)\s*[:：]")   # a header
 _OWN_BUILDING_WORDS = frozenset({"this", "our", "whole", "entire", "same", "main", "haupt",
                                  "gesamt", "a", "the", "its", "their", "sist"})
 _LINKS = frozenset({"around", "near", "of", "in", "at", "to", "from", "behind", "next", "by",
@@ -759,10 +766,10 @@ def other_school(text: str, site_names: Tuple[str, ...], numbers: FrozenSet[str]
         if m.group(1).lower() not in own:
             return m.group(1)
     for m in _NAMED_BUILDING.finditer(low):         # 'the library building', 'im
-        name = (m.group(1) or m.group(2) or "").strip()   # Mathematikgebäude'
+        name = (m.group(1) or m.group(2) or m.group(3) or "").strip()   # Mathematikgebäude'
         if name and name.split()[-1] not in _OWN_BUILDING_WORDS and \
                 not set(name.split()) & _LINKS and not any(n in name for n in own):
-            return m.group(0).strip()
+            return m.group(0).strip().rstrip(":：").strip()
     for m in _CAMPUS.finditer(low):                 # '岳阳路校区1号楼': another campus
         if not any(n in m.group(1) for n in own):
             return m.group(0)

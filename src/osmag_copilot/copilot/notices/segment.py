@@ -173,7 +173,7 @@ _CLAUSE_RE = re.compile(r",(?!\s*[A-Za-z]\s*(?:,|\band\b|\bund\b|\bor\b))|[，�
 _WRAPS_A_NUMBER = re.compile(r"(?:,|\b(?:im|am|vom|bis|zum|zur|ab|seit|den|dem|der|die|das|"
                              r"und|oder|to|the|on|from|until))\s*$", re.IGNORECASE)
 # the start of a list or newsletter item ('3. Facilities: …', '- Kitchen: …', '(2)')
-ITEM = re.compile(r"^\s*(?:\d+\s*[.)、]|[-•*]\s|[（(]\d+[)）])")
+ITEM = re.compile(r"^\s*(?:\d+\s*[.)、](?!\d)|[-•*]\s|[（(]\d+[)）])")    # not a date '10.9.'
 
 
 def _unwrapped(text: str) -> str:
@@ -183,7 +183,8 @@ def _unwrapped(text: str) -> str:
     lines = text.split("\n")
     out = lines[:1]
     for before, line in zip(lines, lines[1:]):
-        wrapped = re.match(r"\s*\d+\.\s", line) and _WRAPS_A_NUMBER.search(before) and \
+        wrapped = re.match(r"\s*\d+\.(?:\d+\.?)?[\s,]", line) and \
+            _WRAPS_A_NUMBER.search(before) and \
             not ITEM.match(before)
         out.append(" " + line.lstrip() if wrapped else "\n" + line)
     return "".join(out)

@@ -303,6 +303,9 @@ def english(text: str) -> str:
     # 15:00 instead of end of day', '原定5月6日的评审改为5月7日': the new one
     t = re.sub(r"\b(?:not|nicht)\s+(?:at|um)\s+\d{1,2}(?::\d{2})?(?:\s*uhr)?\s*,?\s*"
                r"(?:but|sondern)\s+(?:only\s+|erst\s+)?", " ", t, flags=re.IGNORECASE)
+    t = re.sub(r"\b(?:not only|nicht nur)\s+(?:until|till|bis)\s+[^,;.]{1,30}?,?\s*"
+               r"(?:but|sondern)\s+(?:also\s+|auch\s+)?", " ", t,
+               flags=re.IGNORECASE)                 # 'nicht nur bis heute Abend, sondern bis …'
     t = re.sub(rf"\b(?:instead of|rather than|statt|anstatt)\s+(?:the\s+|on\s+|at\s+|am\s+|"
                rf"um\s+)?(?:end of (?:the )?day|\d{{1,2}}:\d{{2}}|(?:{'|'.join(_WEEKDAYS)})\b|"
                rf"(?:morning|afternoon|evening)\b)", " ", t, flags=re.IGNORECASE)
