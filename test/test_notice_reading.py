@@ -2456,3 +2456,24 @@ def test_a_sector_and_floor_before_a_kind_the_map_does_not_name_restrict_neither
     mon, _ = _after(paper_map, ("周六 8:00 至 20:00，1D-203.B、1D-203.C 两间办公室进行隔断改造，施工期间禁止"
                                 "进入。", "2026-09-11 09:00", "【施工通知】D区二楼办公室隔断改造"))
     assert _hard_of(mon, paper_map) == {"E1d-F2-09", "E1d-F2-10"}
+
+
+def test_a_reserved_lift_is_closed_and_lingering_is_to_be_avoided(demo_map):
+    _, hard, soft, _ = judged(demo_map, "Movers bring desks today between 10:00 and 12:00. Lift 2 "
+                                        "is reserved for the movers during this time - please "
+                                        "use lift 1.")
+    assert hard and all(a.startswith("SB-E2") for a in hard) and not soft
+    _, hard, soft, _ = judged(demo_map, "周四 8:30-10:30 在 2A-201 教室考试。考试期间教室禁止进入，请无关人员"
+                                        "不要在二楼A区走廊逗留喧哗。")
+    assert hard == {"SBa-F2-01"} and soft == {"SBa-F2-COR"}
+
+
+def test_a_german_shower_room_and_a_chinese_place_word_in_pinyin(paper_map):
+    lexicon = PlaceLexicon(paper_map)
+    shower = [m for m in find_mentions(lexicon, "Der Duschraum ist wieder frei.")
+              if m.kind == "usage"]
+    assert shower and all("SHOWER" in paper_map.display(a) for a in shower[0].areas)
+    cad = _compound_names_map()
+    wing = [m for m in find_mentions(PlaceLexicon(cad), "bring it to the weixingjiaoshi")
+            if m.kind == "usage"]
+    assert wing and all("微型教室" in cad.areas[a].name for a in wing[0].areas)

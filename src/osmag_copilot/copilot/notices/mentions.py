@@ -27,7 +27,8 @@ USAGE_WORDS: Tuple[Tuple[str, ...], ...] = (
     ("toilet", "toilets", "restroom", "restrooms", "washroom", "washrooms", "lavatory",
      "lavatories", "卫生间", "厕所", "洗手间", "toilette", "toiletten", "wc", "waschraum",
      "waschraeume"),
-    ("shower", "showers", "shower room", "淋浴", "淋浴间", "dusche", "duschen"),
+    ("shower", "showers", "shower room", "淋浴", "淋浴间", "dusche", "duschen", "duschraum",
+     "duschraeume"),
     ("lobby", "foyer", "entrance hall", "main hall", "大厅", "门厅", "大堂", "eingangshalle",
      "haupthalle"),
     ("accessible toilet", "disabled toilet", "accessible restroom", "残卫", "无障碍卫生间",
@@ -265,7 +266,19 @@ class PlaceLexicon:
                 leaf for s in same_on_other_floors(osm_map, ids)
                 for leaf in osm_map.leaves_under(s)}
         self._add_wing_sectors(osm_map)
+        self._add_pinyin()
         self.max_len = max((len(k) for k in self.phrases), default=1)
+
+    def _add_pinyin(self) -> None:
+        """A Chinese place word of three or more characters also in pinyin, written as one
+        word ('开水间' -> 'kaishuijian'), as people type it without a Chinese keyboard."""
+        for key, (kind, areas) in list(self.phrases.items()):
+            if len(key) != 1 or not 3 <= len(key[0]) <= 6 or \
+                    not re.fullmatch(f"[{CJK}]+", key[0]):
+                continue
+            syllables = pinyin(key[0])
+            if len(syllables) == len(key[0]):
+                self.phrases.setdefault(("".join(syllables),), (kind, set()))[1].update(areas)
 
     def _add_wing_sectors(self, osm_map: OsmAgMap) -> None:
         """Sectors no usage tag names, read from the names of wing structures ('E1c-F1',

@@ -80,6 +80,7 @@ PROHIBITION = Category("prohibition", HARD, (
     r"don t (?:try to )?(?:deliver|bring|send)",
     r"not (?:to )?be used", r"(?<!\bis )(?<!\bare )(?<!\bwas )(?<!\bwere )not used",
     r"(?:cannot|can not|can t|could not) be (?:used|entered|accessed|passed)",
+    r"(?:is|are|will be) reserved (?:exclusively |only )?for",    # 'lift 2 is reserved for …'
     # a ban on who or what may pass ('no walking, no trolleys, no robots')
     r"\bno (?:walking|pedestrians|(?:\w+ )?(?:robots?|trolleys?|carts?))\b",
     # nobody may pass, or only a group ('nobody except candidates may enter these rooms')
@@ -111,6 +112,7 @@ AVOIDANCE = Category("avoidance", SOFT, (
     r"avoid\w*", r"refrain\w*", r"stay clear", r"keep clear", r"minimi[sz]e",
     r"(?:partly|partially) (?:block|obstruct)\w*",          # 'boxes will partly block it'
     r"only (?:if|when) (?:you )?(?:have to|must|really need to|(?:it is )?necessary)",
+    r"(?:do not|don t) (?:linger|loiter|gather|hang around)",
     # not 'a card going around'
     r"(?:route[sd]?|steer(?:s|ed)?|drive[sn]?|go(?:es)?|walk(?:s|ed)?|detour(?:s|ed)?) "
     r"(?:\w+ ){0,5}around"))
@@ -256,7 +258,9 @@ _DE_ZH: Dict[str, Tuple[str, ...]] = {
                   r"(?:\w+ )?(?:transporte|fahrten|durchfahrten|wagen|roboter|lieferungen)",
                   r"teilweise (?:blockier|versperr)\w*",
                   r"nur wenn (?:es )?(?:unbedingt )?(?:noetig|notwendig|erforderlich)",
-                  "非必要(?:不要|请勿|勿|不)", "绕行", "避开", "避让", "尽量不要", "尽量避免", "绕一下", "绕着走", "绕路",
+                  "非必要(?:不要|请勿|勿|不)", "绕行", "避开", "避让", "尽量不要",
+                  "尽量避免", "绕一下", "绕着走", "绕路",
+                  "(?:不要|请勿|勿|别)在[^，。；]{0,30}(?:逗留|停留|聚集|喧哗)",     # not to linger
                   "避免", "减少通行", "绕开", "(?:尽量|最好)(?:别|不要)", r"frei ?(?:zu ?)?halten",
                   r"freizuhalten"),
 }
@@ -415,7 +419,7 @@ ALTERNATIVE = (r"instead(?! of (?:the |in the )?(?:morning|afternoon|evening|nig
                r"divert\w*", r"reroute\w*", r"stattdessen", r"ausweich\w*", r"umleitung",
                r"bitte (?:den|die|das) \w+ (?:benutzen|nutzen)", "请走", "改走", "绕行至",
                "绕道", "请使用", "请用", "改用", "可使用", "可走", "改道", "请从", "经由", "请改",
-               "改乘", "请乘坐", "可乘坐", "请[^，。；]{0,4}(?:使用|乘坐|坐|改走)",
+               "改乘", "请乘坐", "可乘坐", "请[^，。；]{0,4}(?:使用|乘坐|坐|改走|先用)",
                "请(?!勿|不)[^，。；勿不]{0,5}(?:到|去|前往)", "请(?!勿|不)[^，。；勿不]{0,10}走(?!廊|道)",
                r"(?:please )?take the \w+ instead", r"please take (?:the )?", r"use the",
                "疏散至", "疏散到", "撤离至", r"evacuated to", r"evakuiert (?:in|nach|zum|zur)")
@@ -606,8 +610,10 @@ def end_cue(text: str) -> Optional[str]:
             rf"\b{re.escape(end)}\s+(?:again\s+)?(?:at|from|after|on|by|tomorrow|um|ab|am|"
             rf"morgen)\b(?!\s+(?:now|sofort|jetzt))", text):
         return None                # 'the room is closed …, so it reopens at 12:00'
-    if end and rescheduled(text):  # '今晚的打磨取消了 —— postponed to Thursday': a new time
-        return None
+    moved = rescheduled(text)
+    if end and moved and _NEW_DAY.search(compact(text)[compact(text).find(compact(moved)):]):
+        return None                # '今晚的打磨取消了 —— postponed to Thursday': a new time
+    #                                ('取消 … 推迟到十月': no day this notice sets, so an end)
     return end
 
 
@@ -652,6 +658,14 @@ ONLY_AFFECTS = ("(?:只|仅)(?:会)?(?:影响|涉及|针对)", r"only (?:affects
 _ASKED = re.compile(r"(?:问|询问)[^，。；]{0,20}(?:会不会|是否|是不是|有没有|吗)|"
                     r"\b(?:asked|asking|wondering|wondered) (?:whether|if)\b|"
                     r"\bfragt\w* (?:ob|nach)\b")
+
+
+# a day or clock a move goes to ('to Thursday', '改到周四', '7 May', '22:00')
+_NEW_DAY = re.compile(r"(?:monday|tuesday|wednesday|thursday|friday|saturday|sunday|tomorrow|"
+                      r"tonight|montag|dienstag|mittwoch|donnerstag|freitag|samstag|sonntag|"
+                      r"周[一二三四五六日天]|星期|明天|后天|今晚|\d{1,2}\s*(?:月\s*\d{1,2}|日|号)|"
+                      r"\d{1,2} \d{2}\b|\d{1,2} (?:january|february|march|april|may|june|july|"
+                      r"august|september|october|november|december))")
 
 
 def rescheduled(text: str) -> Optional[str]:
