@@ -2477,3 +2477,27 @@ def test_a_german_shower_room_and_a_chinese_place_word_in_pinyin(paper_map):
     wing = [m for m in find_mentions(PlaceLexicon(cad), "bring it to the weixingjiaoshi")
             if m.kind == "usage"]
     assert wing and all("微型教室" in cad.areas[a].name for a in wing[0].areas)
+
+
+def test_a_demonstrative_of_a_time_does_not_point_back_to_a_room(demo_map):
+    _, _, soft, _ = judged(demo_map, "Am Mittwoch tauschen wir die Switches im Serverraum "
+                                     "2B-290. In dieser Zeit fällt das WLAN auf der gesamten "
+                                     "Ebene 2 aus.")
+    assert "SBa-F2-COR" in soft and "SBc-F2-COR" in soft       # the whole floor's Wi-Fi
+
+
+def test_a_postponement_with_no_works_for_now_lifts_the_closure(demo_map):
+    mon, decision = _after(demo_map, ("1A-108 教室 3月4日起装修，禁止进入。", "2025-03-03 08:00"),
+                           ("原定明天开始的1A-108教室装修因材料未到，推迟，暂不施工。下周1A-108正常上课。"
+                            "具体施工时间另行通知。", "2025-03-03 15:00"))
+    assert decision.relevant and not _hard_of(mon, demo_map)
+
+
+def test_a_window_from_a_clock_today_until_a_clock_on_a_later_day():
+    sent = datetime(2026, 9, 10, 7, 30)
+    for text in ("Strong wind is expected from 12:00 today until Friday morning 08:00.",
+                 "Closed from 12:00 today until Friday 08:00."):
+        assert time_window(text, sent, sent)[:2] == (datetime(2026, 9, 10, 12),
+                                                     datetime(2026, 9, 11, 8)), text
+    assert time_window("Closed from 14:00 today.", sent, sent)[:2] == (
+        datetime(2026, 9, 10, 14), datetime(2026, 9, 10, 23, 59, 59))

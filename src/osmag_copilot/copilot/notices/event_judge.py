@@ -61,7 +61,7 @@ _PARTY = re.compile(r"part(?:y|ies)|farewell|get together|feier|聚会|欢送|�
 # a closure said not to happen ('the kitchen will NOT be closed', '不会封闭', 'wird nicht gesperrt')
 _NOT_CLOSED = re.compile(r"\b(?:will|shall|wird|werden)\s+(?:\w+\s+)?(?:not|no longer|nicht|nicht "
                          r"mehr)\s+(?:be\s+)?(?:closed|blocked|locked|shut|gesperrt|geschlossen)|"
-                         r"(?:不会|不再)(?:封闭|关闭)")
+                         r"(?:不会|不再)(?:封闭|关闭)|(?:暂不|不再)(?:施工|装修|封闭)")
 # categories of works or events a notice can say hinder no one ('只在报告厅内部进行，不影响
 # 大厅和走道通行'); a closure or a ban it cannot
 _WORKS_ONLY = frozenset({"works", "renovation", "cleaning", "crowd"})
@@ -200,6 +200,12 @@ def _follow_up(sentence: str) -> bool:
                for c in _clauses(sentence)[1:])     # '工人要搬梯子进出，这段时间请勿进入，…'
 
 
+# a demonstrative of a time, not of a place ('in dieser Zeit', 'during these hours')
+_OF_TIME = re.compile(r"\b(?:diese[rnms]?|these|those|this|beide[nr]?|both)\s+(?:zeit|zeiten|time|"
+                      r"times|period|periods|hours|stunden|tage[n]?|days|week|weeks|woche[n]?|"
+                      r"zeitraum|days)\b")
+
+
 def _anaphora(read: List[Tuple[str, List[Mention]]], text: str,
               located: FrozenSet[str] = frozenset(),
               qualify: Optional[Callable[[str, List[Mention]], List[Mention]]] = None
@@ -214,7 +220,8 @@ def _anaphora(read: List[Tuple[str, List[Mention]]], text: str,
     for sentence, places in read:         # ('1C-101 报告厅布置考场：' then its times)
         low = _norm(sentence)
         words = set(low.split())
-        pointing = bool(_DEMONSTRATIVE & words)
+        pointing = bool(_DEMONSTRATIVE & set(_OF_TIME.sub(" ", low).split()))   # not 'in dieser
+        #                                                                           Zeit'
         if places and last and pointing and qualify is not None and \
                 all(p.kind == "floor" for p in places):
             places = qualify(sentence, list(last))   # 'on the 2nd floor of those two wings'
@@ -793,7 +800,12 @@ class EventJudge:
         if moved is None and correction and hard | soft and \
                 not ns.find(ns.ADDED, _norm(whole), asserted=False):
             old = self._restated(hard | soft, events)   # '更正：2A-201 施工改到周四'
-            if old is not None:
+            if old is not None and _NOT_CLOSED.search(compact(_norm(msg.text))):
+                lifted |= (hard | soft) & set(old.areas + old.soft_areas)   # '推迟，暂不
+                cues.append(f"{old.name} does not happen")                  # 施工': off
+                roles = [r for r in roles if r.role != "restricted"]
+                hard, soft, old = set(), set(), None
+            elif old is not None:
                 lifted |= (hard | soft) & set(old.areas + old.soft_areas)
                 cues.append(f"a new time for {old.name}")
         if old is not None:

@@ -356,7 +356,7 @@ ALARM_WORDS = re.compile(r"^(?:fire|alarms?|sirens?|brandalarm\w*|feueralarm|火
 # a notice correcting an earlier one ('Correction: …', '更正', 'Korrektur'): what it says
 # is not affected after all is no longer restricted
 CORRECTION = (r"correct(?:ion|ed|ing)", r"korrektur\w*", r"berichtigung\w*", r"korrigiert\w*",
-              "更正", "纠正", "修正")
+              "更正", "纠正", "修正", "补充通知", "补充说明", r"nachtrag", r"addendum")
 # a new time for something announced before ('postponed', 'Terminänderung', '改期'): read
 # like a correction; 'starts on Thursday instead' gives a time, not an alternative place
 RESCHEDULED = (r"postponed", r"rescheduled", r"brought forward", r"pushed back",

@@ -398,7 +398,10 @@ def english(text: str) -> str:
     t = re.sub(r"\bheute\b", " today ", t, flags=re.IGNORECASE)
     t = re.sub(r"(?<!guten )(?<!am )(?<!jeden )(?<!heute )\bmorgen\b", " tomorrow ", t,
                flags=re.IGNORECASE)           # not the greeting, not 'am Morgen': the morning
-    t = re.sub(r"(\d{1,2}:\d{2})\s+(tomorrow|the next day)(?:\s+morning)?", r" \2 \1 ", t,
+    t = re.sub(r"\b(from|after|since)\s+(\d{1,2}:\d{2})\s+(today|tonight|tomorrow)\b",
+               r" \3 \1 \2 ", t, flags=re.IGNORECASE)     # 'from 12:00 today': today from 12:00
+    t = re.sub(r"(\d{1,2}:\d{2})\s+(tomorrow|the next day)(?:\s+morning)?",
+               r" \2 \1 ", t,
                flags=re.IGNORECASE)                       # '04:00 tomorrow morning'
     t = re.sub(r"(^|[^\d\s:])(\s*)\bto\s+(?=\d{1,2}:\d{2})", r"\1\2 until ", t)   # '封闭至下午5点'
     weekday = "|".join(_WEEKDAYS)
