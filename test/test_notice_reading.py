@@ -2501,3 +2501,15 @@ def test_a_window_from_a_clock_today_until_a_clock_on_a_later_day():
                                                      datetime(2026, 9, 11, 8)), text
     assert time_window("Closed from 14:00 today.", sent, sent)[:2] == (
         datetime(2026, 9, 10, 14), datetime(2026, 9, 10, 23, 59, 59))
+
+
+# --- session 11, fourth round (tuned on test20 after it joined dev) -------------------
+def test_nothing_closed_no_alarm_and_a_ban_on_eating_restrict_nothing(demo_map):
+    for text in ("Just to be clear: Wednesday's fire drill is a tabletop exercise. There is no "
+                 "evacuation, the alarm will not sound and no rooms, corridors or stairwells "
+                 "will be closed.",
+                 "Reminder: eating is not allowed in the classroom 2A-208.",
+                 "Kurze Klarstellung: es gab Nachfragen zur Mail von gestern: Die Renovierung "
+                 "betrifft nur das Obergeschoss. 1A-103 ist nicht betroffen."):
+        decision, hard, _, _ = judged(demo_map, text)
+        assert not decision.relevant and not hard, text

@@ -392,7 +392,9 @@ REPORTED = DENIAL + (r"(?:it is|it was|was|were|has been) (?:said|claimed|report
                      "有消息说", "有消息称", "传言", "据传", "网传", "有人说",
                      r"(?:mail|e mail|message|notice|notification)s? (?:about|regarding)",
                      r"(?:yesterday|earlier|previous|last) s? (?:mail|e mail|message|notice)",
-                     "之前的通知", "昨天的通知", "此前通知", "上一条通知")
+                     "之前的通知", "昨天的通知", "此前通知", "上一条通知",
+                     r"(?:mail|e mail|nachricht|rundmail|mitteilung) von (?:gestern|heute morgen|"
+                     r"letzter woche)", r"nachfragen")
 # roles of a clause's places besides "restricted"
 # words of a day or time: a thing 'moved to Wednesday' is rescheduled, not relocated
 _DAY_WORDS = (r"monday|tuesday|wednesday|thursday|friday|saturday|sunday|tomorrow|today|"
@@ -443,9 +445,13 @@ KEPT_WITH_SERVICE = (CLOSURE, RENOVATION, SAFETY, PROHIBITION)
 # asserts its category
 _NEGATED_EN = re.compile(r"\b(?:not|no|nothing|never|nor|without|nicht|nichts|kein\w*|nie|"
                          r"(?:isn|aren|wasn|won|don|doesn|didn) t)\s+(?:\w+\s+)?$|"
-                         r"\b(?:nothing|nichts)\s+(?:\w+\s+){2}$")   # 'nothing inside is closed'
+                         r"\b(?:nothing|nichts)\s+(?:\w+\s+){2}$|"   # 'nothing inside is closed'
+                         # 'no rooms, corridors or stairwells will be closed'
+                         r"\bno\s+(?:\w+\s+){1,6}?(?:will|shall|is|are|gets?)\s+(?:be\s+)?$")
 # 'Gesperrt ist nichts.', 'gesperrt ist er nicht' (not '… nicht nur heute')
 _DENIED_AFTER = re.compile(r"^\s*(?:ist|sind|wird|werden|is|are)\s+(?:nichts|nothing)\b|"
+                           r"^\s*(?:will|shall|does|do)\s+not\s+(?:sound|go off|ring|happen|take "
+                           r"place)\b|"                                 # 'the alarm will not sound'
                            r"^\s*(?:ist|sind|wird|werden)\s+(?:\w+\s+){1,2}nicht\b(?!\s+nur)")
 _NEGATED_ZH = re.compile(r"(?:不|未|无需|没有|并未|不会|不再|不在|并不|非|不设|未设|不会设|无需设|不用|"
                          r"是否会?|是不是|有没有|会不会)$")     # a question: '是否封闭'
@@ -585,6 +591,9 @@ def read(text: str, blanked: str = "") -> Reading:
     if visitors:                        # 'the labs stay closed for visitors': not to staff
         cues.pop("closure", None)
         cues.pop("prohibition", None)
+    if "prohibition" in cues and _ACTIVITY_BAN.search(compact(text)):
+        cues.pop("prohibition")         # 'eating is not allowed in the classrooms', '禁止吸烟'
+        #                                 a ban on an activity there, not on passing
     return Reading(cues, service, end_cue(text), find(STAY_IN, text),
                    find(WEATHER.cues, text))
 
@@ -654,6 +663,12 @@ _REJECTED = re.compile(r"^\W*(?:(?:and|but|und|aber) )?(?:not|nicht|而不是|�
 # never one of those 'not affected' after it
 ONLY_AFFECTS = ("(?:只|仅)(?:会)?(?:影响|涉及|针对)", r"only (?:affects?|concerns?|involves?|applies to)",
                 r"betrifft nur", r"nur (?:\w+ ){1,4}betroffen")
+# a ban on an activity in a place, not on going there
+_ACTIVITY_BAN = re.compile(r"\b(?:eating|drinking|smoking|food|drinks|vaping|pets)\s+(?:and \w+ )?"
+                           r"(?:is|are)\s+(?:not allowed|prohibited|forbidden|banned)|"
+                           r"\b(?:no|kein\w*)\s+(?:eating|smoking|food|drinks|essen|rauchen)\b|"
+                           r"\b(?:essen|trinken|rauchen)\s+(?:\w+\s+){0,3}(?:verboten|untersagt|"
+                           r"nicht erlaubt)|(?:禁止|不得|请勿|严禁)(?:吸烟|抽烟|饮食|进食|吃东西|带食物)")
 # a question someone asked ('有老师询问周五E1大厅是否封闭', 'people asked whether …')
 _ASKED = re.compile(r"(?:问|询问)[^，。；]{0,20}(?:会不会|是否|是不是|有没有|吗)|"
                     r"\b(?:asked|asking|wondering|wondered) (?:whether|if)\b|"
