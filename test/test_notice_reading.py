@@ -2513,3 +2513,37 @@ def test_nothing_closed_no_alarm_and_a_ban_on_eating_restrict_nothing(demo_map):
                  "betrifft nur das Obergeschoss. 1A-103 ist nicht betroffen."):
         decision, hard, _, _ = judged(demo_map, text)
         assert not decision.relevant and not hard, text
+
+
+# --- session 11, fifth round (tuned on test21 after it joined dev) --------------------
+def test_a_building_by_a_letter_code_or_said_to_have_nothing_to_do_with_us_is_elsewhere(
+        demo_map):
+    for text in ("Im Gebäude A der Tongji-Universität ist der Aufzug vom 17. bis 19.10. "
+                 "gesperrt.",
+                 "FYI 别的楼的通知：Building SA 的二楼 corridor 10/17 封闭，和我们 SB 楼没关系。"):
+        decision, hard, _, _ = judged(demo_map, text)
+        assert not decision.relevant and not hard, text
+    _, hard, _, _ = judged(demo_map, "Building SB: the lobby is closed today.")
+    assert hard == {"SB-F1-LOBBY"}                      # the map's own code
+
+
+def test_a_labs_robots_or_team_are_no_place(demo_map):
+    _, hard, _, _ = judged(demo_map, "Room 2A-203 is closed on Sunday from 8:00 to 18:00 while "
+                                     "the Robotics Lab robots are moved in. Please keep out.")
+    assert hard == {"SBa-F2-03"}
+
+
+def test_a_forward_that_points_below_and_confusion_avoided(demo_map):
+    decision, hard, _, _ = judged(demo_map, "FYI, see below. The kitchen next door (1C-108) is "
+                                            "fine.\n\n---------- Forwarded message ----------\n"
+                                            "Room 1C-107 is sealed today after a spill. Do not "
+                                            "enter the room.")
+    assert decision.relevant and hard == {"SBc-F1-07"}
+    _, _, soft, _ = judged(demo_map, "Just to avoid confusion: the mould issue is only in "
+                                     "1A-101 today. 1A-103 next door is fine and open as "
+                                     "usual.")
+    assert not soft                                   # nothing asked to be avoided
+    _, _, soft, _ = judged(demo_map, "Wegen Starkregens bitte heute bis 22:00 Uhr alle "
+                                     "Außenbereiche rund um das Gebäude meiden.")
+    assert soft and all(demo_map.areas[a].area_type.value == "outside"
+                        for a in demo_map.leaf_ids if demo_map.display(a) in soft)

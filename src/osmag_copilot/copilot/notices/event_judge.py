@@ -440,6 +440,10 @@ def _people_of(clause: str, m: Mention) -> bool:
     if at is not None and m.kind == "occupant" and \
             re.search(r"(?:\b(?:for|fuer)|[为给替帮])\s*$", text[:at.start()]):
         return True                   # '为 Fujing Xie 老师搬运': the person served, not a place
+    if at is not None and m.kind in ("occupant", "name") and re.match(
+            r"\s*(?:s\s+)?(?:robots?|team|members|group|students|staff|people|colleagues|"
+            r"equipment|mitglieder|gruppe|roboter)\b", text[at.end():]):
+        return True                   # 'while the Mars Lab robots are moved in': its people
     return at is not None and bool(_PEOPLE_ZH.match(re.sub(r"\s+", "", text[at.end():])))
 
 
@@ -476,6 +480,11 @@ def _open_but_avoid(sentence: str, clause: str) -> bool:
     reading = ns.read(_norm(_BUT.sub("", rest)))
     asked = {"crowd", "avoidance"} & set(reading.cues)
     return reading.effect_of(False)[0] == ns.SOFT and bool(asked)
+
+
+# a forward pointing at the message it carries ('FYI, see below', 'siehe unten', '见下')
+_SEE_BELOW = re.compile(r"\bsee (?:below|the (?:mail|message) below)\b|\bsiehe unten\b|"
+                        r"见下|如下所示|详见下方", re.IGNORECASE)
 
 
 def newest_part(text: str) -> str:
@@ -1025,6 +1034,8 @@ class EventJudge:
         the corridor is closed'), when it names a place of this map; else the quoted
         message is its subject ('FYI, see below')."""
         own = newest_part(text)
+        if _SEE_BELOW.search(own):     # 'FYI, see below. The lab next door is fine.': the
+            return text                # forwarded message is what the notice is about
         return own if own != text and find_mentions(self.lexicon, own) else text
 
     def _foreign(self, blanked: str) -> Optional[str]:
@@ -1251,6 +1262,9 @@ class EventJudge:
         elsewhere."""
         codes = re.findall(r"\b([a-z]\d+) ?(?:楼|号楼|building|gebaeude)|"
                            r"\b(?:building|gebaeude) ([a-z]\d+)\b", low)
+        codes += re.findall(r"\b()(?:[Bb]uilding|[Gg]eb(?:ä|ae)ude) ([A-Z]{1,3}\d*)\b",
+                            clause)                   # 'Building SA', 'im Gebäude A'
+        codes = [(a.lower(), b.lower()) for a, b in codes]
         named = {a or b for a, b in codes}
         return bool(named) and not named & self.codes or \
             ns.other_school(clause, self.profile.site_names + tuple(self.codes),

@@ -52,8 +52,8 @@ USAGE_WORDS: Tuple[Tuple[str, ...], ...] = (
 NAME_CODES = {"wr": "toilet", "mr": "toilet", "wc": "toilet", "bal": "balcony",
               "cor": "corridor", "shower": "shower"}
 OUTDOOR_WORDS = ("outdoor area", "outdoor areas", "outdoors", "室外", "室外区域", "户外",
-                 "楼外", "aussengelaende", "aussenbereich", "im freien", "the grounds",
-                 "campus grounds", "school grounds", "gelaende", "campusgelaende")
+                 "楼外", "aussengelaende", "aussenbereich", "aussenbereiche", "im freien",
+                 "the grounds", "campus grounds", "school grounds", "gelaende", "campusgelaende")
 _CN_NUM = {"一": 1, "二": 2, "两": 2, "三": 3, "四": 4, "五": 5, "六": 6, "首": 1, "七": 7,
            "八": 8, "九": 9, "十": 10}
 _DE_ORD = {"erste": 1, "zweite": 2, "dritte": 3, "vierte": 4}

@@ -109,7 +109,8 @@ CLEANING = Category("cleaning", SOFT, (
     r"clean\w*", r"wax\w*", r"polish\w*", r"mop\w*", r"wet floors?",
     r"wet(?! labs?\b| laborator\w*)", r"slippery"))          # not the wet labs
 AVOIDANCE = Category("avoidance", SOFT, (
-    r"avoid\w*", r"refrain\w*", r"stay clear", r"keep clear", r"minimi[sz]e",
+    r"avoid\w*(?! (?:any )?(?:confusion|misunderstandings?|doubts?))",   # not 'to avoid confusion'
+    r"refrain\w*", r"stay clear", r"keep clear", r"minimi[sz]e",
     r"(?:partly|partially) (?:block|obstruct)\w*",          # 'boxes will partly block it'
     r"only (?:if|when) (?:you )?(?:have to|must|really need to|(?:it is )?necessary)",
     r"(?:do not|don t) (?:linger|loiter|gather|hang around)",
@@ -775,7 +776,8 @@ def own_building_unaffected(text: str, site_names: Tuple[str, ...]) -> Optional[
                   rf"\b(?:{own})[ -]?(?:gebaeude|building) (?:ist|bleibt|is|remains|stays) "
                   r"(?:davon )?(?:nicht|not|un)\w*", text)
     if m is None:
-        m = re.search(rf"与(?:本楼|我院|我们|{own})[^，。；]{{0,8}}无关|(?:不涉及|不影响)(?:本楼|我们楼|我院)|"
+        m = re.search(rf"(?:与|和|跟)(?:本楼|我院|我们|{own})[^，。；]{{0,8}}(?:无关|没关系|没有关系)|"
+                      rf"(?:不涉及|不影响)(?:本楼|我们楼|我院)|"
                       rf"(?:本楼|(?:{own})[^，。；]{{0,4}}楼)(?:均|都)?不受影响", joined)
     return m.group(0) if m else None
 
