@@ -2525,6 +2525,9 @@ def test_a_building_by_a_letter_code_or_said_to_have_nothing_to_do_with_us_is_el
         assert not decision.relevant and not hard, text
     _, hard, _, _ = judged(demo_map, "Building SB: the lobby is closed today.")
     assert hard == {"SB-F1-LOBBY"}                      # the map's own code
+    _, _, soft, _ = judged(demo_map, "The IT team upgrades the wireless access in SIST Building "
+                                     "B sector on Friday; the wireless access will be affected.")
+    assert "SBb-F1-COR" in soft                         # a sector of the building, not one
 
 
 def test_a_labs_robots_or_team_are_no_place(demo_map):

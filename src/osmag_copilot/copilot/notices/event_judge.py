@@ -482,6 +482,9 @@ def _open_but_avoid(sentence: str, clause: str) -> bool:
     return reading.effect_of(False)[0] == ns.SOFT and bool(asked)
 
 
+# a building named by a letter code ('Building SA', 'im Gebäude A'; not 'Building B sector')
+_LETTER_BUILDING = re.compile(r"\b(?:[Bb]uilding|[Gg]eb(?:ä|ae)ude) ([A-Z]{1,3}\d*)\b"
+                              r"(?!\s*(?:[Ss]ector|[Ss]ektor|[Ww]ing|[Bb]ereich|区))")
 # a forward pointing at the message it carries ('FYI, see below', 'siehe unten', '见下')
 _SEE_BELOW = re.compile(r"\bsee (?:below|the (?:mail|message) below)\b|\bsiehe unten\b|"
                         r"见下|如下所示|详见下方", re.IGNORECASE)
@@ -1262,8 +1265,10 @@ class EventJudge:
         elsewhere."""
         codes = re.findall(r"\b([a-z]\d+) ?(?:楼|号楼|building|gebaeude)|"
                            r"\b(?:building|gebaeude) ([a-z]\d+)\b", low)
-        codes += re.findall(r"\b()(?:[Bb]uilding|[Gg]eb(?:ä|ae)ude) ([A-Z]{1,3}\d*)\b",
-                            clause)                   # 'Building SA', 'im Gebäude A'
+        own = [n.lower() for n in self.profile.site_names]
+        codes += [("", m.group(1)) for m in _LETTER_BUILDING.finditer(clause)   # 'Building
+                  if not any(n in clause[max(0, m.start() - 24):m.start()].lower()  # SA', not
+                             for n in own)]                  # 'SIST Building B sector'
         codes = [(a.lower(), b.lower()) for a, b in codes]
         named = {a or b for a, b in codes}
         return bool(named) and not named & self.codes or \
