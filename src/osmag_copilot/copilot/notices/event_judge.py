@@ -175,9 +175,8 @@ def _restricted_roles(place: str, hard: Set[str], soft: Set[str], category: str
 
 
 _TIME_WORDS = frozenset({"von", "bis", "ab", "am", "um", "uhr", "from", "to", "until", "till",
-                         "on", "at", "montag", "dienstag", "mittwoch", "donnerstag", "freitag",
-                         "samstag", "sonntag", "monday", "tuesday", "wednesday", "thursday",
-                         "friday", "saturday", "sunday", "today", "tomorrow", "heute", "morgen"})
+                         "on", "at", "today", "tomorrow", "heute", "morgen",
+                         *ns.WEEKDAYS})
 
 
 def _follow_up(sentence: str) -> bool:
@@ -203,7 +202,7 @@ def _follow_up(sentence: str) -> bool:
 # a demonstrative of a time, not of a place ('in dieser Zeit', 'during these hours')
 _OF_TIME = re.compile(r"\b(?:diese[rnms]?|these|those|this|beide[nr]?|both)\s+(?:zeit|zeiten|time|"
                       r"times|period|periods|hours|stunden|tage[n]?|days|week|weeks|woche[n]?|"
-                      r"zeitraum|days)\b")
+                      r"zeitraum)\b")
 
 
 def _anaphora(read: List[Tuple[str, List[Mention]]], text: str,
@@ -312,6 +311,14 @@ def _named_in(low: str, places: Sequence[Mention]) -> List[Mention]:
     """The places whose phrase a normalised clause holds as whole words."""
     padded = f" {low} "
     return [p for p in places if p.phrase and f" {p.phrase} " in padded]
+
+
+def _beside_a_service(said: str, clause: str) -> bool:
+    """Whether the comma-separated part of ``said`` holding ``clause`` names a service
+    ('hot water in the kitchen and the washrooms … suspended': the clause is the service's)."""
+    part = next((seg for seg in re.split(r"[，,；;]", said)
+                 if seg.strip() and clause.strip() and clause.strip() in seg), None)
+    return part is not None and ns.read(_norm(part)).service is not None
 
 
 def _shared_out(parts: List[Tuple[str, List[Mention]]]) -> List[Tuple[str, List[Mention]]]:
@@ -1308,9 +1315,7 @@ class EventJudge:
                 != len(owned):
             return self._restrictions(sentence, places, reading)
         readings = [ns.read(_norm(c), _blank(c, ps)) for c, ps in parts]
-        segments = [seg for seg in re.split(r"[，,；;]", said) if seg.strip()]
-        apart = [r.service or next((ns.read(_norm(seg)).service for seg in segments
-                                    if c.strip() and c.strip() in seg), None) is None
+        apart = [bool(r.service) or not _beside_a_service(said, c)
                  for (c, _), r in zip(parts, readings)]
         if not all(r.effect_of(False)[0] and ok or r.service and (
                 ns.find(ns.NETWORK, r.service) or not r.effect_of(False)[0])

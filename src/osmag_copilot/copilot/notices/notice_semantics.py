@@ -358,11 +358,15 @@ ALARM_WORDS = re.compile(r"^(?:fire|alarms?|sirens?|brandalarm\w*|feueralarm|火
 # is not affected after all is no longer restricted
 CORRECTION = (r"correct(?:ion|ed|ing)", r"korrektur\w*", r"berichtigung\w*", r"korrigiert\w*",
               "更正", "纠正", "修正", "补充通知", "补充说明", r"nachtrag", r"addendum")
+# the weekdays, in English and German (folded), for the patterns of days below
+_WEEKDAYS_EN = "monday|tuesday|wednesday|thursday|friday|saturday|sunday"
+_WEEKDAYS_DE = "montag|dienstag|mittwoch|donnerstag|freitag|samstag|sonntag"
+WEEKDAYS = frozenset(f"{_WEEKDAYS_EN}|{_WEEKDAYS_DE}".split("|"))
 # a new time for something announced before ('postponed', 'Terminänderung', '改期'): read
 # like a correction; 'starts on Thursday instead' gives a time, not an alternative place
 RESCHEDULED = (r"postponed", r"rescheduled", r"brought forward", r"pushed back",
-               r"(?:moved|shifted|changed) to (?:the )?(?:next )?(?:monday|tuesday|wednesday|"
-               r"thursday|friday|saturday|sunday|tomorrow|next week)\b",
+               rf"(?:moved|shifted|changed) to (?:the )?(?:next )?(?:{_WEEKDAYS_EN}|tomorrow|"
+               r"next week)\b",
                r"(?:is|are) now (?:scheduled|planned|set) for", r"new (?:date|time)\b",
                r"(?:schedule|time|date) change", r"change of (?:schedule|time|date)",
                r"(?:termin|zeit)aenderung\w*", r"verschoben", r"vorverlegt", r"verlaengert",
@@ -370,9 +374,8 @@ RESCHEDULED = (r"postponed", r"rescheduled", r"brought forward", r"pushed back",
                "改期", "延期", "推迟", "延后", "顺延", "提前到", "提前至", "时间调整", "时间变更",
                "时间更改", "时间有变")
 _TIME_INSTEAD = re.compile(r"\b(?:start|begin|end|finish|take place|taking place|held|last|"
-                           r"open|clos)\w*(?: \w+){0,5}? (?:\d+|monday|tuesday|wednesday|"
-                           r"thursday|friday|saturday|sunday|today|tomorrow|tonight|morning|"
-                           r"afternoon|evening|night)(?: \w+){0,3}? instead\b")
+                           rf"open|clos)\w*(?: \w+){{0,5}}? (?:\d+|{_WEEKDAYS_EN}|today|tomorrow|"
+                           r"tonight|morning|afternoon|evening|night)(?: \w+){0,3}? instead\b")
 # works said not to hinder anyone ('灯具更换（不影响通行）', 'the works do not affect access')
 PASSAGE_UNAFFECTED = ("不影响[^，。；]{0,12}?(?:通行|使用)", "(?:无需|不需要|不用|不必)绕行",
                       "通行(?:均|都)?不受(?:任何)?影响", r"no need to (?:avoid|detour|go around|reroute)",
@@ -398,9 +401,8 @@ REPORTED = DENIAL + (r"(?:it is|it was|was|were|has been) (?:said|claimed|report
                      r"letzter woche)", r"nachfragen")
 # roles of a clause's places besides "restricted"
 # words of a day or time: a thing 'moved to Wednesday' is rescheduled, not relocated
-_DAY_WORDS = (r"monday|tuesday|wednesday|thursday|friday|saturday|sunday|tomorrow|today|"
-              r"tonight|next|later|\d+\b|montag|dienstag|mittwoch|donnerstag|freitag|samstag|"
-              r"sonntag|morgen|naechste\w*|januar|februar|maerz|january|february|march|april|"
+_DAY_WORDS = (_WEEKDAYS_EN + r"|tomorrow|today|tonight|next|later|\d+\b|" + _WEEKDAYS_DE +
+              r"|morgen|naechste\w*|januar|februar|maerz|january|february|march|april|"
               r"may|june|july|august|september|october|november|december")
 _DAY_WORDS_ZH = r"\s?(?:周|星期|礼拜|下周|明天|后天|今天|今晚|明晚|下午|上午|晚上|[0-9一二三四五六七八九十]+\s?[月日号点:：])"
 ALTERNATIVE = (r"instead(?! of (?:the |in the )?(?:morning|afternoon|evening|night|weekend|"
@@ -677,8 +679,7 @@ _ASKED = re.compile(r"(?:问|询问)[^，。；]{0,20}(?:会不会|是否|是不
 
 
 # a day or clock a move goes to ('to Thursday', '改到周四', '7 May', '22:00')
-_NEW_DAY = re.compile(r"(?:monday|tuesday|wednesday|thursday|friday|saturday|sunday|tomorrow|"
-                      r"tonight|montag|dienstag|mittwoch|donnerstag|freitag|samstag|sonntag|"
+_NEW_DAY = re.compile(rf"(?:{_WEEKDAYS_EN}|tomorrow|tonight|{_WEEKDAYS_DE}|"
                       r"周[一二三四五六日天]|星期|明天|后天|今晚|\d{1,2}\s*(?:月\s*\d{1,2}|日|号)|"
                       r"\d{1,2} \d{2}\b|\d{1,2} (?:january|february|march|april|may|june|july|"
                       r"august|september|october|november|december))")
