@@ -138,3 +138,20 @@ def test_a_suggested_goal_area_runs_a_mission(two_kitchens):
     assert res.error_code is ErrorCode.GOAL_NOT_UNDERSTOOD and "way-7" in res.message
     res = cp.run("", Here(), goal_area="way-7")
     assert res.success and res.goal_area == "-7", res.message
+
+
+def test_english_and_german_usage_names_ground_chinese_named_rooms(tmp_path):
+    """'the lecture hall', 'Hörsaal', 'the boiled-water room': the kinds of the map's Chinese
+    names (报告厅, 开水间), in any language the building uses (issue 22)."""
+    from osmag_copilot.copilot.passage_cost import ground_goal
+    b = _Map()
+    b.area("-2", "COR", rect(0, 0, 30, 3), kind="corridor")
+    b.area("-1", "开水间", rect(0, 3, 5, 8))
+    b.area("-3", "E1a-F1-01 报告厅（363人）", rect(10, 3, 20, 8))
+    b.door("-30", "-1", "-2", (1.5, 3), (3.5, 3))
+    b.door("-31", "-3", "-2", (11.5, 3), (13.5, 3))
+    m = b.load(tmp_path)
+    for text, goal in (("Deliver the chairs to the lecture hall.", "-3"),
+                       ("Bitte zum Hörsaal bringen.", "-3"),
+                       ("Bring this kettle to the boiled-water room.", "-1")):
+        assert ground_goal(m, text).goal_area == goal, text

@@ -2550,3 +2550,128 @@ def test_a_forward_that_points_below_and_confusion_avoided(demo_map):
                                      "Außenbereiche rund um das Gebäude meiden.")
     assert soft and all(demo_map.areas[a].area_type.value == "outside"
                         for a in demo_map.leaf_ids if demo_map.display(a) in soft)
+
+
+# --- session 12, first round (tuned on test22 after it joined dev) --------------------
+def test_does_not_affect_and_business_as_usual_keep_places_open(demo_map):
+    for text in ("Note: the inspection of the stairwell C does NOT affect the lobby or the "
+                 "meeting room 1B-103. Deliveries there go ahead as normal.",
+                 "Zur Info: die Wartung im Keller betrifft uns nicht, der Flur im A-Sektor ist "
+                 "ganz normal nutzbar."):
+        decision, hard, soft, _ = judged(demo_map, text)
+        assert "SB-F1-LOBBY" not in hard | soft and "SBb-F1-03" not in hard | soft, text
+    _, hard, _, _ = judged(demo_map, "2A-201、2A-202 本周施工封闭，禁止入内。旁边的会议室 2A-203 "
+                                     "正常办公。")
+    assert hard == {"SBa-F2-01", "SBa-F2-02"}
+
+
+def test_a_correction_saying_every_place_is_unaffected_lifts_them_without_a_new_time(
+        demo_map):
+    mon, decision = _after(demo_map,
+                           ("Morgen (Dienstag) werden im Flur des A-Sektors im EG Lampen "
+                            "getauscht; der Flur ist von 9 bis 12 Uhr gesperrt.",
+                            "2025-03-03 08:00"),
+                           ("Korrektur: Die Lampen werden doch nicht im Flur getauscht, "
+                            "sondern im Keller. Der Flur im A-Sektor im EG ist am Dienstag "
+                            "also ganz normal nutzbar.", "2025-03-03 12:00"))
+    assert not _hard_of(mon, demo_map) and decision.relevant and "lifted" in decision.reason
+
+
+def test_a_reopening_is_not_closed_again_by_its_explanation(demo_map):
+    mon, _ = _after(demo_map, ("Room 2C-206 is closed until further notice after a smell of "
+                               "gas.", "2025-03-03 08:00"),
+                    ("2C-206 reopened\nFacilities checked the lab: it was a broken bottle "
+                     "of cleaning agent, no leak. The lab is open again.",
+                     "2025-03-03 11:00"))
+    assert not _hard_of(mon, demo_map)
+    mon, _ = _after(demo_map, ("The lobby is closed from 9:00 to 12:00 for a delegation.",
+                               "2025-03-03 08:00"),
+                    ("Die Lobby ist ab sofort wieder für alle offen. Der Besprechungsraum "
+                     "1B-103 bleibt bis 14 Uhr gesperrt.", "2025-03-03 10:30"))
+    assert _hard_of(mon, demo_map) == {"SBb-F1-03"}
+
+
+def test_a_hedged_ban_is_soft_and_stored_material_is_no_works(demo_map):
+    _, hard, soft, _ = judged(demo_map, "下午保洁给A区一楼走廊打蜡，机器人最好也别从那边过。")
+    assert not hard and soft == {"SBa-F1-COR"}
+    _, hard, soft, _ = judged(demo_map, "2A-206 本周装修封闭。施工材料会放在A区二楼走廊，经过该走廊"
+                                        "请尽量绕行。")
+    assert hard == {"SBa-F2-06"} and "SBa-F2-COR" in soft
+
+
+def test_a_room_named_beside_a_kind_it_is_not_tagged_with_is_that_room(demo_map):
+    msg = parse_message("n", "明天上午 2A-201 VIP会议室有接待，会议室全程封闭，请勿进入。",
+                        "2025-03-03 08:00", "明早VIP会议室封闭")
+    mon = NavigationEventMonitor(demo_map, EventJudge(PlaceLexicon(demo_map)), now=SENT)
+    mon.receive(msg)
+    assert _hard_of(mon, demo_map) == {"SBa-F2-01"}    # not the map's meeting rooms
+
+
+def test_what_a_room_is_made_into_is_no_place(demo_map):
+    for text in ("Raum 2A-206 wird diese Woche zu einem Besprechungsraum umgebaut und ist "
+                 "gesperrt.",
+                 "为建设会议室，2A-206 本周改造施工，禁止入内。"):
+        _, hard, _, _ = judged(demo_map, text)
+        assert hard == {"SBa-F2-06"}, text
+
+
+def test_sealed_in_german_and_a_condition_to_be_checked_is_an_open_end(demo_map):
+    _, hard, _, _ = judged(demo_map, "Der Besprechungsraum 1B-103 wird heute versiegelt.")
+    assert hard == {"SBb-F1-03"}
+    assert time_window("即刻起封闭，待安全处检查后再开放。", SENT, SENT)[1] - SENT >= FURTHER_NOTICE
+    assert time_window("Closed until the safety office has checked it.", SENT, SENT)[1] - \
+        SENT >= FURTHER_NOTICE
+
+
+def test_anywhere_on_a_floor_means_the_floor_and_or_use_is_the_alternative(demo_map):
+    _, _, soft, _ = judged(demo_map, "On Wednesday 20:00-23:00 there will be no Wi-Fi anywhere "
+                                     "on the second floor.")
+    assert {"SBa-F2-COR", "SBc-F2-COR", "SBb-F2-01"} <= soft
+    _, hard, _, _ = judged(demo_map, "SB-E2-F1 电梯今天停运。上下楼请走楼梯，或使用大厅的 "
+                                     "SB-E1-F1 电梯。")
+    assert hard == {"SB-E2-F1"}
+
+
+def test_a_demonstrative_in_another_language_points_back_and_a_time_line_counts(demo_map):
+    _, _, soft, _ = judged(demo_map, "明天 10:00-11:30 IT 要换 A区一楼走廊的 Wi-Fi AP，那段 "
+                                     "corridor signal 会断，robots should avoid it.")
+    assert soft == {"SBa-F1-COR"}
+    _, _, _, events = judged(demo_map, "Career fair\nTime: Wed 5 March, 10:00-16:00\nThe lobby "
+                                       "will be very crowded, please avoid it.")
+    assert (events[0].start, events[0].end) == (datetime(2025, 3, 5, 10), datetime(2025, 3, 5, 16))
+
+
+def test_an_end_lifts_not_the_rooms_said_to_be_the_only_ones_used(demo_map):
+    mon, _ = _after(demo_map, ("明天 8:00-10:00 2A-201、2A-202、2A-204、2A-206 作为考场，禁止入内。",
+                               "2025-03-03 08:00"),
+                    ("考场调整：明天只使用2A-201、2A-202两间，2A-204、2A-206取消考场安排，正常使用。",
+                     "2025-03-03 09:00"))
+    assert _hard_of(mon, demo_map) == {"SBa-F2-01", "SBa-F2-02"}
+
+
+def test_a_sector_with_its_parts_in_brackets_is_meant_whole_and_a_code_is_no_sector(demo_map,
+                                                                                   paper_map):
+    _, hard, _, _ = judged(demo_map, "周六全天二楼C区（含走廊、各办公室、实验室）封闭，请勿进入。")
+    assert {"SBc-F2-COR", "SBc-F2-04", "SBc-F2-08", "SB-STC-F2"} <= hard
+    assert not any(a.startswith(("SBa", "SBb")) for a in hard)
+    _, hard, _, _ = judged(paper_map, "Both balconies of the B sector (E1b-F1-BAL and "
+                                      "E1b-F2-BAL) are closed today.")
+    assert hard == {"E1b-F1-BAL", "E1b-F2-BAL"}
+
+
+def test_a_word_defined_as_rooms_is_them_later_and_a_start_clock_runs_to_the_event_end(
+        demo_map):
+    _, hard, _, events = judged(demo_map, "期中考试 3月5日 13:30-15:30 举行，考场为2A-201、"
+                                          "2A-202。\n考场自13:00起封闭，其他人员请勿进入。")
+    assert hard == {"SBa-F2-01", "SBa-F2-02"}
+    assert (events[0].start, events[0].end) == (datetime(2025, 3, 5, 13),
+                                                 datetime(2025, 3, 5, 15, 30))
+
+
+def test_a_polite_request_about_a_drills_route_is_soft(demo_map):
+    _, hard, soft, _ = judged(demo_map, "周五 15:00-15:30 消防演练。疏散人流主要经过一楼A区走廊，"
+                                        "期间请尽量不要在该走廊运送物品。")
+    assert "SBa-F1-COR" in soft and "SBa-F1-COR" not in hard
+    _, hard, _, _ = judged(demo_map, "周五 15:00-15:30 消防演练。疏散人流经过一楼A区走廊，"
+                                     "期间请不要在该走廊停留。")
+    assert "SBa-F1-COR" in hard                          # no hedge: the drill's hazard holds

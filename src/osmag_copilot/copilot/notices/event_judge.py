@@ -29,7 +29,7 @@ from .profile import RobotProfile
 from .extent import (ALL_FLOORS, BETWEEN, PARITY, PART_NOUNS, PLACE_NOUNS, WHOLE, by_parity,
                      floor_qualifiers, qualify_floors, scope_areas, sector_qualifies,
                      sectors_of)
-from .references import (apposed, each_of_part, learn_references, listed, moved_to,
+from .references import (APPOSED, apposed, each_of_part, learn_references, listed, moved_to,
                          resolve_references)
 from .landmarks import (PREPOSITION_NAMES, in_front, landmarks, name_parts, nearest, part_by,
                         part_of)
@@ -42,8 +42,9 @@ UNIVERSAL = r"\b(?:the )?(?:whole|entire) building\b|\b(?:all|every) (?:areas?|r
 
 
 def _body(text: str) -> str:
-    """The text without its header lines (send time, date, time)."""
-    return re.sub(r"^\s*(?:send time|date|time|subject)\s*:.*$", " ", text,
+    """The text without its mail header lines (send time, date, subject); a 'Time:' line
+    is the event's ('Time: Thu Nov 5, 10:00-16:00'), kept."""
+    return re.sub(r"^\s*(?:send time|date|subject)\s*:.*$", " ", text,
                   flags=re.IGNORECASE | re.MULTILINE)
 
 
@@ -140,7 +141,10 @@ _DEMONSTRATIVE = {"these", "those", "both", "beide", "beiden", "diese", "dieser"
                   "上述", "这些", "这两个", "那两个"}
 # 'other' of a use, not of places ('closed to any other use')
 _OTHER_USE = re.compile(r"\b(?:any|all|every) other (?:use|uses|purpose|purposes|events?|"
-                        r"bookings?|activities)\b|\bandere\w* (?:nutzung\w*|zwecke\w*)\b")
+                        r"bookings?|activities)\b|\bandere\w* (?:nutzung\w*|zwecke\w*)\b|"
+                        r"\bother (?:people|persons|visitors|staff|students)\b|"   # of people
+                        r"\bandere\w* (?:personen|leute|besucher\w*)\b|"
+                        r"(?:其他|其它) ?(?:人员|人|同学|老师|师生)")
 # words of a sentence about the places other than those named before ('the other two stay
 # closed', '其余房间照常'): it does not refer back to them
 _OTHERS = {"other", "others", "remaining", "rest", "übrigen", "uebrigen", "anderen", "其余",
@@ -205,6 +209,27 @@ _OF_TIME = re.compile(r"\b(?:diese[rnms]?|these|those|this|beide[nr]?|both)\s+(?
                       r"zeitraum)\b")
 
 
+# a word defined as the rooms named after it ('考场为1B-101、1B-103', 'exam rooms are
+# 1A-101 and 1A-102', 'Prüfungsräume: 1A-101, 1A-102'): a later sentence opening with it
+# means them
+_DEFINES = re.compile(r"(?P<zh>[\u4e00-\u9fff]{2,4}?)(?:为|是|设在|安排在)\s*[A-Za-z]?\d?[A-Za-z]?-?\d|"
+                      r"\b(?P<en>[A-Za-z]+ (?:rooms?|venues?|halls?))\s*(?:are|is|will be|:)\s*"
+                      r"(?:in\s+)?(?:rooms?\s+)?[0-9A-Za-z]{1,3}-\d|"
+                      r"\b(?P<de>\w+(?:räume|raeume|raum|säle|saele|saal))\s*(?:sind|ist|:)\s*"
+                      r"(?:\w+\s+)?[0-9A-Za-z]{1,3}-\d", re.IGNORECASE)
+
+
+def _defined_word(sentence: str) -> Optional[str]:
+    """The word a sentence defines as the rooms it names, if any."""
+    m = _DEFINES.search(sentence)
+    return (m.group("zh") or m.group("en") or m.group("de")).lower() if m else None
+
+
+def _opens_with(sentence: str, word: str) -> bool:
+    """Whether a sentence speaks first of ``word`` (within its first few words)."""
+    return word in sentence.lower()[:len(word) + 8]
+
+
 def _anaphora(read: List[Tuple[str, List[Mention]]], text: str,
               located: FrozenSet[str] = frozenset(),
               qualify: Optional[Callable[[str, List[Mention]], List[Mention]]] = None
@@ -215,6 +240,7 @@ def _anaphora(read: List[Tuple[str, List[Mention]]], text: str,
     there) does not refer back."""
     out: List[Tuple[str, List[Mention]]] = []
     last: List[Mention] = []
+    defined: Optional[str] = None         # a word the sentence before defined ('考场为 1B-101')
     opened = False                        # the sentence before ends with a colon: a header
     for sentence, places in read:         # ('1C-101 报告厅布置考场：' then its times)
         low = _norm(sentence)
@@ -225,9 +251,10 @@ def _anaphora(read: List[Tuple[str, List[Mention]]], text: str,
                 all(p.kind == "floor" for p in places):
             places = qualify(sentence, list(last))   # 'on the 2nd floor of those two wings'
         if places:
-            last = places
+            last, defined = places, _defined_word(sentence)
         elif last and not ITEM.match(sentence) and \
                 (_ANAPHORA & words or _follow_up(sentence) or
+                 defined and _opens_with(sentence, defined) or
                  opened and ns.restricting_cue(low)) and \
                 not _OTHERS & set(_OTHER_USE.sub(" ", low).split()) and \
                 sentence not in located and \
@@ -249,6 +276,38 @@ def _anaphora(read: List[Tuple[str, List[Mention]]], text: str,
         if re.search(r"\n\s*$", sentence):
             last = []
     return out
+
+
+# the categories that close or ban by themselves (a later polite request does not soften
+# them; it softens an event such as a drill's flow or a crowd), and the words of a polite
+# request ('请尽量不要', 'if possible', 'nach Möglichkeit')
+_BANS = frozenset({"closure", "prohibition"})
+_HEDGED = re.compile(r"尽量|最好|非必要|如非必要|\bif (?:at all )?possible\b|\bwhere possible\b|"
+                     r"\btry (?:not )?to\b|\bif you can\b|\bmoeglichst\b|"
+                     r"\bnach moeglichkeit\b|\bwenn moeglich\b")
+
+
+def _taught_by_body(roles: List[PlaceRole], summary: List[PlaceRole],
+                    refs: Dict[str, FrozenSet[str]]) -> List[PlaceRole]:
+    """A kind word the subject restricts that the body then names in apposition to a
+    precise place ('明早VIP会议室封闭' over '1B-109 VIP会议室有接待'): that place only."""
+    heads = {id(r) for r in summary if r.kind in ("usage", "alias")}
+    out = []
+    for r in roles:
+        meant = refs.get(APPOSED + r.place) if id(r) in heads else None
+        if meant and not meant >= set(r.areas):
+            r = replace(r, areas=tuple(sorted(meant)))
+        out.append(r)
+    return out
+
+
+def _strengths(roles: List[PlaceRole]) -> Tuple[Set[str], Set[str]]:
+    """The hard and the soft places of the restricted roles (a place hard once is hard)."""
+    hard = {a for r in roles if r.role == "restricted" and r.strength == ns.HARD
+            for a in r.areas}
+    soft = {a for r in roles if r.role == "restricted" and r.strength == ns.SOFT
+            for a in r.areas} - hard
+    return hard, soft
 
 
 def _narrowed_in_notice(read: List[Tuple[str, List[Mention]]]
@@ -313,6 +372,19 @@ def _named_in(low: str, places: Sequence[Mention]) -> List[Mention]:
     return [p for p in places if p.phrase and f" {p.phrase} " in padded]
 
 
+# a clause saying only these places are (still) used ('只使用E2-F1-13、E2-F1-14两间教室',
+# 'only 1A-101 and 1A-102 will be used', 'nur noch 1A-101 wird genutzt'): kept, not ended
+_ONLY_USED = re.compile(r"(?:只|仅)(?:使用|用|保留|安排)|\bonly\b[^,;.]{0,40}\b(?:used|needed|kept)\b|"
+                        r"\bnur (?:noch )?[^,;.]{0,40}\b(?:genutzt|benutzt|gebraucht)\b")
+
+
+def _without_only_used(sentence: str, places: List[Mention]) -> List[Mention]:
+    """An end sentence's places without those of a clause saying only they are used."""
+    kept = [p for c in _clauses(sentence) if _ONLY_USED.search(compact(_norm(c)))
+            and not ns.end_cue(_norm(c)) for p in _named_in(_norm(c), places)]
+    return [p for p in places if p not in kept] if kept and len(kept) < len(places) else places
+
+
 def _beside_a_service(said: str, clause: str) -> bool:
     """Whether the comma-separated part of ``said`` holding ``clause`` names a service
     ('hot water in the kitchen and the washrooms … suspended': the clause is the service's)."""
@@ -364,7 +436,10 @@ def _before_a_door(low: str, m: Mention) -> bool:
 # a floor said to be meant whole ('二楼全层', '整层封闭', 'the whole 2nd floor is closed')
 _WHOLE_FLOOR = re.compile(r"全层|整层|整个楼层|全楼层|\b(?:whole|entire) (?:\w+ )?(?:floor|level)\b"
                           r"(?=\s*(?:[-–—(,.:;]|is\b|are\b|will\b|$))|\bganze[nrs]? (?:etage|"
-                          r"stockwerk|geschoss)\b")
+                          r"stockwerk|geschoss)\b|"    # 'no Wi-Fi anywhere on the second floor'
+                          r"\b(?:anywhere|everywhere) (?:on|in|across) (?:the )?(?:\w+ )?"
+                          r"(?:floor|level)\b|\bueberall (?:im|auf|in) (?:dem |der )?(?:\w+ )?"
+                          r"(?:floor \d+|stock|etage|geschoss)\b")
 # after a corridor: it is the one in front of the room named before
 _BEFORE_IT = re.compile(r"^(?:\w+ ){0,2}?(?:in front of (?:it|them)|outside (?:it|them)|davor|"
                         r"vor (?:ihm|ihr|ihnen|dem raum))\b")
@@ -452,6 +527,25 @@ def _people_of(clause: str, m: Mention) -> bool:
             r"equipment|mitglieder|gruppe|roboter)\b", text[at.end():]):
         return True                   # 'while the Mars Lab robots are moved in': its people
     return at is not None and bool(_PEOPLE_ZH.match(re.sub(r"\s+", "", text[at.end():])))
+
+
+# what a room is made into ('zu einem Besprechungsraum umgebaut', 'converted into a
+# meeting room', '改造成研讨室', '为建设研讨室'): what it becomes, not another place
+_INTO_BEFORE = re.compile(r"(?:\b(?:converted|turned|made|transformed|rebuilt|changed) into|"
+                          r"(?:改造|改建|改装|改)(?:成|为)|为建设|为新建)"
+                          r"(?:\s+(?:a|an|the|new|neue[nmrs]?))*\s*$")
+_ZU_BEFORE = re.compile(r"\bzu(?:m|r|\s+(?:einem|einer))(?:\s+neue[nmrs]?)?\s*$")
+_ZU_AFTER = re.compile(r"^\s*(?:\w+\s+){0,2}(?:umgebaut|umgewandelt|umfunktioniert|ausgebaut)")
+
+
+def _made_into(clause: str, m: Mention) -> bool:
+    """A kind word naming what a room is made into, not a place of its own."""
+    if m.kind not in ("usage", "alias"):
+        return False
+    text = _norm(clause)
+    at = re.search(r"\s*".join(map(re.escape, m.phrase.split())), text)
+    return at is not None and (bool(_INTO_BEFORE.search(compact(text[:at.start()]))) or bool(
+        _ZU_BEFORE.search(text[:at.start()]) and _ZU_AFTER.match(text[at.end():])))
 
 
 # a reply or forward restates the subject of an earlier notice ('Re: kitchen closed')
@@ -688,6 +782,8 @@ class EventJudge:
         summary: List[PlaceRole] = []         # the roles the subject restricted
         last: List[PlaceRole] = []            # the roles the sentence before restricted
         before: List[Mention] = []            # and its places
+        ended_before = False                  # whether that sentence ended its places
+        held = frozenset(a for ev in events for a in (*ev.areas, *ev.soft_areas))
         for sentence, places in _anaphora(self._on_the_notice_floor(_narrowed_in_notice(located),
                                                                     whole),
                                           msg.text, located_own,
@@ -697,7 +793,10 @@ class EventJudge:
                     not find_mentions(self.lexicon, sentence):     # none of its own
                 soft -= _lighter(last, roles)  # '… checked by the contractor. There are no
                 roles = [r for r in roles if r not in last]    # access restrictions.'
-            last, before = [], places
+            if ended_before and places and all(p in before for p in places) and \
+                    all(q.vague for q in find_mentions(self.lexicon, sentence)):
+                continue     # back to places just ended ('Labs 1A-204 and 1A-206 reopened.
+            last, before, ended_before = [], places, False  # … both labs: a broken bottle')
             if ITEM.search(sentence):
                 dated, item = None, True      # a new newsletter item
             if item and has_time(sentence):
@@ -713,13 +812,15 @@ class EventJudge:
             if places and reading.service:
                 seen.append(f"{reading.service} is a service")
             if reading.end:
-                ended = self._ended(places, sentence) if not reading.service or \
+                places = _without_only_used(sentence, places)   # '只使用 13、14，16、17 取消'
+                ended = self._ended(places, sentence, held) if not reading.service or \
                     ns.find(ns.NETWORK, reading.service) else set()   # '投影仪已修好': the
                 #                                        projector's end, not the room's
                 if ended:
                     lifted |= ended
                     named += [p.phrase for p in places]
                     cues.append(f"end: {reading.end}")
+                    ended_before = True        # the places it ended, not a new restriction
                 continue
             ended, places = self._clause_ends(said, places)   # '…, P3 is back'
             if ended:
@@ -739,6 +840,14 @@ class EventJudge:
                     ["the outdoor areas"]
                 cues.append(why)
         if summary:                          # 'D区一楼配电检修，走廊夜间封闭' over a body that
+            if _ELSEWHERE in refs:         # 'SPST lecture hall closed' over a body about the
+                kinds = {id(r) for r in summary if r.kind in ("usage", "alias")}   # SPST
+                roles = [r for r in roles if id(r) not in kinds]      # building's: elsewhere
+                hard, soft = _strengths(roles)
+            taught = _taught_by_body(roles, summary, refs)    # ('VIP会议室封闭' over '1B-109
+            if taught != roles:                               # VIP会议室 … 封闭': that one)
+                roles = taught
+                hard, soft = _strengths(roles)
             roles, hard, soft = self._summarised(roles, summary, hard, soft)   # closes one
         ours = ns.own_building_unaffected(_norm(whole), self.profile.site_names)
         if ours and hard | soft:              # 'Our own building is not affected': the
@@ -762,10 +871,7 @@ class EventJudge:
             roles = [_kept_out(_kept_out_parts(r, parts), open_, instead)   # open'
                      for r in roles if r not in venues]
             roles = [r for r in roles if r.areas]
-            hard = {a for r in roles if r.role == "restricted" and r.strength == ns.HARD
-                    for a in r.areas}
-            soft = {a for r in roles if r.role == "restricted" and r.strength == ns.SOFT
-                    for a in r.areas} - hard
+            hard, soft = _strengths(roles)
         capped = refs.get(_SOFT_ONLY, frozenset()) & hard   # '不封闭，但请尽量绕行'
         if capped:
             roles = [r for role in roles for r in _soft_in(role, capped)]
@@ -803,6 +909,11 @@ class EventJudge:
                                                     not (lifted - open_)),
                                   frozenset().union(*(p.areas for p in specific)) |
                                   (frozenset().union(*(r.areas for r in roles)) & tracked))
+        said_open = {a for r in roles if r.role == "unaffected" for a in r.areas}
+        if moved is not None and set(moved.areas) | set(moved.soft_areas) <= said_open and \
+                not ns.rescheduled(_norm(whole)):   # 'Korrektur: … NICHT betroffen; der Flur
+            lifted = set(moved.areas) | set(moved.soft_areas)   # ist am Dienstag normal
+            moved = None                                        # nutzbar': denied
         if moved is not None:              # 'Correction: the closure is on Thursday'
             lifted = set(moved.areas) | set(moved.soft_areas)
             freed = {a for r in roles if r.role == "unaffected" for a in r.areas} & lifted
@@ -906,7 +1017,7 @@ class EventJudge:
                     if has_time(clause) else (None, None)
                 said = qualify_floors(sectors_of(low, [p for p in found if not p.vague],
                                                  self.lexicon), self.lexicon)
-                said = apposed(low, said, refs)
+                said = apposed(low, said, refs, restricting=False)
                 learn_references(said, refs, resolved)
                 if why == "alternative":
                     said = [] if ns.foreign(_blank(clause, found)) else moved_to(low, said)
@@ -929,7 +1040,8 @@ class EventJudge:
                         p.kind in ("name", "room_number", "occupant") for p in found):   # sector
                 continue                                  # or floor is the other building's)
             other = [p for p in found if _sub_kind(low, p) or _organisation(clause, p) or
-                     _of_vague(low, p, found) or _people_of(clause, p)]
+                     _of_vague(low, p, found) or _people_of(clause, p) or
+                     _made_into(clause, p)]
             found = sectors_of(low, [p for p in found if not p.vague and p not in other and
                                      not (p.kind not in ("name", "room_number", "occupant") and
                                           any(o.start - 1 <= p.end <= o.start for o in other))],
@@ -1324,8 +1436,14 @@ class EventJudge:
                         for r in readings):   # ('淋浴间热水器故障，…淋浴间暂停使用': the room;
             return self._restrictions(sentence, places, reading)   # not 'hot water in X and Y')
         out: List[Tuple[str, FrozenSet[str], str]] = []
-        for (clause, ps), r in zip(parts, readings):
-            out += self._restrictions(clause, ps, r)
+        asked: Set[str] = set()            # what a later clause asks softly to avoid
+        for (clause, ps), r in reversed(list(zip(parts, readings))):
+            mine = self._restrictions(clause, ps, r)
+            if not _BANS & set(r.cues):    # an event there, no ban: the request's strength
+                mine = [(t, a - asked if t == ns.HARD else a, w) for t, a, w in mine]
+            if _HEDGED.search(compact(_norm(clause))):
+                asked |= {x for t, a, _ in mine if t == ns.SOFT for x in a}
+            out = [m for m in mine if m[1]] + out   # ('疏散人流经过B区主走廊，请尽量不要在该走廊…')
         return out
 
     def _restrictions(self, sentence: str, places: List[Mention], reading: ns.Reading
@@ -1428,13 +1546,16 @@ class EventJudge:
         return not (kind == "cleaning" and not self.profile.wheeled or
                     kind == "crowd" and not self.profile.carries_payload)
 
-    def _ended(self, places: List[Mention], sentence: str = "") -> Set[str]:
+    def _ended(self, places: List[Mention], sentence: str = "",
+               held: AbstractSet[str] = frozenset()) -> Set[str]:
         """Areas an end sentence lifts: the places it names, never the whole building.
         An end naming no place ("the closure is lifted") lifts nothing: which event it
         means is a guess, and a guess may not open a closed area; nor does a bare kind
         word in the singular ("the corridor closure is lifted"): it stands for every
-        place of its kind, only one of which a tracked event may mean. A plural kind
-        ("the elevators are back in service") names them all."""
+        place of its kind, only one of which a tracked event may mean, unless the kind has
+        two places and the tracked events (``held``) hold just one of them ('Die Lobby ist
+        wieder offen' after the ground-floor lobby's closure). A plural kind ("the
+        elevators are back in service") names them all."""
         low = _norm(sentence)
         out: Set[str] = set()
         for p in places:
@@ -1448,6 +1569,8 @@ class EventJudge:
                               low):            # 'B区阳台恢复开放': the sector's, named as such
                 out |= p.areas
                 continue
+            if len(p.areas) <= 2 and len(p.areas & held) == 1:   # (a kind of two, near
+                out |= p.areas & held                              # a name: 'the lobby')
         return out
 
     def _narrowed(self, m: Mention) -> bool:
@@ -1498,7 +1621,13 @@ class EventJudge:
                     start = max(start, whole[0])     # from the send time, as the notice reads
                 return start, start + FURTHER_NOTICE, f"from {start:%Y-%m-%d %H:%M}: " \
                                                       f"{whole[2]}"
-            return start, end, how
+            if end.time() == END_OF_DAY and start.time() != datetime.min.time() and \
+                    not has_end_clock(own) and \
+                    start.date() == whole[0].date() == whole[1].date() and \
+                    start < whole[1] and whole[1].time() != END_OF_DAY:
+                return start, whole[1], f"from {start:%b %d %H:%M} to the end of " \
+                                        f"{whole[2]}"           # '考场自13:00
+            return start, end, how                 # 起封闭' before an exam at 13:30-15:30
         started = next((t for t in _sentences(body) if _FROM_NOW.search(t) and
                         ns.restricting_cue(_norm(t))), None)
         whole = time_window(body, msg.send_time, now)

@@ -78,7 +78,7 @@ def by_sector(found: List[Mention], lexicon: PlaceLexicon) -> List[Mention]:
 
 
 # 'B sector (including the main hall)': the sector is meant whole, the place is a part
-INCLUDING = re.compile(r"\b(?:including|incl|inkl|inklusive|einschliesslich|samt)\b|包括|包含")
+INCLUDING = re.compile(r"\b(?:including|incl|inkl|inklusive|einschliesslich|samt)\b|包括|包含|(?<!\S)含(?=\s)")
 
 
 # 'on both floors', '各楼层': a sector on every floor it spans

@@ -38,7 +38,9 @@ USAGE_WORDS: Tuple[Tuple[str, ...], ...] = (
      "过道", "flur", "flure",
      "fluren", "korridor", "korridore"),
     ("kitchen", "kitchens", "pantry", "tea room", "开水间", "茶水间", "厨房", "茶水室", "kueche",
-     "teekueche", "kaffeekueche"),
+     "teekueche", "kaffeekueche", "boiled water room", "hot water room"),
+    ("lecture hall", "lecture halls", "lecture theatre", "auditorium", "报告厅", "hoersaal",
+     "vortragssaal"),
     ("laboratory", "lab", "labs", "实验室", "labor", "labore"),
     ("office", "offices", "办公室", "buero", "bueros"),
     ("balcony", "balconies", "阳台", "balkon", "balkone"),
@@ -130,7 +132,7 @@ def canonical(text: str) -> str:
     w = re.sub(r" (?:obergeschoss|og) ", " floor 2 ", w)       # the one upper floor: 1. OG
     w = re.sub(r" e1 ?([a-d]) +(?=floor )", r" sector \1 ", w)     # 'E1c 二楼': C sector's floor
     w = re.sub(r" (?:(?:bereich|bereichs|sektor|sector|area|zone|wing|trakt) e1 ?([a-d])|"
-               r"e1 ?([a-d]) (?:area|sector|wing|bereich|sektor|区域)) ",
+               r"e1 ?([a-d]) (?:area|sector|wing|bereich|sektor|区域)) (?!f\d )",
                lambda m: f" sector {m.group(1) or m.group(2)} ", w)   # 'Bereich E1b', 'E1b area'
     w = re.sub(r" ([a-z])(?: and| und| or| oder)? ([a-z])(?:(?: and| und| or| oder)? ([a-z]))?"
                r" (?:sectors?|sektoren|sektor|区) ",

@@ -152,6 +152,7 @@ _AVAILABLE_EN = (r"can (?:still )?be (?:accessed|used|reached|entered)", r"remai
                  r"(?:is|are) (?:still )?open(?! again)(?![^.]{0,50}\bonly\b)",   # not '… only'
                  r"(?:is|are|remains?|still) (?:available|bookable)", r"(?:is|are) not used\b",
                  r"not (?:be )?affected", r"unaffected",
+                 r"(?:does|do|did|will) not (?:affect|concern|involve|include)\b",   # does not affect X
                  r"(?:is|are|remains?) accessible", r"as usual",
                  r"(?:works?|runs?|operates?|operating|working|running|open|opened) normally",
                  r"as normal", r"keeps? (?:its|their|working|running|open)",
@@ -183,12 +184,14 @@ _FOREIGN_EN = (r"canteens?", r"cafeterias?", r"dining halls?", r"restaurants?",
                r"parking (?:lot|area|garage)s?", r"administration building", r"other campus\w*",
                r"\w+ campus", r"buildings? (?:no )?\d+", r"(?:no|number) \d+ building")
 
+# a ban not hedged by 'better' or 'if you can' ('最好也别从那边过' is a request, soft)
+_UNHEDGED = "(?<!尽量)(?<!最好)(?<!尽量也)(?<!最好也)(?<!最好还是)(?<!尽量还是)"
 # the same categories in German (folded: umlauts as oe/ae/ue) and Chinese: general words
 # of each category, never a phrase of one notice
 _DE_ZH: Dict[str, Tuple[str, ...]] = {
     "closure": (r"geschlossen", r"schliess(?:t|en|ung\w*)", r"gesperrt", r"sperrung\w*",
                 r"abgesperrt", r"kein (?:durchgang|durchkommen)", r"(?<!teilweise )blockiert",
-                r"(?<!teilweise )versperrt",
+                r"(?<!teilweise )versperrt", r"versiegelt", "封存",
                 r"kein zutritt", r"zutritt verboten", r"nicht zugaenglich", r"verschlossen",
                 "关闭", "封闭", "封锁", "锁闭", "停止开放", "暂停开放", "不开放", "禁止通行",
                 "暂停通行", "停止通行",
@@ -197,7 +200,7 @@ _DE_ZH: Dict[str, Tuple[str, ...]] = {
                 "只允许[^，。；]{0,12}进入", "仅限[^，。；]{0,12}进入", "仅允许[^，。；]{0,12}进入",
                 r"nur (?:fuer )?(?:befugte|berechtigte)"),
     "renovation": (r"renovier\w*", r"umbau\w*", r"bauarbeiten", r"baustelle\w*",
-                   r"sanier\w*", "装修", "翻新", "施工", "改造", "拆除", "改建", "扩建"),
+                   r"sanier\w*", "装修", "翻新", "施工(?!材料|物料|垃圾|废料)", "改造", "拆除", "改建", "扩建"),
     "safety": (r"[a-z]+uebung\w*", r"evakuier\w*",       # a drill, not the tutorial (Übung)
                r"brand(?:\b|alarm\w*|melde\w*|uebung\w*|geruch|gefahr|schaden)",
                r"feueralarm", r"wasserschaden",
@@ -222,13 +225,13 @@ _DE_ZH: Dict[str, Tuple[str, ...]] = {
                     "不得通行", "严禁", "勿入", "不要进入", "不要通行", "请勿使用", "不得使用",
                     "(?:请勿|不要|不得)[^，。；]{1,4}进入",          # '请勿开门进入'
                     "闲人免进", "非请勿入",
-                    "(?<!尽量)(?<!最好)(?:不要|别|不准|不许|请勿|不得)再?进(?:去|来|门)?(?![行度展一入步])",
-                    "(?<!尽量)(?<!最好)(?:不要|别|不准|不许|请勿)(?:走|经过|通过)(?:那里|这里|那边|这边|那儿|这儿|那段|这段)",
-                    "(?<!尽量)(?<!最好)(?:不要|别|不准|不许|请勿)去(?![掉除])",   # '别去阳台'
+                    _UNHEDGED + "(?:不要|别|不准|不许|请勿|不得)再?进(?:去|来|门)?(?![行度展一入步])",
+                    _UNHEDGED + "(?:不要|别|不准|不许|请勿)(?:走|经过|通过)(?:那里|这里|那边|这边|那儿|这儿|那段|这段)",
+                    _UNHEDGED + "(?:不要|别|不准|不许|请勿)去(?![掉除])",   # '别去阳台'
                     "谢绝入内", "谢绝进入", "谢绝[^，。；]{1,12}(?:进入|入内)",
                     "(?:不得|不准|不许|不要|请勿|严禁)入内",
                     # '千万别从 M1528 走' (not the hedged '尽量别从这条走廊过')
-                    "(?<!尽量)(?<!最好)(?:别|不要|不准|不许|请勿)从[^，。；]{1,16}(?:走|过|经过|通过)"),
+                    _UNHEDGED + "(?:别|不要|不准|不许|请勿)从[^，。；]{1,16}(?:走|过|经过|通过)"),
     "outage": (r"ausser betrieb", r"defekt", r"abgeschaltet", r"ausgeschaltet",
                r"nicht zur verfuegung",
                r"kein\w* (?:\w+ )?zur verfuegung", r"gestoert", r"nicht in betrieb", r"ausfall\w*",
@@ -262,7 +265,7 @@ _DE_ZH: Dict[str, Tuple[str, ...]] = {
                   "非必要(?:不要|请勿|勿|不)", "绕行", "避开", "避让", "尽量不要",
                   "尽量避免", "绕一下", "绕着走", "绕路",
                   "(?:不要|请勿|勿|别)在[^，。；]{0,30}(?:逗留|停留|聚集|喧哗)",     # not to linger
-                  "避免", "减少通行", "绕开", "(?:尽量|最好)(?:别|不要)", r"frei ?(?:zu ?)?halten",
+                  "避免", "减少通行", "绕开", "(?:尽量|最好)(?:也|还是|都)?(?:别|不要)", r"frei ?(?:zu ?)?halten",
                   r"freizuhalten"),
 }
 _GERMAN_COMPOUND = re.compile(r"^[a-z]")      # German cues also end a compound word
@@ -286,7 +289,8 @@ STAY_IN: Tuple[str, ...] = _STAY_IN_EN + (
     "(?:请勿|不要|别|不得|禁止)(?:前往|去|到)(?:室外|户外)", "(?:户外|室外)[^，。；]{0,8}(?:暂停|停止|取消)",
     "(?:不要|不得|请勿|禁止|别)(?:出楼|出门|离开大楼)", r"aussen\w* (?:\w+ ){0,2}(?:eingestellt|ausgesetzt)")
 END: Tuple[str, ...] = _END_EN + (
-    r"wieder (?:geoeffnet|offen|in betrieb|freigegeben|frei|verfuegbar|nutzbar|begehbar|"
+    r"wieder (?:(?:fuer alle|fuer alle nutzer\w*|vollstaendig|komplett|uneingeschraenkt|"
+    r"normal) )?(?:geoeffnet|offen|in betrieb|freigegeben|frei|verfuegbar|nutzbar|begehbar|"
     r"zugaenglich)", r"wieder (?:genutzt|benutzt|betreten) werden", r"(?:ist|sind) behoben",
     r"entfallen", r"entfaellt",
     r"(?:funktionier\w*|laeuft|laufen|geht|gehen|faehrt|fahren) (?:\w+ ){0,4}wieder",
@@ -305,7 +309,8 @@ AVAILABLE: Tuple[str, ...] = _AVAILABLE_EN + (
     r"nutzbar|zugaenglich|erreichbar|begehbar|passierbar|befahrbar)",
     r"(?:bleibt|bleiben) (?:\w+ ){0,3}frei\b",
     r"normal geoeffnet", r"(?:wird|werden) nicht (?:benutzt|genutzt)\b(?! werden)",
-    "不受影响", "照常", "正常开放", "正常使用", "正常运行",
+    r"(?:ganz )?normal (?:nutzbar|benutzbar|zugaenglich|begehbar)",
+    "不受影响", "照常", "正常开放", "正常使用", "正常运行", "正常(?:上课|办公|营业|工作)",
     "仍可", "仍然开放", "如常", "不影响", "不封闭", "不关闭", "正常通行", "可正常", "可以通行",
     "可通行", "可以正常", "正常通过", r"nicht gesperrt",
     "(?<!恢复)(?<!不)正常$", "(?<!恢复)一切正常",       # '二楼大厅和D区走廊正常': a clause ending so
@@ -410,7 +415,7 @@ ALTERNATIVE = (r"instead(?! of (?:the |in the )?(?:morning|afternoon|evening|nig
                r"(?<!evacuation )(?<!escape )(?<!emergency )"     # not 'the evacuation route'
                r"(?:go|walk|drive|pass|detour|route\w*|leave|exit|evacuate) (?:via|through|"
                r"by way of)",
-               "从[^，。；]{1,16}绕行", "经[^，。；]{1,16}绕行",
+               "从[^，。；]{1,30}绕行", "经(?!过)[^，。；]{1,30}绕行",
                "经[^，。；]{1,12}(?:疏散|撤离)", "沿[^，。；]{1,12}(?:疏散|撤离)",
                "从[^，。；]{1,12}(?:疏散|撤离)",
                "走[^，。；]{1,16}(?:过去|通过|绕过去)", "走(?![廊道])[^，。；]{1,16}绕一下", "绕行(?=\\s?[^，。；！？\\s])",
@@ -420,11 +425,12 @@ ALTERNATIVE = (r"instead(?! of (?:the |in the )?(?:morning|afternoon|evening|nig
                r"verlegt(?! (?:auf|zum|zur|am|an) (?:den )?(?:" + _DAY_WORDS + r"))",
                r"ausweichen (?:auf|in)",
                "(?:改到|改在|移至|搬到|改至|调整到|调整至|调到|换到|移到)(?!" + _DAY_WORDS_ZH + ")",
-               "走[^，。；]{1,16}绕行",
+               "走(?![廊道])[^，。；]{1,30}绕行",
                r"divert\w*", r"reroute\w*", r"stattdessen", r"ausweich\w*", r"umleitung",
                r"bitte (?:den|die|das) \w+ (?:benutzen|nutzen)", "请走", "改走", "绕行至",
                "绕道", "请使用", "请用", "改用", "可使用", "可走", "改道", "请从", "经由", "请改",
-               "改乘", "请乘坐", "可乘坐", "请[^，。；]{0,4}(?:使用|乘坐|坐|改走|先用)",
+               "改乘", "请乘坐", "可乘坐", "^或者?(?:使用|乘坐|改用|走)",   # (…，或使用…电梯)
+               "请[^，。；]{0,4}(?:使用|乘坐|坐|改走|先用)",
                "请(?!勿|不)[^，。；勿不]{0,5}(?:到|去|前往)", "请(?!勿|不)[^，。；勿不]{0,10}走(?!廊|道)",
                r"(?:please )?take the \w+ instead", r"please take (?:the )?", r"use the",
                "疏散至", "疏散到", "撤离至", r"evacuated to", r"evakuiert (?:in|nach|zum|zur)")

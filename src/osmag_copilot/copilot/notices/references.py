@@ -39,12 +39,18 @@ def listed(words: List[str], found: List[Mention], seed: List[Mention],
     return chain
 
 
+# the key prefix of what apposition first taught a kind word (refs[APPOSED + word])
+APPOSED = "="
+
+
 def apposed(low: str, found: List[Mention],
-            refs: Optional[Dict[str, FrozenSet[str]]] = None) -> List[Mention]:
+            refs: Optional[Dict[str, FrozenSet[str]]] = None,
+            restricting: bool = True) -> List[Mention]:
     """'E2-F1-13 至 E2-F1-17 的微型教室', '1B-202 的办公室', 'VIP 会议室（1B-109）', '1B-109
     VIP 会议室': a kind word beside precise places describes them; it stands for those of
     them that are of its kind (nothing more). ``refs`` learns what each such kind word
-    described, for a later 'this room' ('该会议室')."""
+    described, for a later 'this room' ('该会议室'), and, in a clause that may restrict
+    (``restricting``), what it first described (under ``APPOSED``)."""
     words = low.split()
     out = []
     along: List[Mention] = []
@@ -61,7 +67,9 @@ def apposed(low: str, found: List[Mention],
                 before = listed(words, found, before)
                 described = frozenset().union(*(q.areas for q in before))
                 if refs is not None:
-                    refs[m.phrase] = described
+                    refs[m.phrase] = described               # the newest, and the first
+                    if restricting:
+                        refs.setdefault(APPOSED + m.phrase, described)
                 inside = described & m.areas
                 after = all(q.start >= m.end for q in before)
                 if not inside and m.phrase in _PASSAGES and after:
@@ -95,6 +103,7 @@ def _locating(words: List[str], q: Mention) -> bool:
 
 # words pointing back at a place named before ('该会议室', '这几段走廊', 'these rooms')
 _DEMONSTRATIVES = {"这", "该", "此", "这些", "那", "那些", "上述", "以上", "这个", "那个",
+                   "这段", "那段", "这条", "那条", "这间", "那间", "这片", "那片",
                    "these", "this", "those", "said", "above", "diese", "dieser", "diesen",
                    "dieses", "jene", "jenen"}
 _MEASURES = {"几段", "段", "间", "个", "两个", "几个", "几间", "两间", "些", "条", "几条", "部",
@@ -135,8 +144,11 @@ def resolve_references(low: str, found: List[Mention], refs: Dict[str, FrozenSet
                    if key.startswith("#") and areas <= m.areas]
             several = m.phrase.endswith("s") or words[m.start - 1] in _MEASURES
             just = _just_named(words, m, found)     # 'E2-F1-08 到 E2-F1-12 这几间微型教室'
+            alike = [areas for key, areas in refs.items()    # the same kind in other words
+                     if key[:1] not in "#@=" and key != m.phrase and areas < m.areas]
             meant = just or refs.get(m.phrase) or (frozenset().union(*kin) if several and kin
-                                                   else kin[-1] if kin else None)
+                                                   else kin[-1] if kin else
+                                                   alike[-1] if alike else None)
             if meant:
                 resolved.add((m.phrase, m.start))
                 m = Mention(m.phrase, m.kind, meant, False, m.start, m.end, m.level)
@@ -154,9 +166,11 @@ _NOT_THE_SAME = {"other", "others", "another", "all", "every", "each", "any", "r
 
 
 def _repeated(words: List[str], m: Mention, refs: Dict[str, FrozenSet[str]]) -> bool:
-    """A kind word said again, bare and singular, after apposition named its place."""
+    """A kind word said again, bare and singular, after apposition named its place (one
+    of its kind, or one the map does not tag with it: '1B-109 VIP 会议室 … 会议室全程封闭')."""
     meant = refs.get(m.phrase)
-    return bool(meant) and meant is not None and meant < m.areas and \
+    return bool(meant) and meant is not None and \
+        (meant < m.areas or meant == refs.get(APPOSED + m.phrase) and not meant & m.areas) and \
         not m.phrase.endswith("s") and \
         not (m.start > 0 and words[m.start - 1] in _NOT_THE_SAME | _MEASURES)
 

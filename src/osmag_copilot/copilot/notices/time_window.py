@@ -62,11 +62,13 @@ _FURTHER_RE = re.compile(r"\buntil\s+(?:further|next)\s+notice\b|\bindefinitely\
 _CONDITION_RE = re.compile(
     r"\b(?:until|till)\b(?![^.]*\d)[^.]{0,50}?\b(?:done|complete|completed|finished|"
     r"repaired|cleared|fixed|resolved|restored|over|all[- ]clear|reparatur|behebung|"
+    r"checked|inspected|investigated|"
     r"freigabe|lifted|cancel+ed|withdrawn|removed)\b|"
     r"\bbis\b[^.\n\d]{0,40}\baufgehoben\b|(?:解除)(?:之前|前|为止)|"
     r"\bbis zur (?:reparatur|behebung|freigabe|klaerung)\b|"
     r"\bbis\b[^.\n\d]{0,40}\b(?:geprueft|geprüft|repariert|behoben|erledigt|abgeschlossen)\b|"
     r"待.{0,12}(?:修复|处理完毕|完成|合格|解除)|(?:修复|处理完毕)(?:之前|前|为止)|"
+    r"待[^，。；\d]{0,12}(?:检查|排查|检测|确认|查明)(?:后|完毕|结束)|"
     r"(?:直到|直至)[^，。；\d]{0,12}(?:完成|修复|结束|恢复|处理完毕|解除)"
     r"(?!\s*[（(]\s*(?:约|大约)?\s*\d)|(?:完成|修好)(?:之前|前|为止)|"
     r"(?:修复|修好|完成)后(?:恢复|再开放|开放|另行通知)|"
