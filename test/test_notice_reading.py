@@ -2649,8 +2649,8 @@ def test_an_end_lifts_not_the_rooms_said_to_be_the_only_ones_used(demo_map):
     assert _hard_of(mon, demo_map) == {"SBa-F2-01", "SBa-F2-02"}
 
 
-def test_a_sector_with_its_parts_in_brackets_is_meant_whole_and_a_code_is_no_sector(demo_map,
-                                                                                   paper_map):
+def test_a_sector_with_its_parts_in_brackets_is_meant_whole_and_a_code_is_no_sector(
+        demo_map, paper_map):
     _, hard, _, _ = judged(demo_map, "周六全天二楼C区（含走廊、各办公室、实验室）封闭，请勿进入。")
     assert {"SBc-F2-COR", "SBc-F2-04", "SBc-F2-08", "SB-STC-F2"} <= hard
     assert not any(a.startswith(("SBa", "SBb")) for a in hard)
@@ -2665,7 +2665,7 @@ def test_a_word_defined_as_rooms_is_them_later_and_a_start_clock_runs_to_the_eve
                                           "2A-202。\n考场自13:00起封闭，其他人员请勿进入。")
     assert hard == {"SBa-F2-01", "SBa-F2-02"}
     assert (events[0].start, events[0].end) == (datetime(2025, 3, 5, 13),
-                                                 datetime(2025, 3, 5, 15, 30))
+                                                datetime(2025, 3, 5, 15, 30))
 
 
 def test_a_polite_request_about_a_drills_route_is_soft(demo_map):

@@ -78,7 +78,8 @@ def by_sector(found: List[Mention], lexicon: PlaceLexicon) -> List[Mention]:
 
 
 # 'B sector (including the main hall)': the sector is meant whole, the place is a part
-INCLUDING = re.compile(r"\b(?:including|incl|inkl|inklusive|einschliesslich|samt)\b|包括|包含|(?<!\S)含(?=\s)")
+INCLUDING = re.compile(r"\b(?:including|incl|inkl|inklusive|einschliesslich|samt)\b|包括|包含|"
+                       r"(?<!\S)含(?=\s)")          # 'C区（含走廊、办公室）'
 
 
 # 'on both floors', '各楼层': a sector on every floor it spans

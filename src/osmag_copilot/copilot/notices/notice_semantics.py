@@ -152,7 +152,7 @@ _AVAILABLE_EN = (r"can (?:still )?be (?:accessed|used|reached|entered)", r"remai
                  r"(?:is|are) (?:still )?open(?! again)(?![^.]{0,50}\bonly\b)",   # not '… only'
                  r"(?:is|are|remains?|still) (?:available|bookable)", r"(?:is|are) not used\b",
                  r"not (?:be )?affected", r"unaffected",
-                 r"(?:does|do|did|will) not (?:affect|concern|involve|include)\b",   # does not affect X
+                 r"(?:does|do|did|will) not (?:affect|concern|involve|include)\b",  # active voice
                  r"(?:is|are|remains?) accessible", r"as usual",
                  r"(?:works?|runs?|operates?|operating|working|running|open|opened) normally",
                  r"as normal", r"keeps? (?:its|their|working|running|open)",
