@@ -255,3 +255,19 @@ def test_compact_map_is_small_and_keeps_every_semantic_tag(paper_map):
             if value:
                 assert value in text, (area.name, value)
         assert paper_map.display(a) in text
+
+
+def test_a_kind_in_a_sector_goes_to_one_of_that_kind_not_to_the_sectors_usage_tag(paper_map):
+    """The paper map tags its sector structures with a usage ('B Sector'): 'any classroom
+    in the B sector' is a classroom there, 'the B-sector balcony' the balcony (issue 22)."""
+    for text, floor in (("Drop the box in any classroom on the ground floor of the B sector.",
+                         "1"),
+                        ("Leave these at one of the classrooms on the second floor of B sector.",
+                         "2")):
+        g = ground_goal(paper_map, text)
+        area = paper_map.areas[g.goal_area]
+        assert paper_map.display(g.goal_area).startswith(f"E1b-F{floor}-") and \
+            "classroom" in (area.usage or "").lower() + g.explanation, (text, g.explanation)
+    assert paper_map.display(ground_goal(
+        paper_map, "Bring the plant to the B-sector balcony on the first floor.").goal_area) \
+        == "E1b-F1-BAL"

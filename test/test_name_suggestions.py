@@ -153,5 +153,6 @@ def test_english_and_german_usage_names_ground_chinese_named_rooms(tmp_path):
     m = b.load(tmp_path)
     for text, goal in (("Deliver the chairs to the lecture hall.", "-3"),
                        ("Bitte zum Hörsaal bringen.", "-3"),
-                       ("Bring this kettle to the boiled-water room.", "-1")):
+                       ("Bring this kettle to the boiled-water room.", "-1"),
+                       ("Bring the thermos to the boiling water room.", "-1")):
         assert ground_goal(m, text).goal_area == goal, text

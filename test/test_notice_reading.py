@@ -2675,3 +2675,10 @@ def test_a_polite_request_about_a_drills_route_is_soft(demo_map):
     _, hard, _, _ = judged(demo_map, "周五 15:00-15:30 消防演练。疏散人流经过一楼A区走廊，"
                                      "期间请不要在该走廊停留。")
     assert "SBa-F1-COR" in hard                          # no hedge: the drill's hazard holds
+
+
+def test_the_end_of_the_working_day_is_its_clock(demo_map):
+    sent = datetime(2025, 3, 3, 8)                        # a Monday
+    for text in ("装修到周五下班。", "Closed until close of business on Friday.",
+                 "Gesperrt bis Freitag Dienstschluss."):
+        assert time_window(text, sent, sent)[1] == datetime(2025, 3, 7, 18), text

@@ -27,6 +27,18 @@ from ..map.passage import PassageType
 
 _SPECIFIC = {"occupant": 0, "room_number": 0, "name": 0, "alias": 1, "usage": 2,
              "sector": 3, "floor": 4}
+# a usage tag that names a sector ('B Sector' on the paper map's E1b-F1): a sector
+_SECTOR_WORDS = re.compile(r"^(?:sector [a-z]|[a-z] sector)$")
+
+
+def _rank(m: Mention) -> int:
+    """How specific a mention is (lower first): a sector's usage tag ranks as a sector, so
+    'any classroom in the B sector' goes to a classroom there, not to the sector."""
+    if m.kind == "usage" and _SECTOR_WORDS.match(m.phrase):
+        return _SPECIFIC["sector"]
+    return _SPECIFIC.get(m.kind, 5)
+
+
 _SAME = re.compile(r"\bsame (?:room|place|area|office|lab)\b", re.IGNORECASE)
 
 
@@ -81,15 +93,21 @@ def ground_goal(osm_map: OsmAgMap, instruction: str, current_area: Optional[str]
         return _same_room(osm_map, current_area, level)
     places = [m for m in mentions if m.kind != "floor" and not m.vague] or \
         [m for m in mentions if m.kind != "floor"]
+    if places and all(_rank(m) >= _SPECIFIC["sector"] for m in places):
+        places += [m for m in mentions if m.vague and m.kind in ("usage", "alias")
+                   and m not in places]    # 'any classroom in the B sector': one there
     located = _beside(osm_map, instruction, mentions, places)  # 'the washroom next to X'
     beside, places = located is not places, located
     step = relative_step(instruction) if not floor_of(mentions) else 0
     labelled = label_match(osm_map, instruction)
+    if labelled is not None and _SECTOR_WORDS.match(" ".join(labelled.label.lower().split())) \
+            and any(_rank(m) < _SPECIFIC["sector"] for m in places):
+        labelled = None                    # 'the B-sector balcony': a balcony, not the sector
     if not places:
         if labelled is not None:
             return _labelled_goal(osm_map, labelled, current_area, level, step)
         return _fuzzy_goal(osm_map, instruction, current_area, level)
-    best = min(places, key=lambda m: (_SPECIFIC.get(m.kind, 5), len(m.areas)))
+    best = min(places, key=lambda m: (_rank(m), len(m.areas)))
     if labelled is not None and not beside and _SPECIFIC.get(best.kind, 5) >= 1 and \
             labelled.matched > len(best.phrase.split()) and \
             (labelled.areas & best.areas or best.kind in ("usage", "alias")):

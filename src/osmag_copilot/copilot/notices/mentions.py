@@ -38,7 +38,7 @@ USAGE_WORDS: Tuple[Tuple[str, ...], ...] = (
      "过道", "flur", "flure",
      "fluren", "korridor", "korridore"),
     ("kitchen", "kitchens", "pantry", "tea room", "开水间", "茶水间", "厨房", "茶水室", "kueche",
-     "teekueche", "kaffeekueche", "boiled water room", "hot water room"),
+     "teekueche", "kaffeekueche", "boiled water room", "boiling water room", "hot water room"),
     ("lecture hall", "lecture halls", "lecture theatre", "auditorium", "报告厅", "hoersaal",
      "vortragssaal"),
     ("laboratory", "lab", "labs", "实验室", "labor", "labore"),

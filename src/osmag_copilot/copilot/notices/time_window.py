@@ -24,6 +24,7 @@ from typing import List, Optional, Tuple
 from dateutil import parser as dateparser
 
 DEFAULT_DURATION = timedelta(days=1)     # a notice without any date or duration
+END_OF_WORK = "18:00"                      # '下班', 'close of business': the working day's end
 FURTHER_NOTICE = timedelta(days=365)     # "until further notice": until a reopening
 END_OF_DAY = time(23, 59, 59)
 
@@ -330,6 +331,9 @@ def english(text: str) -> str:
                f"{'minutes' if m.group(2).lower() in ('分钟', 'minuten') else 'hours'} ", t,
                flags=re.IGNORECASE)
     t = re.sub(r"下班前\s*[（(]\s*(\d{1,2}:\d{2})\s*[)）]", r" \1 前", t)
+    t = re.sub(r"下班(?:前|时)?(?!\s*[（(]?\s*\d)|\b(?:close|end) of (?:the )?(?:business|working|"
+               r"work) ?day\b|\bclose of business\b|\b(?:dienstschluss|feierabend)\b",
+               f" {END_OF_WORK} ", t, flags=re.IGNORECASE)     # 'until Fri Nov 20 下班'
     t = re.sub(r"\b(?:(?:and|und)\s+)?(?:einschliesslich|einschließlich|inklusive|including|"
                r"inclusive)\s+", " ", t,
                flags=re.IGNORECASE)                      # 'bis einschließlich Donnerstag'
