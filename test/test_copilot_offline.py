@@ -271,3 +271,19 @@ def test_a_kind_in_a_sector_goes_to_one_of_that_kind_not_to_the_sectors_usage_ta
     assert paper_map.display(ground_goal(
         paper_map, "Bring the plant to the B-sector balcony on the first floor.").goal_area) \
         == "E1b-F1-BAL"
+
+
+def test_below_or_above_this_one_and_a_misspelt_floor_choose_the_floor(demo_map):
+    here = demo_map.resolve_area("SBb-F2-03")
+    for text, goal in (("Take this to the meeting room right below this one.", "SBb-F1-03"),
+                       ("Bring das in den Besprechungsraum darunter.", "SBb-F1-03"),
+                       ("Take this to the meeting room on the 1st flor.", "SBb-F1-03")):
+        assert demo_map.display(ground_goal(demo_map, text, here).goal_area) == goal, text
+    assert demo_map.display(ground_goal(demo_map, "Take this to the meeting room.", here)
+                            .goal_area) == "SBb-F2-03"            # no floor word: this one's
+
+
+def test_a_title_before_an_office_is_a_person_the_map_lacks(demo_map):
+    for text in ("送到院长办公室", "Bitte zum Büro des Dekans."):
+        with pytest.raises(GroundingError, match="person"):
+            ground_goal(demo_map, text)

@@ -21,18 +21,23 @@ from .notices.segment import CJK, words as normalize_text
 
 _UP = re.compile(r"\bupstairs\b|\b(?:one |a )?(?:floor|level|storey) (?:up|above|higher)\b|"
                  r"\bup (?:one |a )?(?:floor|level)\b|\b(?:the )?(?:floor|level) above\b|"
-                 r"楼上|上一?层|上一?楼|\boben\b|\bnach oben\b|\bstock (?:hoeher|höher)\b",
+                 r"楼上|上一?层|上一?楼|\boben\b|\bnach oben\b|\bstock (?:hoeher|höher)\b|"
+                 r"\b(?:right |directly |just )?(?:above|over) (?:this|that|it|us|here|me)\b|"
+                 r"\bdarueber\b|\bdarüber\b|\büber uns\b|\bueber uns\b|正上方",
                  re.IGNORECASE)
 _DOWN = re.compile(r"\bdownstairs\b|\b(?:one |a )?(?:floor|level|storey) (?:down|below|"
                    r"lower)\b|\bdown (?:one |a )?(?:floor|level)\b|\b(?:the )?(?:floor|"
-                   r"level) below\b|楼下|下一?层|下一?楼|\bunten\b|\bnach unten\b",
+                   r"level) below\b|楼下|下一?层|下一?楼|\bunten\b|\bnach unten\b|"
+                   r"\b(?:right |directly |just )?(?:below|beneath|under(?:neath)?) (?:this|that|"
+                   r"it|us|here|me)\b|\bdarunter\b|\bunter uns\b|正下方",
                    re.IGNORECASE)
 
 # words that alone name no place ('room 3D-301': a room of some number)
 GENERIC = frozenset({"room", "area", "space", "zone", "place", "floor", "level", "building",
                      "hall", "raum", "zimmer", "房间", "地方"})
-_PERSON = re.compile(r"老师|教授|先生|女士|同学|博士|\bprof\b|\bdr\b|\bherrn?\b|\bfrau\b|"
-                     r"\bmr\b|\bms\b|\bmrs\b|"
+_PERSON = re.compile(r"老师|教授|先生|女士|同学|博士|院长|校长|主任|书记|处长|所长|"   # titles too
+                     r"\bprof\b|\bdr\b|\bherrn?\b|\bfrau\b|"
+                     r"\bmr\b|\bms\b|\bmrs\b|\bdekans?\b|\bdirektors?\b|"
                      r"\b(?!(?:wo)?men'|children'|ladies')[a-z]+'s\b",
                      re.IGNORECASE)                 # not "the women's toilet"
 _KINDS = ("occupant", "name", "alias", "usage")

@@ -147,7 +147,7 @@ _VAGUE = {"several", "few", "certain", "many", "your", "my", "our", "their",
 _ORDINALS = {"first": 1, "ground": 1, "second": 2, "third": 3, "fourth": 4, "fifth": 5,
              "sixth": 6, "1st": 1, "2nd": 2, "3rd": 3, "4th": 4, "5th": 5, "6th": 6}
 _FLOOR_RE = re.compile(r"\b(?:(?P<ord>first|ground|second|third|fourth|fifth|sixth|"
-                       r"\d+(?:st|nd|rd|th))\s+(?:floor|level|storey)|"
+                       r"\d+(?:st|nd|rd|th))\s+(?:floor|flor|flr|level|storey)|"
                        r"(?:floor|level)\s+(?P<num>\d+)|(?P<f>\d+)\s?f)\b")
 _SECTOR_RE = re.compile(r"\b(?:sector\s+(?P<a>[a-z])|(?P<b>[a-z])\s+sector)\b")
 _OF_SECTOR_RE = re.compile(r"\b((?:main\s+)?corridor|lobby|hall)\s+of\s+(?:the\s+)?"
