@@ -2682,3 +2682,26 @@ def test_the_end_of_the_working_day_is_its_clock(demo_map):
     for text in ("装修到周五下班。", "Closed until close of business on Friday.",
                  "Gesperrt bis Freitag Dienstschluss."):
         assert time_window(text, sent, sent)[1] == datetime(2025, 3, 7, 18), text
+
+
+def test_a_closure_before_a_during_clause_and_a_forward_pointing_to_the_notice_below(demo_map):
+    _, hard, _, _ = judged(demo_map, "因搬运设备，A区二楼走廊明天临时封闭，期间请经B区二楼走廊绕行。")
+    assert hard == {"SBa-F2-COR"}
+    _, hard, _, _ = judged(demo_map, "@所有人 请注意下面的通知，搬运期间二楼A区那段走廊不能走。\n\n"
+                                     "---------- 转发的邮件 ----------\n"
+                                     "A区二楼走廊（SBa-F2-COR）明天 8:00-18:00 临时封闭。")
+    assert hard == {"SBa-F2-COR"}
+
+
+def test_rooms_suspended_in_their_own_clause_beside_a_services_cause(demo_map):
+    _, hard, _, _ = judged(demo_map, "因供水管网检修，明天 8:00-14:00 C区停水，C区二楼卫生间（2C-204）"
+                                     "暂停使用，请使用B区的卫生间。")
+    assert hard == {"SBc-F2-04"}
+
+
+def test_nobody_in_is_a_ban(demo_map):
+    _, hard, _, _ = judged(demo_map, "Tomorrow 9:00-18:00 laser tests in 2C-206, nobody in "
+                                     "please.")
+    assert hard == {"SBc-F2-06"}
+    decision, hard, _, _ = judged(demo_map, "Nobody in the office 2C-206 has seen my umbrella.")
+    assert not hard

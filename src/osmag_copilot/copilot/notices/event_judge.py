@@ -393,6 +393,11 @@ def _beside_a_service(said: str, clause: str) -> bool:
     return part is not None and ns.read(_norm(part)).service is not None
 
 
+# a clause giving the cause ('因供水管网检修，…', 'Wegen …', 'Due to …'): why, not where
+_CAUSE = re.compile(r"^\s*(?:因为?|由于|鉴于|wegen\b|aufgrund\b|due to\b|because of\b|"
+                    r"owing to\b)", re.IGNORECASE)
+
+
 def _shared_out(parts: List[Tuple[str, List[Mention]]]) -> List[Tuple[str, List[Mention]]]:
     """Clauses with their places, a place named twice in the sentence ('淋浴间热水器故障，…，
     在此之前淋浴间暂停使用') given to its clauses one mention each, in order."""
@@ -588,7 +593,10 @@ _LETTER_BUILDING = re.compile(r"\b(?:[Bb]uilding|[Gg]eb(?:ä|ae)ude) ([A-Z]{1,3}
                               r"(?!\s*(?:[Ss]ector|[Ss]ektor|[Ww]ing|[Bb]ereich|区))")
 # a forward pointing at the message it carries ('FYI, see below', 'siehe unten', '见下')
 _SEE_BELOW = re.compile(r"\bsee (?:below|the (?:mail|message) below)\b|\bsiehe unten\b|"
-                        r"见下|如下所示|详见下方", re.IGNORECASE)
+                        r"\b(?:notice|mail|e-?mail|message) below\b|"
+                        r"\bthe following (?:notice|mail|e-?mail|message)\b|\bunten ?stehende\w*\b|"
+                        r"见下|如下所示|详见下方|下面(?:的|这条|这个)?(?:通知|邮件|消息)|"
+                        r"以下(?:通知|邮件)|下方(?:的)?(?:通知|邮件)", re.IGNORECASE)
 
 
 def newest_part(text: str) -> str:
@@ -1419,9 +1427,16 @@ class EventJudge:
         parts = [(c, _named_in(_norm(c), places)) for c in _clauses(said)]
         if reading.service:                # a service in one clause, the room in another
             parts = _shared_out(parts)
-        if any(not ps and ns.read(_norm(c)).effect_of(False)[0] == ns.HARD for c, ps in parts):
+        if any(not ps and not _CAUSE.match(c) and ns.read(_norm(c)).effect_of(False)[0] ==
+               ns.HARD for c, ps in parts):
             return self._restrictions(sentence, places, reading)   # '…检修，走廊内会架设梯子，
         parts = [(c, ps) for c, ps in parts if ps]                 # 检修期间禁止通行': for all
+        if len(parts) == 1 and reading.service:   # '因供水管网检修，…停水，卫生间（…）暂停使用':
+            clause, ps = parts[0]                 # the rooms' own clause, not the service's
+            own = ns.read(_norm(clause), _blank(clause, ps))
+            if own.effect_of(False)[0] and not own.service and \
+                    not _beside_a_service(said, clause):
+                return self._restrictions(clause, ps, own)
         owned = {id(p) for _, ps in parts for p in ps}
         if len(parts) < 2 or len(owned) < len(places) or sum(len(ps) for _, ps in parts) \
                 != len(owned):

@@ -85,7 +85,9 @@ PROHIBITION = Category("prohibition", HARD, (
     r"\bno (?:walking|pedestrians|(?:\w+ )?(?:robots?|trolleys?|carts?))\b",
     # nobody may pass, or only a group ('nobody except candidates may enter these rooms')
     r"\b(?:nobody|no one)(?: \w+){0,8}? (?:may|can|should|must|is allowed to|is permitted "
-    r"to) (?:\w+ )?(?:enter|use|access|pass|walk|drive|go)\b", r"\bnobody goes in\b"))
+    r"to) (?:\w+ )?(?:enter|use|access|pass|walk|drive|go)\b",
+    r"\b(?:nobody|no one) (?:goes |gets |comes |walks )?in\b(?! (?:the|charge|favou?r|time|"
+    r"here|there|our|this)\b)"))                      # 'nobody in please', 'nobody goes in'
 OUTAGE = Category("outage", HARD, (
     r"out of (?:service|order|operation)", r"outages?",
     r"not (?:be )?(?:in service|in operation|operat\w*|work\w*|running|run|available)",
@@ -574,6 +576,25 @@ _POSSIBLE = re.compile(r"\b(?:may|might|could|tends? to|likely to|kann|koennte)\
                        r"(?:be\s+)?(?:flood|leak|spill|drip)\w*|(?:可能|容易)(?:会)?(?:积水|漏水|渗水)")
 
 
+# categories that restrict by themselves, with no other cue beside them
+_BY_THEMSELVES = frozenset({"closure", "prohibition", "outage", "renovation", "safety"})
+
+
+def _only_referenced(patterns: Tuple[str, ...], text: str) -> Optional[str]:
+    """A Chinese cue of ``patterns`` that is not negated and counts as unasserted only
+    because a time word follows it ('封闭期间'), else None."""
+    joined = compact(text)
+    for p in patterns:
+        rx, cjk = _compiled(p)
+        if not cjk:
+            continue
+        for m in rx.finditer(joined):
+            if not _NEGATED_ZH.search(joined[:m.start()].rstrip()) and \
+                    _REFERENCE_ZH.search(joined[m.end():].lstrip()):
+                return m.group(0)
+    return None
+
+
 def read(text: str, blanked: str = "") -> Reading:
     """The categories of one normalised sentence (a service, looked for in ``blanked``:
     the text with the map's place names blanked, drops the works, cleaning, crowd and
@@ -597,6 +618,10 @@ def read(text: str, blanked: str = "") -> Reading:
             not cues.keys() & {"closure", "prohibition", "outage"}:
         cues.pop("safety")                # '疏散人流经过走廊，请尽量不要在该走廊推车': what the
         #                                   notice asks is hedged, the hazard closes nothing
+    if not cues.keys() & _BY_THEMSELVES:
+        held = _only_referenced(CLOSURE.cues, text)   # '走廊临时封闭，期间请经…绕行' (the
+        if held:                                      # comma lost: '封闭期间'): the closure
+            cues["closure"] = held                    # is what the sentence says
     if visitors:                        # 'the labs stay closed for visitors': not to staff
         cues.pop("closure", None)
         cues.pop("prohibition", None)
