@@ -2697,6 +2697,9 @@ def test_rooms_suspended_in_their_own_clause_beside_a_services_cause(demo_map):
     _, hard, _, _ = judged(demo_map, "因供水管网检修，明天 8:00-14:00 C区停水，C区二楼卫生间（2C-204）"
                                      "暂停使用，请使用B区的卫生间。")
     assert hard == {"SBc-F2-04"}
+    _, hard, soft, _ = judged(demo_map, "A区一楼走廊上方的 AP 故障，目前该走廊内 Wi-Fi 基本没有信号，"
+                                        "机器人请尽量不要走这条走廊。")
+    assert not hard and soft == {"SBa-F1-COR"}          # the service is the corridor's Wi-Fi
 
 
 def test_nobody_in_is_a_ban(demo_map):

@@ -1430,9 +1430,11 @@ class EventJudge:
         if any(not ps and not _CAUSE.match(c) and ns.read(_norm(c)).effect_of(False)[0] ==
                ns.HARD for c, ps in parts):
             return self._restrictions(sentence, places, reading)   # '…检修，走廊内会架设梯子，
+        causes = all(_CAUSE.match(c) for c, _ in parts      # the service only in the cause
+                     if ns.find(ns.SERVICES, _norm(c), asserted=False))
         parts = [(c, ps) for c, ps in parts if ps]                 # 检修期间禁止通行': for all
-        if len(parts) == 1 and reading.service:   # '因供水管网检修，…停水，卫生间（…）暂停使用':
-            clause, ps = parts[0]                 # the rooms' own clause, not the service's
+        if len(parts) == 1 and reading.service and causes:   # '因供水管网检修，…停水，卫生间
+            clause, ps = parts[0]                 # （…）暂停使用': the rooms' own clause
             own = ns.read(_norm(clause), _blank(clause, ps))
             if own.effect_of(False)[0] and not own.service and \
                     not _beside_a_service(said, clause):
