@@ -2708,3 +2708,64 @@ def test_nobody_in_is_a_ban(demo_map):
     assert hard == {"SBc-F2-06"}
     decision, hard, _, _ = judged(demo_map, "Nobody in the office 2C-206 has seen my umbrella.")
     assert not hard
+
+
+# --- session 12, second round (tuned on test23 after it joined dev) -------------------
+def test_an_end_of_nothing_tracked_changes_nothing_and_is_not_relevant(demo_map):
+    decision, _, _, _ = judged(demo_map, "本周小结：1. 2A-203 的投影仪已修好；2. 请离开会议室时随手关灯。")
+    assert not decision.relevant and "no tracked event" in decision.reason
+    mon, decision = _after(demo_map, ("Room 2A-203 is closed today.", "2025-03-03 08:00"),
+                           ("2A-203 is open again.", "2025-03-03 09:00"))
+    assert decision.relevant and not _hard_of(mon, demo_map)
+
+
+def test_a_room_named_by_its_service_word_is_no_service_and_toilet_compounds(
+        demo_map, paper_map):
+    _, hard, soft, _ = judged(demo_map, "We replace the switch in server room 2B-290 on "
+                                        "Saturday, 10:00-14:00. The server room is closed "
+                                        "during the work, and Wi-Fi on the whole 2nd floor "
+                                        "will be intermittent.")
+    assert hard == {"SBb-F2-UT"} and {"SBa-F2-COR", "SBc-F2-01"} <= soft
+    _, hard, _, _ = judged(paper_map, "Am Sonntag werden die Damen- und Herrentoilette in "
+                                      "Sektor C im Erdgeschoss gereinigt und sind gesperrt.")
+    assert hard == {"E1c-F1-WR", "E1c-F1-MR"}
+
+
+def test_a_notice_saying_it_does_not_concern_our_building_by_name_is_elsewhere(paper_map):
+    decision, hard, _, _ = judged(paper_map, "Weitergeleitet von der SLST: In deren Gebäude ist "
+                                             "der Aufzug bis Montag gesperrt. Das betrifft NICHT "
+                                             "unser SIST-Gebäude.")
+    assert not decision.relevant and not hard
+
+
+def test_a_defined_word_points_to_its_rooms_past_a_sentence_between(demo_map):
+    _, hard, soft, _ = judged(demo_map, "考场 rooms: 2A-201, 2A-202\n考生12:30开始在A区二楼走廊排队入场。\n"
+                                        "考试期间考场禁止任何无关人员进入。")
+    assert hard == {"SBa-F2-01", "SBa-F2-02"} and "SBa-F2-COR" in soft
+
+
+def test_a_mens_or_womens_toilet_is_that_one_and_a_suspended_hyphen_joins_both(paper_map):
+    for text, want in (("D区一楼男卫生间明天维修，维修期间关闭。", {"E1d-F1-MR"}),
+                       ("The women's toilet on the ground floor of D sector is closed today.",
+                        {"E1d-F1-WR"}),
+                       ("Die Damen- und Herrentoilette im Sektor D im EG sind heute gesperrt.",
+                        {"E1d-F1-WR", "E1d-F1-MR"})):
+        _, hard, _, _ = judged(paper_map, text)
+        assert hard == want, text
+
+
+def test_a_kind_word_points_back_to_the_room_named_with_it_not_to_the_sentence_before(
+        paper_map):
+    _, hard, soft, _ = judged(paper_map, "Am Dienstag von 13 bis 15 Uhr werden Tische für das "
+                                         "Robotik-Trainingslabor 1A-106 geliefert. Der Hauptflur "
+                                         "in Sektor C im EG ist teilweise zugestellt; bitte wenn "
+                                         "möglich meiden. Das Labor selbst ist gesperrt.")
+    assert hard == {"E1c-F1-08"} and soft == {"E1c-F1-COR-01"}
+
+
+def test_an_open_end_keeps_the_start_clock_of_the_notice(demo_map):
+    _, hard, _, events = judged(demo_map, "Room 2A-206 will be re-tiled starting Thursday 6 "
+                                          "March, 08:00. It will stay closed until further "
+                                          "notice.")
+    assert hard == {"SBa-F2-06"} and events[0].start == datetime(2025, 3, 6, 8)
+    assert events[0].end - events[0].start >= FURTHER_NOTICE - timedelta(hours=8)

@@ -129,11 +129,13 @@ class NavigationEventMonitor:
             now = self.clock()
             msg, flags = _received_now(msg, now)
             judgement = self.judge.judge(msg, now, list(self.book.events.values()))
-            reason = judgement.reason
+            reason, relevant = judgement.reason, judgement.relevant
             if judgement.lifts:
                 ended = self.book.lift(frozenset(judgement.lifts), now)
                 reason += f" (lifted from {', '.join(ended)})" if ended else \
                     " (no tracked event restricted those areas)"
+                if not ended and not judgement.events:
+                    relevant = False     # 'the projector is repaired': nothing changes here
             for event in judgement.events:
                 if flags:
                     event = replace(event, flags=tuple(dict.fromkeys(event.flags + flags)))
@@ -147,7 +149,7 @@ class NavigationEventMonitor:
                 self.book.prune(now)
             if flags:
                 reason += f" [{', '.join(flags)}: read as received now]"
-            decision = Decision(msg.id, judgement.relevant, reason, judgement.degraded,
+            decision = Decision(msg.id, relevant, reason, judgement.degraded,
                                 judgement.mentions)
             self._decisions.append(decision)
             self._count += 1

@@ -22,8 +22,8 @@ from ...map.area import AreaType, VerticalKind
 from . import notice_semantics as ns
 from ..memory.events import Event
 from ..judges import Judgement, PlaceRole
-from .mentions import (Mention, PlaceLexicon, canonical, count_before, find_mentions,
-                       storeys_from_ground)
+from .mentions import (USAGE_WORDS, Mention, PlaceLexicon, canonical, count_before,
+                       find_mentions, storeys_from_ground)
 from ..messages import Message
 from .profile import RobotProfile
 from .extent import (ALL_FLOORS, BETWEEN, PARITY, PART_NOUNS, PLACE_NOUNS, WHOLE, by_parity,
@@ -212,7 +212,8 @@ _OF_TIME = re.compile(r"\b(?:diese[rnms]?|these|those|this|beide[nr]?|both)\s+(?
 # a word defined as the rooms named after it ('考场为1B-101、1B-103', 'exam rooms are
 # 1A-101 and 1A-102', 'Prüfungsräume: 1A-101, 1A-102'): a later sentence opening with it
 # means them
-_DEFINES = re.compile(r"(?P<zh>[\u4e00-\u9fff]{2,4}?)(?:为|是|设在|安排在)\s*[A-Za-z]?\d?[A-Za-z]?-?\d|"
+_DEFINES = re.compile(r"(?P<zh>[\u4e00-\u9fff]{2,4}?)(?:\s*(?:rooms?|venues?))?\s*"
+                      r"(?:为|是|设在|安排在|[:：])\s*[A-Za-z]?\d?[A-Za-z]?-?\d|"
                       r"\b(?P<en>[A-Za-z]+ (?:rooms?|venues?|halls?))\s*(?:are|is|will be|:)\s*"
                       r"(?:in\s+)?(?:rooms?\s+)?[0-9A-Za-z]{1,3}-\d|"
                       r"\b(?P<de>\w+(?:räume|raeume|raum|säle|saele|saal))\s*(?:sind|ist|:)\s*"
@@ -230,6 +231,22 @@ def _opens_with(sentence: str, word: str) -> bool:
     return word in sentence.lower()[:len(word) + 8]
 
 
+def _kind_named_before(words: Set[str], last: List[Mention],
+                       before: List[Tuple[str, List[Mention]]]) -> Optional[List[Mention]]:
+    """A kind word of a sentence naming no place ('das Labor') that the places of the
+    sentence before are not of: the rooms of the latest earlier sentence naming them with
+    that kind (a word ending in it: 'Robotik-Trainingslabor 1A-106'), if any."""
+    group = next((g for g in USAGE_WORDS if words & set(g)), None)
+    if group is None or any(p.phrase in group for p in last):
+        return None
+    tails = [w for w in group if len(w) >= 4 and " " not in w]
+    for sentence, places in reversed(before):
+        rooms = [p for p in places if p.kind in ("name", "room_number")]
+        if rooms and any(t.endswith(w) for t in _norm(sentence).split() for w in tails):
+            return rooms
+    return None
+
+
 def _anaphora(read: List[Tuple[str, List[Mention]]], text: str,
               located: FrozenSet[str] = frozenset(),
               qualify: Optional[Callable[[str, List[Mention]], List[Mention]]] = None
@@ -240,7 +257,7 @@ def _anaphora(read: List[Tuple[str, List[Mention]]], text: str,
     there) does not refer back."""
     out: List[Tuple[str, List[Mention]]] = []
     last: List[Mention] = []
-    defined: Optional[str] = None         # a word the sentence before defined ('考场为 1B-101')
+    defined: Dict[str, List[Mention]] = {}   # words defined as rooms ('考场为 1B-101')
     opened = False                        # the sentence before ends with a colon: a header
     for sentence, places in read:         # ('1C-101 报告厅布置考场：' then its times)
         low = _norm(sentence)
@@ -250,11 +267,19 @@ def _anaphora(read: List[Tuple[str, List[Mention]]], text: str,
         if places and last and pointing and qualify is not None and \
                 all(p.kind == "floor" for p in places):
             places = qualify(sentence, list(last))   # 'on the 2nd floor of those two wings'
+        word = next((w for w in defined if _opens_with(sentence, w)), None)
         if places:
-            last, defined = places, _defined_word(sentence)
+            last = places
+            named = [p for p in places if p.kind in ("name", "room_number")]
+            if _defined_word(sentence) and named:     # (the rooms, not a corridor beside)
+                defined[str(_defined_word(sentence))] = named
+        elif word is not None and not ITEM.match(sentence):
+            places = list(defined[word])  # '考场自13:00起封闭', '考试期间考场禁止…': those rooms
+        elif (back := _kind_named_before(words, last, out)) is not None:
+            places = back                 # 'Das Labor selbst ist gesperrt' after
+            #                               'das Robotik-Trainingslabor 1A-106 …; der Flur …'
         elif last and not ITEM.match(sentence) and \
                 (_ANAPHORA & words or _follow_up(sentence) or
-                 defined and _opens_with(sentence, defined) or
                  opened and ns.restricting_cue(low)) and \
                 not _OTHERS & set(_OTHER_USE.sub(" ", low).split()) and \
                 sentence not in located and \
@@ -285,6 +310,17 @@ _BANS = frozenset({"closure", "prohibition"})
 _HEDGED = re.compile(r"尽量|最好|非必要|如非必要|\bif (?:at all )?possible\b|\bwhere possible\b|"
                      r"\btry (?:not )?to\b|\bif you can\b|\bmoeglichst\b|"
                      r"\bnach moeglichkeit\b|\bwenn moeglich\b")
+
+
+def _to_the_event_end(own: Tuple[datetime, datetime], event: Tuple[datetime, datetime]
+                      ) -> bool:
+    """Whether a restriction's own window is a start clock only ('考场自13:00起', 'ab 9:30
+    Uhr': that clock to the end of the day) on the day of the notice's event, before its
+    end: it then runs to the event's end."""
+    start, end = own
+    return end.time() == END_OF_DAY and start.time() != datetime.min.time() and \
+        start.date() == event[0].date() == event[1].date() and start < event[1] and \
+        event[1].time() != END_OF_DAY
 
 
 def _taught_by_body(roles: List[PlaceRole], summary: List[PlaceRole],
@@ -385,12 +421,13 @@ def _without_only_used(sentence: str, places: List[Mention]) -> List[Mention]:
     return [p for p in places if p not in kept] if kept and len(kept) < len(places) else places
 
 
-def _beside_a_service(said: str, clause: str) -> bool:
+def _beside_a_service(said: str, clause: str, places: Sequence[Mention] = ()) -> bool:
     """Whether the comma-separated part of ``said`` holding ``clause`` names a service
-    ('hot water in the kitchen and the washrooms … suspended': the clause is the service's)."""
+    ('hot water in the kitchen and the washrooms … suspended': the clause is the service's;
+    not the place's own name: 'the server room is closed')."""
     part = next((seg for seg in re.split(r"[，,；;]", said)
                  if seg.strip() and clause.strip() and clause.strip() in seg), None)
-    return part is not None and ns.read(_norm(part)).service is not None
+    return part is not None and ns.read(_norm(part), _blank(part, places)).service is not None
 
 
 # a clause giving the cause ('因供水管网检修，…', 'Wegen …', 'Due to …'): why, not where
@@ -584,7 +621,7 @@ def _open_but_avoid(sentence: str, clause: str) -> bool:
     if not _BUT.match(rest):
         return False
     reading = ns.read(_norm(_BUT.sub("", rest)))
-    asked = {"crowd", "avoidance"} & set(reading.cues)
+    asked = {"crowd", "avoidance", "cleaning"} & set(reading.cues)   # (a wet floor there)
     return reading.effect_of(False)[0] == ns.SOFT and bool(asked)
 
 
@@ -957,14 +994,17 @@ class EventJudge:
     @staticmethod
     def _summarised(roles: List[PlaceRole], summary: List[PlaceRole], hard: Set[str],
                     soft: Set[str]) -> Tuple[List[PlaceRole], Set[str], Set[str]]:
-        """A subject that names a sector or floor over a body restricting a part of it
-        (its corridor) summarises the body: the rest of that sector or floor stays open."""
-        broad = {id(r) for r in summary if r.kind in ("sector", "floor")}   # (by identity:
+        """A subject that names a sector, a floor or a range of rooms over a body
+        restricting a part of it (its corridor; '1A-201 ~ 1A-205' over 'rooms 1A-201,
+        1A-203, 1A-205') summarises the body: the rest of it stays open."""
+        broad = {id(r) for r in summary if r.kind in ("sector", "floor") or   # or a range
+                 " to " in f" {r.place} "}                                # (by identity:
         body = {a for r in roles if r.role == "restricted" and id(r) not in broad   # the body
                 for a in r.areas}                                   # may name it alike)
         wide = {a for r in summary if id(r) in broad for a in r.areas}
-        if not body or not body < wide:
-            return roles, hard, soft
+        ranges_only = all(r.kind not in ("sector", "floor") for r in summary if id(r) in broad)
+        if not body or not body < wide or ranges_only and len(body) < 2:
+            return roles, hard, soft       # (a range over one room: an abbreviated list)
         extra = wide - body
         roles = [replace(r, areas=tuple(a for a in r.areas if a not in extra))
                  if id(r) in broad else r for r in roles]
@@ -1437,15 +1477,15 @@ class EventJudge:
             clause, ps = parts[0]                 # （…）暂停使用': the rooms' own clause
             own = ns.read(_norm(clause), _blank(clause, ps))
             if own.effect_of(False)[0] and not own.service and \
-                    not _beside_a_service(said, clause):
+                    not _beside_a_service(said, clause, ps):
                 return self._restrictions(clause, ps, own)
         owned = {id(p) for _, ps in parts for p in ps}
         if len(parts) < 2 or len(owned) < len(places) or sum(len(ps) for _, ps in parts) \
                 != len(owned):
             return self._restrictions(sentence, places, reading)
         readings = [ns.read(_norm(c), _blank(c, ps)) for c, ps in parts]
-        apart = [bool(r.service) or not _beside_a_service(said, c)
-                 for (c, _), r in zip(parts, readings)]
+        apart = [bool(r.service) or not _beside_a_service(said, c, ps)
+                 for (c, ps), r in zip(parts, readings)]
         if not all(r.effect_of(False)[0] and ok or r.service and (
                 ns.find(ns.NETWORK, r.service) or not r.effect_of(False)[0])
                    for r, ok in zip(readings, apart)) or \
@@ -1638,10 +1678,11 @@ class EventJudge:
                     start = max(start, whole[0])     # from the send time, as the notice reads
                 return start, start + FURTHER_NOTICE, f"from {start:%Y-%m-%d %H:%M}: " \
                                                       f"{whole[2]}"
-            if end.time() == END_OF_DAY and start.time() != datetime.min.time() and \
-                    not has_end_clock(own) and \
-                    start.date() == whole[0].date() == whole[1].date() and \
-                    start < whole[1] and whole[1].time() != END_OF_DAY:
+            if end - start >= FURTHER_NOTICE and start.time() == datetime.min.time() and \
+                    whole[0].date() == start.date() and whole[0] > start:
+                return whole[0], end, how        # 'from Thursday 08:00 … It will stay closed
+            #                                      until further notice': from 08:00
+            if not has_end_clock(own) and _to_the_event_end((start, end), whole[:2]):
                 return start, whole[1], f"from {start:%b %d %H:%M} to the end of " \
                                         f"{whole[2]}"           # '考场自13:00
             return start, end, how                 # 起封闭' before an exam at 13:30-15:30

@@ -26,7 +26,7 @@ USAGE_WORDS: Tuple[Tuple[str, ...], ...] = (
     ("stairs", "staircase", "stairwell", "楼梯", "楼梯间", "treppe", "treppen", "treppenhaus"),
     ("toilet", "toilets", "restroom", "restrooms", "washroom", "washrooms", "lavatory",
      "lavatories", "卫生间", "厕所", "洗手间", "toilette", "toiletten", "wc", "waschraum",
-     "waschraeume"),
+     "waschraeume", "damentoilette", "herrentoilette", "damentoiletten", "herrentoiletten"),
     ("shower", "showers", "shower room", "淋浴", "淋浴间", "dusche", "duschen", "duschraum",
      "duschraeume"),
     ("lobby", "foyer", "entrance hall", "main hall", "大厅", "门厅", "大堂", "eingangshalle",
@@ -134,6 +134,9 @@ def canonical(text: str) -> str:
     w = re.sub(r" (?:(?:bereich|bereichs|sektor|sector|area|zone|wing|trakt) e1 ?([a-d])|"
                r"e1 ?([a-d]) (?:area|sector|wing|bereich|sektor|区域)) (?!f\d )",
                lambda m: f" sector {m.group(1) or m.group(2)} ", w)   # 'Bereich E1b', 'E1b area'
+    w = re.sub(r" (?:sectors|sektoren|bereiche) ([a-z])(?: and| und| or| oder)? ([a-z])"
+               r"(?:(?: and| und| or| oder)? ([a-z]))? ",                # 'sectors B, C and D'
+               lambda m: " " + " ".join(f"sector {x}" for x in m.groups() if x) + " ", w)
     w = re.sub(r" ([a-z])(?: and| und| or| oder)? ([a-z])(?:(?: and| und| or| oder)? ([a-z]))?"
                r" (?:sectors?|sektoren|sektor|区) ",
                lambda m: " " + " ".join(f"sector {x}" for x in m.groups() if x) + " ", w)
@@ -464,6 +467,30 @@ def storeys_from_ground(lexicon: PlaceLexicon, text: str) -> str:
 FOUND_CACHE = 4096       # texts whose mentions a lexicon keeps (a notice's clauses, re-read)
 
 
+# a toilet for men or for women ('男卫生间', "the men's toilet", 'Herrentoilette'): the
+# map's rooms coded or named so (the paper's MR / WR, the CAD map's 男 / 女)
+_TOILETS = frozenset(next(g for g in USAGE_WORDS if "toilet" in g))
+_MEN = {"男", "men", "mens", "gents", "herren", "male"}
+_WOMEN = {"女", "women", "womens", "ladies", "damen", "female"}
+
+
+def _gendered(lexicon: PlaceLexicon, words: List[str], i: int, key: Tuple[str, ...],
+              areas: Set[str]) -> Set[str]:
+    """A toilet word's areas narrowed to the men's or the women's when a word says which."""
+    if " ".join(key) not in _TOILETS:
+        return areas
+    near = set(words[max(0, i - 7):i])   # "the men's and the women's restrooms", '男女卫生间'
+    phrase = " ".join(key)
+    men = bool(_MEN & near) or phrase.startswith("herren")
+    women = bool(_WOMEN & near) or phrase.startswith("damen")
+    if men == women:
+        return areas
+    code, mark = ("mr", "男") if men else ("wr", "女")
+    names = {a: (lexicon.map.areas[a].name or "").lower() for a in areas}
+    kept = {a for a, n in names.items() if n.endswith(f"-{code}") or mark in n}
+    return kept or areas
+
+
 def find_mentions(lexicon: PlaceLexicon, text: str) -> List[Mention]:
     """Places named in ``text``, longest phrase first, no two overlapping."""
     found = lexicon.found.get(text)
@@ -496,6 +523,8 @@ def _find_mentions(lexicon: PlaceLexicon, text: str) -> List[Mention]:
                 (lexicon.phrases[k] for k in _singulars(key) if k in lexicon.phrases), None)
             if hit and _equipment(words, i, i + n):
                 continue
+            if hit and hit[0] == "usage":
+                hit = (hit[0], _gendered(lexicon, words, i, key, hit[1]))
             if hit:
                 vague = i > 0 and hit[0] in ("usage", "alias") and \
                     (words[i - 1] in _VAGUE and not _every(words, i) or _counted(words, i)

@@ -150,6 +150,7 @@ _KEPT_SERVICE = (r"keeps? (?:its |their )?(?:full |normal )?(?:wi fi |network |p
                  r"(?:coverage|service|access|supply)")
 KEPT_SERVICE = re.compile(rf"\b{_KEPT_SERVICE}\b")
 _AVAILABLE_EN = (r"can (?:still )?be (?:accessed|used|reached|entered)", r"remains? open",
+                 r"stays? open",
                  r"will (?:still )?be open(?![^.]{0,50}\bonly\b)",
                  r"(?:is|are) (?:still )?open(?! again)(?![^.]{0,50}\bonly\b)",   # not '… only'
                  r"(?:is|are|remains?|still) (?:available|bookable)", r"(?:is|are) not used\b",
@@ -184,7 +185,8 @@ _FOREIGN_EN = (r"canteens?", r"cafeterias?", r"dining halls?", r"restaurants?",
                r"swimming pools?", r"(?:badminton|tennis|basketball) courts?",
                r"(?:university )?librar(?:y|ies)", r"clinics?", r"hospitals?", r"car parks?",
                r"parking (?:lot|area|garage)s?", r"administration building", r"other campus\w*",
-               r"\w+ campus", r"buildings? (?:no )?\d+", r"(?:no|number) \d+ building")
+               r"\w+ campus", r"buildings? (?:no )?\d+", r"(?:no|number) \d+ building",
+               r"their (?:own )?building")
 
 # a ban not hedged by 'better' or 'if you can' ('最好也别从那边过' is a request, soft)
 _UNHEDGED = "(?<!尽量)(?<!最好)(?<!尽量也)(?<!最好也)(?<!最好还是)(?<!尽量还是)"
@@ -267,7 +269,9 @@ _DE_ZH: Dict[str, Tuple[str, ...]] = {
                   "非必要(?:不要|请勿|勿|不)", "绕行", "避开", "避让", "尽量不要",
                   "尽量避免", "绕一下", "绕着走", "绕路",
                   "(?:不要|请勿|勿|别)在[^，。；]{0,30}(?:逗留|停留|聚集|喧哗)",     # not to linger
-                  "避免", "减少通行", "绕开", "(?:尽量|最好)(?:也|还是|都)?(?:别|不要)", r"frei ?(?:zu ?)?halten",
+                  "(?:不要|请勿|勿|别)(?:逗留|停留|聚集)",
+                  "避免", "减少(?:通行|逗留|停留)", "绕开", "(?:尽量|最好)(?:也|还是|都)?(?:别|不要)",
+                  r"frei ?(?:zu ?)?halten",
                   r"freizuhalten"),
 }
 _GERMAN_COMPOUND = re.compile(r"^[a-z]")      # German cues also end a compound word
@@ -299,7 +303,7 @@ END: Tuple[str, ...] = _END_EN + (
     "(?:打扫|清扫|清洁|保洁|施工|维修|检修|安装|修)完(?:毕)?了", "已经?(?:装|修|弄|做|处理|铺)好",
     "(?:今天|今日|即日|现在)起(?:正常|恢复|重新)?开放",
     "已经?(?:装|修|弄|做|检|干|打扫|清扫|施工|维修|检修|安装)完(?!成前)", "(?:可以|能)(?:正常)?进(?:去|入|出)?了",
-    "(?:现在|已经?)(?:可以|能)(?:正常)?(?:进出|进入|使用|通行)", "现在(?:开放|恢复)",
+    "(?:现在|已经?)(?:可以|能)(?:正常)?(?:进出|进入|使用|通行)", "现在(?:开放|恢复)", "现已(?:开放|恢复|可(?:以)?(?:正常)?使用)",
     "完工", "竣工", r"aufgehoben", r"abgesagt",
     r"beendet", r"abgeschlossen", "恢复开放", "重新开放", "恢复使用", "恢复正常", "已修复",
     "已完成", "已结束", "已取消", "取消", "解除", "恢复运行", "恢复通行", "已恢复",
@@ -330,7 +334,7 @@ SERVICES: Tuple[str, ...] = _SERVICES_EN + (
 FOREIGN: Tuple[str, ...] = _FOREIGN_EN + (
     r"mensa", r"wohnheim\w*", r"bibliothek", r"turnhalle", r"parkplatz", "食堂", "宿舍",
     "体育馆", "图书馆", "医院", "停车场", "校医院", "其他校区", "学生活动中心", "活动中心",
-    r"verwaltungsgebaeude", r"nachbargebaeude", r"gebaeude \d+",
+    r"verwaltungsgebaeude", r"nachbargebaeude", r"gebaeude \d+", r"(?:deren|ihrem) gebaeude",
     r"(?:other|neighbou?ring|next|adjacent) building", "行政楼", "行政中心楼", "行政大楼",
     "[0-9一二三四五六七八九十]+号楼", "隔壁楼", "对面楼", "其他楼", "另一栋")
 WARNING = (r"warn\w*", r"alert\w*", r"expected", r"forecast\w*", r"advisory", r"warnung\w*",
@@ -442,6 +446,7 @@ LOCATION = (r"collect\w*", r"pick(?:ed)? up", r"hand(?:ed)? out", r"sign in",
             r"register(?!ed\b)\w*", r"abhol\w*", r"abgeholt", r"ausgegeben", "领取", "取件",
             "签到", "报名", "取回", "登记", "集合", "暂存", "寄存", "放在", "放到", "放于",
             r"(?:hang|hangs|hung|mounted|located) (?:in|at|on|next to|beside|by)", "挂在", "位于",
+            r"(?:sits?|sitting)(?: temporarily)? in", r"sitzt (?:\w+ )?(?:im|in)",   # a person
             r"(?:parcels?|packages?|deliveries|mail|post|pakete?) (?:\w+ ){0,5}(?:at|held|kept|"
             r"stored|left|waiting)\b")
 
@@ -660,6 +665,10 @@ def end_cue(text: str) -> Optional[str]:
     return end
 
 
+# words between a Chinese service and the works on it ('无线信号优化施工', '网络设备升级')
+_SERVICE_PARTS = "(?:信号|线路|设备|系统|网络|优化|升级|调试|改造){0,3}"
+
+
 def _of_service(service: str, cue: str, text: str) -> bool:
     """A cue whose object is a service the sentence names ('网络改造', 'network upgrade
     works', 'WLAN-Umbau'): works on the service, not on the place."""
@@ -668,7 +677,8 @@ def _of_service(service: str, cue: str, text: str) -> bool:
         rx, cjk = _compiled(p)
         for m in rx.finditer(joined if cjk else text):
             s = re.escape(compact(m.group(0)))
-            if re.search(rf"{s}\s?{c}" if cjk else rf"{s}\s(?:\w+\s)?{c}", joined):
+            if re.search(rf"{s}{_SERVICE_PARTS}\s?{c}" if cjk else rf"{s}\s(?:\w+\s)?{c}",
+                         joined):                    # ('无线信号优化施工')
                 return True
     return False
 
@@ -802,8 +812,10 @@ def own_building_unaffected(text: str, site_names: Tuple[str, ...]) -> Optional[
     m = re.search(r"\b(?:our|this) (?:own )?building (?:is|will be|remains|stays) (?:not|un)\w*|"
                   r"\bunser\w* gebaeude (?:ist|bleibt|wird) (?:davon )?(?:nicht|un)\w*|"
                   # 'FYI only, this does not concern our building', 'betrifft unser Gebäude
-                  r"\b(?:does|do|will) not (?:concern|affect|involve|apply to) (?:our|this) "
-                  r"(?:own )?building\b|\bbetrifft (?:unser\w* gebaeude|uns) nicht\b|"   # nicht'
+                  rf"\b(?:does|do|will) not (?:concern|affect|involve|apply to) (?:our|this) "
+                  rf"(?:own )?(?:(?:{own}) )?building\b|"
+                  r"\bbetrifft (?:unser\w* gebaeude|uns) nicht\b|"
+                  rf"\bbetrifft (?:nicht|keinesfalls) (?:unser\w*|das) (?:(?:{own}) )?gebaeude\b|"
                   r"\bunser\w* gebaeude (?:ist )?(?:nicht|kein\w*) (?:betroffen|beteiligt)|"
                   rf"\b(?:{own})[ -]?(?:gebaeude|building) (?:ist|bleibt|is|remains|stays) "
                   r"(?:davon )?(?:nicht|not|un)\w*", text)

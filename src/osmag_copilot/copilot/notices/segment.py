@@ -165,7 +165,7 @@ _CLAUSE_RE = re.compile(r",(?!\s*[A-Za-z]\s*(?:,|\band\b|\bund\b|\bor\b))|[，�
                         r"(?<=[" + CJK + r"])[～~]+(?=\s)|"              # '都不要进去～ 走廊…'
 
                         r"\b(?:but|while|whereas|aber|sondern|während|jedoch)\b|"
-                        rf"(?<!\w)(?<!\b[a-z] )(?:and|und)\b(?!\s+{_PAIR}\b)|"
+                        rf"(?<!\w)(?<!\b[a-z] )(?<!- )(?:and|und)\b(?!\s+{_PAIR}\b)|"
                         r"(?<=[" + CJK + r"])(?:但|而且|而|并且|并|且|"
                         r"另外|此外)", re.IGNORECASE)
 
