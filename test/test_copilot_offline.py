@@ -287,3 +287,8 @@ def test_a_title_before_an_office_is_a_person_the_map_lacks(demo_map):
     for text in ("送到院长办公室", "Bitte zum Büro des Dekans."):
         with pytest.raises(GroundingError, match="person"):
             ground_goal(demo_map, text)
+
+
+def test_a_room_code_written_without_its_leading_zero(demo_map):
+    for text in ("送到 SBa-F2-3", "Bring this to sba f2 3 please"):
+        assert demo_map.display(ground_goal(demo_map, text).goal_area) == "SBa-F2-03", text

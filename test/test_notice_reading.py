@@ -2769,3 +2769,18 @@ def test_an_open_end_keeps_the_start_clock_of_the_notice(demo_map):
                                           "notice.")
     assert hard == {"SBa-F2-06"} and events[0].start == datetime(2025, 3, 6, 8)
     assert events[0].end - events[0].start >= FURTHER_NOTICE - timedelta(hours=8)
+
+
+def test_a_venue_the_notice_asks_to_avoid_by_name_stays_soft(demo_map):
+    _, hard, soft, _ = judged(demo_map, "周三 14:00-17:30 在 1B-103 会议室举行大会，13:30开始签到。"
+                                        "签到期间一楼大厅人流密集，请送货机器人和推车避开会议室及大厅。")
+    assert not hard and {"SBb-F1-03", "SB-F1-LOBBY"} <= soft
+    _, _, soft, _ = judged(demo_map, "周三 14:00-17:30 在 1B-103 会议室举行大会，会后大厅人员密集。")
+    assert soft == {"SB-F1-LOBBY"}                      # the venue only says where it is held
+
+
+def test_a_corridor_that_leads_from_a_stairwell_closes_not_the_stairwell(demo_map):
+    _, hard, _, _ = judged(demo_map, "The ground floor corridor of sector C that leads from "
+                                     "staircase SB-STC-F1 to the side exit will be locked "
+                                     "tonight from 22:00.")
+    assert hard == {"SBc-F1-COR"}

@@ -1279,8 +1279,9 @@ class EventJudge:
         crowd = [r for r in restricted if r.category == "crowd" and r.strength == ns.SOFT]
         out: List[PlaceRole] = []
         if any(set(r.areas) <= self.passages for r in crowd):
-            crowded = [c for c in map(_norm, _clauses(whole)) if ns.find(ns.CROWD.cues, c)]
-            out = [r for r in crowd if not set(r.areas) & self.passages and
+            crowded = [c for c in map(_norm, _clauses(whole)) if ns.find(ns.CROWD.cues, c) or
+                       ns.find(ns.AVOIDANCE.cues, c)]      # (or asked to be avoided by name:
+            out = [r for r in crowd if not set(r.areas) & self.passages and   # '避开报告厅')
                    not any(f" {r.place} " in f" {c} " for c in crowded)]
         if any(r.areas and set(r.areas) <= self.exposed for r in restricted):
             out += [r for r in restricted if r.category == "weather" and
@@ -1679,10 +1680,12 @@ class EventJudge:
                 return start, start + FURTHER_NOTICE, f"from {start:%Y-%m-%d %H:%M}: " \
                                                       f"{whole[2]}"
             if end - start >= FURTHER_NOTICE and start.time() == datetime.min.time() and \
-                    whole[0].date() == start.date() and whole[0] > start:
+                    whole[0].date() == start.date() and whole[0] > start and \
+                    not any(ITEM.match(line) for line in body.splitlines()):   # (no item's)
                 return whole[0], end, how        # 'from Thursday 08:00 … It will stay closed
             #                                      until further notice': from 08:00
-            if not has_end_clock(own) and _to_the_event_end((start, end), whole[:2]):
+            if not has_end_clock(own) and _to_the_event_end((start, end), whole[:2]) and \
+                    not any(ITEM.match(line) for line in body.splitlines()):
                 return start, whole[1], f"from {start:%b %d %H:%M} to the end of " \
                                         f"{whole[2]}"           # '考场自13:00
             return start, end, how                 # 起封闭' before an exam at 13:30-15:30

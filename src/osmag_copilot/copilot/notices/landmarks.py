@@ -46,7 +46,8 @@ _LANDMARK_PAIRS = {("end", "of"), ("next", "to"), ("front", "of"),
                    ("exit", "to"), ("the", "exit"), ("with", "the"), ("entrance", "to"),
                    ("entrances", "to"), ("door", "to"), ("doors", "to"),
                    ("opening", "onto"), ("opens", "onto"), ("open", "onto"),
-                   ("leads", "to"), ("lead", "to")}
+                   ("leads", "to"), ("lead", "to"), ("leads", "from"), ("leading", "from"),
+                   ("runs", "from"), ("running", "from"), ("runs", "to"), ("running", "to")}
 
 
 # in an instruction, the place after '去' is the goal: only the words of a place beside

@@ -519,6 +519,10 @@ def _find_mentions(lexicon: PlaceLexicon, text: str) -> List[Mention]:
             if any(taken[i:i + n]):
                 continue
             key = tuple(words[i:i + n])
+            if n >= 3 and re.fullmatch(r"\d", key[-1]) and re.fullmatch(r"f\d+", key[-2]):
+                padded = key[:-1] + ("0" + key[-1],)    # 'E1d-F1-5': the map's E1d-F1-05
+                if padded in lexicon.phrases and key not in lexicon.phrases:
+                    key = padded
             hit = lexicon.phrases.get(key) or next(
                 (lexicon.phrases[k] for k in _singulars(key) if k in lexicon.phrases), None)
             if hit and _equipment(words, i, i + n):
@@ -536,6 +540,9 @@ def _find_mentions(lexicon: PlaceLexicon, text: str) -> List[Mention]:
             if i + n > len(words) or any(taken[i:i + n]):
                 continue
             joined = "".join(words[i:i + n])
+            if n >= 3 and joined not in lexicon.rooms and re.fullmatch(r"\d", words[i + n - 1]):
+                padded = "".join(words[i:i + n - 1]) + "0" + words[i + n - 1]
+                joined = padded if padded in lexicon.rooms else joined   # 'E1d-F1-5'
             if joined in lexicon.rooms and re.search(r"\d", joined) and \
                     re.search(r"[a-z]", joined):
                 claim(i, i + n, "room_number", lexicon.rooms[joined])
