@@ -541,8 +541,8 @@ def _find_mentions(lexicon: PlaceLexicon, text: str) -> List[Mention]:
                 continue
             joined = "".join(words[i:i + n])
             if n >= 3 and joined not in lexicon.rooms and re.fullmatch(r"\d", words[i + n - 1]):
-                padded = "".join(words[i:i + n - 1]) + "0" + words[i + n - 1]
-                joined = padded if padded in lexicon.rooms else joined   # 'E1d-F1-5'
+                zeroed = "".join(words[i:i + n - 1]) + "0" + words[i + n - 1]
+                joined = zeroed if zeroed in lexicon.rooms else joined   # 'E1d-F1-5'
             if joined in lexicon.rooms and re.search(r"\d", joined) and \
                     re.search(r"[a-z]", joined):
                 claim(i, i + n, "room_number", lexicon.rooms[joined])
