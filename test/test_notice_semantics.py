@@ -164,8 +164,9 @@ def test_the_cli_offers_every_split_and_dev_holds_no_blind_split_still_unscored(
     assert "test" not in dev_dirs
     assert {"test2", "test3", "test4", "test5", "test6", "test7", "test8", "test9",
             "test10", "test11", "test12", "test13", "test14", "test15", "test16",
-            "test17", "test18", "test19", "test20", "test21", "test22", "test23"} <= dev_dirs
-    assert "test24" not in dev_dirs and "test24" in jb.SPLITS    # blind: scored once at the end
+            "test17", "test18", "test19", "test20", "test21", "test22", "test23",
+            "test24"} <= dev_dirs
+    assert "test25" not in dev_dirs and "test25" in jb.SPLITS    # blind: scored once at the end
 
 
 def test_a_window_is_compared_from_the_send_time(demo_map):

@@ -800,8 +800,8 @@ def build_parser() -> argparse.ArgumentParser:
                          "as one set")
     sp.add_argument("--split", choices=tuple(SPLITS),
                     help="the evaluation split's files (config/eval: dev = the own set, "
-                         "dev/, test2/-test23/; test, test2-test24: blind, each scored once, "
-                         "test2-test23 then joined dev)")
+                         "dev/, test2/-test24/; test, test2-test25: blind, each scored once, "
+                         "test2-test24 then joined dev)")
     sp.add_argument("--eval-map", action="append", metavar="KEY=PATH",
                     help="override a map the evaluation file names")
     llm_opts(sp)

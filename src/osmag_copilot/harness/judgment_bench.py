@@ -52,18 +52,19 @@ WINDOW_TOLERANCE = timedelta(minutes=1)
 OPEN_END = timedelta(days=30)        # "until further notice": at least this long
 CJK_LANGUAGES = frozenset({"zh", "mixed"})
 EVAL_DIR = Path(__file__).resolve().parents[3] / "config" / "eval"
-# dev: tuned on (the own set, the writers' dev sets, and the blind splits test2-test23, each
+# dev: tuned on (the own set, the writers' dev sets, and the blind splits test2-test24, each
 # of which joined dev after its single blind scoring); test: the first blind split, scored
-# once on an older reader and kept apart; test24: blind, written during session 12, scored
+# once on an older reader and kept apart; test25: blind, written during session 12, scored
 # once when the tuning round before it stops, so out of dev. A new blind split gets
 # the next name.
 BLIND_SPLITS = ("test", "test2", "test3", "test4", "test5", "test6", "test7", "test8",
                 "test9", "test10", "test11", "test12", "test13", "test14", "test15",
                 "test16", "test17", "test18", "test19", "test20", "test21", "test22",
-                "test23", "test24")
+                "test23", "test24", "test25")
 _JOINED_DEV = ("test2", "test3", "test4", "test5", "test6", "test7", "test8", "test9",
                "test10", "test11", "test12", "test13", "test14", "test15", "test16",
-               "test17", "test18", "test19", "test20", "test21", "test22", "test23")
+               "test17", "test18", "test19", "test20", "test21", "test22", "test23",
+               "test24")
 _DEV_NOTICES = ("notices.yaml", "dev/notices.yaml", "dev/notices2.yaml", "dev/notices3.yaml",
                 *(f"{name}/notices.yaml" for name in _JOINED_DEV))
 _DEV_INSTRUCTIONS = ("instructions.yaml", "dev/instructions.yaml", "dev/instructions2.yaml",
