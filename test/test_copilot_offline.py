@@ -292,3 +292,10 @@ def test_a_title_before_an_office_is_a_person_the_map_lacks(demo_map):
 def test_a_room_code_written_without_its_leading_zero(demo_map):
     for text in ("送到 SBa-F2-3", "Bring this to sba f2 3 please"):
         assert demo_map.display(ground_goal(demo_map, text).goal_area) == "SBa-F2-03", text
+
+
+def test_the_upper_or_lower_floor_with_no_robot_area_is_the_top_or_bottom_one(demo_map):
+    for text, goal in (("Bitte in den Besprechungsraum im oberen Stockwerk bringen.", "F2"),
+                       ("Take this to the meeting room on the lower floor.", "F1")):
+        g = ground_goal(demo_map, text)
+        assert f"-{goal}-" in demo_map.display(g.goal_area), (text, g.explanation)

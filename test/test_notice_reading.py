@@ -2784,3 +2784,40 @@ def test_a_corridor_that_leads_from_a_stairwell_closes_not_the_stairwell(demo_ma
                                      "staircase SB-STC-F1 to the side exit will be locked "
                                      "tonight from 22:00.")
     assert hard == {"SBc-F1-COR"}
+
+
+# --- session 12, third round (tuned on test24 after it joined dev) --------------------
+def test_a_german_participle_after_a_during_phrase_is_asserted(paper_map):
+    _, hard, _, _ = judged(paper_map, "Am Donnerstag von 10 bis 10:30 Uhr: alle Aufzüge werden "
+                                      "während der Übung stillgelegt.")
+    assert {"E1-P1", "E1-P2", "E1-S1"} <= hard
+
+
+def test_a_postponement_to_another_day_moves_the_tracked_event(demo_map):
+    mon, decision = _after(demo_map,
+                           ("Die Prüfung des Aufzugs SB-E1 ist am Mittwoch von 9 bis 12 Uhr; "
+                            "SB-E1 ist dann gesperrt.", "2025-03-03 08:00"),
+                           ("Verschiebung: die Prüfung des Aufzugs SB-E1 findet nicht am "
+                            "Mittwoch statt, sondern am Freitag von 13:00 bis 16:00 Uhr. Am "
+                            "Freitag bitte SB-E2 benutzen.", "2025-03-03 09:00"))
+    assert decision.relevant
+    assert [(sorted(demo_map.display(a) for a in e.areas), e.start)
+            for e in mon.events.values()] == [(["SB-E1-F1", "SB-E1-F2"],
+                                               datetime(2025, 3, 7, 13))]
+
+
+def test_a_queue_word_and_things_piled_in_a_passage_with_a_request(demo_map):
+    _, _, soft, _ = judged(demo_map, "周四 14:00-16:00 讲座在 1B-103，入场前门口会排长队。")
+    assert "SBb-F1-03" in soft
+    _, _, soft, _ = judged(demo_map, "明天 10:00-12:00 水桶会临时堆放在A区一楼走廊，推车通行比较困难，"
+                                     "请尽量绕行。")
+    assert soft == {"SBa-F1-COR"}
+
+
+def test_the_two_exam_rooms_are_the_rooms_named_before_not_the_corridor(demo_map):
+    _, hard, soft, _ = judged(demo_map, "The exam is on Thursday 14:00-16:00 in classrooms "
+                                        "2A-201 and 2A-202. Check-in starts at 13:30 in the A "
+                                        "sector corridor on the 2nd floor, so expect a queue "
+                                        "there.\n\nNobody except students may enter the two "
+                                        "exam rooms during the exam.")
+    assert hard == {"SBa-F2-01", "SBa-F2-02"} and "SBa-F2-COR" in soft

@@ -23,13 +23,15 @@ _UP = re.compile(r"\bupstairs\b|\b(?:one |a )?(?:floor|level|storey) (?:up|above
                  r"\bup (?:one |a )?(?:floor|level)\b|\b(?:the )?(?:floor|level) above\b|"
                  r"楼上|上一?层|上一?楼|\boben\b|\bnach oben\b|\bstock (?:hoeher|höher)\b|"
                  r"\b(?:right |directly |just )?(?:above|over) (?:this|that|it|us|here|me)\b|"
-                 r"\bdarueber\b|\bdarüber\b|\büber uns\b|\bueber uns\b|正上方",
+                 r"\bdarueber\b|\bdarüber\b|\büber uns\b|\bueber uns\b|正上方|"
+                 r"\boberen (?:stockwerk|stock|etage|geschoss)\b|\bupper (?:floor|level)\b",
                  re.IGNORECASE)
 _DOWN = re.compile(r"\bdownstairs\b|\b(?:one |a )?(?:floor|level|storey) (?:down|below|"
                    r"lower)\b|\bdown (?:one |a )?(?:floor|level)\b|\b(?:the )?(?:floor|"
                    r"level) below\b|楼下|下一?层|下一?楼|\bunten\b|\bnach unten\b|"
                    r"\b(?:right |directly |just )?(?:below|beneath|under(?:neath)?) (?:this|that|"
-                   r"it|us|here|me)\b|\bdarunter\b|\bunter uns\b|正下方",
+                   r"it|us|here|me)\b|\bdarunter\b|\bunter uns\b|正下方|"
+                   r"\bunteren (?:stockwerk|stock|etage|geschoss)\b|\blower (?:floor|level)\b",
                    re.IGNORECASE)
 
 # words that alone name no place ('room 3D-301': a room of some number)

@@ -255,7 +255,10 @@ def choose_goal(osm_map: OsmAgMap, m: Mention, current: Optional[str],
         if way:
             near = min(abs(level_value(osm_map.areas[a].level) - at) for a in way)
             on = [a for a in way if abs(level_value(osm_map.areas[a].level) - at) == near]
-    cands = on or cands
+    if not on and step and current not in osm_map.areas and len(cands) > 1:
+        top = (max if step > 0 else min)(level_value(osm_map.areas[a].level) for a in cands)
+        on = [a for a in cands if level_value(osm_map.areas[a].level) == top]   # 'the upper
+    cands = on or cands                                      # floor' with no robot's area
     if len(cands) > 1:
         here = osm_map.areas[current].level if current else None
         same = [a for a in cands if here and here in osm_map.levels_of(a)]

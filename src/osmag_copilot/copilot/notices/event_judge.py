@@ -236,6 +236,12 @@ def _kind_named_before(words: Set[str], last: List[Mention],
     """A kind word of a sentence naming no place ('das Labor') that the places of the
     sentence before are not of: the rooms of the latest earlier sentence naming them with
     that kind (a word ending in it: 'Robotik-Trainingslabor 1A-106'), if any."""
+    if words & _ROOM_WORDS and not any(p.kind in ("name", "room_number") for p in last):
+        for _, places in reversed(before):    # 'the two exam rooms' after a corridor: the
+            rooms = [p for p in places if p.kind in ("name", "room_number")]   # rooms
+            if rooms:                                                  # named before it
+                return rooms
+        return None
     group = next((g for g in USAGE_WORDS if words & set(g)), None)
     if group is None or any(p.phrase in group for p in last):
         return None
@@ -245,6 +251,10 @@ def _kind_named_before(words: Set[str], last: List[Mention],
         if rooms and any(t.endswith(w) for t in _norm(sentence).split() for w in tails):
             return rooms
     return None
+
+
+# words for rooms as such ('the two exam rooms', 'diese Räume', '这两间房间')
+_ROOM_WORDS = frozenset({"rooms", "raeume", "zimmer", "房间", "这两间", "两间"})
 
 
 def _anaphora(read: List[Tuple[str, List[Mention]]], text: str,

@@ -236,7 +236,7 @@ _DE_ZH: Dict[str, Tuple[str, ...]] = {
                     "(?:不得|不准|不许|不要|请勿|严禁)入内",
                     # '千万别从 M1528 走' (not the hedged '尽量别从这条走廊过')
                     _UNHEDGED + "(?:别|不要|不准|不许|请勿)从[^，。；]{1,16}(?:走|过|经过|通过)"),
-    "outage": (r"ausser betrieb", r"defekt", r"abgeschaltet", r"ausgeschaltet",
+    "outage": (r"ausser betrieb", r"defekt", r"abgeschaltet", r"ausgeschaltet", r"stillgelegt",
                r"nicht zur verfuegung",
                r"kein\w* (?:\w+ )?zur verfuegung", r"gestoert", r"nicht in betrieb", r"ausfall\w*",
                "停用", "停运", "暂停使用", "故障", "停止运行", "无法使用", "不能使用",
@@ -248,7 +248,8 @@ _DE_ZH: Dict[str, Tuple[str, ...]] = {
               r"packed", r"full of people", r"viele (?:leute|menschen|personen|besucher)",
               r"menschenmenge\w*", r"gedraenge", "人很多", "人员密集", "聚会", "典礼", "仪式", "展览",
               "参观", "访客", "来宾", "嘉宾", "人多", "拥挤", "招聘会", "开放日",
-              "晚会", "庆祝", "人流", "排队", "大型活动", "很挤", "挤满", "比较挤", "会挤", "人[会将]?(?:非常|很|较|特别|比较)?多",
+              "晚会", "庆祝", "人流", "排队",
+              "排(?:长|很长的)队", "大型活动", "很挤", "挤满", "比较挤", "会挤", "人[会将]?(?:非常|很|较|特别|比较)?多",
               "摊位", "(?:人员|学生|家长|访客|游客|观众|同学|师生)们?(?:会|将)?(?:非常|很|较|特别|比较)多",
               "(?:很多|大量|许多|众多)的?(?:人|学生|家长|访客|游客|观众|同学|师生|参观者|人员)"),
     "works": (r"wartung\w*", r"reparatur\w*", r"handwerker\w*", r"techniker\w*",
@@ -380,7 +381,8 @@ RESCHEDULED = (r"postponed", r"rescheduled", r"brought forward", r"pushed back",
                r"next week)\b",
                r"(?:is|are) now (?:scheduled|planned|set) for", r"new (?:date|time)\b",
                r"(?:schedule|time|date) change", r"change of (?:schedule|time|date)",
-               r"(?:termin|zeit)aenderung\w*", r"verschoben", r"vorverlegt", r"verlaengert",
+               r"(?:termin|zeit)aenderung\w*", r"verschoben", r"verschiebung", r"vorverlegt",
+               r"verlaengert",
                r"(?:has been|is|was|been) extended", "延长",
                "改期", "延期", "推迟", "延后", "顺延", "提前到", "提前至", "时间调整", "时间变更",
                "时间更改", "时间有变")
@@ -433,7 +435,8 @@ ALTERNATIVE = (r"instead(?! of (?:the |in the )?(?:morning|afternoon|evening|nig
                "(?:改到|改在|移至|搬到|改至|调整到|调整至|调到|换到|移到)(?!" + _DAY_WORDS_ZH + ")",
                "走(?![廊道])[^，。；]{1,30}绕行",
                r"divert\w*", r"reroute\w*", r"stattdessen", r"ausweich\w*", r"umleitung",
-               r"bitte (?:den|die|das) \w+ (?:benutzen|nutzen)", "请走", "改走", "绕行至",
+               r"bitte (?:(?:den|die|das) )?(?:(?!nicht\b|kein\w*\b)\w+ ){1,3}(?:benutzen|nutzen)",
+               "请走", "改走", "绕行至",
                "绕道", "请使用", "请用", "改用", "可使用", "可走", "改道", "请从", "经由", "请改",
                "改乘", "请乘坐", "可乘坐", "^或者?(?:使用|乘坐|改用|走)",   # (…，或使用…电梯)
                "请[^，。；]{0,4}(?:使用|乘坐|坐|改走|先用)",
@@ -444,7 +447,7 @@ _INSTEAD = (r"instead", r"stattdessen", "改为", "改走", "改用", "改乘")
 LOCATION = (r"collect\w*", r"pick(?:ed)? up", r"hand(?:ed)? out", r"sign in",
             r"assembly point", r"meeting point", r"sammelplatz", r"treffpunkt", "集合点",
             r"register(?!ed\b)\w*", r"abhol\w*", r"abgeholt", r"ausgegeben", "领取", "取件",
-            "签到", "报名", "取回", "登记", "集合", "暂存", "寄存", "放在", "放到", "放于",
+            "签到", "报名", "取回", "登记", "集合", "暂存", "寄存", "(?<!堆)放在", "放到", "放于",
             r"(?:hang|hangs|hung|mounted|located) (?:in|at|on|next to|beside|by)", "挂在", "位于",
             r"(?:sits?|sitting)(?: temporarily)? in", r"sitzt (?:\w+ )?(?:im|in)",   # a person
             r"(?:parcels?|packages?|deliveries|mail|post|pakete?) (?:\w+ ){0,5}(?:at|held|kept|"
@@ -475,6 +478,8 @@ _QUESTION_EN = re.compile(r"\b(?:whether|ob)\s+(?:\w+\s+){0,7}$")   # 'asked whe
 _REFERENCE_EN = re.compile(r"\b(?:during|throughout|waehrend|after|before)\s+"
                            r"(?:the\s+|der\s+|den\s+|"
                            r"die\s+|these\s+|this\s+)?(?:\w+\s+)?$")
+# a German participle, which comes last after a time phrase ('… während der Übung gesperrt')
+_DE_PARTICIPLE = re.compile(r"(?:ge|ab|still|ver|zu)\w*(?:t|en)|\w+iert")
 _REFERENCE_ZH = re.compile(r"^(?:期间|时期|过程中|进度|进展|已?(?:提前)?(?:结束|完成|完毕|完工))")
 # a cue whose object is a time, not a place ('请避开该时段', 'avoid these hours')
 _TIME_OBJECT = re.compile(r"^\s*(?:(?:the|this|that|these|those|peak|rush|busy)\s+)*"
@@ -495,9 +500,11 @@ def _asserted(text: str, m: "re.Match[str]", cjk: bool) -> bool:
     if _DENIED_AFTER.match(after):                  # 'Gesperrt ist nichts.'
         return False
     listed = order and re.search(r"\b(?:no|keine?)\s+\w+\s+$", before)  # 'keine Wagen, keine
+    verb_last = bool(re.search(r"\bwaehrend\b", before) and _DE_PARTICIPLE.fullmatch(m.group(0)))
     return not (not listed and _NEGATED_EN.search(before) or            # Roboter': one more ban
                 _QUESTION_EN.search(before) or
-                not order and _REFERENCE_EN.search(before))   # 'during the exam, do not
+                not order and not verb_last and    # ('während der Übung stillgelegt': the
+                _REFERENCE_EN.search(before))      # verb last) 'during the exam, do not
     #                                                         enter': an order holds
 
 
@@ -797,7 +804,8 @@ _LINKS = frozenset({"around", "near", "of", "in", "at", "to", "from", "behind", 
 # another campus of the university ('岳阳路校区'; not '本校区', '该校区')
 _CAMPUS = re.compile(f"(?<![本该我此])([{CJK}]{{2,6}}?)校区")
 # a building named by a school's short name ('the SEM building', 'SPST 大楼')
-_ACRONYM_BUILDING = re.compile(r"(?<![A-Za-z])([A-Z]{2,5})\s*(?:building|Building|BUILDING|"
+_ACRONYM_BUILDING = re.compile(r"(?<![A-Za-z])([A-Z]{2,5})\s*(?:[(（][^)）]{1,30}[)）]\s*)?"
+                               r"(?:building|Building|BUILDING|"   # 'SLST (Life Science) …'
                                r"bldg|大楼|楼(?![层梯])|-?[Gg]eb(?:ä|ae)ude)")
 _ZH_DIGITS = "一二三四五六七八九十"
 
