@@ -30,3 +30,28 @@ instructions:
 - {map: utm, language: zh, text: "送去食堂", goal: []}
 - {map: utm, language: de, text: "Lieferung an Zimmer 1A-113", goal: []}
 - {map: utm, language: mixed, text: "送到 room 1D-103.C 谢谢", goal: [E1d-F1-10]}
+- {map: demo, language: en, text: "Please take this to Lena Hoffmann.", goal: [SBa-F1-01, SBb-F2-06]}
+- {map: demo, language: zh, text: "送到二楼的服务器机房", goal: [SBb-F2-UT]}
+- {map: demo, language: de, text: "Bitte ins Computer-Vision-Labor bringen.", goal: [SBc-F1-06]}
+- {map: demo, language: mixed, text: "送到 kitchen 谢谢", goal: [SBc-F1-08]}
+- {map: demo, language: en, text: "Bring the chairs to the storage room on the ground floor.", goal: []}
+- {map: demo, language: zh, text: "把文件送到Akiko的办公室", goal: [SBa-F1-04, SBb-F2-09]}
+- {map: demo, language: en, text: "Deliver to room 2B207", goal: [SBb-F2-07]}
+- {map: demo, language: de, text: "Bring das Paket zum Besprechungsraum im B-Bereich, Erdgeschoss.", goal: [SBb-F1-03]}
+- {map: demo, language: zh, text: "送到大厅", goal: [SB-F1-LOBBY]}
+- {map: demo, language: en, text: "Drop this at the meeting room downstairs.", from: SBa-F2-COR, goal: [SBa-F1-03, SBb-F1-03]}
+- {map: demo, language: mixed, text: "please 送到 Priya 的办公室 1C-101", goal: [SBc-F1-01]}
+- {map: demo, language: en, text: "Take the flowers to the cafeteria on the 3rd floor.", goal: []}
+- {map: demo, language: zh, text: "送到王教授办公室", goal: []}
+- {map: cad, language: zh, text: "送到报告厅", goal: ["E1a-F1-01 报告厅（363人）"]}
+- {map: cad, language: en, text: "Deliver to the wet test lab E1d-F1-14.", goal: ["测试实验研究室（湿） E1d-F1-14"]}
+- {map: cad, language: zh, text: "送到 E1d-F1-10 办公室", goal: ["E1d-F1-10 办公室"]}
+- {map: cad, language: mixed, text: "送到 D区 meeting room 会议室", goal: ["会议室"]}
+- {map: cad, language: en, text: "Deliver to the gym reception.", goal: []}
+- {map: cad, language: de, text: "Bitte zum Mikroklassenzimmer E2-F1-17.", goal: ["E2-F1-17 微型教室"]}
+- {map: cad, language: zh, text: "送到理论与计算研究室E1b-F1-07", goal: ["E1b-F1-07 理论与计算研究室"]}
+- {map: cad, language: en, text: "bring this to the lecture hall", goal: ["E1a-F1-01 报告厅（363人）"]}
+- {map: cad, language: zh, text: "送到二楼会议室", goal: []}
+- {map: cad, language: mixed, text: "把 sample 送到干实验室 E1d-F1-05", goal: ["E1d-F1-05 测试实验研究室（干）"]}
+- {map: cad, language: de, text: "Bring den Schlüssel zum Raum E1c-F1-09.", goal: [E1c-F1-09]}
+- {map: cad, language: en, text: "Take it to the shower room", goal: ["淋浴"]}
