@@ -242,7 +242,7 @@ def _kind_named_before(words: Set[str], last: List[Mention],
             if rooms:                                                  # named before it
                 return rooms
         return None
-    group = next((g for g in USAGE_WORDS if words & set(g)), None)
+    group = next((g for g in _USAGE_SETS if words & g), None)
     if group is None or any(p.phrase in group for p in last):
         return None
     tails = [w for w in group if len(w) >= 4 and " " not in w]
@@ -253,6 +253,7 @@ def _kind_named_before(words: Set[str], last: List[Mention],
     return None
 
 
+_USAGE_SETS = tuple(frozenset(g) for g in USAGE_WORDS)
 # words for rooms as such ('the two exam rooms', 'diese Räume', '这两间房间')
 _ROOM_WORDS = frozenset({"rooms", "raeume", "zimmer", "房间", "这两间", "两间"})
 
@@ -281,8 +282,9 @@ def _anaphora(read: List[Tuple[str, List[Mention]]], text: str,
         if places:
             last = places
             named = [p for p in places if p.kind in ("name", "room_number")]
-            if _defined_word(sentence) and named:     # (the rooms, not a corridor beside)
-                defined[str(_defined_word(sentence))] = named
+            term = _defined_word(sentence)
+            if term and named:                        # (the rooms, not a corridor beside)
+                defined[term] = named
         elif word is not None and not ITEM.match(sentence):
             places = list(defined[word])  # '考场自13:00起封闭', '考试期间考场禁止…': those rooms
         elif (back := _kind_named_before(words, last, out)) is not None:
@@ -1481,10 +1483,10 @@ class EventJudge:
         if any(not ps and not _CAUSE.match(c) and ns.read(_norm(c)).effect_of(False)[0] ==
                ns.HARD for c, ps in parts):
             return self._restrictions(sentence, places, reading)   # '…检修，走廊内会架设梯子，
-        causes = all(_CAUSE.match(c) for c, _ in parts      # the service only in the cause
-                     if ns.find(ns.SERVICES, _norm(c), asserted=False))
+        causes = bool(reading.service) and all(      # the service only in the cause clause
+            _CAUSE.match(c) for c, _ in parts if ns.find(ns.SERVICES, _norm(c), asserted=False))
         parts = [(c, ps) for c, ps in parts if ps]                 # 检修期间禁止通行': for all
-        if len(parts) == 1 and reading.service and causes:   # '因供水管网检修，…停水，卫生间
+        if len(parts) == 1 and causes:            # '因供水管网检修，…停水，卫生间
             clause, ps = parts[0]                 # （…）暂停使用': the rooms' own clause
             own = ns.read(_norm(clause), _blank(clause, ps))
             if own.effect_of(False)[0] and not own.service and \
@@ -1678,6 +1680,7 @@ class EventJudge:
         their own, else of the subject and the first dated sentence, else the send day."""
         own = _without_requests(" ".join(dict.fromkeys(restricting)))
         body = _body(msg.subject + "\n" + msg.text)
+        items = any(ITEM.match(line) for line in body.splitlines())   # a newsletter's
         if own and has_time(own):
             if not first_day(own):              # a clock time; the day is the notice's
                 own = first_day(body) + " " + own
@@ -1690,12 +1693,11 @@ class EventJudge:
                 return start, start + FURTHER_NOTICE, f"from {start:%Y-%m-%d %H:%M}: " \
                                                       f"{whole[2]}"
             if end - start >= FURTHER_NOTICE and start.time() == datetime.min.time() and \
-                    whole[0].date() == start.date() and whole[0] > start and \
-                    not any(ITEM.match(line) for line in body.splitlines()):   # (no item's)
+                    whole[0].date() == start.date() and whole[0] > start and not items:
                 return whole[0], end, how        # 'from Thursday 08:00 … It will stay closed
             #                                      until further notice': from 08:00
             if not has_end_clock(own) and _to_the_event_end((start, end), whole[:2]) and \
-                    not any(ITEM.match(line) for line in body.splitlines()):
+                    not items:                   # (not another newsletter item's clock)
                 return start, whole[1], f"from {start:%b %d %H:%M} to the end of " \
                                         f"{whole[2]}"           # '考场自13:00
             return start, end, how                 # 起封闭' before an exam at 13:30-15:30

@@ -596,6 +596,9 @@ def _only_referenced(patterns: Tuple[str, ...], text: str) -> Optional[str]:
     """A Chinese cue of ``patterns`` that is not negated and counts as unasserted only
     because a time word follows it ('封闭期间'), else None."""
     joined = compact(text)
+    chinese = _combined(patterns)[1]
+    if chinese is None or not chinese.search(joined):     # the quick test most texts fail
+        return None
     for p in patterns:
         rx, cjk = _compiled(p)
         if not cjk:
